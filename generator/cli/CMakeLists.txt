@@ -1,0 +1,11 @@
+# The `locogen` CLI (GPL-2.0-or-later: it links the generator for `derive` and `--spec`).
+add_executable(locogen src/main.cpp src/model_handle.cpp)
+target_link_libraries(locogen PRIVATE locogen_core locogen::builtin_models CLI11::CLI11
+                      nlohmann_json::nlohmann_json)
+locogen_target_warnings(locogen)
+
+# The README's main job (cmake --build build --target main_job).
+add_custom_target(main_job
+  COMMAND ${CMAKE_COMMAND} -DLOCOGEN=$<TARGET_FILE:locogen> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DOUT=${PROJECT_SOURCE_DIR}/out -P ${PROJECT_SOURCE_DIR}/cmake/LocogenMainJob.cmake
+  DEPENDS locogen USES_TERMINAL VERBATIM)

@@ -1,0 +1,244 @@
+// locogen: the command-line interface.
+//   locogen models
+//   locogen derive SPEC --out DIR
+//   locogen eval (--model NAME | --spec SPEC) --quantity Q --shape v1,v2[,...] [--theta T]
+//                [--param NAME=VALUE]... [--tolerance TOL]
+// Exit codes: 0 success; 2 bad input (unknown names, malformed or non-finite numbers, bad spec);
+// 3 singular configuration for a quantity that divides; 1 internal error.
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "locogen/core/diagnostics.h"
+#include "locogen/model/pipeline.h"
+#include "model_handle.h"
+
+namespace {
+
+using locogen::cli::ModelHandle;
+
+constexpr int kExitBadInput = 2;
+constexpr int kExitSingular = 3;
+
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+struct SingularError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+std::string Number(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+std::string String(const std::string& s) { return nlohmann::json(s).dump(); }
+
+double ParseNumber(const std::string& text, const std::string& what) {
+  const char* begin = text.c_str();
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(begin, &end);
+  if (text.empty() || end != begin + text.size()) {
+    throw UsageError(what + ": '" + text + "' is not a number");
+  }
+  if (!std::isfinite(v) || errno == ERANGE) {
+    throw UsageError(what + ": '" + text + "' is not a finite number");
+  }
+  return v;
+}
+
+std::vector<double> ParseList(const std::string& text, const std::string& what) {
+  std::vector<double> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) out.push_back(ParseNumber(item, what));
+  if (!text.empty() && text.back() == ',') throw UsageError(what + ": trailing comma in '" + text + "'");
+  return out;
+}
+
+std::string Join(const std::vector<std::string>& xs) {
+  std::string s;
+  for (std::size_t i = 0; i < xs.size(); ++i) s += (i ? ", " : "") + xs[i];
+  return s;
+}
+
+std::unique_ptr<ModelHandle> Open(const std::string& model, const std::string& spec) {
+  if (model.empty() == spec.empty()) throw UsageError("give exactly one of --model NAME or --spec SPEC");
+  if (!spec.empty()) return locogen::cli::OpenSpec(spec);
+  auto handle = locogen::cli::OpenBuiltin(model);
+  if (!handle) {
+    throw UsageError("unknown model '" + model + "' (built-in models: " +
+                     Join(locogen::cli::BuiltinNames()) + ")");
+  }
+  return handle;
+}
+
+std::vector<double> Params(const ModelHandle& m, const std::vector<std::string>& assignments) {
+  const std::vector<locogen::cli::ParamDesc> params = m.params();
+  std::vector<double> values;
+  for (const auto& p : params) values.push_back(p.default_value);
+  for (const std::string& a : assignments) {
+    const std::size_t eq = a.find('=');
+    if (eq == std::string::npos) throw UsageError("--param expects NAME=VALUE, got '" + a + "'");
+    const std::string name = a.substr(0, eq);
+    std::size_t k = 0;
+    while (k < params.size() && params[k].name != name) ++k;
+    if (k == params.size()) {
+      std::vector<std::string> names;
+      for (const auto& p : params) names.push_back(p.name);
+      throw UsageError("unknown parameter '" + name + "' for model " + m.name() + " (parameters: " +
+                       Join(names) + ")");
+    }
+    values[k] = ParseNumber(a.substr(eq + 1), "--param " + name);
+  }
+  if (auto problem = m.CheckParams(values)) throw UsageError("invalid parameters: " + *problem);
+  return values;
+}
+
+std::string Value(const locogen::cli::QuantityDesc& q, const std::vector<double>& v) {
+  if (q.rows == 1 && q.cols == 1) return Number(v[0]);
+  std::string s = "[";
+  if (q.cols == 1) {
+    for (int i = 0; i < q.rows; ++i) s += (i ? "," : "") + Number(v[static_cast<std::size_t>(i)]);
+    return s + "]";
+  }
+  for (int i = 0; i < q.rows; ++i) {
+    s += i ? ",[" : "[";
+    for (int j = 0; j < q.cols; ++j) {
+      s += (j ? "," : "") + Number(v[static_cast<std::size_t>(i * q.cols + j)]);
+    }
+    s += "]";
+  }
+  return s + "]";
+}
+
+int CmdModels() {
+  std::string out = "[";
+  bool first = true;
+  for (const std::string& name : locogen::cli::BuiltinNames()) {
+    auto m = locogen::cli::OpenBuiltin(name);
+    out += first ? "\n  " : ",\n  ";
+    first = false;
+    out += "{\"name\":" + String(name) + ",\"shape\":[";
+    const auto shape = m->shape_names();
+    for (std::size_t j = 0; j < shape.size(); ++j) out += (j ? "," : "") + String(shape[j]);
+    out += "],\"parameters\":[";
+    const auto params = m->params();
+    for (std::size_t k = 0; k < params.size(); ++k) {
+      out += (k ? "," : "") + std::string("{\"name\":") + String(params[k].name) +
+             ",\"default\":" + Number(params[k].default_value) + ",\"unit\":" + String(params[k].unit) + "}";
+    }
+    out += "],\"quantities\":[";
+    const auto qs = m->quantities();
+    for (std::size_t i = 0; i < qs.size(); ++i) out += (i ? "," : "") + String(qs[i].name);
+    out += "]}";
+  }
+  std::cout << out << "\n]\n";
+  return 0;
+}
+
+int CmdEval(const std::string& model, const std::string& spec, const std::string& quantity,
+            const std::string& shape_text, const std::string& theta_text,
+            const std::vector<std::string>& params, const std::string& tolerance_text) {
+  auto m = Open(model, spec);
+  const auto q = m->FindQuantity(quantity);
+  if (!q) {
+    std::vector<std::string> names;
+    for (const auto& x : m->quantities()) names.push_back(x.name);
+    throw UsageError("unknown quantity '" + quantity + "' for model " + m->name() + " (quantities: " +
+                     Join(names) + ")");
+  }
+  locogen::cli::Inputs in;
+  in.shape = ParseList(shape_text, "--shape");
+  const std::size_t s = m->shape_names().size();
+  if (in.shape.size() != s) {
+    throw UsageError("--shape: model " + m->name() + " has " + std::to_string(s) + " shape variables (" +
+                     Join(m->shape_names()) + "), got " + std::to_string(in.shape.size()) + " values");
+  }
+  if (!theta_text.empty()) in.theta = ParseNumber(theta_text, "--theta");
+  if (!tolerance_text.empty()) {
+    in.tolerance = ParseNumber(tolerance_text, "--tolerance");
+    if (!(in.tolerance >= 0)) throw UsageError("--tolerance must be >= 0");
+  }
+  in.params = Params(*m, params);
+  const locogen::cli::Result r = m->Evaluate(quantity, in);
+  if (r.status == locogen::runtime::Status::kSingular) {
+    throw SingularError("singular configuration: " + quantity + " divides by a factor of the "
+                        "constraint determinant that vanishes here (determinant = " +
+                        Number(r.determinant) + ", relative tolerance " + Number(in.tolerance) + ")");
+  }
+  for (double v : r.values) {
+    if (!std::isfinite(v)) throw SingularError("non-finite result: the configuration is numerically singular");
+  }
+  std::string out = "{\"model\":" + String(m->name()) + ",\"quantity\":" + String(quantity) + ",\"shape\":[";
+  for (std::size_t j = 0; j < in.shape.size(); ++j) out += (j ? "," : "") + Number(in.shape[j]);
+  out += "],\"theta\":" + Number(in.theta) + ",\"value\":" + Value(*q, r.values) + "}";
+  std::cout << out << "\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"locogen: geometric mechanics of nonholonomic locomotion systems"};
+  app.require_subcommand(1);
+  app.allow_extras(false);
+
+  app.add_subcommand("models", "list the built-in models as JSON");
+
+  std::string derive_spec, derive_out;
+  CLI::App* derive = app.add_subcommand("derive", "derive SPEC into C++ kernels and LaTeX in DIR");
+  derive->add_option("spec", derive_spec, "model spec (YAML)")->required();
+  derive->add_option("--out", derive_out, "output directory")->required();
+
+  std::string model, spec, quantity, shape, theta, tolerance;
+  std::vector<std::string> params;
+  CLI::App* eval = app.add_subcommand("eval", "evaluate one quantity at one configuration (JSON)");
+  eval->add_option("--model", model, "built-in model name");
+  eval->add_option("--spec", spec, "derive this spec in-process instead of a built-in model");
+  eval->add_option("--quantity", quantity, "quantity name (see `locogen models`)")->required();
+  eval->add_option("--shape", shape, "shape values, comma separated")->required()->allow_extra_args(false);
+  eval->add_option("--theta", theta, "body heading theta [rad] (default 0)");
+  eval->add_option("--param", params, "NAME=VALUE (repeatable)")->allow_extra_args(false);
+  eval->add_option("--tolerance", tolerance, "relative singularity tolerance (default 1e-12)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : kExitBadInput;
+  }
+  try {
+    if (app.got_subcommand("models")) return CmdModels();
+    if (app.got_subcommand("derive")) {
+      locogen::gen::DerivedModel m = locogen::gen::DeriveSpecFile(derive_spec);
+      locogen::gen::DiskSink sink(derive_out);
+      locogen::gen::EmitModel(m, derive_spec, sink);
+      std::cout << locogen::gen::Summary(m) << "  wrote " << m.spec->name << "_kernels.{h,-inl.h,cpp} and "
+                << m.spec->name << ".tex to " << derive_out << "\n";
+      return 0;
+    }
+    if (app.got_subcommand("eval")) return CmdEval(model, spec, quantity, shape, theta, params, tolerance);
+  } catch (const locogen::gen::SpecError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const UsageError& e) {
+    std::cerr << "locogen: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const SingularError& e) {
+    std::cerr << "locogen: " << e.what() << "\n";
+    return kExitSingular;
+  } catch (const std::exception& e) {
+    std::cerr << "locogen: internal error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,169 @@
+#include "model_handle.h"
+
+#include <cmath>
+
+#include "locogen/eval/evaluator.h"
+#include "locogen/model/pipeline.h"
+#include "locogen/models/builtin.h"
+
+namespace locogen::cli {
+namespace {
+
+class BuiltinModel : public ModelHandle {
+ public:
+  explicit BuiltinModel(const runtime::ModelInfo& info) : info_(info) {}
+
+  std::string name() const override { return info_.name; }
+
+  std::vector<std::string> shape_names() const override {
+    return {info_.shape_names.begin(), info_.shape_names.end()};
+  }
+
+  std::vector<ParamDesc> params() const override {
+    std::vector<ParamDesc> out;
+    for (const runtime::ParameterInfo& p : info_.params) {
+      out.push_back({p.name, p.unit, p.description, p.default_value, p.domain});
+    }
+    return out;
+  }
+
+  std::vector<QuantityDesc> quantities() const override {
+    std::vector<QuantityDesc> out;
+    for (const runtime::QuantityInfo& q : info_.quantities) {
+      out.push_back({q.name, q.description, q.rows, q.cols, q.inputs, q.divides});
+    }
+    return out;
+  }
+
+  std::optional<std::string> CheckParams(const std::vector<double>& params) const override {
+    const char* msg = info_.check_params(params.data());
+    if (msg == nullptr) return std::nullopt;
+    return std::string(msg);
+  }
+
+  Result Evaluate(const std::string& quantity, const Inputs& in) override {
+    const runtime::QuantityInfo* q = runtime::FindQuantity(info_, quantity);
+    Result r;
+    r.values.assign(static_cast<std::size_t>(q->rows * q->cols), 0.0);
+    runtime::EvalArgs a;
+    a.shape = in.shape.data();
+    a.theta = in.theta;
+    a.params = in.params.data();
+    a.shape_velocity = in.shape_velocity.empty() ? nullptr : in.shape_velocity.data();
+    a.shape_acceleration = in.shape_acceleration.empty() ? nullptr : in.shape_acceleration.data();
+    a.torque = in.torque.empty() ? nullptr : in.torque.data();
+    a.tolerance = in.tolerance;
+    r.status = q->eval(a, r.values.data(), &r.determinant);
+    return r;
+  }
+
+ private:
+  const runtime::ModelInfo& info_;
+};
+
+runtime::ParamDomain ToRuntime(gen::ParamDomain d) {
+  switch (d) {
+    case gen::ParamDomain::kPositive: return runtime::ParamDomain::kPositive;
+    case gen::ParamDomain::kNonnegative: return runtime::ParamDomain::kNonnegative;
+    case gen::ParamDomain::kReal: return runtime::ParamDomain::kReal;
+  }
+  return runtime::ParamDomain::kReal;
+}
+
+class SpecModel : public ModelHandle {
+ public:
+  explicit SpecModel(gen::DerivedModel m) : m_(std::move(m)) {}
+
+  std::string name() const override { return m_.spec->name; }
+
+  std::vector<std::string> shape_names() const override {
+    std::vector<std::string> out;
+    for (const gen::Joint& j : m_.spec->joints) out.push_back(j.name);
+    return out;
+  }
+
+  std::vector<ParamDesc> params() const override {
+    std::vector<ParamDesc> out;
+    for (const gen::Parameter& p : m_.spec->parameters) {
+      out.push_back({p.name, p.unit, p.description, p.default_value, ToRuntime(p.domain)});
+    }
+    return out;
+  }
+
+  std::vector<QuantityDesc> quantities() const override {
+    std::vector<QuantityDesc> out;
+    for (const gen::Quantity& q : m_.quantities) {
+      out.push_back({q.name, q.description, q.rows, q.cols, q.inputs, q.divides()});
+    }
+    return out;
+  }
+
+  std::optional<std::string> CheckParams(const std::vector<double>& v) const override {
+    const gen::ModelSpec& spec = *m_.spec;
+    GiNaC::exmap values;
+    for (std::size_t k = 0; k < spec.parameters.size(); ++k) {
+      const gen::Parameter& p = spec.parameters[k];
+      if (!std::isfinite(v[k])) return "parameter '" + p.name + "' must be finite";
+      if (p.domain == gen::ParamDomain::kPositive && !(v[k] > 0)) {
+        return "parameter '" + p.name + "' must be > 0";
+      }
+      if (p.domain == gen::ParamDomain::kNonnegative && !(v[k] >= 0)) {
+        return "parameter '" + p.name + "' must be >= 0";
+      }
+      values[p.symbol] = GiNaC::numeric(v[k]);
+    }
+    auto eval = [&](const GiNaC::ex& e) {
+      const GiNaC::ex x = e.subs(values).evalf();
+      return GiNaC::is_a<GiNaC::numeric>(x) ? GiNaC::ex_to<GiNaC::numeric>(x).to_double() : NAN;
+    };
+    for (const gen::Link& l : spec.links) {
+      if (!(eval(l.length.value) > 0)) return "link '" + l.name + "': length must be > 0";
+      if (!(eval(l.mass.value) >= 0)) return "link '" + l.name + "': mass must be >= 0";
+      if (!(eval(l.inertia.value) >= 0)) return "link '" + l.name + "': inertia must be >= 0";
+    }
+    return std::nullopt;
+  }
+
+  Result Evaluate(const std::string& quantity, const Inputs& in) override {
+    gen::NumericInputs n;
+    n.shape = in.shape;
+    n.theta = in.theta;
+    n.params = in.params;
+    n.shape_velocity = in.shape_velocity;
+    n.shape_acceleration = in.shape_acceleration;
+    n.torque = in.torque;
+    n.tolerance = in.tolerance;
+    const gen::QuantityValue v = gen::EvaluateQuantity(m_, *m_.Find(quantity), n);
+    return {v.status, v.values, v.determinant};
+  }
+
+ private:
+  gen::DerivedModel m_;
+};
+
+}  // namespace
+
+std::optional<QuantityDesc> ModelHandle::FindQuantity(const std::string& n) const {
+  for (const QuantityDesc& q : quantities()) {
+    if (q.name == n) return q;
+  }
+  return std::nullopt;
+}
+
+std::unique_ptr<ModelHandle> OpenBuiltin(const std::string& name) {
+  const runtime::ModelInfo* info = runtime::FindModel(models::BuiltinModels(), name);
+  if (info == nullptr) return nullptr;
+  return std::make_unique<BuiltinModel>(*info);
+}
+
+std::vector<std::string> BuiltinNames() {
+  std::vector<std::string> out;
+  for (const runtime::ModelInfo* m : models::BuiltinModels()) out.push_back(m->name);
+  return out;
+}
+
+std::unique_ptr<ModelHandle> OpenSpec(const std::string& path) {
+  return std::make_unique<SpecModel>(gen::DeriveSpecFile(path));
+}
+
+}  // namespace locogen::cli

@@ -1,0 +1,64 @@
+// One interface over the two ways the CLI can evaluate a model: the compiled kernels of a
+// built-in model (runtime::ModelInfo), or a spec derived in-process (--spec) whose IR is
+// evaluated directly. Both give the same quantities with the same guard semantics.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "locogen/runtime/model.h"
+
+namespace locogen::cli {
+
+struct ParamDesc {
+  std::string name, unit, description;
+  double default_value = 0;
+  runtime::ParamDomain domain = runtime::ParamDomain::kPositive;
+};
+
+struct QuantityDesc {
+  std::string name, description;
+  int rows = 1, cols = 1;
+  std::uint32_t inputs = 0;
+  bool divides = false;
+};
+
+struct Inputs {
+  std::vector<double> shape;
+  double theta = 0;
+  std::vector<double> params;
+  std::vector<double> shape_velocity, shape_acceleration, torque;
+  double tolerance = runtime::DefaultTolerance<double>();
+};
+
+struct Result {
+  runtime::Status status = runtime::Status::kOk;
+  std::vector<double> values;
+  double determinant = 0;
+};
+
+class ModelHandle {
+ public:
+  virtual ~ModelHandle() = default;
+  virtual std::string name() const = 0;
+  virtual std::vector<std::string> shape_names() const = 0;
+  virtual std::vector<ParamDesc> params() const = 0;
+  virtual std::vector<QuantityDesc> quantities() const = 0;
+  /// nullopt if the parameter vector is admissible, else the reason.
+  virtual std::optional<std::string> CheckParams(const std::vector<double>& params) const = 0;
+  virtual Result Evaluate(const std::string& quantity, const Inputs& in) = 0;
+
+  std::optional<QuantityDesc> FindQuantity(const std::string& name) const;
+};
+
+/// A built-in model by name; nullptr if unknown.
+std::unique_ptr<ModelHandle> OpenBuiltin(const std::string& name);
+/// Names of the built-in models.
+std::vector<std::string> BuiltinNames();
+/// Derives a spec in-process. Throws gen::SpecError on a bad spec.
+std::unique_ptr<ModelHandle> OpenSpec(const std::string& path);
+
+}  // namespace locogen::cli

@@ -1,0 +1,21 @@
+// The generator pipeline end to end: spec file -> derived model -> files in a sink.
+#pragma once
+
+#include <string>
+
+#include "locogen/core/output_sink.h"
+#include "locogen/model/derived_model.h"
+
+namespace locogen::gen {
+
+/// Parses and derives the spec at `spec_path` (diagnostics name it as given).
+DerivedModel DeriveSpecFile(const std::string& spec_path);
+
+/// Writes <model>_kernels.h, <model>_kernels-inl.h, <model>_kernels.cpp and <model>.tex.
+/// `display_path` is the spec path printed in the files' headers.
+void EmitModel(DerivedModel& model, const std::string& display_path, OutputSink& sink);
+
+/// A short human-readable summary: classification, determinant, singular set, kernels.
+std::string Summary(DerivedModel& model);
+
+}  // namespace locogen::gen

@@ -1,0 +1,103 @@
+// ModelSpec: the validated, typed form of a model spec file (models/<model>.yaml).
+//
+// Geometry conventions (docs/conventions.md has figures and the derivation):
+// - Links are listed head to tail. Link i has a frame at its centre whose x-axis points along the
+//   link towards the head; its heading (angle of that axis) is phi_i.
+// - Joint i connects link i (front) and link i+1 (rear) at the rear end of link i and the front end
+//   of link i+1. Its shape variable r_i satisfies  r_i = sign_i * (phi_i - phi_{i+1}).
+//   With sign = +1 for both joints of the paper's snake: front heading theta + alpha1, back heading
+//   theta - alpha2.
+// - A wheel sits at `position` along its link (from the link centre, positive towards the head) and
+//   `lateral` to its left; its rolling direction is the link axis turned by `axle_angle`
+//   (counter-clockwise), i.e. the axle is the link normal turned by the same angle.
+// - The body frame is attached to link `body.link_index` at `position` along it, heading phi_body.
+// - Link masses act at the centre of mass `com` along the link; `inertia` is about that centre.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <ginac/ginac.h>
+
+#include "locogen/core/diagnostics.h"
+
+namespace locogen::gen {
+
+/// An expression from the spec, parsed by GiNaC's parser over the declared symbols.
+/// Decimal literals are read as exact rationals (0.16 -> 4/25).
+struct SpecExpr {
+  std::string text;  ///< as written
+  GiNaC::ex value;   ///< parsed
+  SourceLoc loc;     ///< position of the YAML scalar
+};
+
+enum class ParamDomain { kPositive, kNonnegative, kReal };
+
+struct Parameter {
+  std::string name;         ///< C++ identifier; also the symbol name in expressions
+  std::string latex;        ///< TeX name (derived from the name unless given)
+  double default_value = 0;
+  std::string unit;         ///< free text, e.g. "m", "kg", "kg m^2", "rad"
+  std::string description;
+  ParamDomain domain = ParamDomain::kPositive;
+  GiNaC::ex symbol;         ///< GiNaC symbol (possymbol for positive domains, else realsymbol)
+  SourceLoc loc;
+};
+
+struct Wheel {
+  SpecExpr position;    ///< along the link from its centre, towards the head [length]
+  SpecExpr lateral;     ///< perpendicular offset to the link's left [length]
+  SpecExpr axle_angle;  ///< rolling direction relative to the link axis, CCW [rad]
+  SourceLoc loc;
+};
+
+struct Link {
+  std::string name;
+  SpecExpr length;              ///< > 0 at every admissible parameter value
+  std::optional<Wheel> wheel;
+  SpecExpr mass;                ///< >= 0 (default 0)
+  SpecExpr inertia;             ///< about the centre of mass, >= 0 (default 0)
+  SpecExpr com;                 ///< centre of mass along the link from its centre (default 0)
+  SourceLoc loc;
+};
+
+struct Joint {
+  std::string name;  ///< the shape variable's name (an identifier), e.g. alpha1
+  std::string latex; ///< TeX name, e.g. \alpha_1
+  int sign = 1;      ///< r = sign * (phi_front - phi_rear)
+  GiNaC::ex symbol;  ///< realsymbol
+  SourceLoc loc;
+};
+
+struct BodyFrame {
+  int link_index = 0;  ///< 0-based index into ModelSpec::links
+  SpecExpr position;   ///< along the link from its centre, towards the head
+  SourceLoc loc;
+};
+
+/// A user-supplied reduced Lagrangian l = 1/2 v^T M v with v = (xi_x, xi_y, xi_theta, rdot...),
+/// entries in the parameters and (optionally) the shape variables.
+struct BodyLagrangian {
+  std::vector<std::vector<SpecExpr>> matrix;  ///< (3+s) x (3+s), symmetric
+  SourceLoc loc;
+};
+
+struct ModelSpec {
+  std::string name;         ///< C++ identifier; the model's name in the registry and the CLI
+  std::string description;
+  std::string path;         ///< the spec path as given (printed in diagnostics and headers)
+  std::string source_text;  ///< the file's bytes (hashed into generated headers)
+  std::vector<Parameter> parameters;
+  std::vector<Link> links;    ///< head to tail, size >= 2
+  std::vector<Joint> joints;  ///< links.size() - 1 of them
+  BodyFrame body;
+  std::optional<BodyLagrangian> lagrangian;
+  SourceLoc links_loc;        ///< the `links:` key (for whole-chain diagnostics)
+  SourceLoc loc;              ///< the document root
+
+  int shape_dim() const { return static_cast<int>(joints.size()); }
+  int num_wheels() const;
+};
+
+}  // namespace locogen::gen

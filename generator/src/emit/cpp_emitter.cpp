@@ -1,0 +1,666 @@
+#include "locogen/emit/cpp_emitter.h"
+
+#include <cstdio>
+#include <map>
+#include <set>
+#include <sstream>
+#include <unordered_map>
+
+#include <ginac/version.h>
+
+#include "locogen/runtime/model.h"
+#include "locogen/runtime/version.h"
+
+namespace locogen::gen {
+namespace {
+
+using GiNaC::numeric;
+using ir::Expr;
+using ir::Op;
+
+bool IsDyadic(const numeric& v) {
+  numeric d = v.denom();
+  while (d > 1 && d.is_even()) d = d / 2;
+  return d == 1 && GiNaC::abs(v.numer()) < numeric(1L << 52);
+}
+
+struct Printed {
+  std::string text;
+  int prec;  // 0: sum or unary minus, 1: product, 2: primary
+};
+
+class LineEmitter {
+ public:
+  LineEmitter(ir::Graph& g, const std::function<std::string(int)>& var_name,
+              const std::string& prefix)
+      : g_(g), var_name_(var_name), prefix_(prefix) {}
+
+  void CountUses(const std::vector<Expr>& roots) {
+    std::set<Expr> visited;
+    std::vector<Expr> stack;
+    for (Expr r : roots) {
+      ++uses_[r];
+      stack.push_back(r);
+    }
+    while (!stack.empty()) {
+      const Expr e = stack.back();
+      stack.pop_back();
+      if (!visited.insert(e).second) continue;
+      for (Expr c : g_.node(e).args) {
+        ++uses_[c];
+        stack.push_back(c);
+      }
+    }
+  }
+
+  void Force(Expr e) { forced_.insert(e); }
+
+  std::string Root(Expr e) { return Get(e).text; }
+
+  StraightLine Finish(std::vector<std::string> roots) {
+    return {std::move(lines_), std::move(roots), ops_};
+  }
+
+  /// The lines emitted since the last call.
+  std::vector<std::string> TakeLines() {
+    std::vector<std::string> out(lines_.begin() + static_cast<std::ptrdiff_t>(taken_), lines_.end());
+    taken_ = lines_.size();
+    return out;
+  }
+
+  const OpCounts& ops() const { return ops_; }
+
+ private:
+  bool NeedsTemp(Expr e) {
+    const ir::Node& n = g_.node(e);
+    if (n.op == Op::kConst || n.op == Op::kVar || n.op == Op::kPi) return false;
+    if (forced_.count(e) || uses_[e] > 1) return true;
+    switch (n.op) {
+      case Op::kSin: case Op::kCos: case Op::kTan: case Op::kExp: case Op::kLog:
+        return true;
+      case Op::kPow:
+        return n.value < 0 || !n.value.is_integer();
+      default:
+        return false;
+    }
+  }
+
+  Printed Get(Expr e) {
+    auto it = names_.find(e);
+    if (it != names_.end()) return {it->second, 2};
+    if (!NeedsTemp(e)) return Inline(e, false);
+    return {Define(e, Inline(e, false).text), 2};
+  }
+
+  std::string Define(const std::string& text) {
+    const std::string name = prefix_ + std::to_string(next_++);
+    lines_.push_back("const Scalar " + name + " = " + text + ";");
+    return name;
+  }
+
+  std::string Define(Expr e, const std::string& text) {
+    const std::string name = Define(text);
+    names_[e] = name;
+    return name;
+  }
+
+  static std::string Paren(const Printed& p, int min_prec) {
+    return p.prec < min_prec ? "(" + p.text + ")" : p.text;
+  }
+
+  // base^k for an integer k >= 1, where b is base's primary expression string. Powers from 4 up
+  // square a shared base^(k/2) (an IR node, so x^2 and x^4 share x^2).
+  std::string Power(Expr base, const std::string& b, long k) {
+    if (k == 1) return b;
+    if (k <= 3) {
+      std::string s = b;
+      for (long i = 1; i < k; ++i) s += " * " + b;
+      ops_.mul += static_cast<int>(k - 1);
+      return s;
+    }
+    const Expr half_node = g_.Pow(base, k / 2);
+    auto it = names_.find(half_node);
+    const std::string half =
+        it != names_.end() ? it->second : Define(half_node, Power(base, b, k / 2));
+    ops_.mul += 1;
+    std::string s = half + " * " + half;
+    if (k % 2 == 1) {
+      s += " * " + b;
+      ops_.mul += 1;
+    }
+    return s;
+  }
+
+  Printed Inline(Expr e, bool negate) {
+    const ir::Node& n = g_.node(e);
+    switch (n.op) {
+      case Op::kConst:
+        return {CppLiteral(negate ? numeric(-n.value) : n.value), 2};
+      case Op::kPi:
+        return {"Scalar(3.141592653589793238462643383279502884L)", 2};
+      case Op::kVar:
+        return {var_name_(n.var), 2};
+      case Op::kSin: case Op::kCos: case Op::kTan: case Op::kExp: case Op::kLog: case Op::kAbs: {
+        static const std::map<Op, const char*> kNames = {
+            {Op::kSin, "sin"}, {Op::kCos, "cos"}, {Op::kTan, "tan"},
+            {Op::kExp, "exp"}, {Op::kLog, "log"}, {Op::kAbs, "abs"}};
+        const Printed arg = Get(n.args[0]);
+        if (n.op == Op::kSin || n.op == Op::kCos || n.op == Op::kTan) {
+          ++ops_.trig;
+        } else {
+          ++ops_.other;
+        }
+        return {std::string(kNames.at(n.op)) + "(" + arg.text + ")", 2};
+      }
+      case Op::kPow: {
+        const numeric& k = n.value;
+        const Expr base = n.args[0];
+        // A repeated base is computed once.
+        const bool hoist = k.is_integer() && GiNaC::abs(k) >= 2 && !names_.count(base) &&
+                           g_.node(base).op != Op::kVar && !NeedsTemp(base);
+        const std::string b = hoist ? Define(base, Get(base).text) : Paren(Get(base), 2);
+        if (k.is_integer()) {
+          if (k > 0) return {Power(base, b, k.to_long()), 1};
+          ++ops_.div;
+          const std::string den = Power(base, b, -k.to_long());
+          return {"Scalar(1) / " + (-k > 1 ? "(" + den + ")" : den), 1};
+        }
+        ++ops_.other;
+        if (k == numeric(1, 2)) return {"sqrt(" + Get(n.args[0]).text + ")", 2};
+        if (k == numeric(-1, 2)) {
+          ++ops_.div;
+          return {"Scalar(1) / sqrt(" + Get(n.args[0]).text + ")", 1};
+        }
+        return {"pow(" + Get(n.args[0]).text + ", " + CppLiteral(k) + ")", 2};
+      }
+      case Op::kMul: {
+        numeric c = 1;
+        std::vector<std::string> parts;
+        for (Expr a : n.args) {
+          if (g_.IsConst(a)) {
+            c = g_.node(a).value;
+          } else {
+            parts.push_back(Paren(Get(a), 1));
+          }
+        }
+        if (negate) c = -c;
+        std::string s;
+        for (std::size_t i = 0; i < parts.size(); ++i) s += (i ? " * " : "") + parts[i];
+        ops_.mul += static_cast<int>(parts.size()) - 1;
+        if (c == 1) return {s, parts.size() == 1 ? 2 : 1};
+        if (c == -1) {
+          ++ops_.add;
+          return {"-" + s, 0};
+        }
+        ++ops_.mul;
+        return {CppLiteral(c) + " * " + s, 1};
+      }
+      case Op::kAdd: {
+        std::string s;
+        bool first = true;
+        for (Expr a : n.args) {
+          const bool named = names_.count(a) || NeedsTemp(a);
+          auto [c, rest] = g_.SplitCoefficient(a);
+          const bool negative = !named && c < 0;
+          const Printed p = negative ? Inline(a, true) : Get(a);
+          const std::string text = Paren(p, 1);
+          if (first) {
+            s = negative ? "-" + text : text;
+            if (negative) ++ops_.add;
+          } else {
+            s += (negative ? " - " : " + ") + text;
+            ++ops_.add;
+          }
+          first = false;
+        }
+        return {s, 0};
+      }
+    }
+    return {"", 2};
+  }
+
+  ir::Graph& g_;
+  const std::function<std::string(int)>& var_name_;
+  std::string prefix_;
+  std::unordered_map<Expr, int> uses_;
+  std::unordered_map<Expr, std::string> names_;
+  std::set<Expr> forced_;
+  std::vector<std::string> lines_;
+  OpCounts ops_;
+  int next_ = 0;
+  std::size_t taken_ = 0;
+};
+
+std::string Indent(const std::vector<std::string>& lines, const std::string& pad) {
+  std::string s;
+  for (const std::string& l : lines) s += pad + l + "\n";
+  return s;
+}
+
+std::string MatrixType(const Quantity& q, bool row_major) {
+  std::string t = "Eigen::Matrix<Scalar, " + std::to_string(q.rows) + ", " + std::to_string(q.cols);
+  if (row_major && q.rows > 1 && q.cols > 1) t += ", Eigen::RowMajor";
+  return t + ">";
+}
+
+bool IsScalar(const Quantity& q) { return q.rows == 1 && q.cols == 1; }
+
+std::string TypeName(const Quantity& q) { return q.function + "Type"; }
+
+struct InputDecl {
+  std::uint32_t flag;
+  const char* decl;
+  const char* name;
+};
+const InputDecl kInputs[] = {
+    {runtime::kInputTheta, "Scalar theta", "theta"},
+    {runtime::kInputShapeVelocity, "const Shape& rdot", "rdot"},
+    {runtime::kInputShapeAcceleration, "const Shape& rddot", "rddot"},
+    {runtime::kInputTorque, "const Shape& tau", "tau"},
+};
+
+std::string Signature(const Quantity& q, bool declaration, const std::string& qualifier) {
+  std::string ret = q.divides() ? "runtime::Status" : (IsScalar(q) ? "Scalar" : "void");
+  std::string s = (declaration ? "static " : "") + ret + " " + qualifier + q.function + "(const Shape& r";
+  for (const InputDecl& in : kInputs) {
+    if (q.inputs & in.flag) s += std::string(", ") + in.decl;
+  }
+  s += ", const Params<Scalar>& p";
+  if (!IsScalar(q)) {
+    s += ", Eigen::Ref<" + TypeName(q) + "> out";
+  } else if (q.divides()) {
+    s += ", Scalar& out";
+  }
+  if (q.divides()) {
+    s += declaration ? ",\n      Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()"
+                     : ",\n    Scalar* determinant, Scalar tolerance";
+  }
+  return s + ") noexcept";
+}
+
+std::string OutputRef(const Quantity& q, int i) {
+  if (IsScalar(q)) return "out";
+  const int r = i / q.cols, c = i % q.cols;
+  if (q.cols == 1) return "out(" + std::to_string(r) + ")";
+  if (q.rows == 1) return "out(" + std::to_string(c) + ")";
+  return "out(" + std::to_string(r) + ", " + std::to_string(c) + ")";
+}
+
+struct KernelBody {
+  std::string code;
+  OpCounts ops;
+};
+
+std::string VarName(const Context& ctx, int v) {
+  const VarInfo& info = ctx.vars()[static_cast<std::size_t>(v)];
+  switch (info.kind) {
+    case VarKind::kShape: return "r(" + std::to_string(info.index) + ")";
+    case VarKind::kTheta: return "theta";
+    case VarKind::kParam: return "p." + info.name;
+    case VarKind::kShapeVelocity: return "rdot(" + std::to_string(info.index) + ")";
+    case VarKind::kShapeAcceleration: return "rddot(" + std::to_string(info.index) + ")";
+    case VarKind::kTorque: return "tau(" + std::to_string(info.index) + ")";
+  }
+  return "?";
+}
+
+KernelBody EmitKernel(DerivedModel& m, const Quantity& q) {
+  ir::Graph& g = m.graph();
+  const Context& ctx = *m.ctx;
+  const std::function<std::string(int)> var_name = [&ctx](int v) { return VarName(ctx, v); };
+  std::vector<Expr> scales;
+  for (const Factor& f : q.guard) scales.push_back(GuardScale(g, f));
+  std::vector<Expr> roots;
+  for (const Factor& f : q.guard) roots.push_back(f.expr);
+  roots.insert(roots.end(), scales.begin(), scales.end());
+  if (q.divides()) roots.push_back(m.determinant_expr);
+  roots.insert(roots.end(), q.entries.begin(), q.entries.end());
+
+  std::set<VarKind> used;
+  for (Expr r : roots) {
+    for (int v : g.Variables(r)) used.insert(ctx.vars()[static_cast<std::size_t>(v)].kind);
+  }
+  std::string code = "  using std::abs;\n  using std::cos;\n  using std::sin;\n";
+  if (!used.count(VarKind::kShape)) code += "  static_cast<void>(r);\n";
+  for (const InputDecl& in : kInputs) {
+    const VarKind kind = in.flag == runtime::kInputTheta ? VarKind::kTheta
+                         : in.flag == runtime::kInputShapeVelocity ? VarKind::kShapeVelocity
+                         : in.flag == runtime::kInputShapeAcceleration ? VarKind::kShapeAcceleration
+                                                                       : VarKind::kTorque;
+    if ((q.inputs & in.flag) && !used.count(kind)) {
+      code += std::string("  static_cast<void>(") + in.name + ");\n";
+    }
+  }
+  if (!used.count(VarKind::kParam)) code += "  static_cast<void>(p);\n";
+
+  LineEmitter em(g, var_name, "t");
+  em.CountUses(roots);
+  for (const Factor& f : q.guard) em.Force(f.expr);
+  std::string det;
+  if (q.divides()) {
+    em.Force(m.determinant_expr);
+    std::vector<std::string> tests;
+    for (std::size_t i = 0; i < q.guard.size(); ++i) {
+      const std::string f = em.Root(q.guard[i].expr);
+      const bool unit = g.IsOne(scales[i]);
+      const std::string scale = unit ? "" : " * (" + em.Root(scales[i]) + ")";
+      tests.push_back("!(abs(" + f + ") > tolerance" + scale + ")");
+    }
+    det = em.Root(m.determinant_expr);
+    code += Indent(em.TakeLines(), "  ");
+    code += "  if (";
+    for (std::size_t i = 0; i < tests.size(); ++i) code += (i ? " ||\n      " : "") + tests[i];
+    code += ") {\n    if (determinant != nullptr) *determinant = " + det + ";\n";
+    code += IsScalar(q) ? "    out = Scalar(0);\n" : "    out.setZero();\n";
+    code += "    return runtime::Status::kSingular;\n  }\n";
+  }
+  std::vector<std::string> outs;
+  for (Expr e : q.entries) outs.push_back(em.Root(e));
+  code += Indent(em.TakeLines(), "  ");
+  if (q.divides() || !IsScalar(q)) {
+    for (std::size_t i = 0; i < outs.size(); ++i) {
+      code += "  " + OutputRef(q, static_cast<int>(i)) + " = " + outs[i] + ";\n";
+    }
+  }
+  if (q.divides()) {
+    code += "  if (determinant != nullptr) *determinant = " + det + ";\n";
+    code += "  return runtime::Status::kOk;\n";
+  } else if (IsScalar(q)) {
+    code += "  return " + outs[0] + ";\n";
+  }
+  return {code, em.ops()};
+}
+
+}  // namespace
+
+std::string OpCounts::ToString() const {
+  std::ostringstream os;
+  os << add << " add, " << mul << " mul, " << div << " div, " << trig << " trig";
+  if (other) os << ", " << other << " other";
+  return os.str();
+}
+
+std::string CppLiteral(const numeric& v) {
+  std::ostringstream os;
+  if (v.is_integer()) {
+    os << "Scalar(" << v << ")";
+  } else if (IsDyadic(v)) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.17g", v.to_double());
+    os << "Scalar(" << buf << ")";
+  } else {
+    os << "(Scalar(" << v.numer() << ") / Scalar(" << v.denom() << "))";
+  }
+  return os.str();
+}
+
+StraightLine EmitStraightLine(ir::Graph& g, const std::vector<Expr>& roots,
+                              const std::function<std::string(int)>& var_name,
+                              const std::vector<Expr>& force_temps, const std::string& temp_prefix) {
+  LineEmitter em(g, var_name, temp_prefix);
+  em.CountUses(roots);
+  for (Expr e : force_temps) em.Force(e);
+  std::vector<std::string> out;
+  for (Expr r : roots) out.push_back(em.Root(r));
+  return em.Finish(std::move(out));
+}
+
+}  // namespace locogen::gen
+
+namespace locogen::gen {
+namespace {
+
+std::string CppString(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (c == '\n') {
+      out += "\\n";
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+std::string Double(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  std::string s = buf;
+  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
+  return s;
+}
+
+std::string Banner(const DerivedModel& m, const EmitOptions& o, const std::string& what) {
+  std::ostringstream os;
+  os << "// " << std::string(96, '-') << "\n"
+     << "// GENERATED by locogen " << runtime::kVersion << " (GiNaC " << GINACLIB_MAJOR_VERSION << "."
+     << GINACLIB_MINOR_VERSION << "." << GINACLIB_MICRO_VERSION << "). DO NOT EDIT.\n"
+     << "// Model:       " << m.spec->name << (m.spec->description.empty() ? "" : ": " + m.spec->description)
+     << "\n"
+     << "// Contents:    " << what << "\n"
+     << "// Spec:        " << o.spec_path << "\n"
+     << "// Spec-SHA256: " << o.spec_sha256 << "\n"
+     << "// Regenerate:  cmake --build build --target update_generated\n"
+     << "// License:     MIT (generated kernels; see generated/LICENSE)\n"
+     << "// " << std::string(96, '-') << "\n";
+  return os.str();
+}
+
+const char* DomainName(ParamDomain d) {
+  switch (d) {
+    case ParamDomain::kPositive: return "runtime::ParamDomain::kPositive";
+    case ParamDomain::kNonnegative: return "runtime::ParamDomain::kNonnegative";
+    case ParamDomain::kReal: return "runtime::ParamDomain::kReal";
+  }
+  return "";
+}
+
+std::string EmitHeader(DerivedModel& m, const EmitOptions& o, const std::vector<KernelBody>& bodies) {
+  const ModelSpec& spec = *m.spec;
+  const int s = spec.shape_dim();
+  std::ostringstream os;
+  os << Banner(m, o, "kernel declarations");
+  os << "#pragma once\n\n#include <Eigen/Core>\n\n#include <locogen/runtime/model.h>\n"
+     << "#include <locogen/runtime/status.h>\n#include <locogen/runtime/version.h>\n\n"
+     << "static_assert(locogen::runtime::kAbiVersion == " << runtime::kAbiVersion
+     << ", \"regenerate: these kernels target runtime ABI " << runtime::kAbiVersion << "\");\n\n"
+     << "namespace locogen::models::" << spec.name << " {\n\n";
+  os << "struct Dims {\n"
+     << "  static constexpr int kShape = " << s << ";  // r = (";
+  for (int j = 0; j < s; ++j) os << (j ? ", " : "") << spec.joints[static_cast<std::size_t>(j)].name;
+  os << ")\n  static constexpr int kGroup = 3;  // g = (x, y, theta) in SE(2)\n"
+     << "  static constexpr int kWheels = " << spec.num_wheels() << ";\n"
+     << "  static constexpr int kParams = " << spec.parameters.size() << ";\n};\n\n";
+  os << "/// Model parameters, passed at run time (the kernels keep them symbolic).\n"
+     << "template <typename Scalar>\nstruct Params {\n";
+  for (const Parameter& p : spec.parameters) {
+    os << "  Scalar " << p.name << ";  ///< " << (p.unit.empty() ? "" : "[" + p.unit + "] ")
+       << p.description << (p.description.empty() ? "" : " ") << "(default " << Double(p.default_value)
+       << ")\n";
+  }
+  os << "\n  static constexpr Params Defaults() noexcept {\n    return Params{";
+  for (std::size_t k = 0; k < spec.parameters.size(); ++k) {
+    os << (k ? ", " : "") << "Scalar(" << Double(spec.parameters[k].default_value) << ")";
+  }
+  os << "};\n  }\n};\n\n";
+  os << "/// The kernels. Stateless, allocation-free, noexcept; instantiated for double and float.\n"
+     << "/// Shape r in the spec's joint order; theta is the body heading. Kernels that divide\n"
+     << "/// return runtime::Status::kSingular (outputs zeroed, nothing divided) when a denominator\n"
+     << "/// factor f has |f| <= tolerance * scale(f), and report the constraint determinant.\n"
+     << "template <typename Scalar>\nstruct Kernels {\n"
+     << "  using Shape = Eigen::Matrix<Scalar, Dims::kShape, 1>;\n";
+  for (const Quantity& q : m.quantities) {
+    if (!IsScalar(q)) os << "  using " << TypeName(q) << " = " << MatrixType(q, false) << ";\n";
+  }
+  for (std::size_t i = 0; i < m.quantities.size(); ++i) {
+    const Quantity& q = m.quantities[i];
+    os << "\n  /// " << q.name << ": " << q.description << ".\n"
+       << "  /// " << q.rows << " x " << q.cols << ". Ops after CSE: " << bodies[i].ops.ToString() << ".\n";
+    if (q.divides()) {
+      os << "  /// Singular where the constraint determinant vanishes:";
+      for (const SingularCondition& c : m.singular_set) os << " " << c.text << ";";
+      os << "\n";
+    }
+    os << "  " << Signature(q, true, "") << ";\n";
+  }
+  os << "};\n\nextern template struct Kernels<double>;\nextern template struct Kernels<float>;\n\n"
+     << "/// This model's registry entry (double precision, type-erased), for tools and the CLI.\n"
+     << "const runtime::ModelInfo& Info() noexcept;\n\n"
+     << "}  // namespace locogen::models::" << spec.name << "\n";
+  return os.str();
+}
+
+std::string EmitInl(DerivedModel& m, const EmitOptions& o, const std::vector<KernelBody>& bodies) {
+  const ModelSpec& spec = *m.spec;
+  std::ostringstream os;
+  os << Banner(m, o, "kernel definitions (include to instantiate other scalar types)");
+  os << "#pragma once\n\n#include <cmath>\n\n#include \"" << spec.name << "/" << spec.name
+     << "_kernels.h\"\n\nnamespace locogen::models::" << spec.name << " {\n";
+  for (std::size_t i = 0; i < m.quantities.size(); ++i) {
+    const Quantity& q = m.quantities[i];
+    os << "\n// " << q.name << "\ntemplate <typename Scalar>\n"
+       << Signature(q, false, "Kernels<Scalar>::") << " {\n"
+       << bodies[i].code << "}\n";
+  }
+  os << "\n}  // namespace locogen::models::" << spec.name << "\n";
+  return os.str();
+}
+
+std::string EmitSource(DerivedModel& m, const EmitOptions& o) {
+  const ModelSpec& spec = *m.spec;
+  ir::Graph& g = m.graph();
+  Context& ctx = *m.ctx;
+  std::ostringstream os;
+  os << Banner(m, o, "explicit instantiations and the registry entry");
+  os << "#include <cmath>\n\n#include \"" << spec.name << "/" << spec.name << "_kernels-inl.h\"\n\n"
+     << "namespace locogen::models::" << spec.name << " {\n\n"
+     << "template struct Kernels<double>;\ntemplate struct Kernels<float>;\n\nnamespace {\n\n"
+     << "using K = Kernels<double>;\n\n";
+  os << "Params<double> ToParams(const double* v) noexcept {\n  Params<double> p{};\n";
+  for (std::size_t k = 0; k < spec.parameters.size(); ++k) {
+    os << "  p." << spec.parameters[k].name << " = v[" << k << "];\n";
+  }
+  if (spec.parameters.empty()) os << "  static_cast<void>(v);\n";
+  os << "  return p;\n}\n";
+  for (const Quantity& q : m.quantities) {
+    os << "\nruntime::Status Eval" << q.function
+       << "(const runtime::EvalArgs& a, double* out, double* determinant) noexcept {\n";
+    std::string args = "Eigen::Map<const K::Shape>(a.shape)";
+    if (q.inputs & runtime::kInputTheta) args += ", a.theta";
+    if (q.inputs & runtime::kInputShapeVelocity) args += ", Eigen::Map<const K::Shape>(a.shape_velocity)";
+    if (q.inputs & runtime::kInputShapeAcceleration) args += ", Eigen::Map<const K::Shape>(a.shape_acceleration)";
+    if (q.inputs & runtime::kInputTorque) args += ", Eigen::Map<const K::Shape>(a.torque)";
+    args += ", ToParams(a.params)";
+    const std::string map_type =
+        q.cols == 1 ? "Eigen::Matrix<double, " + std::to_string(q.rows) + ", 1>"
+                    : "Eigen::Matrix<double, " + std::to_string(q.rows) + ", " + std::to_string(q.cols) +
+                          (q.rows > 1 ? ", Eigen::RowMajor>" : ">");
+    if (IsScalar(q)) {
+      if (q.divides()) {
+        os << "  return K::" << q.function << "(" << args << ", out[0], determinant, a.tolerance);\n";
+      } else {
+        os << "  static_cast<void>(determinant);\n  out[0] = K::" << q.function << "(" << args << ");\n"
+           << "  return runtime::Status::kOk;\n";
+      }
+    } else {
+      os << "  K::" << TypeName(q) << " m;\n";
+      if (q.divides()) {
+        os << "  const runtime::Status status = K::" << q.function << "(" << args
+           << ", m, determinant, a.tolerance);\n";
+      } else {
+        os << "  static_cast<void>(determinant);\n  K::" << q.function << "(" << args << ", m);\n";
+      }
+      os << "  Eigen::Map<" << map_type << "> dst(out);\n  dst = m;\n"
+         << "  return " << (q.divides() ? "status" : "runtime::Status::kOk") << ";\n";
+    }
+    os << "}\n";
+  }
+
+  // Parameter checks: domains, then link lengths > 0, masses and inertias >= 0.
+  os << "\nconst char* CheckParams(const double* v) noexcept {\n";
+  for (std::size_t k = 0; k < spec.parameters.size(); ++k) {
+    const Parameter& p = spec.parameters[k];
+    os << "  if (!std::isfinite(v[" << k << "])) return " << CppString("parameter '" + p.name + "' must be finite") << ";\n";
+    if (p.domain == ParamDomain::kPositive) {
+      os << "  if (!(v[" << k << "] > 0)) return " << CppString("parameter '" + p.name + "' must be > 0") << ";\n";
+    } else if (p.domain == ParamDomain::kNonnegative) {
+      os << "  if (!(v[" << k << "] >= 0)) return " << CppString("parameter '" + p.name + "' must be >= 0") << ";\n";
+    }
+  }
+  // Geometric checks on parameter expressions (constants were validated by the generator).
+  std::vector<ir::Expr> roots;
+  std::vector<std::string> messages, relations;
+  std::set<std::pair<ir::Expr, std::string>> seen;
+  auto check = [&](const GiNaC::ex& e, const std::string& relation, const std::string& message) {
+    const ir::Expr x = ctx.ParamExprToIR(e);
+    if (g.IsConst(x) || !seen.insert({x, relation}).second) return;
+    roots.push_back(x);
+    relations.push_back(relation);
+    messages.push_back(message);
+  };
+  for (const Link& l : spec.links) {
+    check(l.length.value, " > 0", "link '" + l.name + "': length must be > 0");
+    check(l.mass.value, " >= 0", "link '" + l.name + "': mass must be >= 0");
+    check(l.inertia.value, " >= 0", "link '" + l.name + "': inertia must be >= 0");
+  }
+  const StraightLine checks = EmitStraightLine(
+      g, roots, [&ctx](int v) { return "p." + ctx.vars()[static_cast<std::size_t>(v)].name; }, {}, "c");
+  bool uses_scalar = false;
+  for (const std::string& t : checks.lines) uses_scalar = uses_scalar || t.find("Scalar") != std::string::npos;
+  for (const std::string& t : checks.roots) uses_scalar = uses_scalar || t.find("Scalar") != std::string::npos;
+  if (uses_scalar) os << "  using Scalar = double;\n";
+  if (!roots.empty()) os << "  const Params<double> p = ToParams(v);\n";
+  for (const std::string& l : checks.lines) os << "  " << l << "\n";
+  for (std::size_t i = 0; i < roots.size(); ++i) {
+    os << "  if (!(" << checks.roots[i] << relations[i] << ")) return " << CppString(messages[i]) << ";\n";
+  }
+  os << "  return nullptr;\n}\n\n";
+
+  os << "constexpr const char* kShapeNames[] = {";
+  for (std::size_t j = 0; j < spec.joints.size(); ++j) os << (j ? ", " : "") << CppString(spec.joints[j].name);
+  os << "};\n\n";
+  if (!spec.parameters.empty()) {
+    os << "constexpr runtime::ParameterInfo kParameters[] = {\n";
+    for (const Parameter& p : spec.parameters) {
+      os << "    {" << CppString(p.name) << ", " << CppString(p.unit) << ", " << CppString(p.description)
+         << ", " << Double(p.default_value) << ", " << DomainName(p.domain) << "},\n";
+    }
+    os << "};\n\n";
+  }
+  os << "constexpr runtime::QuantityInfo kQuantities[] = {\n";
+  for (const Quantity& q : m.quantities) {
+    std::string flags;
+    if (q.inputs & runtime::kInputTheta) flags += " | runtime::kInputTheta";
+    if (q.inputs & runtime::kInputShapeVelocity) flags += " | runtime::kInputShapeVelocity";
+    if (q.inputs & runtime::kInputShapeAcceleration) flags += " | runtime::kInputShapeAcceleration";
+    if (q.inputs & runtime::kInputTorque) flags += " | runtime::kInputTorque";
+    flags = flags.empty() ? "0u" : flags.substr(3);
+    os << "    {" << CppString(q.name) << ", " << CppString(q.description) << ", " << q.rows << ", "
+       << q.cols << ", " << flags << ", " << (q.divides() ? "true" : "false") << ", &Eval"
+       << q.function << "},\n";
+  }
+  os << "};\n\n}  // namespace\n\n"
+     << "const runtime::ModelInfo& Info() noexcept {\n"
+     << "  static constexpr runtime::ModelInfo kInfo{" << CppString(spec.name) << ", "
+     << CppString(spec.description) << ", " << spec.shape_dim() << ", kShapeNames, "
+     << (spec.parameters.empty() ? "{}" : "kParameters") << ", kQuantities, &CheckParams};\n"
+     << "  return kInfo;\n}\n\n"
+     << "}  // namespace locogen::models::" << spec.name << "\n";
+  return os.str();
+}
+
+}  // namespace
+
+std::vector<GeneratedFile> EmitCpp(DerivedModel& m, const EmitOptions& o) {
+  std::vector<KernelBody> bodies;
+  for (const Quantity& q : m.quantities) bodies.push_back(EmitKernel(m, q));
+  const std::string base = m.spec->name + "_kernels";
+  return {{base + ".h", EmitHeader(m, o, bodies)},
+          {base + "-inl.h", EmitInl(m, o, bodies)},
+          {base + ".cpp", EmitSource(m, o)}};
+}
+
+}  // namespace locogen::gen

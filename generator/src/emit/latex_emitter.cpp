@@ -1,0 +1,365 @@
+#include "locogen/emit/latex_emitter.h"
+
+#include <map>
+#include <sstream>
+
+#include "locogen/runtime/version.h"
+
+namespace locogen::gen {
+namespace {
+
+using GiNaC::numeric;
+using ir::Expr;
+using ir::Op;
+
+std::string Num(const numeric& v) {
+  std::ostringstream os;
+  if (v.is_integer()) {
+    os << v;
+  } else {
+    os << (v < 0 ? "-" : "") << "\\frac{" << GiNaC::abs(v.numer()) << "}{" << v.denom() << "}";
+  }
+  return os.str();
+}
+
+class LatexPrinter {
+ public:
+  LatexPrinter(ir::Graph& g, const std::function<std::string(int)>& var_latex)
+      : g_(g), var_(var_latex) {}
+
+  // prec: 0 sum, 1 product, 2 primary
+  std::string Print(Expr e, int* prec = nullptr) {
+    int dummy;
+    int& p = prec ? *prec : dummy;
+    const ir::Node& n = g_.node(e);
+    switch (n.op) {
+      case Op::kConst:
+        p = n.value.is_integer() && n.value >= 0 ? 2 : (n.value < 0 ? 0 : 1);
+        return Num(n.value);
+      case Op::kPi:
+        p = 2;
+        return "\\pi";
+      case Op::kVar:
+        p = 2;
+        return var_(n.var);
+      case Op::kSin: case Op::kCos: case Op::kTan:
+        p = 2;
+        return TrigName(n.op) + TrigArg(n.args[0]);
+      case Op::kExp:
+        p = 2;
+        return "e^{" + Print(n.args[0]) + "}";
+      case Op::kLog:
+        p = 2;
+        return "\\log\\left(" + Print(n.args[0]) + "\\right)";
+      case Op::kAbs:
+        p = 2;
+        return "\\left|" + Print(n.args[0]) + "\\right|";
+      case Op::kPow:
+      case Op::kMul:
+        return PrintProduct(e, &p);
+      case Op::kAdd: {
+        p = 0;
+        std::string s;
+        bool first = true;
+        for (Expr a : n.args) {
+          auto [c, rest] = g_.SplitCoefficient(a);
+          if (c < 0) {
+            const Expr pos = g_.Mul(g_.Const(-c), rest);
+            s += (first ? "-" : " - ") + Wrap(pos, 1);
+          } else {
+            s += (first ? "" : " + ") + Wrap(a, 1);
+          }
+          first = false;
+        }
+        return s;
+      }
+    }
+    return "";
+  }
+
+  /// Splits an entry for line breaking: a prefix, the top-level terms of its one long sum
+  /// factor (if any), and a suffix. Without such a sum, terms holds the whole entry.
+  struct Broken {
+    std::string prefix, suffix;
+    std::vector<std::string> terms;
+  };
+  Broken Break(Expr e) {
+    Broken b;
+    std::vector<std::pair<Expr, long>> num, den;
+    numeric c = 1;
+    Collect(e, 1, &c, &num, &den);
+    Cancel(&num, &den);
+    Expr sum = -1;
+    for (auto& [x, k] : num) {
+      if (k == 1 && g_.node(x).op == Op::kAdd && g_.node(x).args.size() > 4) sum = x;
+    }
+    if (sum < 0) {
+      b.terms.push_back(Print(e));
+      return b;
+    }
+    std::vector<std::pair<Expr, long>> rest;
+    for (auto& f : num) {
+      if (f.first != sum) rest.push_back(f);
+    }
+    b.prefix = Fraction(c, rest, den, /*allow_empty_numerator=*/true) + "\\Bigl(";
+    b.suffix = "\\Bigr)";
+    bool first = true;
+    for (Expr a : g_.node(sum).args) {
+      auto [k, r] = g_.SplitCoefficient(a);
+      if (k < 0) {
+        b.terms.push_back((first ? "-" : "- ") + Wrap(g_.Mul(g_.Const(-k), r), 1));
+      } else {
+        b.terms.push_back((first ? "" : "+ ") + Wrap(a, 1));
+      }
+      first = false;
+    }
+    return b;
+  }
+
+ private:
+  static std::string TrigName(Op op) {
+    return op == Op::kSin ? "\\sin" : op == Op::kCos ? "\\cos" : "\\tan";
+  }
+
+  std::string TrigArg(Expr arg) {
+    auto [c, rest] = g_.SplitCoefficient(arg);
+    if (c == numeric(1, 2)) {
+      return "\\frac{" + Print(rest) + "}{2}";
+    }
+    int p;
+    const std::string s = Print(arg, &p);
+    return p == 2 ? " " + s : "\\left(" + s + "\\right)";
+  }
+
+  std::string Wrap(Expr e, int min_prec) {
+    int p;
+    const std::string s = Print(e, &p);
+    return p < min_prec ? "\\left(" + s + "\\right)" : s;
+  }
+
+  void Collect(Expr e, long k, numeric* c, std::vector<std::pair<Expr, long>>* num,
+               std::vector<std::pair<Expr, long>>* den) {
+    const ir::Node& n = g_.node(e);
+    if (n.op == Op::kConst) {
+      *c *= GiNaC::pow(n.value, numeric(k));
+    } else if (n.op == Op::kMul) {
+      for (Expr a : n.args) Collect(a, k, c, num, den);
+    } else if (n.op == Op::kPow && n.value.is_integer()) {
+      Collect(n.args[0], k * n.value.to_long(), c, num, den);
+    } else if (k > 0) {
+      num->push_back({e, k});
+    } else {
+      den->push_back({e, -k});
+    }
+  }
+
+  static void Cancel(std::vector<std::pair<Expr, long>>* num, std::vector<std::pair<Expr, long>>* den) {
+    std::map<Expr, long> net;
+    std::vector<Expr> order;
+    for (auto& [x, k] : *num) {
+      if (!net.count(x)) order.push_back(x);
+      net[x] += k;
+    }
+    for (auto& [x, k] : *den) {
+      if (!net.count(x)) order.push_back(x);
+      net[x] -= k;
+    }
+    num->clear();
+    den->clear();
+    for (Expr x : order) {
+      if (net[x] > 0) num->push_back({x, net[x]});
+      if (net[x] < 0) den->push_back({x, -net[x]});
+    }
+  }
+
+  std::string Factors(const std::vector<std::pair<Expr, long>>& fs) {
+    std::string s;
+    for (const auto& [x, k] : fs) {
+      if (!s.empty()) s += " ";
+      const ir::Node& n = g_.node(x);
+      if (k == 1) {
+        s += Wrap(x, fs.size() > 1 ? 1 : 0);
+      } else if (n.op == Op::kSin || n.op == Op::kCos || n.op == Op::kTan) {
+        s += TrigName(n.op) + "^{" + std::to_string(k) + "}" + TrigArg(n.args[0]);
+      } else {
+        s += Wrap(x, 2) + "^{" + std::to_string(k) + "}";
+      }
+    }
+    return s;
+  }
+
+  std::string Fraction(numeric c, const std::vector<std::pair<Expr, long>>& num,
+                       const std::vector<std::pair<Expr, long>>& den, bool allow_empty_numerator) {
+    const bool negative = c < 0;
+    c = GiNaC::abs(c);
+    std::string top = Factors(num), bottom = Factors(den);
+    const numeric cn = c.numer(), cd = c.denom();
+    if (cn != 1 || (top.empty() && !allow_empty_numerator)) top = Num(cn) + (top.empty() ? "" : " " + top);
+    if (top.empty()) top = allow_empty_numerator && bottom.empty() && cd == 1 ? "" : "1";
+    if (cd != 1) bottom = Num(cd) + (bottom.empty() ? "" : " " + bottom);
+    std::string s = bottom.empty() ? top : "\\frac{" + top + "}{" + bottom + "}";
+    return (negative ? "-" : "") + s;
+  }
+
+  std::string PrintProduct(Expr e, int* p) {
+    std::vector<std::pair<Expr, long>> num, den;
+    numeric c = 1;
+    Collect(e, 1, &c, &num, &den);
+    Cancel(&num, &den);
+    if (g_.node(e).op == Op::kPow && !g_.node(e).value.is_integer()) {
+      const ir::Node& n = g_.node(e);
+      *p = 2;
+      if (n.value == numeric(1, 2)) return "\\sqrt{" + Print(n.args[0]) + "}";
+      return Wrap(n.args[0], 2) + "^{" + Num(n.value) + "}";
+    }
+    *p = c < 0 ? 0 : 1;
+    return Fraction(c, num, den, false);
+  }
+
+  ir::Graph& g_;
+  const std::function<std::string(int)>& var_;
+};
+
+std::string Escape(const std::string& s) {
+  std::string out;
+  for (char ch : s) {
+    switch (ch) {
+      case '_': case '&': case '%': case '#': case '$': case '{': case '}':
+        out += '\\';
+        out += ch;
+        break;
+      case '\\': out += "\\textbackslash{}"; break;
+      case '^': out += "\\textasciicircum{}"; break;
+      case '~': out += "\\textasciitilde{}"; break;
+      default: out += ch;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string LatexOf(ir::Graph& g, Expr e, const std::function<std::string(int)>& var_latex) {
+  LatexPrinter p(g, var_latex);
+  return p.Print(e);
+}
+
+std::string EmitLatex(DerivedModel& m, const EmitOptions& o) {
+  const ModelSpec& spec = *m.spec;
+  ir::Graph& g = m.graph();
+  const Context& ctx = *m.ctx;
+  const std::function<std::string(int)> var = [&ctx](int v) {
+    return ctx.vars()[static_cast<std::size_t>(v)].latex;
+  };
+  LatexPrinter printer(g, var);
+  const int s = spec.shape_dim();
+  std::ostringstream os;
+  os << "% GENERATED by locogen " << runtime::kVersion << " from " << o.spec_path << " (SHA-256 "
+     << o.spec_sha256 << "). DO NOT EDIT.\n"
+     << "\\documentclass[10pt]{article}\n\\usepackage[margin=2cm]{geometry}\n"
+     << "\\usepackage{amsmath,amssymb}\n\\allowdisplaybreaks\n\\setlength{\\parindent}{0pt}\n"
+     << "\\title{" << Escape(spec.name) << "}\n\\author{generated by locogen " << runtime::kVersion
+     << "}\n\\date{}\n\\begin{document}\n\\maketitle\n";
+  if (!spec.description.empty()) os << Escape(spec.description) << "\n\n";
+  os << "Every formula below is printed from the expressions the C++ kernels in \\texttt{"
+     << Escape(spec.name) << "\\_kernels-inl.h} are emitted from. Half angles appear on purpose: "
+        "they keep the kernels bounded and accurate near singular configurations.\n\n";
+
+  // Coordinates and parameters.
+  os << "\\section{Coordinates}\n"
+     << "Configuration $q = (x, y, \\theta, r) \\in SE(2) \\times \\mathbb{T}^{" << s
+     << "}$: $(x, y)$ is the body frame's origin and $\\theta$ its heading (link \\emph{"
+     << Escape(spec.links[static_cast<std::size_t>(spec.body.link_index)].name)
+     << "}); the shape is $r = (";
+  for (int j = 0; j < s; ++j) os << (j ? ", " : "") << spec.joints[static_cast<std::size_t>(j)].latex;
+  os << ")$ with\n\\begin{align*}\n";
+  for (int j = 0; j < s; ++j) {
+    const Joint& jt = spec.joints[static_cast<std::size_t>(j)];
+    os << "  " << jt.latex << " &= " << (jt.sign > 0 ? "" : "-") << "(\\varphi_{" << j + 1
+       << "} - \\varphi_{" << j + 2 << "})" << (j + 1 < s ? " \\\\" : "") << "\n";
+  }
+  os << "\\end{align*}\n"
+     << "where $\\varphi_i$ is the heading of link $i$ (head to tail: ";
+  for (std::size_t i = 0; i < spec.links.size(); ++i) {
+    os << (i ? ", " : "") << i + 1 << "~" << Escape(spec.links[i].name);
+  }
+  os << "). Body velocity $\\xi = (\\xi_x, \\xi_y, \\xi_\\theta)$, with "
+        "$(\\dot x, \\dot y) = R(\\theta)(\\xi_x, \\xi_y)$ and $\\dot\\theta = \\xi_\\theta$.\n\n";
+  if (!spec.parameters.empty()) {
+    os << "Parameters (symbolic in every kernel): ";
+    for (std::size_t k = 0; k < spec.parameters.size(); ++k) {
+      const Parameter& p = spec.parameters[k];
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%.6g", p.default_value);
+      os << (k ? ", " : "") << "$" << p.latex << "$" << (p.unit.empty() ? "" : " [" + Escape(p.unit) + "]")
+         << " (default " << buf << ")";
+    }
+    os << ".\n\n";
+  }
+
+  auto matrix = [&](const Quantity& q, const std::string& name) {
+    os << "\\begin{align*}\n";
+    for (int i = 0; i < q.rows; ++i) {
+      for (int j = 0; j < q.cols; ++j) {
+        const Expr e = q.entries[static_cast<std::size_t>(i * q.cols + j)];
+        std::string idx = q.rows == 1 && q.cols == 1 ? "" : "_{" + std::to_string(i + 1) + std::to_string(j + 1) + "}";
+        if (q.rows * q.cols > 1 && (q.rows > 9 || q.cols > 9)) {
+          idx = "_{" + std::to_string(i + 1) + "," + std::to_string(j + 1) + "}";
+        }
+        LatexPrinter::Broken b = printer.Break(e);
+        os << "  " << name << idx << " &= " << b.prefix;
+        std::size_t width = b.prefix.size();
+        for (std::size_t t = 0; t < b.terms.size(); ++t) {
+          if (t > 0 && width + b.terms[t].size() > 110) {
+            os << " \\\\\n  &\\qquad ";
+            width = 0;
+          }
+          os << (t ? " " : "") << b.terms[t];
+          width += b.terms[t].size();
+        }
+        os << b.suffix << (i + 1 < q.rows || j + 1 < q.cols ? " \\\\" : "") << "\n";
+      }
+    }
+    os << "\\end{align*}\n";
+  };
+
+  const Quantity* omega = m.Find("constraint-matrix");
+  const Quantity* K = m.Find("body-velocity-matrix");
+  const Quantity* W = m.Find("world-velocity-matrix");
+  const Quantity* A = m.Find("local-connection");
+  const Quantity* D = m.Find("constraint-determinant");
+
+  os << "\\section{Pfaffian constraints}\n"
+     << "One no-slip constraint per wheel (rows in link order): the velocity of the contact point "
+        "along $(\\sin\\psi, -\\cos\\psi)$, $\\psi$ the rolling heading, vanishes:\n"
+     << "\\[ \\omega(q)\\,\\dot q = 0, \\qquad \\dot q = (\\dot x, \\dot y, \\dot\\theta, \\dot r). \\]\n";
+  matrix(*omega, "\\omega");
+
+  os << "\\section{Reconstruction equation}\n"
+     << "Body form $\\xi = K(r)\\,\\dot r$ with\n";
+  matrix(*K, "K");
+  os << "World form $\\dot g = \\begin{bmatrix} R(\\theta) & 0 \\\\ 0 & 1\\end{bmatrix} K(r)\\,\\dot r "
+        "= W(\\theta, r)\\,\\dot r$ with\n";
+  matrix(*W, "W");
+  os << "Local connection (sign of Ostrowski and of Hatton and Choset): $\\xi = -\\mathbb{A}(r)\\,\\dot r$, "
+        "$\\mathbb{A} = -K$:\n";
+  matrix(*A, "\\mathbb{A}");
+
+  os << "\\section{Constraint determinant and singular configurations}\n"
+     << "The determinant of the $SE(2)$ block of the body-frame constraint matrix "
+        "($\\omega$ at $\\theta = 0$, first three columns):\n";
+  matrix(*D, "\\det\\omega_g");
+  os << "It vanishes exactly on the singular configurations, where the reconstruction equation "
+        "does not exist:\n\\begin{itemize}\n";
+  for (const SingularCondition& c : m.singular_set) {
+    if (!c.latex.empty()) {
+      os << "  \\item $" << c.latex << "$\n";
+    } else {
+      os << "  \\item $" << printer.Print(c.factor) << " = 0$\n";
+    }
+  }
+  os << "\\end{itemize}\n\\end{document}\n";
+  return os.str();
+}
+
+}  // namespace locogen::gen

@@ -1,0 +1,46 @@
+#include "locogen/model/pipeline.h"
+
+#include <sstream>
+
+#include "locogen/core/sha256.h"
+#include "locogen/ir/text.h"
+#include "locogen/emit/cpp_emitter.h"
+#include "locogen/emit/latex_emitter.h"
+#include "locogen/spec/spec_parser.h"
+
+namespace locogen::gen {
+
+DerivedModel DeriveSpecFile(const std::string& spec_path) {
+  return Derive(ParseSpecFile(spec_path));
+}
+
+void EmitModel(DerivedModel& model, const std::string& display_path, OutputSink& sink) {
+  EmitOptions options;
+  options.spec_path = display_path;
+  options.spec_sha256 = Sha256Hex(model.spec->source_text);
+  for (const GeneratedFile& f : EmitCpp(model, options)) sink.Write(f.name, f.contents);
+  sink.Write(model.spec->name + ".tex", EmitLatex(model, options));
+}
+
+std::string Summary(DerivedModel& m) {
+  const ModelSpec& spec = *m.spec;
+  const Context& ctx = *m.ctx;
+  const auto name = [&ctx](int v) { return ctx.vars()[static_cast<std::size_t>(v)].name; };
+  std::ostringstream os;
+  os << spec.name << ": principally kinematic (" << spec.num_wheels() << " wheel constraints on SE(2) x "
+     << spec.shape_dim() << " shape variables: ";
+  for (int j = 0; j < spec.shape_dim(); ++j) os << (j ? ", " : "") << spec.joints[static_cast<std::size_t>(j)].name;
+  os << ")\n  constraint determinant: " << ir::TextOf(m.graph(), m.determinant_expr, name) << "\n"
+     << "  singular configurations:";
+  for (const SingularCondition& c : m.singular_set) {
+    os << "\n    " << (c.latex.empty() ? ir::TextOf(m.graph(), c.factor, name) + " = 0" : c.text);
+  }
+  os << "\n  quantities:";
+  for (const Quantity& q : m.quantities) {
+    os << "\n    " << q.name << " (" << q.rows << "x" << q.cols << (q.divides() ? ", guarded" : "") << ")";
+  }
+  os << "\n";
+  return os.str();
+}
+
+}  // namespace locogen::gen

@@ -1,0 +1,419 @@
+#include "locogen/symbolic/half_angle.h"
+
+#include <algorithm>
+#include <map>
+#include <optional>
+#include <stdexcept>
+
+namespace locogen::gen {
+namespace {
+
+using GiNaC::ex;
+using GiNaC::ex_to;
+using GiNaC::is_a;
+using GiNaC::numeric;
+
+// A sparse polynomial over Q. Monomials are dense exponent vectors over "slots"; in the ring
+// space slot i is ring variable i, in the half-angle space slot 2i is S (or the variable itself)
+// and slot 2i+1 is C of ring variable i.
+using Monomial = std::vector<int>;
+using Poly = std::map<Monomial, numeric>;
+
+void AddTerm(Poly* p, const Monomial& m, const numeric& c) {
+  if (c.is_zero()) return;
+  auto [it, inserted] = p->emplace(m, c);
+  if (!inserted) {
+    it->second += c;
+    if (it->second.is_zero()) p->erase(it);
+  }
+}
+
+Poly ToRingPoly(const Context& ctx, const ex& e) {
+  const std::size_t n = ctx.ring().size();
+  Poly p;
+  const ex x = GiNaC::expand(e);
+  auto term = [&](const ex& t) {
+    Monomial m(n, 0);
+    numeric c = 1;
+    auto factor = [&](const ex& f) {
+      if (is_a<numeric>(f)) {
+        c *= ex_to<numeric>(f);
+        return;
+      }
+      ex base = f;
+      int k = 1;
+      if (is_a<GiNaC::power>(f)) {
+        if (!is_a<numeric>(f.op(1)) || !ex_to<numeric>(f.op(1)).is_pos_integer()) {
+          throw std::logic_error("ToHalfAngle: not a polynomial");
+        }
+        base = f.op(0);
+        k = ex_to<numeric>(f.op(1)).to_int();
+      }
+      const int r = ctx.RingIndex(base);
+      if (r < 0) throw std::logic_error("ToHalfAngle: symbol outside the ring");
+      m[static_cast<std::size_t>(r)] += k;
+    };
+    if (is_a<GiNaC::mul>(t)) {
+      for (const ex& f : t) factor(f);
+    } else {
+      factor(t);
+    }
+    if (!c.is_rational()) throw std::logic_error("ToHalfAngle: inexact coefficient");
+    AddTerm(&p, m, c);
+  };
+  if (is_a<GiNaC::add>(x)) {
+    for (const ex& t : x) term(t);
+  } else if (!x.is_zero()) {
+    term(x);
+  }
+  return p;
+}
+
+bool IsAngleSlot(const Context& ctx, std::size_t ring_index) {
+  return ctx.ring()[ring_index].kind == RingVar::kHalfTangent;
+}
+
+// Degree of p in each ring variable.
+std::vector<int> Degrees(const Poly& p, std::size_t n) {
+  std::vector<int> d(n, 0);
+  for (const auto& [m, c] : p) {
+    for (std::size_t i = 0; i < n; ++i) d[i] = std::max(d[i], m[i]);
+  }
+  return d;
+}
+
+// 1 + t_a^2 for some angle a: returns a, else -1.
+int UnitAngle(const Context& ctx, const Poly& p) {
+  if (p.size() != 2) return -1;
+  const Monomial& m0 = p.begin()->first;
+  const Monomial& m1 = std::next(p.begin())->first;
+  if (std::any_of(m0.begin(), m0.end(), [](int e) { return e != 0; })) return -1;
+  if (p.begin()->second != 1 || std::next(p.begin())->second != 1) return -1;
+  int angle = -1;
+  for (std::size_t i = 0; i < m1.size(); ++i) {
+    if (m1[i] == 0) continue;
+    if (m1[i] != 2 || angle >= 0 || !IsAngleSlot(ctx, i)) return -1;
+    angle = static_cast<int>(i);
+  }
+  return angle < 0 ? -1 : ctx.ring()[static_cast<std::size_t>(angle)].angle;
+}
+
+Poly Homogenize(const Context& ctx, const Poly& p, const std::vector<int>& degrees) {
+  const std::size_t n = ctx.ring().size();
+  Poly h;
+  for (const auto& [m, c] : p) {
+    Monomial hm(2 * n, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (IsAngleSlot(ctx, i)) {
+        hm[2 * i] = m[i];
+        hm[2 * i + 1] = degrees[i] - m[i];
+      } else {
+        hm[2 * i] = m[i];
+      }
+    }
+    AddTerm(&h, hm, c);
+  }
+  return h;
+}
+
+// Expansion of sin / cos of (sum_k sign_k a_k) / 2 over the angle slots `slots`, as a Poly in
+// the half-angle space.
+std::pair<Poly, Poly> SinCosOfHalfSum(std::size_t width, const std::vector<std::size_t>& slots,
+                                      const std::vector<int>& signs) {
+  Poly s, c;
+  {
+    Monomial ms(width, 0), mc(width, 0);
+    ms[2 * slots[0]] = 1;
+    mc[2 * slots[0] + 1] = 1;
+    s[ms] = signs[0];
+    c[mc] = 1;
+  }
+  for (std::size_t k = 1; k < slots.size(); ++k) {
+    Poly s2, c2;
+    const std::size_t si = 2 * slots[k], ci = 2 * slots[k] + 1;
+    auto shifted = [](Monomial m, std::size_t slot) {
+      m[slot] += 1;
+      return m;
+    };
+    // sin(u + v) = sin u cos v + cos u sin v ; cos(u + v) = cos u cos v - sin u sin v,
+    // with sin v = sign * S, cos v = C.
+    for (const auto& [m, x] : s) {
+      AddTerm(&s2, shifted(m, ci), x);
+      AddTerm(&c2, shifted(m, si), -signs[k] * x);
+    }
+    for (const auto& [m, x] : c) {
+      AddTerm(&s2, shifted(m, si), signs[k] * x);
+      AddTerm(&c2, shifted(m, ci), x);
+    }
+    s = std::move(s2);
+    c = std::move(c2);
+  }
+  return {s, c};
+}
+
+// If h == kappa * E for the polynomial E, returns kappa.
+std::optional<numeric> ProportionalTo(const Poly& h, const Poly& e) {
+  if (h.size() != e.size() || h.empty()) return std::nullopt;
+  auto it = e.find(h.begin()->first);
+  if (it == e.end()) return std::nullopt;
+  const numeric kappa = h.begin()->second / it->second;
+  for (const auto& [m, c] : h) {
+    auto jt = e.find(m);
+    if (jt == e.end() || c != kappa * jt->second) return std::nullopt;
+  }
+  return kappa;
+}
+
+struct Atom {
+  ir::Expr expr;
+  numeric kappa;
+};
+
+// Recognises h = kappa * sin((±a ± b ...)/2) or kappa * cos(...).
+std::optional<Atom> RecogniseAtom(Context& ctx, const Poly& h) {
+  const std::size_t n = ctx.ring().size();
+  std::vector<std::size_t> slots;
+  for (std::size_t i = 0; i < n; ++i) {
+    bool used = false;
+    for (const auto& [m, c] : h) used = used || m[2 * i] != 0 || m[2 * i + 1] != 0;
+    if (!used) continue;
+    if (!IsAngleSlot(ctx, i)) return std::nullopt;
+    for (const auto& [m, c] : h) {
+      if (m[2 * i] + m[2 * i + 1] != 1) return std::nullopt;
+    }
+    slots.push_back(i);
+  }
+  if (slots.empty() || slots.size() > 10) return std::nullopt;
+  if (h.size() != (std::size_t{1} << (slots.size() - 1)) && slots.size() > 1) return std::nullopt;
+  ir::Graph& g = ctx.graph();
+  const std::size_t combos = std::size_t{1} << (slots.size() - 1);
+  for (std::size_t mask = 0; mask < combos; ++mask) {
+    std::vector<int> signs(slots.size(), 1);
+    for (std::size_t k = 1; k < slots.size(); ++k) signs[k] = (mask >> (k - 1)) & 1 ? -1 : 1;
+    auto [s, c] = SinCosOfHalfSum(2 * n, slots, signs);
+    for (int which = 0; which < 2; ++which) {
+      auto kappa = ProportionalTo(h, which == 0 ? s : c);
+      if (!kappa) continue;
+      std::vector<ir::Expr> terms;
+      for (std::size_t k = 0; k < slots.size(); ++k) {
+        const Angle& a = ctx.angle(ctx.ring()[slots[k]].angle);
+        terms.push_back(signs[k] > 0 ? a.value : g.Neg(a.value));
+      }
+      const ir::Expr half = g.Mul(g.Const(numeric(1, 2)), g.Add(std::move(terms)));
+      ir::Expr atom = which == 0 ? g.Sin(half) : g.Cos(half);
+      // Sign normalisation inside Call may have produced -sin(...): fold it into kappa.
+      auto [k2, rest] = g.SplitCoefficient(atom);
+      return Atom{rest, *kappa * k2};
+    }
+  }
+  return std::nullopt;
+}
+
+ir::Expr SlotAtom(Context& ctx, std::size_t slot) {
+  const RingVar& v = ctx.ring()[slot / 2];
+  if (v.kind == RingVar::kHalfTangent) {
+    const Angle& a = ctx.angle(v.angle);
+    return slot % 2 == 0 ? a.sin_half : a.cos_half;
+  }
+  return v.value;
+}
+
+ir::Expr PolyToIR(Context& ctx, const Poly& h) {
+  ir::Graph& g = ctx.graph();
+  std::vector<ir::Expr> terms;
+  for (const auto& [m, c] : h) {
+    std::vector<ir::Expr> factors{g.Const(c)};
+    for (std::size_t slot = 0; slot < m.size(); ++slot) {
+      if (m[slot] != 0) factors.push_back(g.Pow(SlotAtom(ctx, slot), m[slot]));
+    }
+    terms.push_back(g.Mul(std::move(factors)));
+  }
+  return g.Add(std::move(terms));
+}
+
+// Content (positive rational) of a polynomial: gcd of numerators over lcm of denominators.
+numeric Content(const Poly& h) {
+  numeric num = 0, den = 1;
+  for (const auto& [m, c] : h) {
+    num = num.is_zero() ? c.numer() : GiNaC::gcd(num, c.numer());
+    den = GiNaC::lcm(den, c.denom());
+  }
+  return GiNaC::abs(num) / den;
+}
+
+bool ProvablyPositive(const Context& ctx, const Poly& h) {
+  for (const auto& [m, c] : h) {
+    if (c < 0) return false;
+    for (std::size_t slot = 0; slot < m.size(); ++slot) {
+      if (m[slot] == 0) continue;
+      const RingVar& v = ctx.ring()[slot / 2];
+      if (v.kind != RingVar::kParam || !v.positive) return false;
+    }
+  }
+  return !h.empty();
+}
+
+// (base, exponent) pairs of a factored GiNaC polynomial, and its numeric content.
+void SplitFactors(const ex& factored, numeric* coefficient, std::vector<std::pair<ex, int>>* out) {
+  auto one = [&](const ex& f) {
+    if (is_a<numeric>(f)) {
+      *coefficient *= ex_to<numeric>(f);
+    } else if (is_a<GiNaC::power>(f) && is_a<numeric>(f.op(1)) &&
+               ex_to<numeric>(f.op(1)).is_pos_integer()) {
+      out->push_back({f.op(0), ex_to<numeric>(f.op(1)).to_int()});
+    } else {
+      out->push_back({f, 1});
+    }
+  };
+  if (is_a<GiNaC::mul>(factored)) {
+    for (const ex& f : factored) one(f);
+  } else {
+    one(factored);
+  }
+}
+
+}  // namespace
+
+Factored ToHalfAngle(Context& ctx, const ex& rational) {
+  Factored out;
+  // Normalise, apply cos^2 + sin^2 = 1 of parameter angles to both sides, and normalise again.
+  ex r = GiNaC::normal(rational);
+  if (r.is_zero()) return out;
+  for (int pass = 0; pass < 2; ++pass) {
+    const ex nd = GiNaC::numer_denom(r);
+    r = GiNaC::normal(ctx.ReduceTrig(nd.op(0)) / ctx.ReduceTrig(nd.op(1)));
+    if (r.is_zero()) return out;
+  }
+  ex nd = GiNaC::numer_denom(r);
+  nd = GiNaC::lst{ctx.ReduceTrig(nd.op(0)), ctx.ReduceTrig(nd.op(1))};
+  numeric coefficient = 1;
+  std::vector<std::pair<ex, int>> parts;  // exponent sign: numerator > 0, denominator < 0
+  for (int side = 0; side < 2; ++side) {
+    numeric c = 1;
+    std::vector<std::pair<ex, int>> fs;
+    SplitFactors(GiNaC::factor(nd.op(static_cast<std::size_t>(side))), &c, &fs);
+    coefficient = side == 0 ? coefficient * c : coefficient / c;
+    for (auto& [f, k] : fs) parts.push_back({f, side == 0 ? k : -k});
+  }
+
+  ir::Graph& g = ctx.graph();
+  const std::size_t n = ctx.ring().size();
+  std::vector<int> compensation(n, 0);  // exponent of C_a: deg_a(denominator) - deg_a(numerator)
+  std::map<ir::Expr, std::pair<int, Factor>> collected;
+  auto collect = [&](const Factor& f) {
+    auto [it, inserted] = collected.emplace(f.expr, std::make_pair(f.exponent, f));
+    if (!inserted) it->second.first += f.exponent;
+  };
+  for (const auto& [base, k] : parts) {
+    const Poly p = ToRingPoly(ctx, base);
+    const std::vector<int> deg = Degrees(p, n);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (IsAngleSlot(ctx, i)) compensation[i] -= k * deg[i];
+    }
+    if (UnitAngle(ctx, p) >= 0) continue;  // S^2 + C^2 = 1
+    Poly h = Homogenize(ctx, p, deg);
+    if (auto atom = RecogniseAtom(ctx, h)) {
+      coefficient *= GiNaC::pow(atom->kappa, numeric(k));
+      collect({atom->expr, k, true, false});
+      continue;
+    }
+    // Primitive, with a positive leading term in the IR's canonical order.
+    const numeric content = Content(h);
+    for (auto& [m, c] : h) c /= content;
+    coefficient *= GiNaC::pow(content, numeric(k));
+    ir::Expr e = PolyToIR(ctx, h);
+    if (g.node(e).op == ir::Op::kAdd) {
+      auto [lead, rest] = g.SplitCoefficient(g.node(e).args[0]);
+      if (lead < 0) {
+        for (auto& [m, c] : h) c = -c;
+        e = PolyToIR(ctx, h);
+        coefficient *= GiNaC::pow(numeric(-1), numeric(k));
+      }
+    } else {
+      auto [lead, rest] = g.SplitCoefficient(e);
+      coefficient *= GiNaC::pow(lead, numeric(k));
+      e = rest;
+    }
+    if (g.IsOne(e)) continue;
+    collect({e, k, false, ProvablyPositive(ctx, h)});
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (compensation[i] != 0) {
+      collect({ctx.angle(ctx.ring()[i].angle).cos_half, compensation[i], true, false});
+    }
+  }
+  out.coefficient = coefficient;
+  for (auto& [expr, entry] : collected) {
+    if (entry.first == 0) continue;
+    Factor f = entry.second;
+    f.exponent = entry.first;
+    out.factors.push_back(f);
+  }
+  std::sort(out.factors.begin(), out.factors.end(),
+            [&g](const Factor& a, const Factor& b) { return g.Compare(a.expr, b.expr) < 0; });
+  return out;
+}
+
+ir::Expr ToIR(ir::Graph& g, const Factored& f) {
+  if (f.is_zero()) return g.Int(0);
+  std::vector<ir::Expr> parts{g.Const(f.coefficient)};
+  for (const Factor& x : f.factors) parts.push_back(g.Pow(x.expr, x.exponent));
+  return g.Mul(std::move(parts));
+}
+
+ir::Expr GuardScale(ir::Graph& g, const Factor& f) {
+  if (f.trig_atom) return g.Int(1);
+  const ir::Node& n = g.node(f.expr);
+  if (n.op != ir::Op::kAdd) return g.Call(ir::Op::kAbs, f.expr);
+  std::vector<ir::Expr> terms;
+  for (ir::Expr t : n.args) {
+    auto [c, rest] = g.SplitCoefficient(t);
+    terms.push_back(g.Mul(g.Const(GiNaC::abs(c)), g.Call(ir::Op::kAbs, rest)));
+  }
+  return g.Add(std::move(terms));
+}
+
+CommonDenominator OverCommonDenominator(ir::Graph& g, const std::vector<Factored>& values) {
+  std::map<ir::Expr, std::pair<int, Factor>> lcd;
+  for (const Factored& v : values) {
+    for (const Factor& f : v.factors) {
+      if (f.exponent >= 0) continue;
+      auto [it, inserted] = lcd.emplace(f.expr, std::make_pair(-f.exponent, f));
+      if (!inserted) it->second.first = std::max(it->second.first, -f.exponent);
+    }
+  }
+  CommonDenominator out;
+  std::vector<ir::Expr> den_parts;
+  for (auto& [expr, entry] : lcd) {
+    Factor f = entry.second;
+    f.exponent = entry.first;
+    out.denominator.push_back(f);
+    den_parts.push_back(g.Pow(expr, entry.first));
+  }
+  std::sort(out.denominator.begin(), out.denominator.end(),
+            [&g](const Factor& a, const Factor& b) { return g.Compare(a.expr, b.expr) < 0; });
+  const ir::Expr inverse = g.Pow(g.Mul(std::move(den_parts)), -1);
+  for (const Factored& v : values) {
+    if (v.is_zero()) {
+      out.entries.push_back(g.Int(0));
+      continue;
+    }
+    std::vector<ir::Expr> parts{g.Const(v.coefficient)};
+    bool divides = false;
+    std::map<ir::Expr, int> own;
+    for (const Factor& f : v.factors) own[f.expr] = f.exponent;
+    for (const auto& [expr, entry] : lcd) {
+      const int e = entry.first + own[expr];  // own[expr] <= 0 for denominator factors
+      if (e != 0) parts.push_back(g.Pow(expr, e));
+      divides = true;
+    }
+    for (const Factor& f : v.factors) {
+      if (f.exponent > 0 && !lcd.count(f.expr)) parts.push_back(g.Pow(f.expr, f.exponent));
+    }
+    if (divides) parts.push_back(inverse);
+    out.entries.push_back(g.Mul(std::move(parts)));
+  }
+  return out;
+}
+
+}  // namespace locogen::gen

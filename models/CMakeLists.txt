@@ -1,0 +1,39 @@
+# The built-in models: derived at build time (or taken from generated/ with
+# LOCOGEN_USE_COMMITTED_KERNELS), compiled, and listed in the registry locogen::builtin_models.
+set(LOCOGEN_BUILTIN_MODELS three_link_snake three_link_snake_paper offset_wheel_snake five_link_snake
+    CACHE INTERNAL "")
+set(registry_decls "")
+set(registry_entries "")
+set(registry_includes "")
+foreach(model ${LOCOGEN_BUILTIN_MODELS})
+  locogen_add_model(${model} SPEC ${model}.yaml SNAPSHOT_DIR ${PROJECT_SOURCE_DIR}/generated)
+  string(APPEND registry_includes "#include \"${model}/${model}_kernels.h\"\n")
+  string(APPEND registry_entries "    &locogen::models::${model}::Info(),\n")
+endforeach()
+configure_file(builtin_models.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_models.cpp @ONLY)
+
+add_library(locogen_builtin_models STATIC ${CMAKE_CURRENT_BINARY_DIR}/builtin_models.cpp)
+add_library(locogen::builtin_models ALIAS locogen_builtin_models)
+target_include_directories(locogen_builtin_models PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+foreach(model ${LOCOGEN_BUILTIN_MODELS})
+  target_link_libraries(locogen_builtin_models PUBLIC locogen_model_${model})
+endforeach()
+locogen_target_warnings(locogen_builtin_models)
+
+if(LOCOGEN_BUILD_TESTS AND NOT LOCOGEN_USE_COMMITTED_KERNELS)
+  find_program(LOCOGEN_PDFLATEX pdflatex)
+  if(NOT LOCOGEN_PDFLATEX)
+    message(WARNING "pdflatex not found: the latex.* tests are not added (install texlive-latex-base)")
+  endif()
+  foreach(model ${LOCOGEN_BUILTIN_MODELS})
+    locogen_add_snapshot_test(${model} SNAPSHOT_DIR ${PROJECT_SOURCE_DIR}/generated)
+    if(LOCOGEN_PDFLATEX)
+      add_test(NAME latex.${model}
+        COMMAND ${CMAKE_COMMAND} -DPDFLATEX=${LOCOGEN_PDFLATEX}
+                -DTEX=${CMAKE_CURRENT_BINARY_DIR}/generated/${model}/${model}.tex
+                -DWORK=${CMAKE_CURRENT_BINARY_DIR}/latex/${model}
+                -P ${PROJECT_SOURCE_DIR}/cmake/LocogenLatex.cmake)
+    endif()
+  endforeach()
+endif()

@@ -1,0 +1,80 @@
+// Model registry types: what a generated model exposes to controllers and the CLI through a
+// type-erased table (double precision). The templated kernels in <model>_kernels.h are the
+// zero-overhead interface; this table is for tools that pick a model and a quantity at run time.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string_view>
+
+#include "locogen/runtime/status.h"
+
+namespace locogen::runtime {
+
+/// The inputs a quantity needs beyond the shape r and the parameters (bit flags).
+enum InputFlags : std::uint32_t {
+  kInputTheta = 1u << 0,              ///< body heading theta [rad]
+  kInputShapeVelocity = 1u << 1,      ///< rdot
+  kInputShapeAcceleration = 1u << 2,  ///< rddot
+  kInputTorque = 1u << 3,             ///< joint torques tau
+};
+
+/// Arguments of a type-erased evaluation. Pointers the quantity does not need may be null.
+struct EvalArgs {
+  const double* shape = nullptr;               ///< shape_dim values
+  double theta = 0.0;
+  const double* params = nullptr;              ///< num_params values, in ModelInfo::params order
+  const double* shape_velocity = nullptr;
+  const double* shape_acceleration = nullptr;
+  const double* torque = nullptr;
+  double tolerance = DefaultTolerance<double>();
+};
+
+/// Evaluates one quantity into `out` (rows*cols values, row-major). For quantities that divide,
+/// `determinant` (if not null) receives the constraint determinant at the configuration.
+using QuantityFn = Status (*)(const EvalArgs& args, double* out, double* determinant) noexcept;
+
+struct QuantityInfo {
+  const char* name;         ///< CLI name, e.g. "local-connection"
+  const char* description;  ///< one line
+  int rows;
+  int cols;
+  std::uint32_t inputs;     ///< InputFlags
+  bool divides;             ///< true if the quantity can be singular (returns kSingular)
+  QuantityFn eval;
+};
+
+enum class ParamDomain : std::uint8_t { kPositive, kNonnegative, kReal };
+
+struct ParameterInfo {
+  const char* name;
+  const char* unit;
+  const char* description;
+  double default_value;
+  ParamDomain domain;
+};
+
+/// Checks the geometric validity of a parameter vector (link lengths > 0, masses and inertias
+/// >= 0, domains). Returns nullptr if valid, else a static message.
+using ParamCheckFn = const char* (*)(const double* params) noexcept;
+
+struct ModelInfo {
+  const char* name;
+  const char* description;
+  int shape_dim;
+  std::span<const char* const> shape_names;
+  std::span<const ParameterInfo> params;
+  std::span<const QuantityInfo> quantities;
+  ParamCheckFn check_params;
+};
+
+/// Looks a quantity up by name; nullptr if the model has none by that name.
+const QuantityInfo* FindQuantity(const ModelInfo& model, std::string_view name) noexcept;
+
+/// Looks a parameter up by name; -1 if unknown.
+int FindParameter(const ModelInfo& model, std::string_view name) noexcept;
+
+/// Looks a model up by name in a list; nullptr if absent.
+const ModelInfo* FindModel(std::span<const ModelInfo* const> models, std::string_view name) noexcept;
+
+}  // namespace locogen::runtime

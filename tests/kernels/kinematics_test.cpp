@@ -1,0 +1,186 @@
+// The compiled kinematic kernels of every built-in model against the independent numeric
+// reference (tests/reference: forward kinematics with automatic differentiation and a pivoted
+// linear solve), at random shapes, headings and parameters; and the paper's closed forms.
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "locogen/models/builtin.h"
+#include "model_chains.h"
+#include "three_link_snake/three_link_snake_kernels.h"
+
+namespace locogen {
+namespace {
+
+using testing::ChainOf;
+using testing::ParamsOf;
+using testing::RelativeError;
+
+struct Evaluated {
+  runtime::Status status;
+  Eigen::MatrixXd value;
+  double determinant;
+};
+
+Evaluated Eval(const runtime::ModelInfo& m, const char* quantity, const Eigen::VectorXd& r,
+               double theta, const std::vector<double>& params) {
+  const runtime::QuantityInfo* q = runtime::FindQuantity(m, quantity);
+  EXPECT_NE(q, nullptr) << quantity;
+  std::vector<double> out(static_cast<std::size_t>(q->rows * q->cols), -1.0);
+  runtime::EvalArgs a;
+  a.shape = r.data();
+  a.theta = theta;
+  a.params = params.data();
+  double det = 0;
+  const runtime::Status st = q->eval(a, out.data(), &det);
+  Eigen::MatrixXd v = Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+      out.data(), q->rows, q->cols);
+  return {st, v, det};
+}
+
+// Distance from singularity: Hadamard ratio |det| / prod(row norms) of the group block.
+double SingularityRatio(const reference::Chain& chain, const Eigen::VectorXd& r) {
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(3 + r.size());
+  q.tail(r.size()) = r;
+  const Eigen::Matrix3d a = reference::ConstraintMatrix(chain, q).leftCols(3);
+  return std::abs(a.determinant()) / (a.row(0).norm() * a.row(1).norm() * a.row(2).norm());
+}
+
+class KinematicsTest : public ::testing::TestWithParam<const runtime::ModelInfo*> {};
+
+TEST_P(KinematicsTest, MatchesIndependentReference) {
+  const runtime::ModelInfo& m = *GetParam();
+  std::mt19937 rng(20161214);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
+  const int s = m.shape_dim;
+  int compared = 0;
+  double worst = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const std::vector<double> params =
+        trial % 4 == 0 ? testing::DefaultParams(m) : testing::RandomParams(m, rng);
+    ASSERT_EQ(m.check_params(params.data()), nullptr);
+    const reference::Chain chain = ChainOf(m.name, ParamsOf(m, params));
+    Eigen::VectorXd r(s);
+    for (int j = 0; j < s; ++j) r(j) = angle(rng);
+    const double theta = trial % 3 == 0 ? 0.0 : angle(rng);
+    // Near the singular set the reference's LU solve loses digits (condition ~ 1/ratio^2);
+    // accuracy there is checked against 50-digit CLN evaluation instead (accuracy_test).
+    if (SingularityRatio(chain, r) < 1e-2) continue;
+    Eigen::VectorXd q(3 + s);
+    q << 0.7, -0.2, theta, r;
+
+    const Evaluated omega = Eval(m, "constraint-matrix", r, theta, params);
+    const Evaluated K = Eval(m, "body-velocity-matrix", r, theta, params);
+    const Evaluated W = Eval(m, "world-velocity-matrix", r, theta, params);
+    const Evaluated A = Eval(m, "local-connection", r, theta, params);
+    const Evaluated D = Eval(m, "constraint-determinant", r, theta, params);
+    ASSERT_EQ(K.status, runtime::Status::kOk);
+    ASSERT_EQ(W.status, runtime::Status::kOk);
+    ASSERT_EQ(A.status, runtime::Status::kOk);
+
+    const Eigen::MatrixXd ref_omega = reference::ConstraintMatrix(chain, q);
+    const Eigen::MatrixXd ref_K = reference::BodyVelocityMatrix(chain, r);
+    const Eigen::MatrixXd ref_W = reference::WorldVelocityMatrix(chain, q);
+    const double ref_D = reference::ConstraintDeterminant(chain, r);
+    const double errs[] = {RelativeError(omega.value, ref_omega), RelativeError(K.value, ref_K),
+                           RelativeError(W.value, ref_W), RelativeError(A.value, -ref_K),
+                           std::abs(D.value(0, 0) - ref_D) / std::abs(ref_D),
+                           std::abs(K.determinant - ref_D) / std::abs(ref_D)};
+    for (double e : errs) {
+      worst = std::max(worst, e);
+      EXPECT_LT(e, 1e-12) << m.name << " r=" << r.transpose() << " theta=" << theta;
+    }
+    ++compared;
+  }
+  EXPECT_GT(compared, 250) << "too many samples near the singular set";
+  RecordProperty("worst_relative_error", std::to_string(worst));
+}
+
+INSTANTIATE_TEST_SUITE_P(BuiltinModels, KinematicsTest,
+                         ::testing::ValuesIn(models::BuiltinModels().begin(), models::BuiltinModels().end()),
+                         [](const auto& p) { return std::string(p.param->name); });
+
+// The paper's eq. (8) and (6): xi = (1/D) A rdot with
+//   A = [[L/2 (cos a2 + 1), L/2 (cos a1 + 1)], [0, 0], [sin a2, sin a1]],
+//   D = sin a1 - sin a2 + sin(a1 - a2),
+// and D proportional to the constraint determinant (det = -L/2 D).
+TEST(PaperSnakeTest, BodyAndWorldFormsEqualPaperEquations6And8) {
+  using K = models::three_link_snake::Kernels<double>;
+  auto p = models::three_link_snake::Params<double>::Defaults();
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> angle(-3.0, 3.0), length(0.05, 0.5);
+  int n = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const double a1 = angle(rng), a2 = angle(rng), theta = angle(rng);
+    p.L = length(rng);
+    const double D = std::sin(a1) - std::sin(a2) + std::sin(a1 - a2);
+    if (std::abs(D) < 1e-2) continue;
+    Eigen::Matrix<double, 3, 2> paper;
+    paper << p.L / 2 * (std::cos(a2) + 1), p.L / 2 * (std::cos(a1) + 1), 0, 0, std::sin(a2), std::sin(a1);
+    paper /= D;
+    Eigen::Matrix<double, 3, 3> rot = Eigen::Matrix3d::Identity();
+    rot.topLeftCorner<2, 2>() << std::cos(theta), -std::sin(theta), std::sin(theta), std::cos(theta);
+    K::BodyVelocityMatrixType k;
+    K::WorldVelocityMatrixType w;
+    double det = 0;
+    ASSERT_EQ(K::BodyVelocityMatrix(K::Shape(a1, a2), p, k, &det), runtime::Status::kOk);
+    ASSERT_EQ(K::WorldVelocityMatrix(K::Shape(a1, a2), theta, p, w), runtime::Status::kOk);
+    EXPECT_LT(RelativeError(k, paper), 1e-13);
+    EXPECT_LT(RelativeError(w, rot * paper), 1e-13);
+    EXPECT_NEAR(det / D, -p.L / 2, 1e-14);
+    EXPECT_NEAR(K::ConstraintDeterminant(K::Shape(a1, a2), p), det, 1e-15);
+    ++n;
+  }
+  EXPECT_GT(n, 1500);
+}
+
+TEST(PaperSnakeTest, SingularConfigurationsAreReportedNotDividedBy) {
+  using K = models::three_link_snake::Kernels<double>;
+  const auto p = models::three_link_snake::Params<double>::Defaults();
+  const K::Shape singular[] = {{0.4, 0.4}, {M_PI, 0.3}, {-0.2, -M_PI}, {M_PI, M_PI}, {1.0, 1.0 + 2 * M_PI}};
+  for (const K::Shape& r : singular) {
+    K::LocalConnectionType a;
+    a.setConstant(7.0);
+    double det = 1.0;
+    EXPECT_EQ(K::LocalConnection(r, p, a, &det), runtime::Status::kSingular) << r.transpose();
+    EXPECT_TRUE(a.isZero()) << "outputs must be zeroed, not divided";
+    EXPECT_LT(std::abs(det), 1e-12);
+  }
+  // Close to, but outside, the tolerance: finite and accurate.
+  const K::Shape near(0.4 + 1e-9, 0.4);
+  K::LocalConnectionType a;
+  ASSERT_EQ(K::LocalConnection(near, p, a), runtime::Status::kOk);
+  EXPECT_TRUE(a.allFinite());
+  const double D = std::sin(near(0)) - std::sin(near(1)) + std::sin(near(0) - near(1));
+  EXPECT_NEAR(a(0, 0) / (-p.L / 2 * (std::cos(near(1)) + 1) / D), 1.0, 1e-6);
+}
+
+TEST(PaperSnakeTest, FloatInstantiationAgreesWithDouble) {
+  using Kd = models::three_link_snake::Kernels<double>;
+  using Kf = models::three_link_snake::Kernels<float>;
+  const auto pd = models::three_link_snake::Params<double>::Defaults();
+  const auto pf = models::three_link_snake::Params<float>::Defaults();
+  Kd::LocalConnectionType ad;
+  Kf::LocalConnectionType af;
+  ASSERT_EQ(Kd::LocalConnection(Kd::Shape(0.5, -0.9), pd, ad), runtime::Status::kOk);
+  ASSERT_EQ(Kf::LocalConnection(Kf::Shape(0.5f, -0.9f), pf, af), runtime::Status::kOk);
+  EXPECT_LT(RelativeError(af.cast<double>(), ad), 1e-5);
+}
+
+TEST(PaperSnakeTest, KernelsAreNoexcept) {
+  using K = models::three_link_snake::Kernels<double>;
+  using P = models::three_link_snake::Params<double>;
+  // Binding to noexcept function pointer types fails to compile unless the kernels are noexcept.
+  runtime::Status (*connection)(const K::Shape&, const P&, Eigen::Ref<K::LocalConnectionType>, double*,
+                                double) noexcept = &K::LocalConnection;
+  void (*omega)(const K::Shape&, double, const P&, Eigen::Ref<K::ConstraintMatrixType>) noexcept =
+      &K::ConstraintMatrix;
+  double (*det)(const K::Shape&, const P&) noexcept = &K::ConstraintDeterminant;
+  EXPECT_NE(connection, nullptr);
+  EXPECT_NE(omega, nullptr);
+  EXPECT_NE(det, nullptr);
+}
+
+}  // namespace
+}  // namespace locogen

@@ -1,0 +1,58 @@
+// Kernels must not allocate: a counting global operator new around calls of every quantity of
+// every built-in model (through the registry wrappers and the templated API).
+#include <atomic>
+#include <cstdlib>
+#include <new>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "locogen/models/builtin.h"
+#include "three_link_snake/three_link_snake_kernels.h"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+void* operator new(std::size_t n) {
+  ++g_allocations;
+  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace locogen {
+namespace {
+
+TEST(NoAllocTest, EveryKernelOfEveryModel) {
+  for (const runtime::ModelInfo* m : models::BuiltinModels()) {
+    std::vector<double> params, shape(static_cast<std::size_t>(m->shape_dim), 0.3), vel(shape.size(), 0.1),
+        out(256), tau(shape.size(), 0.01);
+    for (const auto& p : m->params) params.push_back(p.default_value);
+    for (std::size_t j = 0; j < shape.size(); ++j) shape[j] = 0.3 + 0.17 * static_cast<double>(j);
+    runtime::EvalArgs a;
+    a.shape = shape.data();
+    a.theta = 0.4;
+    a.params = params.data();
+    a.shape_velocity = vel.data();
+    a.shape_acceleration = vel.data();
+    a.torque = tau.data();
+    for (const runtime::QuantityInfo& q : m->quantities) {
+      ASSERT_LE(q.rows * q.cols, 256);
+      double det = 0;
+      const long before = g_allocations.load();
+      q.eval(a, out.data(), &det);
+      EXPECT_EQ(g_allocations.load(), before) << m->name << " " << q.name << " allocated";
+    }
+  }
+  using K = models::three_link_snake::Kernels<double>;
+  const auto p = models::three_link_snake::Params<double>::Defaults();
+  K::LocalConnectionType a;
+  const long before = g_allocations.load();
+  K::LocalConnection(K::Shape(0.2, -0.4), p, a);
+  EXPECT_EQ(g_allocations.load(), before);
+}
+
+}  // namespace
+}  // namespace locogen

@@ -1,0 +1,12 @@
+# expect: tests/specs/bad/missing_model.yaml:2:1: error: missing required key 'model' in model spec
+parameters:
+  - {name: L, default: 0.16, unit: m}
+  - {name: m, default: 0.05, unit: kg}
+links:
+  - {name: front, length: L, mass: m, wheel: {}}
+  - {name: middle, length: L, mass: m, wheel: {}}
+  - {name: back, length: L, mass: m, wheel: {}}
+joints:
+  - {name: alpha1}
+  - {name: alpha2}
+body_frame: {link: middle}
