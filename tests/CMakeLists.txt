@@ -9,17 +9,43 @@ target_compile_definitions(spec_parser_test PRIVATE
 locogen_target_warnings(spec_parser_test)
 gtest_discover_tests(spec_parser_test DISCOVERY_TIMEOUT 60)
 
+# locogen_cli_test(NAME EXIT_CODE [STDOUT re] [STDERR re] [NOT_STDOUT re] ARGS ...): runs the CLI
+# from the source directory and checks exit code and output. The regexes must not contain
+# square brackets (CMake list syntax); match them with '.'.
+function(locogen_cli_test name exit_code)
+  cmake_parse_arguments(ARG "" "STDOUT;STDERR;NOT_STDOUT;TOOL" "ARGS" ${ARGN})
+  set(tool $<TARGET_FILE:locogen>)
+  if(ARG_TOOL)
+    set(tool ${ARG_TOOL})
+  endif()
+  set(defs -DEXIT_CODE=${exit_code})
+  if(DEFINED ARG_STDOUT)
+    list(APPEND defs "-DSTDOUT_REGEX=${ARG_STDOUT}")
+  endif()
+  if(DEFINED ARG_STDERR)
+    list(APPEND defs "-DSTDERR_REGEX=${ARG_STDERR}")
+  endif()
+  if(DEFINED ARG_NOT_STDOUT)
+    list(APPEND defs "-DSTDOUT_NOT_REGEX=${ARG_NOT_STDOUT}")
+  endif()
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} ${defs}
+                                -P ${PROJECT_SOURCE_DIR}/cmake/LocogenRunCheck.cmake ${tool} ${ARG_ARGS}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endfunction()
+
 # ---- bad specs: each tests/specs/bad/NAME.yaml starts with a line "# expect: REGEX" ------------
-# The test runs `locogen_gen derive` on it and requires exit code 2 and the diagnostic.
+# `locogen_gen derive` and `locogen derive` must both exit 2 with the diagnostic.
 file(GLOB bad_specs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/specs/bad/*.yaml)
 foreach(spec ${bad_specs})
   get_filename_component(name ${spec} NAME_WE)
   file(STRINGS ${spec} expect_line LIMIT_COUNT 1 REGEX "^# expect: ")
   string(REGEX REPLACE "^# expect: " "" expect "${expect_line}")
-  add_test(NAME badspec.${name}
-    COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:locogen_gen> -DSPEC=tests/specs/bad/${name}.yaml
-            -DEXPECT=${expect} -DEXIT_CODE=2 -P ${PROJECT_SOURCE_DIR}/cmake/LocogenExpectError.cmake
-    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  locogen_cli_test(badspec.${name} 2 STDERR "${expect}" TOOL $<TARGET_FILE:locogen_gen>
+                   ARGS derive tests/specs/bad/${name}.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/bad_out)
+  if(TARGET locogen)
+    locogen_cli_test(badspec.cli.${name} 2 STDERR "${expect}"
+                     ARGS eval --spec tests/specs/bad/${name}.yaml --quantity constraint-matrix --shape 0,0)
+  endif()
 endforeach()
 
 # ---- reference self-tests ------------------------------------------------------------------------
@@ -53,4 +79,45 @@ if(LOCOGEN_BUILD_GENERATOR)
   target_compile_definitions(generator_test PRIVATE LOCOGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   locogen_target_warnings(generator_test)
   gtest_discover_tests(generator_test DISCOVERY_TIMEOUT 120)
+endif()
+
+# ---- CLI contract ----------------------------------------------------------------------------
+if(TARGET locogen)
+  locogen_cli_test(cli.models 0 STDOUT "\"name\":\"three_link_snake\",\"shape\":.\"alpha1\",\"alpha2\".,\"parameters\":..\"name\":\"L\",\"default\":0.16"
+                   ARGS models)
+  locogen_cli_test(cli.eval.matrix 0
+                   STDOUT "^.\"model\":\"three_link_snake\",\"quantity\":\"local-connection\",\"shape\":.0.29999999999999999,-0.69999999999999996.,\"theta\":0,\"value\":..-0.079264917590829"
+                   ARGS eval --model three_link_snake --quantity local-connection --shape 0.3,-0.7)
+  locogen_cli_test(cli.eval.scalar 0 STDOUT "\"theta\":0.5,\"value\":-0.14249671"
+                   ARGS eval --model three_link_snake --quantity constraint-determinant --shape 0.3,-0.7 --theta 0.5)
+  locogen_cli_test(cli.eval.param 0 STDOUT "\"value\":-0.17812"
+                   ARGS eval --model three_link_snake --quantity constraint-determinant --shape 0.3,-0.7 --param L=0.2)
+  locogen_cli_test(cli.eval.spec 0 STDOUT "\"value\":..-0.079264917590829"
+                   ARGS eval --spec models/three_link_snake.yaml --quantity local-connection --shape 0.3,-0.7)
+  locogen_cli_test(cli.eval.singular 3 STDERR "singular configuration" NOT_STDOUT "nan|inf"
+                   ARGS eval --model three_link_snake --quantity local-connection --shape 0.4,0.4)
+  locogen_cli_test(cli.eval.singular_pi 3 STDERR "singular configuration"
+                   ARGS eval --model three_link_snake --quantity body-velocity-matrix --shape 3.141592653589793,0.2)
+  locogen_cli_test(cli.eval.singular_spec 3 STDERR "singular configuration"
+                   ARGS eval --spec models/three_link_snake.yaml --quantity world-velocity-matrix --shape 0.4,0.4)
+  locogen_cli_test(cli.eval.unknown_model 2 STDERR "unknown model 'nope'"
+                   ARGS eval --model nope --quantity local-connection --shape 0,0)
+  locogen_cli_test(cli.eval.unknown_quantity 2 STDERR "unknown quantity 'curl'"
+                   ARGS eval --model three_link_snake --quantity curl --shape 0,0)
+  locogen_cli_test(cli.eval.unknown_param 2 STDERR "unknown parameter 'Q'"
+                   ARGS eval --model three_link_snake --quantity local-connection --shape 0.1,0.2 --param Q=1)
+  locogen_cli_test(cli.eval.bad_param 2 STDERR "parameter 'L' must be > 0"
+                   ARGS eval --model three_link_snake --quantity local-connection --shape 0.1,0.2 --param L=0)
+  locogen_cli_test(cli.eval.shape_length 2 STDERR "has 2 shape variables"
+                   ARGS eval --model three_link_snake --quantity local-connection --shape 0.1,0.2,0.3)
+  locogen_cli_test(cli.eval.nan 2 STDERR "not a finite number"
+                   ARGS eval --model three_link_snake --quantity local-connection --shape 0.1,nan)
+  locogen_cli_test(cli.eval.inf_theta 2 STDERR "not a finite number"
+                   ARGS eval --model three_link_snake --quantity constraint-matrix --shape 0.1,0.2 --theta inf)
+  locogen_cli_test(cli.eval.garbage 2 STDERR "is not a number"
+                   ARGS eval --model three_link_snake --quantity local-connection --shape 0.1,abc)
+  locogen_cli_test(cli.eval.missing_spec 2 STDERR "nope.yaml: error: cannot read spec file"
+                   ARGS eval --spec nope.yaml --quantity local-connection --shape 0.1,0.2)
+  locogen_cli_test(cli.derive 0 STDOUT "singular configurations:.*alpha1 - alpha2 = 0"
+                   ARGS derive models/three_link_snake.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/derive_out)
 endif()
