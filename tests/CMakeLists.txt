@@ -1,52 +1,54 @@
 # Tests: GoogleTest executables, one per directory, plus CLI-level diagnostics tests.
 include(GoogleTest)
 
-# ---- spec parser (links only the parser library) ---------------------------------------------
-add_executable(spec_parser_test generator/spec_parser_test.cpp)
-target_link_libraries(spec_parser_test PRIVATE locogen_spec GTest::gtest_main)
-target_compile_definitions(spec_parser_test PRIVATE
-  LOCOGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-locogen_target_warnings(spec_parser_test)
-gtest_discover_tests(spec_parser_test DISCOVERY_TIMEOUT 60)
+if(LOCOGEN_BUILD_GENERATOR)
+  # ---- spec parser (links only the parser library) ---------------------------------------------
+  add_executable(spec_parser_test generator/spec_parser_test.cpp)
+  target_link_libraries(spec_parser_test PRIVATE locogen_spec GTest::gtest_main)
+  target_compile_definitions(spec_parser_test PRIVATE
+    LOCOGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  locogen_target_warnings(spec_parser_test)
+  gtest_discover_tests(spec_parser_test DISCOVERY_TIMEOUT 60)
 
-# locogen_cli_test(NAME EXIT_CODE [STDOUT re] [STDERR re] [NOT_STDOUT re] ARGS ...): runs the CLI
-# from the source directory and checks exit code and output. The regexes must not contain
-# square brackets (CMake list syntax); match them with '.'.
-function(locogen_cli_test name exit_code)
-  cmake_parse_arguments(ARG "" "STDOUT;STDERR;NOT_STDOUT;TOOL" "ARGS" ${ARGN})
-  set(tool $<TARGET_FILE:locogen>)
-  if(ARG_TOOL)
-    set(tool ${ARG_TOOL})
-  endif()
-  set(defs -DEXIT_CODE=${exit_code})
-  if(DEFINED ARG_STDOUT)
-    list(APPEND defs "-DSTDOUT_REGEX=${ARG_STDOUT}")
-  endif()
-  if(DEFINED ARG_STDERR)
-    list(APPEND defs "-DSTDERR_REGEX=${ARG_STDERR}")
-  endif()
-  if(DEFINED ARG_NOT_STDOUT)
-    list(APPEND defs "-DSTDOUT_NOT_REGEX=${ARG_NOT_STDOUT}")
-  endif()
-  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} ${defs}
-                                -P ${PROJECT_SOURCE_DIR}/cmake/LocogenRunCheck.cmake ${tool} ${ARG_ARGS}
-           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-endfunction()
+  # locogen_cli_test(NAME EXIT_CODE [STDOUT re] [STDERR re] [NOT_STDOUT re] ARGS ...): runs the CLI
+  # from the source directory and checks exit code and output. The regexes must not contain
+  # square brackets (CMake list syntax); match them with '.'.
+  function(locogen_cli_test name exit_code)
+    cmake_parse_arguments(ARG "" "STDOUT;STDERR;NOT_STDOUT;TOOL" "ARGS" ${ARGN})
+    set(tool $<TARGET_FILE:locogen>)
+    if(ARG_TOOL)
+      set(tool ${ARG_TOOL})
+    endif()
+    set(defs -DEXIT_CODE=${exit_code})
+    if(DEFINED ARG_STDOUT)
+      list(APPEND defs "-DSTDOUT_REGEX=${ARG_STDOUT}")
+    endif()
+    if(DEFINED ARG_STDERR)
+      list(APPEND defs "-DSTDERR_REGEX=${ARG_STDERR}")
+    endif()
+    if(DEFINED ARG_NOT_STDOUT)
+      list(APPEND defs "-DSTDOUT_NOT_REGEX=${ARG_NOT_STDOUT}")
+    endif()
+    add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} ${defs}
+                                  -P ${PROJECT_SOURCE_DIR}/cmake/LocogenRunCheck.cmake ${tool} ${ARG_ARGS}
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  endfunction()
 
-# ---- bad specs: each tests/specs/bad/NAME.yaml starts with a line "# expect: REGEX" ------------
-# `locogen_gen derive` and `locogen derive` must both exit 2 with the diagnostic.
-file(GLOB bad_specs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/specs/bad/*.yaml)
-foreach(spec ${bad_specs})
-  get_filename_component(name ${spec} NAME_WE)
-  file(STRINGS ${spec} expect_line LIMIT_COUNT 1 REGEX "^# expect: ")
-  string(REGEX REPLACE "^# expect: " "" expect "${expect_line}")
-  locogen_cli_test(badspec.${name} 2 STDERR "${expect}" TOOL $<TARGET_FILE:locogen_gen>
-                   ARGS derive tests/specs/bad/${name}.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/bad_out)
-  if(TARGET locogen)
-    locogen_cli_test(badspec.cli.${name} 2 STDERR "${expect}"
-                     ARGS eval --spec tests/specs/bad/${name}.yaml --quantity constraint-matrix --shape 0,0)
-  endif()
-endforeach()
+  # ---- bad specs: each tests/specs/bad/NAME.yaml starts with a line "# expect: REGEX" ------------
+  # `locogen_gen derive` and `locogen derive` must both exit 2 with the diagnostic.
+  file(GLOB bad_specs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/specs/bad/*.yaml)
+  foreach(spec ${bad_specs})
+    get_filename_component(name ${spec} NAME_WE)
+    file(STRINGS ${spec} expect_line LIMIT_COUNT 1 REGEX "^# expect: ")
+    string(REGEX REPLACE "^# expect: " "" expect "${expect_line}")
+    locogen_cli_test(badspec.${name} 2 STDERR "${expect}" TOOL $<TARGET_FILE:locogen_gen>
+                     ARGS derive tests/specs/bad/${name}.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/bad_out)
+    if(TARGET locogen)
+      locogen_cli_test(badspec.cli.${name} 2 STDERR "${expect}"
+                       ARGS eval --spec tests/specs/bad/${name}.yaml --quantity constraint-matrix --shape 0,0)
+    endif()
+  endforeach()
+endif()
 
 # ---- reference self-tests ------------------------------------------------------------------------
 add_library(locogen_reference STATIC reference/reference.cpp)
@@ -120,4 +122,12 @@ if(TARGET locogen)
                    ARGS eval --spec nope.yaml --quantity local-connection --shape 0.1,0.2)
   locogen_cli_test(cli.derive 0 STDOUT "singular configurations:.*alpha1 - alpha2 = 0"
                    ARGS derive models/three_link_snake.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/derive_out)
+endif()
+
+# ---- the installed package, used out of tree (examples/custom_model) -------------------------
+if(LOCOGEN_BUILD_GENERATOR)
+  add_test(NAME example.custom_model
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/example -P ${PROJECT_SOURCE_DIR}/cmake/LocogenExample.cmake)
+  set_tests_properties(example.custom_model PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
 endif()
