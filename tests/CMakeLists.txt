@@ -34,18 +34,23 @@ if(LOCOGEN_BUILD_GENERATOR)
              WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   endfunction()
 
-  # ---- bad specs: each tests/specs/bad/NAME.yaml starts with a line "# expect: REGEX" ------------
-  # `locogen_gen derive` and `locogen derive` must both exit 2 with the diagnostic.
-  file(GLOB bad_specs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/specs/bad/*.yaml)
+  # ---- bad specs: tests/specs/{bad,unsupported}/NAME.yaml start with "# expect: REGEX" ---------
+  # bad/: rejected by the parser; unsupported/: parse, but the derivation rejects the system
+  # (classification). `locogen_gen derive` and `locogen eval --spec` must both exit 2 with the
+  # diagnostic.
+  file(GLOB bad_specs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/specs/bad/*.yaml
+                                        ${CMAKE_CURRENT_SOURCE_DIR}/specs/unsupported/*.yaml)
   foreach(spec ${bad_specs})
     get_filename_component(name ${spec} NAME_WE)
+    get_filename_component(dir ${spec} DIRECTORY)
+    get_filename_component(dir ${dir} NAME)
     file(STRINGS ${spec} expect_line LIMIT_COUNT 1 REGEX "^# expect: ")
     string(REGEX REPLACE "^# expect: " "" expect "${expect_line}")
     locogen_cli_test(badspec.${name} 2 STDERR "${expect}" TOOL $<TARGET_FILE:locogen_gen>
-                     ARGS derive tests/specs/bad/${name}.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/bad_out)
+                     ARGS derive tests/specs/${dir}/${name}.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/bad_out)
     if(TARGET locogen)
       locogen_cli_test(badspec.cli.${name} 2 STDERR "${expect}"
-                       ARGS eval --spec tests/specs/bad/${name}.yaml --quantity constraint-matrix --shape 0,0)
+                       ARGS eval --spec tests/specs/${dir}/${name}.yaml --quantity constraint-matrix --shape 0,0)
     endif()
   endforeach()
 endif()
@@ -131,3 +136,15 @@ if(LOCOGEN_BUILD_GENERATOR)
             -DWORK=${CMAKE_CURRENT_BINARY_DIR}/example -P ${PROJECT_SOURCE_DIR}/cmake/LocogenExample.cmake)
   set_tests_properties(example.custom_model PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
 endif()
+
+# ---- runtime -------------------------------------------------------------------------------------
+add_executable(runtime_test runtime/se2_test.cpp)
+target_link_libraries(runtime_test PRIVATE locogen::runtime GTest::gtest_main)
+locogen_target_warnings(runtime_test)
+locogen_target_sanitizers(runtime_test)
+gtest_discover_tests(runtime_test DISCOVERY_TIMEOUT 60)
+
+# The runtime and the generated kernels must link without GiNaC or CLN.
+add_test(NAME runtime.no_ginac_symbols
+  COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} "-DLIBS=$<TARGET_FILE:locogen_runtime>;$<TARGET_FILE:locogen_model_three_link_snake>;$<TARGET_FILE:locogen_builtin_models>"
+          -P ${PROJECT_SOURCE_DIR}/cmake/LocogenNoGinac.cmake)
