@@ -18,6 +18,7 @@ add_library(locogen_core STATIC
   src/kinematics/kinematics.cpp
   src/constraints/constraints.cpp
   src/connection/connection.cpp
+  src/brackets/brackets.cpp
   src/model/derived_model.cpp
   src/emit/cpp_emitter.cpp
   src/emit/latex_emitter.cpp

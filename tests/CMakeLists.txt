@@ -68,7 +68,7 @@ locogen_target_sanitizers(reference_test)
 gtest_discover_tests(reference_test DISCOVERY_TIMEOUT 60)
 
 # ---- compiled kernels (runtime + generated code only, no GiNaC) ------------------------------
-add_executable(kernels_test kernels/kinematics_test.cpp)
+add_executable(kernels_test kernels/kinematics_test.cpp kernels/brackets_test.cpp)
 target_link_libraries(kernels_test PRIVATE locogen::builtin_models locogen_reference GTest::gtest_main)
 locogen_target_warnings(kernels_test)
 locogen_target_sanitizers(kernels_test)
@@ -143,6 +143,27 @@ target_link_libraries(runtime_test PRIVATE locogen::runtime GTest::gtest_main)
 locogen_target_warnings(runtime_test)
 locogen_target_sanitizers(runtime_test)
 gtest_discover_tests(runtime_test DISCOVERY_TIMEOUT 60)
+
+add_executable(expression_test runtime/expression_test.cpp)
+target_link_libraries(expression_test PRIVATE locogen::runtime GTest::gtest_main)
+locogen_target_warnings(expression_test)
+locogen_target_sanitizers(expression_test)
+gtest_discover_tests(expression_test DISCOVERY_TIMEOUT 60)
+
+add_executable(gait_test runtime/gait_test.cpp)  # counts allocations: its own binary
+target_link_libraries(gait_test PRIVATE locogen::runtime GTest::gtest_main)
+locogen_target_warnings(gait_test)
+locogen_target_sanitizers(gait_test)
+gtest_discover_tests(gait_test DISCOVERY_TIMEOUT 60)
+
+if(LOCOGEN_BUILD_GENERATOR)
+  add_executable(gait_file_test cli/gait_file_test.cpp ${PROJECT_SOURCE_DIR}/generator/cli/src/gait_file.cpp)
+  target_include_directories(gait_file_test PRIVATE ${PROJECT_SOURCE_DIR}/generator/cli/src)
+  target_link_libraries(gait_file_test PRIVATE locogen_spec locogen::runtime yaml-cpp GTest::gtest_main)
+  target_compile_definitions(gait_file_test PRIVATE LOCOGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  locogen_target_warnings(gait_file_test)
+  gtest_discover_tests(gait_file_test DISCOVERY_TIMEOUT 60)
+endif()
 
 # The runtime and the generated kernels must link without GiNaC or CLN.
 add_test(NAME runtime.no_ginac_symbols

@@ -52,9 +52,16 @@ struct Kernels {
   using BodyVelocityMatrixType = Eigen::Matrix<Scalar, 3, 4>;
   using WorldVelocityMatrixType = Eigen::Matrix<Scalar, 3, 4>;
   using LocalConnectionType = Eigen::Matrix<Scalar, 3, 4>;
+  using LieBracketType = Eigen::Matrix<Scalar, 7, 1>;
+  using HeightFunctionType = Eigen::Matrix<Scalar, 6, 3>;
+  using HeightFunctionExteriorDerivativeType = Eigen::Matrix<Scalar, 6, 3>;
+  using HeightFunctionBracketTermType = Eigen::Matrix<Scalar, 6, 3>;
+  using LarcMatrixType = Eigen::Matrix<Scalar, 3, 6>;
+  using LinkPosesType = Eigen::Matrix<Scalar, 5, 3>;
+  using CenterOfMassType = Eigen::Matrix<Scalar, 2, 1>;
 
   /// constraint-matrix: Pfaffian constraint matrix omega(q), one no-slip row per wheel: omega(q) qdot = 0.
-  /// 3 x 7. Ops after CSE: 28 add, 63 mul, 2 div, 14 trig.
+  /// 3 x 7. Ops after CSE: 26 add, 61 mul, 0 div, 14 trig.
   static void ConstraintMatrix(const Shape& r, Scalar theta, const Params<Scalar>& p, Eigen::Ref<ConstraintMatrixType> out) noexcept;
 
   /// body-velocity-matrix: K(r) of the reconstruction equation in the body frame: xi = K(r) rdot.
@@ -78,6 +85,44 @@ struct Kernels {
   /// constraint-determinant: det of the SE(2) block of the body-frame constraint matrix; zero exactly on singular configurations.
   /// 1 x 1. Ops after CSE: 55 add, 317 mul, 0 div, 8 trig.
   static Scalar ConstraintDeterminant(const Shape& r, const Params<Scalar>& p) noexcept;
+
+  /// lie-bracket: [X1, X2] on Q = SE(2) x shape, world coordinates (x, y, theta, r); [X,Y] = (DY)X - (DX)Y.
+  /// 7 x 1. Ops after CSE: 134 add, 607 mul, 1 div, 12 trig, 56 other.
+  /// Singular where the constraint determinant vanishes: a polynomial factor in sin/cos of half angles vanishes (see the LaTeX);
+  static runtime::Status LieBracket(const Shape& r, Scalar theta, const Params<Scalar>& p, Eigen::Ref<LieBracketType> out,
+      Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
+
+  /// height-function: height functions H_ij = dK(i,j) + [K_i, K_j], one row [H_x, H_y, H_theta] per pair i < j (body frame): a small CCW loop of area S displaces the body by H S.
+  /// 6 x 3. Ops after CSE: 1115 add, 6764 mul, 2 div, 12 trig, 56 other.
+  /// Singular where the constraint determinant vanishes: a polynomial factor in sin/cos of half angles vanishes (see the LaTeX);
+  static runtime::Status HeightFunction(const Shape& r, const Params<Scalar>& p, Eigen::Ref<HeightFunctionType> out,
+      Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
+
+  /// height-function-exterior-derivative: exterior derivative part dK(i,j) = d_i K_j - d_j K_i of the height functions, one row per pair.
+  /// 6 x 3. Ops after CSE: 1109 add, 6741 mul, 1 div, 12 trig, 56 other.
+  /// Singular where the constraint determinant vanishes: a polynomial factor in sin/cos of half angles vanishes (see the LaTeX);
+  static runtime::Status HeightFunctionExteriorDerivative(const Shape& r, const Params<Scalar>& p, Eigen::Ref<HeightFunctionExteriorDerivativeType> out,
+      Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
+
+  /// height-function-bracket-term: se(2) bracket part [K_i, K_j] of the height functions, one row per pair.
+  /// 6 x 3. Ops after CSE: 116 add, 525 mul, 1 div, 8 trig, 56 other.
+  /// Singular where the constraint determinant vanishes: a polynomial factor in sin/cos of half angles vanishes (see the LaTeX);
+  static runtime::Status HeightFunctionBracketTerm(const Shape& r, const Params<Scalar>& p, Eigen::Ref<HeightFunctionBracketTermType> out,
+      Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
+
+  /// larc-matrix: body-frame group parts of the Lie brackets up to the bracket depth (columns: [X_i,X_j], then [X_k,[X_i,X_j]]); the fields span TQ iff it has rank 3.
+  /// 3 x 6. Ops after CSE: 1115 add, 6764 mul, 2 div, 12 trig, 56 other.
+  /// Singular where the constraint determinant vanishes: a polynomial factor in sin/cos of half angles vanishes (see the LaTeX);
+  static runtime::Status LarcMatrix(const Shape& r, const Params<Scalar>& p, Eigen::Ref<LarcMatrixType> out,
+      Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
+
+  /// link-poses: pose (x, y, heading) of every link centre in the body frame, head to tail.
+  /// 5 x 3. Ops after CSE: 34 add, 100 mul, 0 div, 8 trig.
+  static void LinkPoses(const Shape& r, const Params<Scalar>& p, Eigen::Ref<LinkPosesType> out) noexcept;
+
+  /// center-of-mass: centre of mass of the links (link centres if no masses are given), body frame.
+  /// 2 x 1. Ops after CSE: 97 add, 608 mul, 1 div, 8 trig.
+  static void CenterOfMass(const Shape& r, const Params<Scalar>& p, Eigen::Ref<CenterOfMassType> out) noexcept;
 };
 
 extern template struct Kernels<double>;

@@ -34,17 +34,15 @@ void Kernels<Scalar>::ConstraintMatrix(const Shape& r, Scalar theta, const Param
   const Scalar t10 = t9 * t9;
   const Scalar t11 = cos(t8);
   const Scalar t12 = t11 * t11;
-  const Scalar t13 = Scalar(1) / (t10 + t12);
-  const Scalar t14 = theta + t4 + r(1) - p.beta;
-  const Scalar t15 = sin(t14);
-  const Scalar t16 = cos(t14);
-  const Scalar t17 = sin(p.beta);
-  const Scalar t18 = Scalar(0.5) * r(1);
-  const Scalar t19 = sin(t18);
-  const Scalar t20 = t19 * t19;
-  const Scalar t21 = cos(t18);
-  const Scalar t22 = t21 * t21;
-  const Scalar t23 = Scalar(1) / (t20 + t22);
+  const Scalar t13 = theta + t4 + r(1) - p.beta;
+  const Scalar t14 = sin(t13);
+  const Scalar t15 = cos(t13);
+  const Scalar t16 = sin(p.beta);
+  const Scalar t17 = Scalar(0.5) * r(1);
+  const Scalar t18 = sin(t17);
+  const Scalar t19 = t18 * t18;
+  const Scalar t20 = cos(t17);
+  const Scalar t21 = t20 * t20;
   out(0, 0) = t1;
   out(0, 1) = -t2;
   out(0, 2) = Scalar(0.25) * t3 * (p.l1 - Scalar(4) * p.d1);
@@ -52,13 +50,13 @@ void Kernels<Scalar>::ConstraintMatrix(const Shape& r, Scalar theta, const Param
   out(0, 4) = Scalar(0);
   out(1, 0) = t6;
   out(1, 1) = -t7;
-  out(1, 2) = Scalar(-0.25) * (Scalar(3) * p.l1 * t10 - Scalar(3) * p.l1 * t12 - Scalar(2) * p.l2 * t10 - Scalar(2) * p.l2 * t12) * t13;
+  out(1, 2) = Scalar(-0.25) * (Scalar(3) * p.l1 * t10 - Scalar(3) * p.l1 * t12 - Scalar(2) * p.l2 * t10 - Scalar(2) * p.l2 * t12);
   out(1, 3) = Scalar(-0.5) * p.l2;
   out(1, 4) = Scalar(0);
-  out(2, 0) = t15;
-  out(2, 1) = -t16;
-  out(2, 2) = Scalar(0.25) * (Scalar(6) * p.l1 * t17 * t9 * t20 * t11 - Scalar(6) * p.l1 * t17 * t9 * t11 * t22 - Scalar(6) * p.l1 * t17 * t10 * t19 * t21 + Scalar(6) * p.l1 * t17 * t19 * t12 * t21 + Scalar(12) * p.l1 * t9 * t19 * t3 * t11 * t21 + Scalar(3) * p.l1 * t10 * t20 * t3 - Scalar(3) * p.l1 * t10 * t3 * t22 - Scalar(3) * p.l1 * t20 * t3 * t12 + Scalar(3) * p.l1 * t3 * t12 * t22 + Scalar(8) * p.l2 * t17 * t10 * t19 * t21 + Scalar(8) * p.l2 * t17 * t19 * t12 * t21 - Scalar(4) * p.l2 * t10 * t20 * t3 + Scalar(4) * p.l2 * t10 * t3 * t22 - Scalar(4) * p.l2 * t20 * t3 * t12 + Scalar(4) * p.l2 * t3 * t12 * t22 + Scalar(2) * p.l3 * t10 * t20 * t3 + Scalar(2) * p.l3 * t10 * t3 * t22 + Scalar(2) * p.l3 * t20 * t3 * t12 + Scalar(2) * p.l3 * t3 * t12 * t22 + Scalar(4) * p.d3 * t10 * t20 * t3 + Scalar(4) * p.d3 * t10 * t3 * t22 + Scalar(4) * p.d3 * t20 * t3 * t12 + Scalar(4) * p.d3 * t3 * t12 * t22);
-  out(2, 3) = Scalar(-0.5) * (Scalar(4) * p.l2 * t17 * t19 * t21 - Scalar(2) * p.l2 * t20 * t3 + Scalar(2) * p.l2 * t3 * t22 + p.l3 * t20 * t3 + p.l3 * t3 * t22 + Scalar(2) * p.d3 * t20 * t3 + Scalar(2) * p.d3 * t3 * t22) * t23;
+  out(2, 0) = t14;
+  out(2, 1) = -t15;
+  out(2, 2) = Scalar(0.25) * (Scalar(6) * p.l1 * t16 * t9 * t19 * t11 - Scalar(6) * p.l1 * t16 * t9 * t11 * t21 - Scalar(6) * p.l1 * t16 * t10 * t18 * t20 + Scalar(6) * p.l1 * t16 * t18 * t12 * t20 + Scalar(12) * p.l1 * t9 * t18 * t3 * t11 * t20 + Scalar(3) * p.l1 * t10 * t19 * t3 - Scalar(3) * p.l1 * t10 * t3 * t21 - Scalar(3) * p.l1 * t19 * t3 * t12 + Scalar(3) * p.l1 * t3 * t12 * t21 + Scalar(8) * p.l2 * t16 * t10 * t18 * t20 + Scalar(8) * p.l2 * t16 * t18 * t12 * t20 - Scalar(4) * p.l2 * t10 * t19 * t3 + Scalar(4) * p.l2 * t10 * t3 * t21 - Scalar(4) * p.l2 * t19 * t3 * t12 + Scalar(4) * p.l2 * t3 * t12 * t21 + Scalar(2) * p.l3 * t10 * t19 * t3 + Scalar(2) * p.l3 * t10 * t3 * t21 + Scalar(2) * p.l3 * t19 * t3 * t12 + Scalar(2) * p.l3 * t3 * t12 * t21 + Scalar(4) * p.d3 * t10 * t19 * t3 + Scalar(4) * p.d3 * t10 * t3 * t21 + Scalar(4) * p.d3 * t19 * t3 * t12 + Scalar(4) * p.d3 * t3 * t12 * t21);
+  out(2, 3) = Scalar(-0.5) * (Scalar(4) * p.l2 * t16 * t18 * t20 - Scalar(2) * p.l2 * t19 * t3 + Scalar(2) * p.l2 * t3 * t21 + p.l3 * t19 * t3 + p.l3 * t3 * t21 + Scalar(2) * p.d3 * t19 * t3 + Scalar(2) * p.d3 * t3 * t21);
   out(2, 4) = Scalar(0.5) * t3 * (p.l3 + Scalar(2) * p.d3);
 }
 
@@ -224,6 +222,670 @@ Scalar Kernels<Scalar>::ConstraintDeterminant(const Shape& r, const Params<Scala
   const Scalar t11 = t10 * t10;
   const Scalar t12 = t7 * t7;
   return Scalar(-0.5) * (p.l1 * t0 * t3 * t6 * t7 - p.l1 * t0 * t3 * t7 * t9 + p.l1 * t0 * t6 * t7 * t11 - p.l1 * t0 * t7 * t11 * t9 + Scalar(2) * p.l1 * t3 * t5 * t12 * t8 + Scalar(2) * p.l1 * t5 * t12 * t11 * t8 - Scalar(2) * p.l2 * t2 * t6 * t10 + Scalar(2) * p.l2 * t2 * t10 * t9 - Scalar(2) * p.l2 * t3 * t5 * t8 + Scalar(2) * p.l2 * t5 * t11 * t8 - p.l3 * t0 * t3 * t6 * t7 - p.l3 * t0 * t3 * t7 * t9 + p.l3 * t0 * t6 * t7 * t11 + p.l3 * t0 * t7 * t11 * t9 + Scalar(2) * p.l3 * t2 * t6 * t12 * t10 + Scalar(2) * p.l3 * t2 * t12 * t10 * t9 + Scalar(2) * p.d1 * t0 * t3 * t6 * t7 - Scalar(2) * p.d1 * t0 * t3 * t7 * t9 + Scalar(2) * p.d1 * t0 * t6 * t7 * t11 - Scalar(2) * p.d1 * t0 * t7 * t11 * t9 + Scalar(4) * p.d1 * t3 * t5 * t12 * t8 + Scalar(4) * p.d1 * t5 * t12 * t11 * t8 - Scalar(2) * p.d3 * t0 * t3 * t6 * t7 - Scalar(2) * p.d3 * t0 * t3 * t7 * t9 + Scalar(2) * p.d3 * t0 * t6 * t7 * t11 + Scalar(2) * p.d3 * t0 * t7 * t11 * t9 + Scalar(4) * p.d3 * t2 * t6 * t12 * t10 + Scalar(4) * p.d3 * t2 * t12 * t10 * t9);
+}
+
+// lie-bracket
+template <typename Scalar>
+runtime::Status Kernels<Scalar>::LieBracket(const Shape& r, Scalar theta, const Params<Scalar>& p, Eigen::Ref<LieBracketType> out,
+    Scalar* determinant, Scalar tolerance) noexcept {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  const Scalar t0 = sin(p.beta);
+  const Scalar t1 = Scalar(0.5) * r(0);
+  const Scalar t2 = sin(t1);
+  const Scalar t3 = t2 * t2;
+  const Scalar t4 = Scalar(0.5) * r(1);
+  const Scalar t5 = sin(t4);
+  const Scalar t6 = t5 * t5;
+  const Scalar t7 = cos(p.beta);
+  const Scalar t8 = p.l1 * t0 * t3 * t6 * t7;
+  const Scalar t9 = cos(t4);
+  const Scalar t10 = t9 * t9;
+  const Scalar t11 = cos(t1);
+  const Scalar t12 = t11 * t11;
+  const Scalar t13 = p.l1 * t0 * t6 * t7 * t12;
+  const Scalar t14 = t7 * t7;
+  const Scalar t15 = p.l3 * t0 * t6 * t7 * t12;
+  const Scalar t16 = p.l3 * t0 * t7 * t12 * t10;
+  const Scalar t17 = t8 - p.l1 * t0 * t3 * t7 * t10 + t13 - p.l1 * t0 * t7 * t12 * t10 + Scalar(2) * p.l1 * t3 * t5 * t14 * t9 + Scalar(2) * p.l1 * t5 * t14 * t12 * t9 - Scalar(2) * p.l2 * t2 * t6 * t11 + Scalar(2) * p.l2 * t2 * t11 * t10 - Scalar(2) * p.l2 * t3 * t5 * t9 + Scalar(2) * p.l2 * t5 * t12 * t9 - p.l3 * t0 * t3 * t6 * t7 - p.l3 * t0 * t3 * t7 * t10 + t15 + t16 + Scalar(2) * p.l3 * t2 * t6 * t14 * t11 + Scalar(2) * p.l3 * t2 * t14 * t11 * t10 + Scalar(2) * p.d1 * t0 * t3 * t6 * t7 - Scalar(2) * p.d1 * t0 * t3 * t7 * t10 + Scalar(2) * p.d1 * t0 * t6 * t7 * t12 - Scalar(2) * p.d1 * t0 * t7 * t12 * t10 + Scalar(4) * p.d1 * t3 * t5 * t14 * t9 + Scalar(4) * p.d1 * t5 * t14 * t12 * t9 - Scalar(2) * p.d3 * t0 * t3 * t6 * t7 - Scalar(2) * p.d3 * t0 * t3 * t7 * t10 + Scalar(2) * p.d3 * t0 * t6 * t7 * t12 + Scalar(2) * p.d3 * t0 * t7 * t12 * t10 + Scalar(4) * p.d3 * t2 * t6 * t14 * t11 + Scalar(4) * p.d3 * t2 * t14 * t11 * t10;
+  const Scalar t18 = p.l3 * t0 * t3 * t6 * t7;
+  const Scalar t19 = p.l3 * t0 * t3 * t7 * t10;
+  const Scalar t20 = Scalar(-0.5) * t17;
+  if (!(abs(t17) > tolerance * (abs(t8) + abs(p.l1 * t0 * t3 * t7 * t10) + abs(t13) + abs(p.l1 * t0 * t7 * t12 * t10) + Scalar(2) * abs(p.l1 * t3 * t5 * t14 * t9) + Scalar(2) * abs(p.l1 * t5 * t14 * t12 * t9) + Scalar(2) * abs(p.l2 * t2 * t6 * t11) + Scalar(2) * abs(p.l2 * t2 * t11 * t10) + Scalar(2) * abs(p.l2 * t3 * t5 * t9) + Scalar(2) * abs(p.l2 * t5 * t12 * t9) + abs(t18) + abs(t19) + abs(t15) + abs(t16) + Scalar(2) * abs(p.l3 * t2 * t6 * t14 * t11) + Scalar(2) * abs(p.l3 * t2 * t14 * t11 * t10) + Scalar(2) * abs(p.d1 * t0 * t3 * t6 * t7) + Scalar(2) * abs(p.d1 * t0 * t3 * t7 * t10) + Scalar(2) * abs(p.d1 * t0 * t6 * t7 * t12) + Scalar(2) * abs(p.d1 * t0 * t7 * t12 * t10) + Scalar(4) * abs(p.d1 * t3 * t5 * t14 * t9) + Scalar(4) * abs(p.d1 * t5 * t14 * t12 * t9) + Scalar(2) * abs(p.d3 * t0 * t3 * t6 * t7) + Scalar(2) * abs(p.d3 * t0 * t3 * t7 * t10) + Scalar(2) * abs(p.d3 * t0 * t6 * t7 * t12) + Scalar(2) * abs(p.d3 * t0 * t7 * t12 * t10) + Scalar(4) * abs(p.d3 * t2 * t6 * t14 * t11) + Scalar(4) * abs(p.d3 * t2 * t14 * t11 * t10)))) {
+    if (determinant != nullptr) *determinant = t20;
+    out.setZero();
+    return runtime::Status::kSingular;
+  }
+  const Scalar t21 = sin(theta);
+  const Scalar t22 = Scalar(1) / t17;
+  const Scalar t23 = p.l3 + Scalar(2) * p.d3;
+  const Scalar t24 = Scalar(3) * p.l1 * t0 * t3 - Scalar(3) * p.l1 * t0 * t12 - Scalar(2) * p.l1 * t2 * t7 * t11 - Scalar(2) * p.l2 * t0 * t3 - Scalar(2) * p.l2 * t0 * t12 + Scalar(8) * p.d1 * t2 * t7 * t11;
+  const Scalar t25 = Scalar(1) / (t17 * t17);
+  const Scalar t26 = Scalar(4) * p.l2 * t2 * t5 * t11 * t9;
+  const Scalar t27 = -p.l2 * t3 * t6;
+  const Scalar t28 = p.l2 * t3 * t10;
+  const Scalar t29 = p.l2 * t6 * t12;
+  const Scalar t30 = -p.l2 * t12 * t10;
+  const Scalar t31 = t26 + t27 + t28 + t29 + t30 + Scalar(2) * p.l3 * t0 * t2 * t6 * t7 * t11 + Scalar(2) * p.l3 * t0 * t2 * t7 * t11 * t10 + p.l3 * t3 * t6 * t14 + p.l3 * t3 * t14 * t10 - p.l3 * t6 * t14 * t12 - p.l3 * t14 * t12 * t10 + Scalar(4) * p.d3 * t0 * t2 * t6 * t7 * t11 + Scalar(4) * p.d3 * t0 * t2 * t7 * t11 * t10 + Scalar(2) * p.d3 * t3 * t6 * t14 + Scalar(2) * p.d3 * t3 * t14 * t10 - Scalar(2) * p.d3 * t6 * t14 * t12 - Scalar(2) * p.d3 * t14 * t12 * t10;
+  const Scalar t32 = p.l1 + Scalar(2) * p.d1;
+  const Scalar t33 = Scalar(2) * p.l2 * t0 * t2 * t6 * t11 - Scalar(2) * p.l2 * t0 * t2 * t11 * t10 + Scalar(2) * p.l2 * t0 * t3 * t5 * t9 - Scalar(2) * p.l2 * t0 * t5 * t12 * t9 + Scalar(4) * p.l2 * t2 * t5 * t7 * t11 * t9 - p.l2 * t3 * t6 * t7 + p.l2 * t3 * t7 * t10 + p.l2 * t6 * t7 * t12 - p.l2 * t7 * t12 * t10 + p.l3 * t3 * t6 * t7 + p.l3 * t3 * t7 * t10 - p.l3 * t6 * t7 * t12 - p.l3 * t7 * t12 * t10 + Scalar(2) * p.d3 * t3 * t6 * t7 + Scalar(2) * p.d3 * t3 * t7 * t10 - Scalar(2) * p.d3 * t6 * t7 * t12 - Scalar(2) * p.d3 * t7 * t12 * t10;
+  const Scalar t34 = t0 * t3 - t0 * t12 - Scalar(2) * t2 * t7 * t11;
+  const Scalar t35 = p.l1 * t3 - p.l1 * t12 - p.l2 * t3 - p.l2 * t12 + Scalar(2) * p.d1 * t3 - Scalar(2) * p.d1 * t12;
+  const Scalar t36 = Scalar(2) * p.l2 * t2 * t6 * t11 - Scalar(2) * p.l2 * t2 * t11 * t10 + Scalar(2) * p.l2 * t3 * t5 * t9 - Scalar(2) * p.l2 * t5 * t12 * t9 + t18 + t19 - p.l3 * t0 * t6 * t7 * t12 - p.l3 * t0 * t7 * t12 * t10 - Scalar(2) * p.l3 * t2 * t6 * t14 * t11 - Scalar(2) * p.l3 * t2 * t14 * t11 * t10 + Scalar(2) * p.d3 * t0 * t3 * t6 * t7 + Scalar(2) * p.d3 * t0 * t3 * t7 * t10 - Scalar(2) * p.d3 * t0 * t6 * t7 * t12 - Scalar(2) * p.d3 * t0 * t7 * t12 * t10 - Scalar(4) * p.d3 * t2 * t6 * t14 * t11 - Scalar(4) * p.d3 * t2 * t14 * t11 * t10;
+  const Scalar t37 = Scalar(8) * p.l1 * p.l2 * t0 * t2 * t5 * t7 * t11 * t9 - Scalar(2) * p.l1 * p.l2 * t0 * t3 * t6 * t7 + Scalar(2) * p.l1 * p.l2 * t0 * t3 * t7 * t10 + Scalar(2) * p.l1 * p.l2 * t0 * t6 * t7 * t12 - Scalar(2) * p.l1 * p.l2 * t0 * t7 * t12 * t10 - Scalar(4) * p.l1 * p.l2 * t2 * t6 * t14 * t11 + Scalar(6) * p.l1 * p.l2 * t2 * t6 * t11 + Scalar(4) * p.l1 * p.l2 * t2 * t14 * t11 * t10 - Scalar(6) * p.l1 * p.l2 * t2 * t11 * t10 - Scalar(4) * p.l1 * p.l2 * t3 * t5 * t14 * t9 + Scalar(6) * p.l1 * p.l2 * t3 * t5 * t9 + Scalar(4) * p.l1 * p.l2 * t5 * t14 * t12 * t9 - Scalar(6) * p.l1 * p.l2 * t5 * t12 * t9 + Scalar(3) * p.l1 * p.l3 * t0 * t3 * t6 * t7 + Scalar(3) * p.l1 * p.l3 * t0 * t3 * t7 * t10 - Scalar(3) * p.l1 * p.l3 * t0 * t6 * t7 * t12 - Scalar(3) * p.l1 * p.l3 * t0 * t7 * t12 * t10 - Scalar(2) * p.l1 * p.l3 * t2 * t6 * t14 * t11 - Scalar(2) * p.l1 * p.l3 * t2 * t14 * t11 * t10 + Scalar(6) * p.l1 * p.d3 * t0 * t3 * t6 * t7 + Scalar(6) * p.l1 * p.d3 * t0 * t3 * t7 * t10 - Scalar(6) * p.l1 * p.d3 * t0 * t6 * t7 * t12 - Scalar(6) * p.l1 * p.d3 * t0 * t7 * t12 * t10 - Scalar(4) * p.l1 * p.d3 * t2 * t6 * t14 * t11 - Scalar(4) * p.l1 * p.d3 * t2 * t14 * t11 * t10 + Scalar(16) * p.l2 * p.d1 * t0 * t2 * t5 * t7 * t11 * t9 - Scalar(4) * p.l2 * p.d1 * t0 * t3 * t6 * t7 + Scalar(4) * p.l2 * p.d1 * t0 * t3 * t7 * t10 + Scalar(4) * p.l2 * p.d1 * t0 * t6 * t7 * t12 - Scalar(4) * p.l2 * p.d1 * t0 * t7 * t12 * t10 - Scalar(8) * p.l2 * p.d1 * t2 * t6 * t14 * t11 + Scalar(8) * p.l2 * p.d1 * t2 * t14 * t11 * t10 - Scalar(8) * p.l2 * p.d1 * t3 * t5 * t14 * t9 + Scalar(8) * p.l2 * p.d1 * t5 * t14 * t12 * t9 + Scalar(8) * p.l3 * p.d1 * t2 * t6 * t14 * t11 + Scalar(8) * p.l3 * p.d1 * t2 * t14 * t11 * t10 + Scalar(16) * p.d1 * p.d3 * t2 * t6 * t14 * t11 + Scalar(16) * p.d1 * p.d3 * t2 * t14 * t11 * t10;
+  const Scalar t38 = Scalar(2) * p.l1 * t0 * t3 * t5 * t7 * t9 + Scalar(2) * p.l1 * t0 * t5 * t7 * t12 * t9 - p.l1 * t3 * t6 * t14 + p.l1 * t3 * t14 * t10 - p.l1 * t6 * t14 * t12 + p.l1 * t14 * t12 * t10 - Scalar(4) * p.l2 * t2 * t5 * t11 * t9 + p.l2 * t3 * t6 - p.l2 * t3 * t10 - p.l2 * t6 * t12 + p.l2 * t12 * t10 + Scalar(4) * p.d1 * t0 * t3 * t5 * t7 * t9 + Scalar(4) * p.d1 * t0 * t5 * t7 * t12 * t9 - Scalar(2) * p.d1 * t3 * t6 * t14 + Scalar(2) * p.d1 * t3 * t14 * t10 - Scalar(2) * p.d1 * t6 * t14 * t12 + Scalar(2) * p.d1 * t14 * t12 * t10;
+  const Scalar t39 = Scalar(0.25) * t7 * (Scalar(6) * p.l1 * t0 * t2 * t11 + p.l1 * t3 * t7 - p.l1 * t7 * t12 - Scalar(4) * p.d1 * t3 * t7 + Scalar(4) * p.d1 * t7 * t12) * t22 * t23 + Scalar(0.25) * t7 * t24 * t25 * t31 * t23 + Scalar(0.5) * t14 * t32 * t25 * t33 * t23 * t34 - Scalar(0.5) * t14 * t25 * t35 * t36 * t23 - (Scalar(0.25) * t37 * t38 * t25 + Scalar(0.25) * (Scalar(4) * p.l1 * p.l2 * t0 * t2 * t6 * t7 * t11 - Scalar(4) * p.l1 * p.l2 * t0 * t2 * t7 * t11 * t10 + Scalar(4) * p.l1 * p.l2 * t0 * t3 * t5 * t7 * t9 - Scalar(4) * p.l1 * p.l2 * t0 * t5 * t7 * t12 * t9 + Scalar(8) * p.l1 * p.l2 * t2 * t5 * t14 * t11 * t9 - Scalar(12) * p.l1 * p.l2 * t2 * t5 * t11 * t9 + Scalar(3) * p.l1 * p.l2 * t3 * t6 - Scalar(2) * p.l1 * p.l2 * t3 * t6 * t14 + Scalar(2) * p.l1 * p.l2 * t3 * t14 * t10 - Scalar(3) * p.l1 * p.l2 * t3 * t10 + Scalar(2) * p.l1 * p.l2 * t6 * t14 * t12 - Scalar(3) * p.l1 * p.l2 * t6 * t12 - Scalar(2) * p.l1 * p.l2 * t14 * t12 * t10 + Scalar(3) * p.l1 * p.l2 * t12 * t10 + Scalar(8) * p.l2 * p.d1 * t0 * t2 * t6 * t7 * t11 - Scalar(8) * p.l2 * p.d1 * t0 * t2 * t7 * t11 * t10 + Scalar(8) * p.l2 * p.d1 * t0 * t3 * t5 * t7 * t9 - Scalar(8) * p.l2 * p.d1 * t0 * t5 * t7 * t12 * t9 + Scalar(16) * p.l2 * p.d1 * t2 * t5 * t14 * t11 * t9 - Scalar(4) * p.l2 * p.d1 * t3 * t6 * t14 + Scalar(4) * p.l2 * p.d1 * t3 * t14 * t10 + Scalar(4) * p.l2 * p.d1 * t6 * t14 * t12 - Scalar(4) * p.l2 * p.d1 * t14 * t12 * t10) * t22);
+  const Scalar t40 = cos(theta);
+  const Scalar t41 = Scalar(0.5) * t14 * t25 * t35 * t31 * t23 + Scalar(0.5) * t14 * t22 * (Scalar(2) * p.l1 * t2 * t11 + Scalar(4) * p.d1 * t2 * t11) * t23 - (Scalar(0.5) * t7 * t32 * t38 * t25 * t33 - Scalar(0.5) * t7 * t32 * t22 * (Scalar(4) * p.l2 * t0 * t2 * t5 * t11 * t9 - p.l2 * t0 * t3 * t6 + p.l2 * t0 * t3 * t10 + p.l2 * t0 * t6 * t12 - p.l2 * t0 * t12 * t10 - Scalar(2) * p.l2 * t2 * t6 * t7 * t11 + Scalar(2) * p.l2 * t2 * t7 * t11 * t10 - Scalar(2) * p.l2 * t3 * t5 * t7 * t9 + Scalar(2) * p.l2 * t5 * t7 * t12 * t9)) - (Scalar(0.25) * t7 * t37 * t25 * t23 * t34 - Scalar(0.25) * t7 * t24 * t25 * t36 * t23);
+  out(0) = -t21 * t39 + t40 * t41;
+  out(1) = t21 * t41 + t40 * t39;
+  out(2) = t7 * t25 * t31 * t23 * t34 + t7 * t22 * t23 * (Scalar(2) * t0 * t2 * t11 + t3 * t7 - t7 * t12) - (t38 * t25 * t36 - t22 * (t26 + t27 + t28 + t29 + t30));
+  out(3) = Scalar(0);
+  out(4) = Scalar(0);
+  if (determinant != nullptr) *determinant = t20;
+  return runtime::Status::kOk;
+}
+
+// height-function
+template <typename Scalar>
+runtime::Status Kernels<Scalar>::HeightFunction(const Shape& r, const Params<Scalar>& p, Eigen::Ref<HeightFunctionType> out,
+    Scalar* determinant, Scalar tolerance) noexcept {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  const Scalar t0 = sin(p.beta);
+  const Scalar t1 = Scalar(0.5) * r(0);
+  const Scalar t2 = sin(t1);
+  const Scalar t3 = t2 * t2;
+  const Scalar t4 = Scalar(0.5) * r(1);
+  const Scalar t5 = sin(t4);
+  const Scalar t6 = t5 * t5;
+  const Scalar t7 = cos(p.beta);
+  const Scalar t8 = p.l1 * t0 * t3 * t6 * t7;
+  const Scalar t9 = cos(t4);
+  const Scalar t10 = t9 * t9;
+  const Scalar t11 = cos(t1);
+  const Scalar t12 = t11 * t11;
+  const Scalar t13 = p.l1 * t0 * t6 * t7 * t12;
+  const Scalar t14 = t7 * t7;
+  const Scalar t15 = p.l3 * t0 * t6 * t7 * t12;
+  const Scalar t16 = p.l3 * t0 * t7 * t12 * t10;
+  const Scalar t17 = t8 - p.l1 * t0 * t3 * t7 * t10 + t13 - p.l1 * t0 * t7 * t12 * t10 + Scalar(2) * p.l1 * t3 * t5 * t14 * t9 + Scalar(2) * p.l1 * t5 * t14 * t12 * t9 - Scalar(2) * p.l2 * t2 * t6 * t11 + Scalar(2) * p.l2 * t2 * t11 * t10 - Scalar(2) * p.l2 * t3 * t5 * t9 + Scalar(2) * p.l2 * t5 * t12 * t9 - p.l3 * t0 * t3 * t6 * t7 - p.l3 * t0 * t3 * t7 * t10 + t15 + t16 + Scalar(2) * p.l3 * t2 * t6 * t14 * t11 + Scalar(2) * p.l3 * t2 * t14 * t11 * t10 + Scalar(2) * p.d1 * t0 * t3 * t6 * t7 - Scalar(2) * p.d1 * t0 * t3 * t7 * t10 + Scalar(2) * p.d1 * t0 * t6 * t7 * t12 - Scalar(2) * p.d1 * t0 * t7 * t12 * t10 + Scalar(4) * p.d1 * t3 * t5 * t14 * t9 + Scalar(4) * p.d1 * t5 * t14 * t12 * t9 - Scalar(2) * p.d3 * t0 * t3 * t6 * t7 - Scalar(2) * p.d3 * t0 * t3 * t7 * t10 + Scalar(2) * p.d3 * t0 * t6 * t7 * t12 + Scalar(2) * p.d3 * t0 * t7 * t12 * t10 + Scalar(4) * p.d3 * t2 * t6 * t14 * t11 + Scalar(4) * p.d3 * t2 * t14 * t11 * t10;
+  const Scalar t18 = p.l3 * t0 * t3 * t6 * t7;
+  const Scalar t19 = p.l3 * t0 * t3 * t7 * t10;
+  const Scalar t20 = Scalar(-0.5) * t17;
+  if (!(abs(t17) > tolerance * (abs(t8) + abs(p.l1 * t0 * t3 * t7 * t10) + abs(t13) + abs(p.l1 * t0 * t7 * t12 * t10) + Scalar(2) * abs(p.l1 * t3 * t5 * t14 * t9) + Scalar(2) * abs(p.l1 * t5 * t14 * t12 * t9) + Scalar(2) * abs(p.l2 * t2 * t6 * t11) + Scalar(2) * abs(p.l2 * t2 * t11 * t10) + Scalar(2) * abs(p.l2 * t3 * t5 * t9) + Scalar(2) * abs(p.l2 * t5 * t12 * t9) + abs(t18) + abs(t19) + abs(t15) + abs(t16) + Scalar(2) * abs(p.l3 * t2 * t6 * t14 * t11) + Scalar(2) * abs(p.l3 * t2 * t14 * t11 * t10) + Scalar(2) * abs(p.d1 * t0 * t3 * t6 * t7) + Scalar(2) * abs(p.d1 * t0 * t3 * t7 * t10) + Scalar(2) * abs(p.d1 * t0 * t6 * t7 * t12) + Scalar(2) * abs(p.d1 * t0 * t7 * t12 * t10) + Scalar(4) * abs(p.d1 * t3 * t5 * t14 * t9) + Scalar(4) * abs(p.d1 * t5 * t14 * t12 * t9) + Scalar(2) * abs(p.d3 * t0 * t3 * t6 * t7) + Scalar(2) * abs(p.d3 * t0 * t3 * t7 * t10) + Scalar(2) * abs(p.d3 * t0 * t6 * t7 * t12) + Scalar(2) * abs(p.d3 * t0 * t7 * t12 * t10) + Scalar(4) * abs(p.d3 * t2 * t6 * t14 * t11) + Scalar(4) * abs(p.d3 * t2 * t14 * t11 * t10)))) {
+    if (determinant != nullptr) *determinant = t20;
+    out.setZero();
+    return runtime::Status::kSingular;
+  }
+  const Scalar t21 = Scalar(1) / (t17 * t17);
+  const Scalar t22 = p.l1 * t3 - p.l1 * t12 - p.l2 * t3 - p.l2 * t12 + Scalar(2) * p.d1 * t3 - Scalar(2) * p.d1 * t12;
+  const Scalar t23 = Scalar(4) * p.l2 * t2 * t5 * t11 * t9;
+  const Scalar t24 = -p.l2 * t3 * t6;
+  const Scalar t25 = p.l2 * t3 * t10;
+  const Scalar t26 = p.l2 * t6 * t12;
+  const Scalar t27 = -p.l2 * t12 * t10;
+  const Scalar t28 = t23 + t24 + t25 + t26 + t27 + Scalar(2) * p.l3 * t0 * t2 * t6 * t7 * t11 + Scalar(2) * p.l3 * t0 * t2 * t7 * t11 * t10 + p.l3 * t3 * t6 * t14 + p.l3 * t3 * t14 * t10 - p.l3 * t6 * t14 * t12 - p.l3 * t14 * t12 * t10 + Scalar(4) * p.d3 * t0 * t2 * t6 * t7 * t11 + Scalar(4) * p.d3 * t0 * t2 * t7 * t11 * t10 + Scalar(2) * p.d3 * t3 * t6 * t14 + Scalar(2) * p.d3 * t3 * t14 * t10 - Scalar(2) * p.d3 * t6 * t14 * t12 - Scalar(2) * p.d3 * t14 * t12 * t10;
+  const Scalar t29 = p.l3 + Scalar(2) * p.d3;
+  const Scalar t30 = Scalar(1) / t17;
+  const Scalar t31 = p.l1 + Scalar(2) * p.d1;
+  const Scalar t32 = Scalar(2) * p.l1 * t0 * t3 * t5 * t7 * t9 + Scalar(2) * p.l1 * t0 * t5 * t7 * t12 * t9 - p.l1 * t3 * t6 * t14 + p.l1 * t3 * t14 * t10 - p.l1 * t6 * t14 * t12 + p.l1 * t14 * t12 * t10 - Scalar(4) * p.l2 * t2 * t5 * t11 * t9 + p.l2 * t3 * t6 - p.l2 * t3 * t10 - p.l2 * t6 * t12 + p.l2 * t12 * t10 + Scalar(4) * p.d1 * t0 * t3 * t5 * t7 * t9 + Scalar(4) * p.d1 * t0 * t5 * t7 * t12 * t9 - Scalar(2) * p.d1 * t3 * t6 * t14 + Scalar(2) * p.d1 * t3 * t14 * t10 - Scalar(2) * p.d1 * t6 * t14 * t12 + Scalar(2) * p.d1 * t14 * t12 * t10;
+  const Scalar t33 = Scalar(2) * p.l2 * t0 * t2 * t6 * t11 - Scalar(2) * p.l2 * t0 * t2 * t11 * t10 + Scalar(2) * p.l2 * t0 * t3 * t5 * t9 - Scalar(2) * p.l2 * t0 * t5 * t12 * t9 + Scalar(4) * p.l2 * t2 * t5 * t7 * t11 * t9 - p.l2 * t3 * t6 * t7 + p.l2 * t3 * t7 * t10 + p.l2 * t6 * t7 * t12 - p.l2 * t7 * t12 * t10 + p.l3 * t3 * t6 * t7 + p.l3 * t3 * t7 * t10 - p.l3 * t6 * t7 * t12 - p.l3 * t7 * t12 * t10 + Scalar(2) * p.d3 * t3 * t6 * t7 + Scalar(2) * p.d3 * t3 * t7 * t10 - Scalar(2) * p.d3 * t6 * t7 * t12 - Scalar(2) * p.d3 * t7 * t12 * t10;
+  const Scalar t34 = Scalar(8) * p.l1 * p.l2 * t0 * t2 * t5 * t7 * t11 * t9 - Scalar(2) * p.l1 * p.l2 * t0 * t3 * t6 * t7 + Scalar(2) * p.l1 * p.l2 * t0 * t3 * t7 * t10 + Scalar(2) * p.l1 * p.l2 * t0 * t6 * t7 * t12 - Scalar(2) * p.l1 * p.l2 * t0 * t7 * t12 * t10 - Scalar(4) * p.l1 * p.l2 * t2 * t6 * t14 * t11 + Scalar(6) * p.l1 * p.l2 * t2 * t6 * t11 + Scalar(4) * p.l1 * p.l2 * t2 * t14 * t11 * t10 - Scalar(6) * p.l1 * p.l2 * t2 * t11 * t10 - Scalar(4) * p.l1 * p.l2 * t3 * t5 * t14 * t9 + Scalar(6) * p.l1 * p.l2 * t3 * t5 * t9 + Scalar(4) * p.l1 * p.l2 * t5 * t14 * t12 * t9 - Scalar(6) * p.l1 * p.l2 * t5 * t12 * t9 + Scalar(3) * p.l1 * p.l3 * t0 * t3 * t6 * t7 + Scalar(3) * p.l1 * p.l3 * t0 * t3 * t7 * t10 - Scalar(3) * p.l1 * p.l3 * t0 * t6 * t7 * t12 - Scalar(3) * p.l1 * p.l3 * t0 * t7 * t12 * t10 - Scalar(2) * p.l1 * p.l3 * t2 * t6 * t14 * t11 - Scalar(2) * p.l1 * p.l3 * t2 * t14 * t11 * t10 + Scalar(6) * p.l1 * p.d3 * t0 * t3 * t6 * t7 + Scalar(6) * p.l1 * p.d3 * t0 * t3 * t7 * t10 - Scalar(6) * p.l1 * p.d3 * t0 * t6 * t7 * t12 - Scalar(6) * p.l1 * p.d3 * t0 * t7 * t12 * t10 - Scalar(4) * p.l1 * p.d3 * t2 * t6 * t14 * t11 - Scalar(4) * p.l1 * p.d3 * t2 * t14 * t11 * t10 + Scalar(16) * p.l2 * p.d1 * t0 * t2 * t5 * t7 * t11 * t9 - Scalar(4) * p.l2 * p.d1 * t0 * t3 * t6 * t7 + Scalar(4) * p.l2 * p.d1 * t0 * t3 * t7 * t10 + Scalar(4) * p.l2 * p.d1 * t0 * t6 * t7 * t12 - Scalar(4) * p.l2 * p.d1 * t0 * t7 * t12 * t10 - Scalar(8) * p.l2 * p.d1 * t2 * t6 * t14 * t11 + Scalar(8) * p.l2 * p.d1 * t2 * t14 * t11 * t10 - Scalar(8) * p.l2 * p.d1 * t3 * t5 * t14 * t9 + Scalar(8) * p.l2 * p.d1 * t5 * t14 * t12 * t9 + Scalar(8) * p.l3 * p.d1 * t2 * t6 * t14 * t11 + Scalar(8) * p.l3 * p.d1 * t2 * t14 * t11 * t10 + Scalar(16) * p.d1 * p.d3 * t2 * t6 * t14 * t11 + Scalar(16) * p.d1 * p.d3 * t2 * t14 * t11 * t10;
+  const Scalar t35 = t0 * t3 - t0 * t12 - Scalar(2) * t2 * t7 * t11;
+  const Scalar t36 = Scalar(3) * p.l1 * t0 * t3 - Scalar(3) * p.l1 * t0 * t12 - Scalar(2) * p.l1 * t2 * t7 * t11 - Scalar(2) * p.l2 * t0 * t3 - Scalar(2) * p.l2 * t0 * t12 + Scalar(8) * p.d1 * t2 * t7 * t11;
+  const Scalar t37 = Scalar(2) * p.l2 * t2 * t6 * t11 - Scalar(2) * p.l2 * t2 * t11 * t10 + Scalar(2) * p.l2 * t3 * t5 * t9 - Scalar(2) * p.l2 * t5 * t12 * t9 + t18 + t19 - p.l3 * t0 * t6 * t7 * t12 - p.l3 * t0 * t7 * t12 * t10 - Scalar(2) * p.l3 * t2 * t6 * t14 * t11 - Scalar(2) * p.l3 * t2 * t14 * t11 * t10 + Scalar(2) * p.d3 * t0 * t3 * t6 * t7 + Scalar(2) * p.d3 * t0 * t3 * t7 * t10 - Scalar(2) * p.d3 * t0 * t6 * t7 * t12 - Scalar(2) * p.d3 * t0 * t7 * t12 * t10 - Scalar(4) * p.d3 * t2 * t6 * t14 * t11 - Scalar(4) * p.d3 * t2 * t14 * t11 * t10;
+  out(0) = Scalar(0.5) * t14 * t21 * t22 * t28 * t29 + Scalar(0.5) * t14 * t30 * (Scalar(2) * p.l1 * t2 * t11 + Scalar(4) * p.d1 * t2 * t11) * t29 - (Scalar(0.5) * t7 * t31 * t32 * t21 * t33 - Scalar(0.5) * t7 * t31 * t30 * (Scalar(4) * p.l2 * t0 * t2 * t5 * t11 * t9 - p.l2 * t0 * t3 * t6 + p.l2 * t0 * t3 * t10 + p.l2 * t0 * t6 * t12 - p.l2 * t0 * t12 * t10 - Scalar(2) * p.l2 * t2 * t6 * t7 * t11 + Scalar(2) * p.l2 * t2 * t7 * t11 * t10 - Scalar(2) * p.l2 * t3 * t5 * t7 * t9 + Scalar(2) * p.l2 * t5 * t7 * t12 * t9)) - (Scalar(0.25) * t7 * t34 * t21 * t29 * t35 - Scalar(0.25) * t7 * t36 * t21 * t37 * t29);
+  out(1) = Scalar(0.25) * t7 * (Scalar(6) * p.l1 * t0 * t2 * t11 + p.l1 * t3 * t7 - p.l1 * t7 * t12 - Scalar(4) * p.d1 * t3 * t7 + Scalar(4) * p.d1 * t7 * t12) * t30 * t29 + Scalar(0.25) * t7 * t36 * t21 * t28 * t29 + Scalar(0.5) * t14 * t31 * t21 * t33 * t29 * t35 - Scalar(0.5) * t14 * t21 * t22 * t37 * t29 - (Scalar(0.25) * t34 * t32 * t21 + Scalar(0.25) * (Scalar(4) * p.l1 * p.l2 * t0 * t2 * t6 * t7 * t11 - Scalar(4) * p.l1 * p.l2 * t0 * t2 * t7 * t11 * t10 + Scalar(4) * p.l1 * p.l2 * t0 * t3 * t5 * t7 * t9 - Scalar(4) * p.l1 * p.l2 * t0 * t5 * t7 * t12 * t9 + Scalar(8) * p.l1 * p.l2 * t2 * t5 * t14 * t11 * t9 - Scalar(12) * p.l1 * p.l2 * t2 * t5 * t11 * t9 + Scalar(3) * p.l1 * p.l2 * t3 * t6 - Scalar(2) * p.l1 * p.l2 * t3 * t6 * t14 + Scalar(2) * p.l1 * p.l2 * t3 * t14 * t10 - Scalar(3) * p.l1 * p.l2 * t3 * t10 + Scalar(2) * p.l1 * p.l2 * t6 * t14 * t12 - Scalar(3) * p.l1 * p.l2 * t6 * t12 - Scalar(2) * p.l1 * p.l2 * t14 * t12 * t10 + Scalar(3) * p.l1 * p.l2 * t12 * t10 + Scalar(8) * p.l2 * p.d1 * t0 * t2 * t6 * t7 * t11 - Scalar(8) * p.l2 * p.d1 * t0 * t2 * t7 * t11 * t10 + Scalar(8) * p.l2 * p.d1 * t0 * t3 * t5 * t7 * t9 - Scalar(8) * p.l2 * p.d1 * t0 * t5 * t7 * t12 * t9 + Scalar(16) * p.l2 * p.d1 * t2 * t5 * t14 * t11 * t9 - Scalar(4) * p.l2 * p.d1 * t3 * t6 * t14 + Scalar(4) * p.l2 * p.d1 * t3 * t14 * t10 + Scalar(4) * p.l2 * p.d1 * t6 * t14 * t12 - Scalar(4) * p.l2 * p.d1 * t14 * t12 * t10) * t30);
+  out(2) = t7 * t21 * t28 * t29 * t35 + t7 * t30 * t29 * (Scalar(2) * t0 * t2 * t11 + t3 * t7 - t7 * t12) - (t32 * t21 * t37 - t30 * (t23 + t24 + t25 + t26 + t27));
+  if (determinant != nullptr) *determinant = t20;
+  return runtime::Status::kOk;
+}
+
+// height-function-exterior-derivative
+template <typename Scalar>
+runtime::Status Kernels<Scalar>::HeightFunctionExteriorDerivative(const Shape& r, const Params<Scalar>& p, Eigen::Ref<HeightFunctionExteriorDerivativeType> out,
+    Scalar* determinant, Scalar tolerance) noexcept {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  const Scalar t0 = sin(p.beta);
+  const Scalar t1 = Scalar(0.5) * r(0);
+  const Scalar t2 = sin(t1);
+  const Scalar t3 = t2 * t2;
+  const Scalar t4 = Scalar(0.5) * r(1);
+  const Scalar t5 = sin(t4);
+  const Scalar t6 = t5 * t5;
+  const Scalar t7 = cos(p.beta);
+  const Scalar t8 = p.l1 * t0 * t3 * t6 * t7;
+  const Scalar t9 = cos(t4);
+  const Scalar t10 = t9 * t9;
+  const Scalar t11 = cos(t1);
+  const Scalar t12 = t11 * t11;
+  const Scalar t13 = p.l1 * t0 * t6 * t7 * t12;
+  const Scalar t14 = t7 * t7;
+  const Scalar t15 = p.l3 * t0 * t6 * t7 * t12;
+  const Scalar t16 = p.l3 * t0 * t7 * t12 * t10;
+  const Scalar t17 = t8 - p.l1 * t0 * t3 * t7 * t10 + t13 - p.l1 * t0 * t7 * t12 * t10 + Scalar(2) * p.l1 * t3 * t5 * t14 * t9 + Scalar(2) * p.l1 * t5 * t14 * t12 * t9 - Scalar(2) * p.l2 * t2 * t6 * t11 + Scalar(2) * p.l2 * t2 * t11 * t10 - Scalar(2) * p.l2 * t3 * t5 * t9 + Scalar(2) * p.l2 * t5 * t12 * t9 - p.l3 * t0 * t3 * t6 * t7 - p.l3 * t0 * t3 * t7 * t10 + t15 + t16 + Scalar(2) * p.l3 * t2 * t6 * t14 * t11 + Scalar(2) * p.l3 * t2 * t14 * t11 * t10 + Scalar(2) * p.d1 * t0 * t3 * t6 * t7 - Scalar(2) * p.d1 * t0 * t3 * t7 * t10 + Scalar(2) * p.d1 * t0 * t6 * t7 * t12 - Scalar(2) * p.d1 * t0 * t7 * t12 * t10 + Scalar(4) * p.d1 * t3 * t5 * t14 * t9 + Scalar(4) * p.d1 * t5 * t14 * t12 * t9 - Scalar(2) * p.d3 * t0 * t3 * t6 * t7 - Scalar(2) * p.d3 * t0 * t3 * t7 * t10 + Scalar(2) * p.d3 * t0 * t6 * t7 * t12 + Scalar(2) * p.d3 * t0 * t7 * t12 * t10 + Scalar(4) * p.d3 * t2 * t6 * t14 * t11 + Scalar(4) * p.d3 * t2 * t14 * t11 * t10;
+  const Scalar t18 = p.l3 * t0 * t3 * t6 * t7;
+  const Scalar t19 = p.l3 * t0 * t3 * t7 * t10;
+  const Scalar t20 = Scalar(-0.5) * t17;
+  if (!(abs(t17) > tolerance * (abs(t8) + abs(p.l1 * t0 * t3 * t7 * t10) + abs(t13) + abs(p.l1 * t0 * t7 * t12 * t10) + Scalar(2) * abs(p.l1 * t3 * t5 * t14 * t9) + Scalar(2) * abs(p.l1 * t5 * t14 * t12 * t9) + Scalar(2) * abs(p.l2 * t2 * t6 * t11) + Scalar(2) * abs(p.l2 * t2 * t11 * t10) + Scalar(2) * abs(p.l2 * t3 * t5 * t9) + Scalar(2) * abs(p.l2 * t5 * t12 * t9) + abs(t18) + abs(t19) + abs(t15) + abs(t16) + Scalar(2) * abs(p.l3 * t2 * t6 * t14 * t11) + Scalar(2) * abs(p.l3 * t2 * t14 * t11 * t10) + Scalar(2) * abs(p.d1 * t0 * t3 * t6 * t7) + Scalar(2) * abs(p.d1 * t0 * t3 * t7 * t10) + Scalar(2) * abs(p.d1 * t0 * t6 * t7 * t12) + Scalar(2) * abs(p.d1 * t0 * t7 * t12 * t10) + Scalar(4) * abs(p.d1 * t3 * t5 * t14 * t9) + Scalar(4) * abs(p.d1 * t5 * t14 * t12 * t9) + Scalar(2) * abs(p.d3 * t0 * t3 * t6 * t7) + Scalar(2) * abs(p.d3 * t0 * t3 * t7 * t10) + Scalar(2) * abs(p.d3 * t0 * t6 * t7 * t12) + Scalar(2) * abs(p.d3 * t0 * t7 * t12 * t10) + Scalar(4) * abs(p.d3 * t2 * t6 * t14 * t11) + Scalar(4) * abs(p.d3 * t2 * t14 * t11 * t10)))) {
+    if (determinant != nullptr) *determinant = t20;
+    out.setZero();
+    return runtime::Status::kSingular;
+  }
+  const Scalar t21 = Scalar(1) / (t17 * t17);
+  const Scalar t22 = Scalar(4) * p.l2 * t2 * t5 * t11 * t9;
+  const Scalar t23 = -p.l2 * t3 * t6;
+  const Scalar t24 = p.l2 * t3 * t10;
+  const Scalar t25 = p.l2 * t6 * t12;
+  const Scalar t26 = -p.l2 * t12 * t10;
+  const Scalar t27 = t22 + t23 + t24 + t25 + t26 + Scalar(2) * p.l3 * t0 * t2 * t6 * t7 * t11 + Scalar(2) * p.l3 * t0 * t2 * t7 * t11 * t10 + p.l3 * t3 * t6 * t14 + p.l3 * t3 * t14 * t10 - p.l3 * t6 * t14 * t12 - p.l3 * t14 * t12 * t10 + Scalar(4) * p.d3 * t0 * t2 * t6 * t7 * t11 + Scalar(4) * p.d3 * t0 * t2 * t7 * t11 * t10 + Scalar(2) * p.d3 * t3 * t6 * t14 + Scalar(2) * p.d3 * t3 * t14 * t10 - Scalar(2) * p.d3 * t6 * t14 * t12 - Scalar(2) * p.d3 * t14 * t12 * t10;
+  const Scalar t28 = p.l3 + Scalar(2) * p.d3;
+  const Scalar t29 = Scalar(1) / t17;
+  const Scalar t30 = p.l1 + Scalar(2) * p.d1;
+  const Scalar t31 = Scalar(2) * p.l1 * t0 * t3 * t5 * t7 * t9 + Scalar(2) * p.l1 * t0 * t5 * t7 * t12 * t9 - p.l1 * t3 * t6 * t14 + p.l1 * t3 * t14 * t10 - p.l1 * t6 * t14 * t12 + p.l1 * t14 * t12 * t10 - Scalar(4) * p.l2 * t2 * t5 * t11 * t9 + p.l2 * t3 * t6 - p.l2 * t3 * t10 - p.l2 * t6 * t12 + p.l2 * t12 * t10 + Scalar(4) * p.d1 * t0 * t3 * t5 * t7 * t9 + Scalar(4) * p.d1 * t0 * t5 * t7 * t12 * t9 - Scalar(2) * p.d1 * t3 * t6 * t14 + Scalar(2) * p.d1 * t3 * t14 * t10 - Scalar(2) * p.d1 * t6 * t14 * t12 + Scalar(2) * p.d1 * t14 * t12 * t10;
+  out(0) = Scalar(0.5) * t14 * t21 * (p.l1 * t3 - p.l1 * t12 - p.l2 * t3 - p.l2 * t12 + Scalar(2) * p.d1 * t3 - Scalar(2) * p.d1 * t12) * t27 * t28 + Scalar(0.5) * t14 * t29 * (Scalar(2) * p.l1 * t2 * t11 + Scalar(4) * p.d1 * t2 * t11) * t28 - (Scalar(0.5) * t7 * t30 * t31 * t21 * (Scalar(2) * p.l2 * t0 * t2 * t6 * t11 - Scalar(2) * p.l2 * t0 * t2 * t11 * t10 + Scalar(2) * p.l2 * t0 * t3 * t5 * t9 - Scalar(2) * p.l2 * t0 * t5 * t12 * t9 + Scalar(4) * p.l2 * t2 * t5 * t7 * t11 * t9 - p.l2 * t3 * t6 * t7 + p.l2 * t3 * t7 * t10 + p.l2 * t6 * t7 * t12 - p.l2 * t7 * t12 * t10 + p.l3 * t3 * t6 * t7 + p.l3 * t3 * t7 * t10 - p.l3 * t6 * t7 * t12 - p.l3 * t7 * t12 * t10 + Scalar(2) * p.d3 * t3 * t6 * t7 + Scalar(2) * p.d3 * t3 * t7 * t10 - Scalar(2) * p.d3 * t6 * t7 * t12 - Scalar(2) * p.d3 * t7 * t12 * t10) - Scalar(0.5) * t7 * t30 * t29 * (Scalar(4) * p.l2 * t0 * t2 * t5 * t11 * t9 - p.l2 * t0 * t3 * t6 + p.l2 * t0 * t3 * t10 + p.l2 * t0 * t6 * t12 - p.l2 * t0 * t12 * t10 - Scalar(2) * p.l2 * t2 * t6 * t7 * t11 + Scalar(2) * p.l2 * t2 * t7 * t11 * t10 - Scalar(2) * p.l2 * t3 * t5 * t7 * t9 + Scalar(2) * p.l2 * t5 * t7 * t12 * t9));
+  out(1) = Scalar(0.25) * t7 * (Scalar(6) * p.l1 * t0 * t2 * t11 + p.l1 * t3 * t7 - p.l1 * t7 * t12 - Scalar(4) * p.d1 * t3 * t7 + Scalar(4) * p.d1 * t7 * t12) * t29 * t28 + Scalar(0.25) * t7 * (Scalar(3) * p.l1 * t0 * t3 - Scalar(3) * p.l1 * t0 * t12 - Scalar(2) * p.l1 * t2 * t7 * t11 - Scalar(2) * p.l2 * t0 * t3 - Scalar(2) * p.l2 * t0 * t12 + Scalar(8) * p.d1 * t2 * t7 * t11) * t21 * t27 * t28 - (Scalar(0.25) * (Scalar(8) * p.l1 * p.l2 * t0 * t2 * t5 * t7 * t11 * t9 - Scalar(2) * p.l1 * p.l2 * t0 * t3 * t6 * t7 + Scalar(2) * p.l1 * p.l2 * t0 * t3 * t7 * t10 + Scalar(2) * p.l1 * p.l2 * t0 * t6 * t7 * t12 - Scalar(2) * p.l1 * p.l2 * t0 * t7 * t12 * t10 - Scalar(4) * p.l1 * p.l2 * t2 * t6 * t14 * t11 + Scalar(6) * p.l1 * p.l2 * t2 * t6 * t11 + Scalar(4) * p.l1 * p.l2 * t2 * t14 * t11 * t10 - Scalar(6) * p.l1 * p.l2 * t2 * t11 * t10 - Scalar(4) * p.l1 * p.l2 * t3 * t5 * t14 * t9 + Scalar(6) * p.l1 * p.l2 * t3 * t5 * t9 + Scalar(4) * p.l1 * p.l2 * t5 * t14 * t12 * t9 - Scalar(6) * p.l1 * p.l2 * t5 * t12 * t9 + Scalar(3) * p.l1 * p.l3 * t0 * t3 * t6 * t7 + Scalar(3) * p.l1 * p.l3 * t0 * t3 * t7 * t10 - Scalar(3) * p.l1 * p.l3 * t0 * t6 * t7 * t12 - Scalar(3) * p.l1 * p.l3 * t0 * t7 * t12 * t10 - Scalar(2) * p.l1 * p.l3 * t2 * t6 * t14 * t11 - Scalar(2) * p.l1 * p.l3 * t2 * t14 * t11 * t10 + Scalar(6) * p.l1 * p.d3 * t0 * t3 * t6 * t7 + Scalar(6) * p.l1 * p.d3 * t0 * t3 * t7 * t10 - Scalar(6) * p.l1 * p.d3 * t0 * t6 * t7 * t12 - Scalar(6) * p.l1 * p.d3 * t0 * t7 * t12 * t10 - Scalar(4) * p.l1 * p.d3 * t2 * t6 * t14 * t11 - Scalar(4) * p.l1 * p.d3 * t2 * t14 * t11 * t10 + Scalar(16) * p.l2 * p.d1 * t0 * t2 * t5 * t7 * t11 * t9 - Scalar(4) * p.l2 * p.d1 * t0 * t3 * t6 * t7 + Scalar(4) * p.l2 * p.d1 * t0 * t3 * t7 * t10 + Scalar(4) * p.l2 * p.d1 * t0 * t6 * t7 * t12 - Scalar(4) * p.l2 * p.d1 * t0 * t7 * t12 * t10 - Scalar(8) * p.l2 * p.d1 * t2 * t6 * t14 * t11 + Scalar(8) * p.l2 * p.d1 * t2 * t14 * t11 * t10 - Scalar(8) * p.l2 * p.d1 * t3 * t5 * t14 * t9 + Scalar(8) * p.l2 * p.d1 * t5 * t14 * t12 * t9 + Scalar(8) * p.l3 * p.d1 * t2 * t6 * t14 * t11 + Scalar(8) * p.l3 * p.d1 * t2 * t14 * t11 * t10 + Scalar(16) * p.d1 * p.d3 * t2 * t6 * t14 * t11 + Scalar(16) * p.d1 * p.d3 * t2 * t14 * t11 * t10) * t31 * t21 + Scalar(0.25) * (Scalar(4) * p.l1 * p.l2 * t0 * t2 * t6 * t7 * t11 - Scalar(4) * p.l1 * p.l2 * t0 * t2 * t7 * t11 * t10 + Scalar(4) * p.l1 * p.l2 * t0 * t3 * t5 * t7 * t9 - Scalar(4) * p.l1 * p.l2 * t0 * t5 * t7 * t12 * t9 + Scalar(8) * p.l1 * p.l2 * t2 * t5 * t14 * t11 * t9 - Scalar(12) * p.l1 * p.l2 * t2 * t5 * t11 * t9 + Scalar(3) * p.l1 * p.l2 * t3 * t6 - Scalar(2) * p.l1 * p.l2 * t3 * t6 * t14 + Scalar(2) * p.l1 * p.l2 * t3 * t14 * t10 - Scalar(3) * p.l1 * p.l2 * t3 * t10 + Scalar(2) * p.l1 * p.l2 * t6 * t14 * t12 - Scalar(3) * p.l1 * p.l2 * t6 * t12 - Scalar(2) * p.l1 * p.l2 * t14 * t12 * t10 + Scalar(3) * p.l1 * p.l2 * t12 * t10 + Scalar(8) * p.l2 * p.d1 * t0 * t2 * t6 * t7 * t11 - Scalar(8) * p.l2 * p.d1 * t0 * t2 * t7 * t11 * t10 + Scalar(8) * p.l2 * p.d1 * t0 * t3 * t5 * t7 * t9 - Scalar(8) * p.l2 * p.d1 * t0 * t5 * t7 * t12 * t9 + Scalar(16) * p.l2 * p.d1 * t2 * t5 * t14 * t11 * t9 - Scalar(4) * p.l2 * p.d1 * t3 * t6 * t14 + Scalar(4) * p.l2 * p.d1 * t3 * t14 * t10 + Scalar(4) * p.l2 * p.d1 * t6 * t14 * t12 - Scalar(4) * p.l2 * p.d1 * t14 * t12 * t10) * t29);
+  out(2) = t7 * t21 * t27 * t28 * (t0 * t3 - t0 * t12 - Scalar(2) * t2 * t7 * t11) + t7 * t29 * t28 * (Scalar(2) * t0 * t2 * t11 + t3 * t7 - t7 * t12) - (t31 * t21 * (Scalar(2) * p.l2 * t2 * t6 * t11 - Scalar(2) * p.l2 * t2 * t11 * t10 + Scalar(2) * p.l2 * t3 * t5 * t9 - Scalar(2) * p.l2 * t5 * t12 * t9 + t18 + t19 - p.l3 * t0 * t6 * t7 * t12 - p.l3 * t0 * t7 * t12 * t10 - Scalar(2) * p.l3 * t2 * t6 * t14 * t11 - Scalar(2) * p.l3 * t2 * t14 * t11 * t10 + Scalar(2) * p.d3 * t0 * t3 * t6 * t7 + Scalar(2) * p.d3 * t0 * t3 * t7 * t10 - Scalar(2) * p.d3 * t0 * t6 * t7 * t12 - Scalar(2) * p.d3 * t0 * t7 * t12 * t10 - Scalar(4) * p.d3 * t2 * t6 * t14 * t11 - Scalar(4) * p.d3 * t2 * t14 * t11 * t10) - t29 * (t22 + t23 + t24 + t25 + t26));
+  if (determinant != nullptr) *determinant = t20;
+  return runtime::Status::kOk;
+}
+
+// height-function-bracket-term
+template <typename Scalar>
+runtime::Status Kernels<Scalar>::HeightFunctionBracketTerm(const Shape& r, const Params<Scalar>& p, Eigen::Ref<HeightFunctionBracketTermType> out,
+    Scalar* determinant, Scalar tolerance) noexcept {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  const Scalar t0 = sin(p.beta);
+  const Scalar t1 = Scalar(0.5) * r(0);
+  const Scalar t2 = sin(t1);
+  const Scalar t3 = t2 * t2;
+  const Scalar t4 = Scalar(0.5) * r(1);
+  const Scalar t5 = sin(t4);
+  const Scalar t6 = t5 * t5;
+  const Scalar t7 = cos(p.beta);
+  const Scalar t8 = p.l1 * t0 * t3 * t6 * t7;
+  const Scalar t9 = cos(t4);
+  const Scalar t10 = t9 * t9;
+  const Scalar t11 = cos(t1);
+  const Scalar t12 = t11 * t11;
+  const Scalar t13 = p.l1 * t0 * t6 * t7 * t12;
+  const Scalar t14 = t7 * t7;
+  const Scalar t15 = p.l3 * t0 * t6 * t7 * t12;
+  const Scalar t16 = p.l3 * t0 * t7 * t12 * t10;
+  const Scalar t17 = t8 - p.l1 * t0 * t3 * t7 * t10 + t13 - p.l1 * t0 * t7 * t12 * t10 + Scalar(2) * p.l1 * t3 * t5 * t14 * t9 + Scalar(2) * p.l1 * t5 * t14 * t12 * t9 - Scalar(2) * p.l2 * t2 * t6 * t11 + Scalar(2) * p.l2 * t2 * t11 * t10 - Scalar(2) * p.l2 * t3 * t5 * t9 + Scalar(2) * p.l2 * t5 * t12 * t9 - p.l3 * t0 * t3 * t6 * t7 - p.l3 * t0 * t3 * t7 * t10 + t15 + t16 + Scalar(2) * p.l3 * t2 * t6 * t14 * t11 + Scalar(2) * p.l3 * t2 * t14 * t11 * t10 + Scalar(2) * p.d1 * t0 * t3 * t6 * t7 - Scalar(2) * p.d1 * t0 * t3 * t7 * t10 + Scalar(2) * p.d1 * t0 * t6 * t7 * t12 - Scalar(2) * p.d1 * t0 * t7 * t12 * t10 + Scalar(4) * p.d1 * t3 * t5 * t14 * t9 + Scalar(4) * p.d1 * t5 * t14 * t12 * t9 - Scalar(2) * p.d3 * t0 * t3 * t6 * t7 - Scalar(2) * p.d3 * t0 * t3 * t7 * t10 + Scalar(2) * p.d3 * t0 * t6 * t7 * t12 + Scalar(2) * p.d3 * t0 * t7 * t12 * t10 + Scalar(4) * p.d3 * t2 * t6 * t14 * t11 + Scalar(4) * p.d3 * t2 * t14 * t11 * t10;
+  const Scalar t18 = p.l3 * t0 * t3 * t6 * t7;
+  const Scalar t19 = p.l3 * t0 * t3 * t7 * t10;
+  const Scalar t20 = Scalar(-0.5) * t17;
+  if (!(abs(t17) > tolerance * (abs(t8) + abs(p.l1 * t0 * t3 * t7 * t10) + abs(t13) + abs(p.l1 * t0 * t7 * t12 * t10) + Scalar(2) * abs(p.l1 * t3 * t5 * t14 * t9) + Scalar(2) * abs(p.l1 * t5 * t14 * t12 * t9) + Scalar(2) * abs(p.l2 * t2 * t6 * t11) + Scalar(2) * abs(p.l2 * t2 * t11 * t10) + Scalar(2) * abs(p.l2 * t3 * t5 * t9) + Scalar(2) * abs(p.l2 * t5 * t12 * t9) + abs(t18) + abs(t19) + abs(t15) + abs(t16) + Scalar(2) * abs(p.l3 * t2 * t6 * t14 * t11) + Scalar(2) * abs(p.l3 * t2 * t14 * t11 * t10) + Scalar(2) * abs(p.d1 * t0 * t3 * t6 * t7) + Scalar(2) * abs(p.d1 * t0 * t3 * t7 * t10) + Scalar(2) * abs(p.d1 * t0 * t6 * t7 * t12) + Scalar(2) * abs(p.d1 * t0 * t7 * t12 * t10) + Scalar(4) * abs(p.d1 * t3 * t5 * t14 * t9) + Scalar(4) * abs(p.d1 * t5 * t14 * t12 * t9) + Scalar(2) * abs(p.d3 * t0 * t3 * t6 * t7) + Scalar(2) * abs(p.d3 * t0 * t3 * t7 * t10) + Scalar(2) * abs(p.d3 * t0 * t6 * t7 * t12) + Scalar(2) * abs(p.d3 * t0 * t7 * t12 * t10) + Scalar(4) * abs(p.d3 * t2 * t6 * t14 * t11) + Scalar(4) * abs(p.d3 * t2 * t14 * t11 * t10)))) {
+    if (determinant != nullptr) *determinant = t20;
+    out.setZero();
+    return runtime::Status::kSingular;
+  }
+  const Scalar t21 = Scalar(1) / (t17 * t17);
+  const Scalar t22 = p.l3 + Scalar(2) * p.d3;
+  const Scalar t23 = t0 * t3 - t0 * t12 - Scalar(2) * t2 * t7 * t11;
+  const Scalar t24 = Scalar(2) * p.l2 * t2 * t6 * t11 - Scalar(2) * p.l2 * t2 * t11 * t10 + Scalar(2) * p.l2 * t3 * t5 * t9 - Scalar(2) * p.l2 * t5 * t12 * t9 + t18 + t19 - p.l3 * t0 * t6 * t7 * t12 - p.l3 * t0 * t7 * t12 * t10 - Scalar(2) * p.l3 * t2 * t6 * t14 * t11 - Scalar(2) * p.l3 * t2 * t14 * t11 * t10 + Scalar(2) * p.d3 * t0 * t3 * t6 * t7 + Scalar(2) * p.d3 * t0 * t3 * t7 * t10 - Scalar(2) * p.d3 * t0 * t6 * t7 * t12 - Scalar(2) * p.d3 * t0 * t7 * t12 * t10 - Scalar(4) * p.d3 * t2 * t6 * t14 * t11 - Scalar(4) * p.d3 * t2 * t14 * t11 * t10;
+  out(0) = -Scalar(0.25) * t7 * (Scalar(8) * p.l1 * p.l2 * t0 * t2 * t5 * t7 * t11 * t9 - Scalar(2) * p.l1 * p.l2 * t0 * t3 * t6 * t7 + Scalar(2) * p.l1 * p.l2 * t0 * t3 * t7 * t10 + Scalar(2) * p.l1 * p.l2 * t0 * t6 * t7 * t12 - Scalar(2) * p.l1 * p.l2 * t0 * t7 * t12 * t10 - Scalar(4) * p.l1 * p.l2 * t2 * t6 * t14 * t11 + Scalar(6) * p.l1 * p.l2 * t2 * t6 * t11 + Scalar(4) * p.l1 * p.l2 * t2 * t14 * t11 * t10 - Scalar(6) * p.l1 * p.l2 * t2 * t11 * t10 - Scalar(4) * p.l1 * p.l2 * t3 * t5 * t14 * t9 + Scalar(6) * p.l1 * p.l2 * t3 * t5 * t9 + Scalar(4) * p.l1 * p.l2 * t5 * t14 * t12 * t9 - Scalar(6) * p.l1 * p.l2 * t5 * t12 * t9 + Scalar(3) * p.l1 * p.l3 * t0 * t3 * t6 * t7 + Scalar(3) * p.l1 * p.l3 * t0 * t3 * t7 * t10 - Scalar(3) * p.l1 * p.l3 * t0 * t6 * t7 * t12 - Scalar(3) * p.l1 * p.l3 * t0 * t7 * t12 * t10 - Scalar(2) * p.l1 * p.l3 * t2 * t6 * t14 * t11 - Scalar(2) * p.l1 * p.l3 * t2 * t14 * t11 * t10 + Scalar(6) * p.l1 * p.d3 * t0 * t3 * t6 * t7 + Scalar(6) * p.l1 * p.d3 * t0 * t3 * t7 * t10 - Scalar(6) * p.l1 * p.d3 * t0 * t6 * t7 * t12 - Scalar(6) * p.l1 * p.d3 * t0 * t7 * t12 * t10 - Scalar(4) * p.l1 * p.d3 * t2 * t6 * t14 * t11 - Scalar(4) * p.l1 * p.d3 * t2 * t14 * t11 * t10 + Scalar(16) * p.l2 * p.d1 * t0 * t2 * t5 * t7 * t11 * t9 - Scalar(4) * p.l2 * p.d1 * t0 * t3 * t6 * t7 + Scalar(4) * p.l2 * p.d1 * t0 * t3 * t7 * t10 + Scalar(4) * p.l2 * p.d1 * t0 * t6 * t7 * t12 - Scalar(4) * p.l2 * p.d1 * t0 * t7 * t12 * t10 - Scalar(8) * p.l2 * p.d1 * t2 * t6 * t14 * t11 + Scalar(8) * p.l2 * p.d1 * t2 * t14 * t11 * t10 - Scalar(8) * p.l2 * p.d1 * t3 * t5 * t14 * t9 + Scalar(8) * p.l2 * p.d1 * t5 * t14 * t12 * t9 + Scalar(8) * p.l3 * p.d1 * t2 * t6 * t14 * t11 + Scalar(8) * p.l3 * p.d1 * t2 * t14 * t11 * t10 + Scalar(16) * p.d1 * p.d3 * t2 * t6 * t14 * t11 + Scalar(16) * p.d1 * p.d3 * t2 * t14 * t11 * t10) * t21 * t22 * t23 + Scalar(0.25) * t7 * (Scalar(3) * p.l1 * t0 * t3 - Scalar(3) * p.l1 * t0 * t12 - Scalar(2) * p.l1 * t2 * t7 * t11 - Scalar(2) * p.l2 * t0 * t3 - Scalar(2) * p.l2 * t0 * t12 + Scalar(8) * p.d1 * t2 * t7 * t11) * t21 * t24 * t22;
+  out(1) = Scalar(0.5) * t14 * (p.l1 + Scalar(2) * p.d1) * t21 * (Scalar(2) * p.l2 * t0 * t2 * t6 * t11 - Scalar(2) * p.l2 * t0 * t2 * t11 * t10 + Scalar(2) * p.l2 * t0 * t3 * t5 * t9 - Scalar(2) * p.l2 * t0 * t5 * t12 * t9 + Scalar(4) * p.l2 * t2 * t5 * t7 * t11 * t9 - p.l2 * t3 * t6 * t7 + p.l2 * t3 * t7 * t10 + p.l2 * t6 * t7 * t12 - p.l2 * t7 * t12 * t10 + p.l3 * t3 * t6 * t7 + p.l3 * t3 * t7 * t10 - p.l3 * t6 * t7 * t12 - p.l3 * t7 * t12 * t10 + Scalar(2) * p.d3 * t3 * t6 * t7 + Scalar(2) * p.d3 * t3 * t7 * t10 - Scalar(2) * p.d3 * t6 * t7 * t12 - Scalar(2) * p.d3 * t7 * t12 * t10) * t22 * t23 - Scalar(0.5) * t14 * t21 * (p.l1 * t3 - p.l1 * t12 - p.l2 * t3 - p.l2 * t12 + Scalar(2) * p.d1 * t3 - Scalar(2) * p.d1 * t12) * t24 * t22;
+  out(2) = Scalar(0);
+  if (determinant != nullptr) *determinant = t20;
+  return runtime::Status::kOk;
+}
+
+// larc-determinant
+template <typename Scalar>
+runtime::Status Kernels<Scalar>::LarcDeterminant(const Shape& r, const Params<Scalar>& p, Scalar& out,
+    Scalar* determinant, Scalar tolerance) noexcept {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  const Scalar t0 = sin(p.beta);
+  const Scalar t1 = Scalar(0.5) * r(0);
+  const Scalar t2 = sin(t1);
+  const Scalar t3 = t2 * t2;
+  const Scalar t4 = Scalar(0.5) * r(1);
+  const Scalar t5 = sin(t4);
+  const Scalar t6 = t5 * t5;
+  const Scalar t7 = cos(p.beta);
+  const Scalar t8 = p.l1 * t0 * t3 * t6 * t7;
+  const Scalar t9 = cos(t4);
+  const Scalar t10 = t9 * t9;
+  const Scalar t11 = -p.l1 * t0 * t3 * t7 * t10;
+  const Scalar t12 = cos(t1);
+  const Scalar t13 = t12 * t12;
+  const Scalar t14 = p.l1 * t0 * t6 * t7 * t13;
+  const Scalar t15 = -p.l1 * t0 * t7 * t13 * t10;
+  const Scalar t16 = t7 * t7;
+  const Scalar t17 = Scalar(2) * p.l1 * t3 * t5 * t16 * t9;
+  const Scalar t18 = Scalar(2) * p.l1 * t5 * t16 * t13 * t9;
+  const Scalar t19 = Scalar(-2) * p.l2 * t2 * t6 * t12;
+  const Scalar t20 = Scalar(2) * p.l2 * t2 * t12 * t10;
+  const Scalar t21 = Scalar(-2) * p.l2 * t3 * t5 * t9;
+  const Scalar t22 = Scalar(2) * p.l2 * t5 * t13 * t9;
+  const Scalar t23 = p.l3 * t0 * t6 * t7 * t13;
+  const Scalar t24 = p.l3 * t0 * t7 * t13 * t10;
+  const Scalar t25 = Scalar(2) * p.d1 * t0 * t3 * t6 * t7;
+  const Scalar t26 = Scalar(-2) * p.d1 * t0 * t3 * t7 * t10;
+  const Scalar t27 = Scalar(2) * p.d1 * t0 * t6 * t7 * t13;
+  const Scalar t28 = Scalar(-2) * p.d1 * t0 * t7 * t13 * t10;
+  const Scalar t29 = Scalar(4) * p.d1 * t3 * t5 * t16 * t9;
+  const Scalar t30 = Scalar(4) * p.d1 * t5 * t16 * t13 * t9;
+  const Scalar t31 = t8 + t11 + t14 + t15 + t17 + t18 + t19 + t20 + t21 + t22 - p.l3 * t0 * t3 * t6 * t7 - p.l3 * t0 * t3 * t7 * t10 + t23 + t24 + Scalar(2) * p.l3 * t2 * t6 * t16 * t12 + Scalar(2) * p.l3 * t2 * t16 * t12 * t10 + t25 + t26 + t27 + t28 + t29 + t30 - Scalar(2) * p.d3 * t0 * t3 * t6 * t7 - Scalar(2) * p.d3 * t0 * t3 * t7 * t10 + Scalar(2) * p.d3 * t0 * t6 * t7 * t13 + Scalar(2) * p.d3 * t0 * t7 * t13 * t10 + Scalar(4) * p.d3 * t2 * t6 * t16 * t12 + Scalar(4) * p.d3 * t2 * t16 * t12 * t10;
+  const Scalar t32 = p.l3 * t0 * t3 * t6 * t7;
+  const Scalar t33 = p.l3 * t0 * t3 * t7 * t10;
+  const Scalar t34 = Scalar(-0.5) * t31;
+  if (!(abs(t31) > tolerance * (abs(t8) + abs(p.l1 * t0 * t3 * t7 * t10) + abs(t14) + abs(p.l1 * t0 * t7 * t13 * t10) + Scalar(2) * abs(p.l1 * t3 * t5 * t16 * t9) + Scalar(2) * abs(p.l1 * t5 * t16 * t13 * t9) + Scalar(2) * abs(p.l2 * t2 * t6 * t12) + Scalar(2) * abs(p.l2 * t2 * t12 * t10) + Scalar(2) * abs(p.l2 * t3 * t5 * t9) + Scalar(2) * abs(p.l2 * t5 * t13 * t9) + abs(t32) + abs(t33) + abs(t23) + abs(t24) + Scalar(2) * abs(p.l3 * t2 * t6 * t16 * t12) + Scalar(2) * abs(p.l3 * t2 * t16 * t12 * t10) + Scalar(2) * abs(p.d1 * t0 * t3 * t6 * t7) + Scalar(2) * abs(p.d1 * t0 * t3 * t7 * t10) + Scalar(2) * abs(p.d1 * t0 * t6 * t7 * t13) + Scalar(2) * abs(p.d1 * t0 * t7 * t13 * t10) + Scalar(4) * abs(p.d1 * t3 * t5 * t16 * t9) + Scalar(4) * abs(p.d1 * t5 * t16 * t13 * t9) + Scalar(2) * abs(p.d3 * t0 * t3 * t6 * t7) + Scalar(2) * abs(p.d3 * t0 * t3 * t7 * t10) + Scalar(2) * abs(p.d3 * t0 * t6 * t7 * t13) + Scalar(2) * abs(p.d3 * t0 * t7 * t13 * t10) + Scalar(4) * abs(p.d3 * t2 * t6 * t16 * t12) + Scalar(4) * abs(p.d3 * t2 * t16 * t12 * t10)))) {
+    if (determinant != nullptr) *determinant = t34;
+    out = Scalar(0);
+    return runtime::Status::kSingular;
+  }
+  const Scalar t35 = Scalar(8) * p.l1 * p.l2 * t0 * t2 * t5 * t7 * t12 * t9;
+  const Scalar t36 = Scalar(-2) * p.l1 * p.l2 * t0 * t3 * t6 * t7;
+  const Scalar t37 = Scalar(2) * p.l1 * p.l2 * t0 * t3 * t7 * t10;
+  const Scalar t38 = Scalar(2) * p.l1 * p.l2 * t0 * t6 * t7 * t13;
+  const Scalar t39 = Scalar(-2) * p.l1 * p.l2 * t0 * t7 * t13 * t10;
+  const Scalar t40 = Scalar(-4) * p.l1 * p.l2 * t2 * t6 * t16 * t12;
+  const Scalar t41 = Scalar(6) * p.l1 * p.l2 * t2 * t6 * t12;
+  const Scalar t42 = Scalar(4) * p.l1 * p.l2 * t2 * t16 * t12 * t10;
+  const Scalar t43 = Scalar(-6) * p.l1 * p.l2 * t2 * t12 * t10;
+  const Scalar t44 = Scalar(-4) * p.l1 * p.l2 * t3 * t5 * t16 * t9;
+  const Scalar t45 = Scalar(6) * p.l1 * p.l2 * t3 * t5 * t9;
+  const Scalar t46 = Scalar(4) * p.l1 * p.l2 * t5 * t16 * t13 * t9;
+  const Scalar t47 = Scalar(-6) * p.l1 * p.l2 * t5 * t13 * t9;
+  const Scalar t48 = Scalar(16) * p.l2 * p.d1 * t0 * t2 * t5 * t7 * t12 * t9;
+  const Scalar t49 = Scalar(-4) * p.l2 * p.d1 * t0 * t3 * t6 * t7;
+  const Scalar t50 = Scalar(4) * p.l2 * p.d1 * t0 * t3 * t7 * t10;
+  const Scalar t51 = Scalar(4) * p.l2 * p.d1 * t0 * t6 * t7 * t13;
+  const Scalar t52 = Scalar(-4) * p.l2 * p.d1 * t0 * t7 * t13 * t10;
+  const Scalar t53 = Scalar(-8) * p.l2 * p.d1 * t2 * t6 * t16 * t12;
+  const Scalar t54 = Scalar(8) * p.l2 * p.d1 * t2 * t16 * t12 * t10;
+  const Scalar t55 = Scalar(-8) * p.l2 * p.d1 * t3 * t5 * t16 * t9;
+  const Scalar t56 = Scalar(8) * p.l2 * p.d1 * t5 * t16 * t13 * t9;
+  const Scalar t57 = t35 + t36 + t37 + t38 + t39 + t40 + t41 + t42 + t43 + t44 + t45 + t46 + t47 + Scalar(3) * p.l1 * p.l3 * t0 * t3 * t6 * t7 + Scalar(3) * p.l1 * p.l3 * t0 * t3 * t7 * t10 - Scalar(3) * p.l1 * p.l3 * t0 * t6 * t7 * t13 - Scalar(3) * p.l1 * p.l3 * t0 * t7 * t13 * t10 - Scalar(2) * p.l1 * p.l3 * t2 * t6 * t16 * t12 - Scalar(2) * p.l1 * p.l3 * t2 * t16 * t12 * t10 + Scalar(6) * p.l1 * p.d3 * t0 * t3 * t6 * t7 + Scalar(6) * p.l1 * p.d3 * t0 * t3 * t7 * t10 - Scalar(6) * p.l1 * p.d3 * t0 * t6 * t7 * t13 - Scalar(6) * p.l1 * p.d3 * t0 * t7 * t13 * t10 - Scalar(4) * p.l1 * p.d3 * t2 * t6 * t16 * t12 - Scalar(4) * p.l1 * p.d3 * t2 * t16 * t12 * t10 + t48 + t49 + t50 + t51 + t52 + t53 + t54 + t55 + t56 + Scalar(8) * p.l3 * p.d1 * t2 * t6 * t16 * t12 + Scalar(8) * p.l3 * p.d1 * t2 * t16 * t12 * t10 + Scalar(16) * p.d1 * p.d3 * t2 * t6 * t16 * t12 + Scalar(16) * p.d1 * p.d3 * t2 * t16 * t12 * t10;
+  const Scalar t58 = Scalar(2) * p.l1 * t0 * t3 * t5 * t7 * t9 + Scalar(2) * p.l1 * t0 * t5 * t7 * t13 * t9 - p.l1 * t3 * t6 * t16 + p.l1 * t3 * t16 * t10 - p.l1 * t6 * t16 * t13 + p.l1 * t16 * t13 * t10 - Scalar(4) * p.l2 * t2 * t5 * t12 * t9 + p.l2 * t3 * t6 - p.l2 * t3 * t10 - p.l2 * t6 * t13 + p.l2 * t13 * t10 + Scalar(4) * p.d1 * t0 * t3 * t5 * t7 * t9 + Scalar(4) * p.d1 * t0 * t5 * t7 * t13 * t9 - Scalar(2) * p.d1 * t3 * t6 * t16 + Scalar(2) * p.d1 * t3 * t16 * t10 - Scalar(2) * p.d1 * t6 * t16 * t13 + Scalar(2) * p.d1 * t16 * t13 * t10;
+  const Scalar t59 = Scalar(1) / (t31 * t31 * t31);
+  const Scalar t60 = p.l3 + Scalar(2) * p.d3;
+  const Scalar t61 = t0 * t3 - t0 * t13 - Scalar(2) * t2 * t7 * t12;
+  const Scalar t62 = Scalar(4) * p.l1 * p.l2 * t0 * t2 * t6 * t7 * t12;
+  const Scalar t63 = Scalar(-4) * p.l1 * p.l2 * t0 * t2 * t7 * t12 * t10;
+  const Scalar t64 = Scalar(4) * p.l1 * p.l2 * t0 * t3 * t5 * t7 * t9;
+  const Scalar t65 = Scalar(-4) * p.l1 * p.l2 * t0 * t5 * t7 * t13 * t9;
+  const Scalar t66 = Scalar(8) * p.l1 * p.l2 * t2 * t5 * t16 * t12 * t9;
+  const Scalar t67 = Scalar(-12) * p.l1 * p.l2 * t2 * t5 * t12 * t9;
+  const Scalar t68 = Scalar(3) * p.l1 * p.l2 * t3 * t6;
+  const Scalar t69 = Scalar(-2) * p.l1 * p.l2 * t3 * t6 * t16;
+  const Scalar t70 = Scalar(2) * p.l1 * p.l2 * t3 * t16 * t10;
+  const Scalar t71 = Scalar(-3) * p.l1 * p.l2 * t3 * t10;
+  const Scalar t72 = Scalar(2) * p.l1 * p.l2 * t6 * t16 * t13;
+  const Scalar t73 = Scalar(-3) * p.l1 * p.l2 * t6 * t13;
+  const Scalar t74 = Scalar(-2) * p.l1 * p.l2 * t16 * t13 * t10;
+  const Scalar t75 = Scalar(3) * p.l1 * p.l2 * t13 * t10;
+  const Scalar t76 = Scalar(8) * p.l2 * p.d1 * t0 * t2 * t6 * t7 * t12;
+  const Scalar t77 = Scalar(-8) * p.l2 * p.d1 * t0 * t2 * t7 * t12 * t10;
+  const Scalar t78 = Scalar(8) * p.l2 * p.d1 * t0 * t3 * t5 * t7 * t9;
+  const Scalar t79 = Scalar(-8) * p.l2 * p.d1 * t0 * t5 * t7 * t13 * t9;
+  const Scalar t80 = Scalar(16) * p.l2 * p.d1 * t2 * t5 * t16 * t12 * t9;
+  const Scalar t81 = Scalar(-4) * p.l2 * p.d1 * t3 * t6 * t16;
+  const Scalar t82 = Scalar(4) * p.l2 * p.d1 * t3 * t16 * t10;
+  const Scalar t83 = Scalar(4) * p.l2 * p.d1 * t6 * t16 * t13;
+  const Scalar t84 = Scalar(-4) * p.l2 * p.d1 * t16 * t13 * t10;
+  const Scalar t85 = t62 + t63 + t64 + t65 + t66 + t67 + t68 + t69 + t70 + t71 + t72 + t73 + t74 + t75 + t76 + t77 + t78 + t79 + t80 + t81 + t82 + t83 + t84;
+  const Scalar t86 = Scalar(1) / (t31 * t31);
+  const Scalar t87 = Scalar(3) * p.l1 * t0 * t3;
+  const Scalar t88 = Scalar(-3) * p.l1 * t0 * t13;
+  const Scalar t89 = Scalar(-2) * p.l1 * t2 * t7 * t12;
+  const Scalar t90 = Scalar(8) * p.d1 * t2 * t7 * t12;
+  const Scalar t91 = t87 + t88 + t89 - Scalar(2) * p.l2 * t0 * t3 - Scalar(2) * p.l2 * t0 * t13 + t90;
+  const Scalar t92 = Scalar(2) * p.l2 * t2 * t6 * t12;
+  const Scalar t93 = Scalar(-2) * p.l2 * t2 * t12 * t10;
+  const Scalar t94 = Scalar(2) * p.l2 * t3 * t5 * t9;
+  const Scalar t95 = Scalar(-2) * p.l2 * t5 * t13 * t9;
+  const Scalar t96 = t92 + t93 + t94 + t95 + t32 + t33 - p.l3 * t0 * t6 * t7 * t13 - p.l3 * t0 * t7 * t13 * t10 - Scalar(2) * p.l3 * t2 * t6 * t16 * t12 - Scalar(2) * p.l3 * t2 * t16 * t12 * t10 + Scalar(2) * p.d3 * t0 * t3 * t6 * t7 + Scalar(2) * p.d3 * t0 * t3 * t7 * t10 - Scalar(2) * p.d3 * t0 * t6 * t7 * t13 - Scalar(2) * p.d3 * t0 * t7 * t13 * t10 - Scalar(4) * p.d3 * t2 * t6 * t16 * t12 - Scalar(4) * p.d3 * t2 * t16 * t12 * t10;
+  const Scalar t97 = Scalar(4) * p.l2 * t2 * t5 * t12 * t9;
+  const Scalar t98 = -p.l2 * t3 * t6;
+  const Scalar t99 = p.l2 * t3 * t10;
+  const Scalar t100 = p.l2 * t6 * t13;
+  const Scalar t101 = -p.l2 * t13 * t10;
+  const Scalar t102 = t97 + t98 + t99 + t100 + t101;
+  const Scalar t103 = Scalar(1) / t31;
+  const Scalar t104 = t97 + t98 + t99 + t100 + t101 + Scalar(2) * p.l3 * t0 * t2 * t6 * t7 * t12 + Scalar(2) * p.l3 * t0 * t2 * t7 * t12 * t10 + p.l3 * t3 * t6 * t16 + p.l3 * t3 * t16 * t10 - p.l3 * t6 * t16 * t13 - p.l3 * t16 * t13 * t10 + Scalar(4) * p.d3 * t0 * t2 * t6 * t7 * t12 + Scalar(4) * p.d3 * t0 * t2 * t7 * t12 * t10 + Scalar(2) * p.d3 * t3 * t6 * t16 + Scalar(2) * p.d3 * t3 * t16 * t10 - Scalar(2) * p.d3 * t6 * t16 * t13 - Scalar(2) * p.d3 * t16 * t13 * t10;
+  const Scalar t105 = Scalar(2) * t0 * t2 * t12 + t3 * t7 - t7 * t13;
+  const Scalar t106 = t7 * t86 * t104 * t60 * t61 + t7 * t103 * t60 * t105 - (t58 * t86 * t96 - t103 * t102);
+  const Scalar t107 = Scalar(6) * p.l1 * t0 * t2 * t12 + p.l1 * t3 * t7 - p.l1 * t7 * t13 - Scalar(4) * p.d1 * t3 * t7 + Scalar(4) * p.d1 * t7 * t13;
+  const Scalar t108 = p.l1 + Scalar(2) * p.d1;
+  const Scalar t109 = Scalar(2) * p.l2 * t0 * t2 * t6 * t12;
+  const Scalar t110 = Scalar(-2) * p.l2 * t0 * t2 * t12 * t10;
+  const Scalar t111 = Scalar(2) * p.l2 * t0 * t3 * t5 * t9;
+  const Scalar t112 = Scalar(-2) * p.l2 * t0 * t5 * t13 * t9;
+  const Scalar t113 = Scalar(4) * p.l2 * t2 * t5 * t7 * t12 * t9;
+  const Scalar t114 = -p.l2 * t3 * t6 * t7;
+  const Scalar t115 = p.l2 * t3 * t7 * t10;
+  const Scalar t116 = p.l2 * t6 * t7 * t13;
+  const Scalar t117 = -p.l2 * t7 * t13 * t10;
+  const Scalar t118 = t109 + t110 + t111 + t112 + t113 + t114 + t115 + t116 + t117 + p.l3 * t3 * t6 * t7 + p.l3 * t3 * t7 * t10 - p.l3 * t6 * t7 * t13 - p.l3 * t7 * t13 * t10 + Scalar(2) * p.d3 * t3 * t6 * t7 + Scalar(2) * p.d3 * t3 * t7 * t10 - Scalar(2) * p.d3 * t6 * t7 * t13 - Scalar(2) * p.d3 * t7 * t13 * t10;
+  const Scalar t119 = p.l1 * t3;
+  const Scalar t120 = -p.l1 * t13;
+  const Scalar t121 = Scalar(2) * p.d1 * t3;
+  const Scalar t122 = Scalar(-2) * p.d1 * t13;
+  const Scalar t123 = t119 + t120 - p.l2 * t3 - p.l2 * t13 + t121 + t122;
+  const Scalar t124 = Scalar(-0.5) * t16 * t86 * t123 * t96 * t60;
+  const Scalar t125 = Scalar(0.25) * t7 * t107 * t103 * t60 + Scalar(0.25) * t7 * t91 * t86 * t104 * t60 + Scalar(0.5) * t16 * t108 * t86 * t118 * t60 * t61 + t124 - (Scalar(0.25) * t57 * t58 * t86 + Scalar(0.25) * t85 * t103);
+  const Scalar t126 = Scalar(2) * p.l1 * t2 * t12 + Scalar(4) * p.d1 * t2 * t12;
+  const Scalar t127 = t92 + t93 + t94 + t95;
+  const Scalar t128 = Scalar(4) * p.l2 * t0 * t2 * t5 * t12 * t9;
+  const Scalar t129 = -p.l2 * t0 * t3 * t6;
+  const Scalar t130 = p.l2 * t0 * t3 * t10;
+  const Scalar t131 = p.l2 * t0 * t6 * t13;
+  const Scalar t132 = -p.l2 * t0 * t13 * t10;
+  const Scalar t133 = Scalar(-2) * p.l2 * t2 * t6 * t7 * t12;
+  const Scalar t134 = Scalar(2) * p.l2 * t2 * t7 * t12 * t10;
+  const Scalar t135 = Scalar(-2) * p.l2 * t3 * t5 * t7 * t9;
+  const Scalar t136 = Scalar(2) * p.l2 * t5 * t7 * t13 * t9;
+  const Scalar t137 = t128 + t129 + t130 + t131 + t132 + t133 + t134 + t135 + t136;
+  const Scalar t138 = t58 * t58;
+  const Scalar t139 = t8 + t11 + t14 + t15 + t17 + t18 + t19 + t20 + t21 + t22 + t25 + t26 + t27 + t28 + t29 + t30;
+  const Scalar t140 = Scalar(0.5) * t7 * t108 * t103 * (t109 + t110 + t111 + t112 + t113 + t114 + t115 + t116 + t117);
+  const Scalar t141 = t104 * t104;
+  const Scalar t142 = Scalar(-0.25) * t7 * t91 * t86 * t96 * t60;
+  const Scalar t143 = t128 + t129 + t130 + t131 + t132 + t133 + t134 + t135 + t136 + Scalar(2) * p.l3 * t2 * t6 * t7 * t12 + Scalar(2) * p.l3 * t2 * t7 * t12 * t10 + Scalar(4) * p.d3 * t2 * t6 * t7 * t12 + Scalar(4) * p.d3 * t2 * t7 * t12 * t10;
+  const Scalar t144 = Scalar(0.5) * t16 * t86 * t123 * t104 * t60 + Scalar(0.5) * t16 * t103 * t126 * t60 - (Scalar(0.5) * t7 * t108 * t58 * t86 * t118 - Scalar(0.5) * t7 * t108 * t103 * t137) - (Scalar(0.25) * t7 * t57 * t86 * t60 * t61 + t142);
+  const Scalar t145 = Scalar(0.25) * (t35 + t36 + t37 + t38 + t39 + t40 + t41 + t42 + t43 + t44 + t45 + t46 + t47 + t48 + t49 + t50 + t51 + t52 + t53 + t54 + t55 + t56) * t103;
+  const Scalar t146 = t62 + t63 + t64 + t65 + t66 + t67 + t68 + t69 + t70 + t71 + t72 + t73 + t74 + t75 - Scalar(6) * p.l1 * p.l3 * t0 * t2 * t6 * t7 * t12 - Scalar(6) * p.l1 * p.l3 * t0 * t2 * t7 * t12 * t10 - p.l1 * p.l3 * t3 * t6 * t16 - p.l1 * p.l3 * t3 * t16 * t10 + p.l1 * p.l3 * t6 * t16 * t13 + p.l1 * p.l3 * t16 * t13 * t10 - Scalar(12) * p.l1 * p.d3 * t0 * t2 * t6 * t7 * t12 - Scalar(12) * p.l1 * p.d3 * t0 * t2 * t7 * t12 * t10 - Scalar(2) * p.l1 * p.d3 * t3 * t6 * t16 - Scalar(2) * p.l1 * p.d3 * t3 * t16 * t10 + Scalar(2) * p.l1 * p.d3 * t6 * t16 * t13 + Scalar(2) * p.l1 * p.d3 * t16 * t13 * t10 + t76 + t77 + t78 + t79 + t80 + t81 + t82 + t83 + t84 + Scalar(4) * p.l3 * p.d1 * t3 * t6 * t16 + Scalar(4) * p.l3 * p.d1 * t3 * t16 * t10 - Scalar(4) * p.l3 * p.d1 * t6 * t16 * t13 - Scalar(4) * p.l3 * p.d1 * t16 * t13 * t10 + Scalar(8) * p.d1 * p.d3 * t3 * t6 * t16 + Scalar(8) * p.d1 * p.d3 * t3 * t16 * t10 - Scalar(8) * p.d1 * p.d3 * t6 * t16 * t13 - Scalar(8) * p.d1 * p.d3 * t16 * t13 * t10;
+  const Scalar t147 = Scalar(0.5) * t7 * t108 * t103 * t118 * t106 + Scalar(0.5) * t7 * t107 * t86 * t104 * t60 + Scalar(0.5) * t7 * t91 * t59 * t141 * t60 + t142 - Scalar(0.25) * t7 * (t87 + t88 + t89 + t90) * t103 * t60 + t16 * t108 * t59 * t118 * t104 * t60 * t61 + Scalar(0.5) * t16 * t108 * t86 * t143 * t60 * t61 + Scalar(0.5) * t16 * t108 * t86 * t118 * t60 * t105 - t16 * t59 * t123 * t104 * t96 * t60 - Scalar(0.5) * t16 * t86 * t126 * t96 * t60 - Scalar(0.5) * t16 * t86 * t123 * t104 * t60 - t103 * t96 * t144 - (Scalar(0.5) * t57 * t58 * t59 * t104 + Scalar(0.25) * t57 * t86 * t127 + t145 - Scalar(0.25) * t146 * t58 * t86 + Scalar(0.25) * t85 * t86 * t104);
+  const Scalar t148 = t103 * t127;
+  const Scalar t149 = Scalar(2) * t7 * t59 * t141 * t60 * t61 + Scalar(2) * t7 * t86 * t104 * t60 * t105 - t7 * t86 * t96 * t60 * t61 - t7 * t103 * t60 * t61 - (Scalar(2) * t58 * t59 * t104 * t96 + t58 * t86 * t104 - t86 * t102 * t104 + t86 * t127 * t96 + t148);
+  const Scalar t150 = Scalar(0.25) * t7 * t107 * t58 * t86 * t60 + Scalar(0.5) * t7 * t91 * t58 * t59 * t104 * t60 + Scalar(0.25) * t7 * t91 * t86 * t127 * t60 - t7 * t103 * t60 * t61 * t144 + t16 * t108 * t58 * t59 * t118 * t60 * t61 - Scalar(0.5) * t16 * t108 * t86 * t137 * t60 * t61 - t16 * t58 * t59 * t123 * t96 * t60 + Scalar(0.5) * t16 * t86 * t123 * t102 * t60 + Scalar(0.5) * t16 * t103 * t123 * t60 * t106 - Scalar(0.5) * t57 * t138 * t59 - Scalar(0.25) * t57 * t86 * t139 + t145 - Scalar(0.5) * t85 * t58 * t86;
+  const Scalar t151 = Scalar(2) * t7 * t58 * t59 * t104 * t60 * t61 + t7 * t58 * t86 * t60 * t105 + t7 * t86 * t127 * t60 * t61 + Scalar(2) * t58 * t86 * t102 - Scalar(2) * t138 * t59 * t96 - t86 * t139 * t96 + t148;
+  out = -(Scalar(0.5) * t7 * t57 * t58 * t59 * t60 * t61 + Scalar(0.25) * t7 * t85 * t86 * t60 * t61 - Scalar(0.5) * t7 * t91 * t58 * t59 * t96 * t60 + Scalar(0.25) * t7 * t91 * t86 * t102 * t60 + Scalar(0.25) * t7 * t91 * t103 * t60 * t106 - t7 * t103 * t60 * t61 * t125 - t16 * t58 * t59 * t123 * t104 * t60 - Scalar(0.5) * t16 * t58 * t86 * t126 * t60 - Scalar(0.5) * t16 * t86 * t123 * t127 * t60 - (t7 * t108 * t58 * t86 * t137 - t7 * t108 * t138 * t59 * t118 - Scalar(0.5) * t7 * t108 * t86 * t139 * t118 + t140)) * (t147 * t106 - t125 * t149) - (t16 * t59 * t123 * t141 * t60 + t16 * t86 * t126 * t104 * t60 + t124 - Scalar(0.5) * t16 * t103 * (t119 + t120 + t121 + t122) * t60 - (t7 * t108 * t58 * t59 * t118 * t104 + Scalar(0.5) * t7 * t108 * t58 * t86 * t143 - Scalar(0.5) * t7 * t108 * t86 * t137 * t104 + Scalar(0.5) * t7 * t108 * t86 * t118 * t127 + t140) - (Scalar(0.5) * t7 * t57 * t59 * t104 * t60 * t61 + Scalar(0.25) * t7 * t57 * t86 * t60 * t105 - Scalar(0.25) * t7 * t146 * t86 * t60 * t61 - Scalar(0.25) * t7 * t107 * t86 * t96 * t60 - Scalar(0.5) * t7 * t91 * t59 * t104 * t96 * t60 - Scalar(0.25) * t7 * t91 * t86 * t104 * t60) - (Scalar(0.25) * t57 * t103 * t106 - t103 * t96 * t125)) * (t150 * t106 - t125 * t151) - t144 * (t147 * t151 - t150 * t149);
+  if (determinant != nullptr) *determinant = t34;
+  return runtime::Status::kOk;
+}
+
+// fiber-controllability-determinant
+template <typename Scalar>
+runtime::Status Kernels<Scalar>::FiberControllabilityDeterminant(const Shape& r, const Params<Scalar>& p, Scalar& out,
+    Scalar* determinant, Scalar tolerance) noexcept {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  const Scalar t0 = sin(p.beta);
+  const Scalar t1 = Scalar(0.5) * r(0);
+  const Scalar t2 = sin(t1);
+  const Scalar t3 = t2 * t2;
+  const Scalar t4 = Scalar(0.5) * r(1);
+  const Scalar t5 = sin(t4);
+  const Scalar t6 = t5 * t5;
+  const Scalar t7 = cos(p.beta);
+  const Scalar t8 = p.l1 * t0 * t3 * t6 * t7;
+  const Scalar t9 = cos(t4);
+  const Scalar t10 = t9 * t9;
+  const Scalar t11 = cos(t1);
+  const Scalar t12 = t11 * t11;
+  const Scalar t13 = p.l1 * t0 * t6 * t7 * t12;
+  const Scalar t14 = t7 * t7;
+  const Scalar t15 = p.l3 * t0 * t6 * t7 * t12;
+  const Scalar t16 = p.l3 * t0 * t7 * t12 * t10;
+  const Scalar t17 = t8 - p.l1 * t0 * t3 * t7 * t10 + t13 - p.l1 * t0 * t7 * t12 * t10 + Scalar(2) * p.l1 * t3 * t5 * t14 * t9 + Scalar(2) * p.l1 * t5 * t14 * t12 * t9 - Scalar(2) * p.l2 * t2 * t6 * t11 + Scalar(2) * p.l2 * t2 * t11 * t10 - Scalar(2) * p.l2 * t3 * t5 * t9 + Scalar(2) * p.l2 * t5 * t12 * t9 - p.l3 * t0 * t3 * t6 * t7 - p.l3 * t0 * t3 * t7 * t10 + t15 + t16 + Scalar(2) * p.l3 * t2 * t6 * t14 * t11 + Scalar(2) * p.l3 * t2 * t14 * t11 * t10 + Scalar(2) * p.d1 * t0 * t3 * t6 * t7 - Scalar(2) * p.d1 * t0 * t3 * t7 * t10 + Scalar(2) * p.d1 * t0 * t6 * t7 * t12 - Scalar(2) * p.d1 * t0 * t7 * t12 * t10 + Scalar(4) * p.d1 * t3 * t5 * t14 * t9 + Scalar(4) * p.d1 * t5 * t14 * t12 * t9 - Scalar(2) * p.d3 * t0 * t3 * t6 * t7 - Scalar(2) * p.d3 * t0 * t3 * t7 * t10 + Scalar(2) * p.d3 * t0 * t6 * t7 * t12 + Scalar(2) * p.d3 * t0 * t7 * t12 * t10 + Scalar(4) * p.d3 * t2 * t6 * t14 * t11 + Scalar(4) * p.d3 * t2 * t14 * t11 * t10;
+  const Scalar t18 = p.l3 * t0 * t3 * t6 * t7;
+  const Scalar t19 = p.l3 * t0 * t3 * t7 * t10;
+  const Scalar t20 = Scalar(-0.5) * t17;
+  if (!(abs(t17) > tolerance * (abs(t8) + abs(p.l1 * t0 * t3 * t7 * t10) + abs(t13) + abs(p.l1 * t0 * t7 * t12 * t10) + Scalar(2) * abs(p.l1 * t3 * t5 * t14 * t9) + Scalar(2) * abs(p.l1 * t5 * t14 * t12 * t9) + Scalar(2) * abs(p.l2 * t2 * t6 * t11) + Scalar(2) * abs(p.l2 * t2 * t11 * t10) + Scalar(2) * abs(p.l2 * t3 * t5 * t9) + Scalar(2) * abs(p.l2 * t5 * t12 * t9) + abs(t18) + abs(t19) + abs(t15) + abs(t16) + Scalar(2) * abs(p.l3 * t2 * t6 * t14 * t11) + Scalar(2) * abs(p.l3 * t2 * t14 * t11 * t10) + Scalar(2) * abs(p.d1 * t0 * t3 * t6 * t7) + Scalar(2) * abs(p.d1 * t0 * t3 * t7 * t10) + Scalar(2) * abs(p.d1 * t0 * t6 * t7 * t12) + Scalar(2) * abs(p.d1 * t0 * t7 * t12 * t10) + Scalar(4) * abs(p.d1 * t3 * t5 * t14 * t9) + Scalar(4) * abs(p.d1 * t5 * t14 * t12 * t9) + Scalar(2) * abs(p.d3 * t0 * t3 * t6 * t7) + Scalar(2) * abs(p.d3 * t0 * t3 * t7 * t10) + Scalar(2) * abs(p.d3 * t0 * t6 * t7 * t12) + Scalar(2) * abs(p.d3 * t0 * t7 * t12 * t10) + Scalar(4) * abs(p.d3 * t2 * t6 * t14 * t11) + Scalar(4) * abs(p.d3 * t2 * t14 * t11 * t10)))) {
+    if (determinant != nullptr) *determinant = t20;
+    out = Scalar(0);
+    return runtime::Status::kSingular;
+  }
+  const Scalar t21 = p.l1 + Scalar(2) * p.d1;
+  const Scalar t22 = Scalar(1) / t17;
+  const Scalar t23 = Scalar(2) * p.l2 * t0 * t2 * t6 * t11 - Scalar(2) * p.l2 * t0 * t2 * t11 * t10 + Scalar(2) * p.l2 * t0 * t3 * t5 * t9 - Scalar(2) * p.l2 * t0 * t5 * t12 * t9 + Scalar(4) * p.l2 * t2 * t5 * t7 * t11 * t9 - p.l2 * t3 * t6 * t7 + p.l2 * t3 * t7 * t10 + p.l2 * t6 * t7 * t12 - p.l2 * t7 * t12 * t10 + p.l3 * t3 * t6 * t7 + p.l3 * t3 * t7 * t10 - p.l3 * t6 * t7 * t12 - p.l3 * t7 * t12 * t10 + Scalar(2) * p.d3 * t3 * t6 * t7 + Scalar(2) * p.d3 * t3 * t7 * t10 - Scalar(2) * p.d3 * t6 * t7 * t12 - Scalar(2) * p.d3 * t7 * t12 * t10;
+  const Scalar t24 = Scalar(3) * p.l1 * t0 * t3 - Scalar(3) * p.l1 * t0 * t12 - Scalar(2) * p.l1 * t2 * t7 * t11 - Scalar(2) * p.l2 * t0 * t3 - Scalar(2) * p.l2 * t0 * t12 + Scalar(8) * p.d1 * t2 * t7 * t11;
+  const Scalar t25 = p.l3 + Scalar(2) * p.d3;
+  const Scalar t26 = Scalar(1) / (t17 * t17);
+  const Scalar t27 = Scalar(4) * p.l2 * t2 * t5 * t11 * t9;
+  const Scalar t28 = -p.l2 * t3 * t6;
+  const Scalar t29 = p.l2 * t3 * t10;
+  const Scalar t30 = p.l2 * t6 * t12;
+  const Scalar t31 = -p.l2 * t12 * t10;
+  const Scalar t32 = t27 + t28 + t29 + t30 + t31 + Scalar(2) * p.l3 * t0 * t2 * t6 * t7 * t11 + Scalar(2) * p.l3 * t0 * t2 * t7 * t11 * t10 + p.l3 * t3 * t6 * t14 + p.l3 * t3 * t14 * t10 - p.l3 * t6 * t14 * t12 - p.l3 * t14 * t12 * t10 + Scalar(4) * p.d3 * t0 * t2 * t6 * t7 * t11 + Scalar(4) * p.d3 * t0 * t2 * t7 * t11 * t10 + Scalar(2) * p.d3 * t3 * t6 * t14 + Scalar(2) * p.d3 * t3 * t14 * t10 - Scalar(2) * p.d3 * t6 * t14 * t12 - Scalar(2) * p.d3 * t14 * t12 * t10;
+  const Scalar t33 = t0 * t3 - t0 * t12 - Scalar(2) * t2 * t7 * t11;
+  const Scalar t34 = Scalar(2) * p.l1 * t0 * t3 * t5 * t7 * t9 + Scalar(2) * p.l1 * t0 * t5 * t7 * t12 * t9 - p.l1 * t3 * t6 * t14 + p.l1 * t3 * t14 * t10 - p.l1 * t6 * t14 * t12 + p.l1 * t14 * t12 * t10 - Scalar(4) * p.l2 * t2 * t5 * t11 * t9 + p.l2 * t3 * t6 - p.l2 * t3 * t10 - p.l2 * t6 * t12 + p.l2 * t12 * t10 + Scalar(4) * p.d1 * t0 * t3 * t5 * t7 * t9 + Scalar(4) * p.d1 * t0 * t5 * t7 * t12 * t9 - Scalar(2) * p.d1 * t3 * t6 * t14 + Scalar(2) * p.d1 * t3 * t14 * t10 - Scalar(2) * p.d1 * t6 * t14 * t12 + Scalar(2) * p.d1 * t14 * t12 * t10;
+  const Scalar t35 = Scalar(2) * p.l2 * t2 * t6 * t11 - Scalar(2) * p.l2 * t2 * t11 * t10 + Scalar(2) * p.l2 * t3 * t5 * t9 - Scalar(2) * p.l2 * t5 * t12 * t9 + t18 + t19 - p.l3 * t0 * t6 * t7 * t12 - p.l3 * t0 * t7 * t12 * t10 - Scalar(2) * p.l3 * t2 * t6 * t14 * t11 - Scalar(2) * p.l3 * t2 * t14 * t11 * t10 + Scalar(2) * p.d3 * t0 * t3 * t6 * t7 + Scalar(2) * p.d3 * t0 * t3 * t7 * t10 - Scalar(2) * p.d3 * t0 * t6 * t7 * t12 - Scalar(2) * p.d3 * t0 * t7 * t12 * t10 - Scalar(4) * p.d3 * t2 * t6 * t14 * t11 - Scalar(4) * p.d3 * t2 * t14 * t11 * t10;
+  const Scalar t36 = t7 * t26 * t32 * t25 * t33 + t7 * t22 * t25 * (Scalar(2) * t0 * t2 * t11 + t3 * t7 - t7 * t12) - (t34 * t26 * t35 - t22 * (t27 + t28 + t29 + t30 + t31));
+  const Scalar t37 = p.l1 * t3 - p.l1 * t12 - p.l2 * t3 - p.l2 * t12 + Scalar(2) * p.d1 * t3 - Scalar(2) * p.d1 * t12;
+  const Scalar t38 = Scalar(8) * p.l1 * p.l2 * t0 * t2 * t5 * t7 * t11 * t9 - Scalar(2) * p.l1 * p.l2 * t0 * t3 * t6 * t7 + Scalar(2) * p.l1 * p.l2 * t0 * t3 * t7 * t10 + Scalar(2) * p.l1 * p.l2 * t0 * t6 * t7 * t12 - Scalar(2) * p.l1 * p.l2 * t0 * t7 * t12 * t10 - Scalar(4) * p.l1 * p.l2 * t2 * t6 * t14 * t11 + Scalar(6) * p.l1 * p.l2 * t2 * t6 * t11 + Scalar(4) * p.l1 * p.l2 * t2 * t14 * t11 * t10 - Scalar(6) * p.l1 * p.l2 * t2 * t11 * t10 - Scalar(4) * p.l1 * p.l2 * t3 * t5 * t14 * t9 + Scalar(6) * p.l1 * p.l2 * t3 * t5 * t9 + Scalar(4) * p.l1 * p.l2 * t5 * t14 * t12 * t9 - Scalar(6) * p.l1 * p.l2 * t5 * t12 * t9 + Scalar(3) * p.l1 * p.l3 * t0 * t3 * t6 * t7 + Scalar(3) * p.l1 * p.l3 * t0 * t3 * t7 * t10 - Scalar(3) * p.l1 * p.l3 * t0 * t6 * t7 * t12 - Scalar(3) * p.l1 * p.l3 * t0 * t7 * t12 * t10 - Scalar(2) * p.l1 * p.l3 * t2 * t6 * t14 * t11 - Scalar(2) * p.l1 * p.l3 * t2 * t14 * t11 * t10 + Scalar(6) * p.l1 * p.d3 * t0 * t3 * t6 * t7 + Scalar(6) * p.l1 * p.d3 * t0 * t3 * t7 * t10 - Scalar(6) * p.l1 * p.d3 * t0 * t6 * t7 * t12 - Scalar(6) * p.l1 * p.d3 * t0 * t7 * t12 * t10 - Scalar(4) * p.l1 * p.d3 * t2 * t6 * t14 * t11 - Scalar(4) * p.l1 * p.d3 * t2 * t14 * t11 * t10 + Scalar(16) * p.l2 * p.d1 * t0 * t2 * t5 * t7 * t11 * t9 - Scalar(4) * p.l2 * p.d1 * t0 * t3 * t6 * t7 + Scalar(4) * p.l2 * p.d1 * t0 * t3 * t7 * t10 + Scalar(4) * p.l2 * p.d1 * t0 * t6 * t7 * t12 - Scalar(4) * p.l2 * p.d1 * t0 * t7 * t12 * t10 - Scalar(8) * p.l2 * p.d1 * t2 * t6 * t14 * t11 + Scalar(8) * p.l2 * p.d1 * t2 * t14 * t11 * t10 - Scalar(8) * p.l2 * p.d1 * t3 * t5 * t14 * t9 + Scalar(8) * p.l2 * p.d1 * t5 * t14 * t12 * t9 + Scalar(8) * p.l3 * p.d1 * t2 * t6 * t14 * t11 + Scalar(8) * p.l3 * p.d1 * t2 * t14 * t11 * t10 + Scalar(16) * p.d1 * p.d3 * t2 * t6 * t14 * t11 + Scalar(16) * p.d1 * p.d3 * t2 * t14 * t11 * t10;
+  const Scalar t39 = Scalar(0.25) * t7 * (Scalar(6) * p.l1 * t0 * t2 * t11 + p.l1 * t3 * t7 - p.l1 * t7 * t12 - Scalar(4) * p.d1 * t3 * t7 + Scalar(4) * p.d1 * t7 * t12) * t22 * t25 + Scalar(0.25) * t7 * t24 * t26 * t32 * t25 + Scalar(0.5) * t14 * t21 * t26 * t23 * t25 * t33 - Scalar(0.5) * t14 * t26 * t37 * t35 * t25 - (Scalar(0.25) * t38 * t34 * t26 + Scalar(0.25) * (Scalar(4) * p.l1 * p.l2 * t0 * t2 * t6 * t7 * t11 - Scalar(4) * p.l1 * p.l2 * t0 * t2 * t7 * t11 * t10 + Scalar(4) * p.l1 * p.l2 * t0 * t3 * t5 * t7 * t9 - Scalar(4) * p.l1 * p.l2 * t0 * t5 * t7 * t12 * t9 + Scalar(8) * p.l1 * p.l2 * t2 * t5 * t14 * t11 * t9 - Scalar(12) * p.l1 * p.l2 * t2 * t5 * t11 * t9 + Scalar(3) * p.l1 * p.l2 * t3 * t6 - Scalar(2) * p.l1 * p.l2 * t3 * t6 * t14 + Scalar(2) * p.l1 * p.l2 * t3 * t14 * t10 - Scalar(3) * p.l1 * p.l2 * t3 * t10 + Scalar(2) * p.l1 * p.l2 * t6 * t14 * t12 - Scalar(3) * p.l1 * p.l2 * t6 * t12 - Scalar(2) * p.l1 * p.l2 * t14 * t12 * t10 + Scalar(3) * p.l1 * p.l2 * t12 * t10 + Scalar(8) * p.l2 * p.d1 * t0 * t2 * t6 * t7 * t11 - Scalar(8) * p.l2 * p.d1 * t0 * t2 * t7 * t11 * t10 + Scalar(8) * p.l2 * p.d1 * t0 * t3 * t5 * t7 * t9 - Scalar(8) * p.l2 * p.d1 * t0 * t5 * t7 * t12 * t9 + Scalar(16) * p.l2 * p.d1 * t2 * t5 * t14 * t11 * t9 - Scalar(4) * p.l2 * p.d1 * t3 * t6 * t14 + Scalar(4) * p.l2 * p.d1 * t3 * t14 * t10 + Scalar(4) * p.l2 * p.d1 * t6 * t14 * t12 - Scalar(4) * p.l2 * p.d1 * t14 * t12 * t10) * t22);
+  const Scalar t40 = Scalar(0.25) * t7 * t38 * t26 * t25 * t33 - Scalar(0.25) * t7 * t24 * t26 * t35 * t25;
+  out = -Scalar(0.5) * t7 * t21 * t22 * t23 * (Scalar(0.25) * t7 * t24 * t22 * t25 * t36 - t7 * t22 * t25 * t33 * t39) + Scalar(0.5) * t14 * t22 * t37 * t25 * (Scalar(0.25) * t38 * t22 * t36 - t22 * t35 * t39) - t40 * (Scalar(0.5) * t14 * t26 * t37 * t32 * t25 + Scalar(0.5) * t14 * t22 * (Scalar(2) * p.l1 * t2 * t11 + Scalar(4) * p.d1 * t2 * t11) * t25 - (Scalar(0.5) * t7 * t21 * t34 * t26 * t23 - Scalar(0.5) * t7 * t21 * t22 * (Scalar(4) * p.l2 * t0 * t2 * t5 * t11 * t9 - p.l2 * t0 * t3 * t6 + p.l2 * t0 * t3 * t10 + p.l2 * t0 * t6 * t12 - p.l2 * t0 * t12 * t10 - Scalar(2) * p.l2 * t2 * t6 * t7 * t11 + Scalar(2) * p.l2 * t2 * t7 * t11 * t10 - Scalar(2) * p.l2 * t3 * t5 * t7 * t9 + Scalar(2) * p.l2 * t5 * t7 * t12 * t9)) - t40);
+  if (determinant != nullptr) *determinant = t20;
+  return runtime::Status::kOk;
+}
+
+// larc-matrix
+template <typename Scalar>
+runtime::Status Kernels<Scalar>::LarcMatrix(const Shape& r, const Params<Scalar>& p, Eigen::Ref<LarcMatrixType> out,
+    Scalar* determinant, Scalar tolerance) noexcept {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  const Scalar t0 = sin(p.beta);
+  const Scalar t1 = Scalar(0.5) * r(0);
+  const Scalar t2 = sin(t1);
+  const Scalar t3 = t2 * t2;
+  const Scalar t4 = Scalar(0.5) * r(1);
+  const Scalar t5 = sin(t4);
+  const Scalar t6 = t5 * t5;
+  const Scalar t7 = cos(p.beta);
+  const Scalar t8 = p.l1 * t0 * t3 * t6 * t7;
+  const Scalar t9 = cos(t4);
+  const Scalar t10 = t9 * t9;
+  const Scalar t11 = -p.l1 * t0 * t3 * t7 * t10;
+  const Scalar t12 = cos(t1);
+  const Scalar t13 = t12 * t12;
+  const Scalar t14 = p.l1 * t0 * t6 * t7 * t13;
+  const Scalar t15 = -p.l1 * t0 * t7 * t13 * t10;
+  const Scalar t16 = t7 * t7;
+  const Scalar t17 = Scalar(2) * p.l1 * t3 * t5 * t16 * t9;
+  const Scalar t18 = Scalar(2) * p.l1 * t5 * t16 * t13 * t9;
+  const Scalar t19 = Scalar(-2) * p.l2 * t2 * t6 * t12;
+  const Scalar t20 = Scalar(2) * p.l2 * t2 * t12 * t10;
+  const Scalar t21 = Scalar(-2) * p.l2 * t3 * t5 * t9;
+  const Scalar t22 = Scalar(2) * p.l2 * t5 * t13 * t9;
+  const Scalar t23 = p.l3 * t0 * t6 * t7 * t13;
+  const Scalar t24 = p.l3 * t0 * t7 * t13 * t10;
+  const Scalar t25 = Scalar(2) * p.d1 * t0 * t3 * t6 * t7;
+  const Scalar t26 = Scalar(-2) * p.d1 * t0 * t3 * t7 * t10;
+  const Scalar t27 = Scalar(2) * p.d1 * t0 * t6 * t7 * t13;
+  const Scalar t28 = Scalar(-2) * p.d1 * t0 * t7 * t13 * t10;
+  const Scalar t29 = Scalar(4) * p.d1 * t3 * t5 * t16 * t9;
+  const Scalar t30 = Scalar(4) * p.d1 * t5 * t16 * t13 * t9;
+  const Scalar t31 = t8 + t11 + t14 + t15 + t17 + t18 + t19 + t20 + t21 + t22 - p.l3 * t0 * t3 * t6 * t7 - p.l3 * t0 * t3 * t7 * t10 + t23 + t24 + Scalar(2) * p.l3 * t2 * t6 * t16 * t12 + Scalar(2) * p.l3 * t2 * t16 * t12 * t10 + t25 + t26 + t27 + t28 + t29 + t30 - Scalar(2) * p.d3 * t0 * t3 * t6 * t7 - Scalar(2) * p.d3 * t0 * t3 * t7 * t10 + Scalar(2) * p.d3 * t0 * t6 * t7 * t13 + Scalar(2) * p.d3 * t0 * t7 * t13 * t10 + Scalar(4) * p.d3 * t2 * t6 * t16 * t12 + Scalar(4) * p.d3 * t2 * t16 * t12 * t10;
+  const Scalar t32 = p.l3 * t0 * t3 * t6 * t7;
+  const Scalar t33 = p.l3 * t0 * t3 * t7 * t10;
+  const Scalar t34 = Scalar(-0.5) * t31;
+  if (!(abs(t31) > tolerance * (abs(t8) + abs(p.l1 * t0 * t3 * t7 * t10) + abs(t14) + abs(p.l1 * t0 * t7 * t13 * t10) + Scalar(2) * abs(p.l1 * t3 * t5 * t16 * t9) + Scalar(2) * abs(p.l1 * t5 * t16 * t13 * t9) + Scalar(2) * abs(p.l2 * t2 * t6 * t12) + Scalar(2) * abs(p.l2 * t2 * t12 * t10) + Scalar(2) * abs(p.l2 * t3 * t5 * t9) + Scalar(2) * abs(p.l2 * t5 * t13 * t9) + abs(t32) + abs(t33) + abs(t23) + abs(t24) + Scalar(2) * abs(p.l3 * t2 * t6 * t16 * t12) + Scalar(2) * abs(p.l3 * t2 * t16 * t12 * t10) + Scalar(2) * abs(p.d1 * t0 * t3 * t6 * t7) + Scalar(2) * abs(p.d1 * t0 * t3 * t7 * t10) + Scalar(2) * abs(p.d1 * t0 * t6 * t7 * t13) + Scalar(2) * abs(p.d1 * t0 * t7 * t13 * t10) + Scalar(4) * abs(p.d1 * t3 * t5 * t16 * t9) + Scalar(4) * abs(p.d1 * t5 * t16 * t13 * t9) + Scalar(2) * abs(p.d3 * t0 * t3 * t6 * t7) + Scalar(2) * abs(p.d3 * t0 * t3 * t7 * t10) + Scalar(2) * abs(p.d3 * t0 * t6 * t7 * t13) + Scalar(2) * abs(p.d3 * t0 * t7 * t13 * t10) + Scalar(4) * abs(p.d3 * t2 * t6 * t16 * t12) + Scalar(4) * abs(p.d3 * t2 * t16 * t12 * t10)))) {
+    if (determinant != nullptr) *determinant = t34;
+    out.setZero();
+    return runtime::Status::kSingular;
+  }
+  const Scalar t35 = Scalar(1) / (t31 * t31);
+  const Scalar t36 = p.l1 * t3;
+  const Scalar t37 = -p.l1 * t13;
+  const Scalar t38 = Scalar(2) * p.d1 * t3;
+  const Scalar t39 = Scalar(-2) * p.d1 * t13;
+  const Scalar t40 = t36 + t37 - p.l2 * t3 - p.l2 * t13 + t38 + t39;
+  const Scalar t41 = Scalar(4) * p.l2 * t2 * t5 * t12 * t9;
+  const Scalar t42 = -p.l2 * t3 * t6;
+  const Scalar t43 = p.l2 * t3 * t10;
+  const Scalar t44 = p.l2 * t6 * t13;
+  const Scalar t45 = -p.l2 * t13 * t10;
+  const Scalar t46 = t41 + t42 + t43 + t44 + t45 + Scalar(2) * p.l3 * t0 * t2 * t6 * t7 * t12 + Scalar(2) * p.l3 * t0 * t2 * t7 * t12 * t10 + p.l3 * t3 * t6 * t16 + p.l3 * t3 * t16 * t10 - p.l3 * t6 * t16 * t13 - p.l3 * t16 * t13 * t10 + Scalar(4) * p.d3 * t0 * t2 * t6 * t7 * t12 + Scalar(4) * p.d3 * t0 * t2 * t7 * t12 * t10 + Scalar(2) * p.d3 * t3 * t6 * t16 + Scalar(2) * p.d3 * t3 * t16 * t10 - Scalar(2) * p.d3 * t6 * t16 * t13 - Scalar(2) * p.d3 * t16 * t13 * t10;
+  const Scalar t47 = p.l3 + Scalar(2) * p.d3;
+  const Scalar t48 = Scalar(1) / t31;
+  const Scalar t49 = Scalar(2) * p.l1 * t2 * t12 + Scalar(4) * p.d1 * t2 * t12;
+  const Scalar t50 = p.l1 + Scalar(2) * p.d1;
+  const Scalar t51 = Scalar(2) * p.l1 * t0 * t3 * t5 * t7 * t9 + Scalar(2) * p.l1 * t0 * t5 * t7 * t13 * t9 - p.l1 * t3 * t6 * t16 + p.l1 * t3 * t16 * t10 - p.l1 * t6 * t16 * t13 + p.l1 * t16 * t13 * t10 - Scalar(4) * p.l2 * t2 * t5 * t12 * t9 + p.l2 * t3 * t6 - p.l2 * t3 * t10 - p.l2 * t6 * t13 + p.l2 * t13 * t10 + Scalar(4) * p.d1 * t0 * t3 * t5 * t7 * t9 + Scalar(4) * p.d1 * t0 * t5 * t7 * t13 * t9 - Scalar(2) * p.d1 * t3 * t6 * t16 + Scalar(2) * p.d1 * t3 * t16 * t10 - Scalar(2) * p.d1 * t6 * t16 * t13 + Scalar(2) * p.d1 * t16 * t13 * t10;
+  const Scalar t52 = Scalar(2) * p.l2 * t0 * t2 * t6 * t12;
+  const Scalar t53 = Scalar(-2) * p.l2 * t0 * t2 * t12 * t10;
+  const Scalar t54 = Scalar(2) * p.l2 * t0 * t3 * t5 * t9;
+  const Scalar t55 = Scalar(-2) * p.l2 * t0 * t5 * t13 * t9;
+  const Scalar t56 = Scalar(4) * p.l2 * t2 * t5 * t7 * t12 * t9;
+  const Scalar t57 = -p.l2 * t3 * t6 * t7;
+  const Scalar t58 = p.l2 * t3 * t7 * t10;
+  const Scalar t59 = p.l2 * t6 * t7 * t13;
+  const Scalar t60 = -p.l2 * t7 * t13 * t10;
+  const Scalar t61 = t52 + t53 + t54 + t55 + t56 + t57 + t58 + t59 + t60 + p.l3 * t3 * t6 * t7 + p.l3 * t3 * t7 * t10 - p.l3 * t6 * t7 * t13 - p.l3 * t7 * t13 * t10 + Scalar(2) * p.d3 * t3 * t6 * t7 + Scalar(2) * p.d3 * t3 * t7 * t10 - Scalar(2) * p.d3 * t6 * t7 * t13 - Scalar(2) * p.d3 * t7 * t13 * t10;
+  const Scalar t62 = Scalar(4) * p.l2 * t0 * t2 * t5 * t12 * t9;
+  const Scalar t63 = -p.l2 * t0 * t3 * t6;
+  const Scalar t64 = p.l2 * t0 * t3 * t10;
+  const Scalar t65 = p.l2 * t0 * t6 * t13;
+  const Scalar t66 = -p.l2 * t0 * t13 * t10;
+  const Scalar t67 = Scalar(-2) * p.l2 * t2 * t6 * t7 * t12;
+  const Scalar t68 = Scalar(2) * p.l2 * t2 * t7 * t12 * t10;
+  const Scalar t69 = Scalar(-2) * p.l2 * t3 * t5 * t7 * t9;
+  const Scalar t70 = Scalar(2) * p.l2 * t5 * t7 * t13 * t9;
+  const Scalar t71 = t62 + t63 + t64 + t65 + t66 + t67 + t68 + t69 + t70;
+  const Scalar t72 = Scalar(8) * p.l1 * p.l2 * t0 * t2 * t5 * t7 * t12 * t9;
+  const Scalar t73 = Scalar(-2) * p.l1 * p.l2 * t0 * t3 * t6 * t7;
+  const Scalar t74 = Scalar(2) * p.l1 * p.l2 * t0 * t3 * t7 * t10;
+  const Scalar t75 = Scalar(2) * p.l1 * p.l2 * t0 * t6 * t7 * t13;
+  const Scalar t76 = Scalar(-2) * p.l1 * p.l2 * t0 * t7 * t13 * t10;
+  const Scalar t77 = Scalar(-4) * p.l1 * p.l2 * t2 * t6 * t16 * t12;
+  const Scalar t78 = Scalar(6) * p.l1 * p.l2 * t2 * t6 * t12;
+  const Scalar t79 = Scalar(4) * p.l1 * p.l2 * t2 * t16 * t12 * t10;
+  const Scalar t80 = Scalar(-6) * p.l1 * p.l2 * t2 * t12 * t10;
+  const Scalar t81 = Scalar(-4) * p.l1 * p.l2 * t3 * t5 * t16 * t9;
+  const Scalar t82 = Scalar(6) * p.l1 * p.l2 * t3 * t5 * t9;
+  const Scalar t83 = Scalar(4) * p.l1 * p.l2 * t5 * t16 * t13 * t9;
+  const Scalar t84 = Scalar(-6) * p.l1 * p.l2 * t5 * t13 * t9;
+  const Scalar t85 = Scalar(16) * p.l2 * p.d1 * t0 * t2 * t5 * t7 * t12 * t9;
+  const Scalar t86 = Scalar(-4) * p.l2 * p.d1 * t0 * t3 * t6 * t7;
+  const Scalar t87 = Scalar(4) * p.l2 * p.d1 * t0 * t3 * t7 * t10;
+  const Scalar t88 = Scalar(4) * p.l2 * p.d1 * t0 * t6 * t7 * t13;
+  const Scalar t89 = Scalar(-4) * p.l2 * p.d1 * t0 * t7 * t13 * t10;
+  const Scalar t90 = Scalar(-8) * p.l2 * p.d1 * t2 * t6 * t16 * t12;
+  const Scalar t91 = Scalar(8) * p.l2 * p.d1 * t2 * t16 * t12 * t10;
+  const Scalar t92 = Scalar(-8) * p.l2 * p.d1 * t3 * t5 * t16 * t9;
+  const Scalar t93 = Scalar(8) * p.l2 * p.d1 * t5 * t16 * t13 * t9;
+  const Scalar t94 = t72 + t73 + t74 + t75 + t76 + t77 + t78 + t79 + t80 + t81 + t82 + t83 + t84 + Scalar(3) * p.l1 * p.l3 * t0 * t3 * t6 * t7 + Scalar(3) * p.l1 * p.l3 * t0 * t3 * t7 * t10 - Scalar(3) * p.l1 * p.l3 * t0 * t6 * t7 * t13 - Scalar(3) * p.l1 * p.l3 * t0 * t7 * t13 * t10 - Scalar(2) * p.l1 * p.l3 * t2 * t6 * t16 * t12 - Scalar(2) * p.l1 * p.l3 * t2 * t16 * t12 * t10 + Scalar(6) * p.l1 * p.d3 * t0 * t3 * t6 * t7 + Scalar(6) * p.l1 * p.d3 * t0 * t3 * t7 * t10 - Scalar(6) * p.l1 * p.d3 * t0 * t6 * t7 * t13 - Scalar(6) * p.l1 * p.d3 * t0 * t7 * t13 * t10 - Scalar(4) * p.l1 * p.d3 * t2 * t6 * t16 * t12 - Scalar(4) * p.l1 * p.d3 * t2 * t16 * t12 * t10 + t85 + t86 + t87 + t88 + t89 + t90 + t91 + t92 + t93 + Scalar(8) * p.l3 * p.d1 * t2 * t6 * t16 * t12 + Scalar(8) * p.l3 * p.d1 * t2 * t16 * t12 * t10 + Scalar(16) * p.d1 * p.d3 * t2 * t6 * t16 * t12 + Scalar(16) * p.d1 * p.d3 * t2 * t16 * t12 * t10;
+  const Scalar t95 = t0 * t3 - t0 * t13 - Scalar(2) * t2 * t7 * t12;
+  const Scalar t96 = Scalar(3) * p.l1 * t0 * t3;
+  const Scalar t97 = Scalar(-3) * p.l1 * t0 * t13;
+  const Scalar t98 = Scalar(-2) * p.l1 * t2 * t7 * t12;
+  const Scalar t99 = Scalar(8) * p.d1 * t2 * t7 * t12;
+  const Scalar t100 = t96 + t97 + t98 - Scalar(2) * p.l2 * t0 * t3 - Scalar(2) * p.l2 * t0 * t13 + t99;
+  const Scalar t101 = Scalar(2) * p.l2 * t2 * t6 * t12;
+  const Scalar t102 = Scalar(-2) * p.l2 * t2 * t12 * t10;
+  const Scalar t103 = Scalar(2) * p.l2 * t3 * t5 * t9;
+  const Scalar t104 = Scalar(-2) * p.l2 * t5 * t13 * t9;
+  const Scalar t105 = t101 + t102 + t103 + t104 + t32 + t33 - p.l3 * t0 * t6 * t7 * t13 - p.l3 * t0 * t7 * t13 * t10 - Scalar(2) * p.l3 * t2 * t6 * t16 * t12 - Scalar(2) * p.l3 * t2 * t16 * t12 * t10 + Scalar(2) * p.d3 * t0 * t3 * t6 * t7 + Scalar(2) * p.d3 * t0 * t3 * t7 * t10 - Scalar(2) * p.d3 * t0 * t6 * t7 * t13 - Scalar(2) * p.d3 * t0 * t7 * t13 * t10 - Scalar(4) * p.d3 * t2 * t6 * t16 * t12 - Scalar(4) * p.d3 * t2 * t16 * t12 * t10;
+  const Scalar t106 = Scalar(-0.25) * t7 * t100 * t35 * t105 * t47;
+  const Scalar t107 = Scalar(0.5) * t16 * t35 * t40 * t46 * t47 + Scalar(0.5) * t16 * t48 * t49 * t47 - (Scalar(0.5) * t7 * t50 * t51 * t35 * t61 - Scalar(0.5) * t7 * t50 * t48 * t71) - (Scalar(0.25) * t7 * t94 * t35 * t47 * t95 + t106);
+  const Scalar t108 = Scalar(1) / (t31 * t31 * t31);
+  const Scalar t109 = t46 * t46;
+  const Scalar t110 = Scalar(-0.5) * t16 * t35 * t40 * t105 * t47;
+  const Scalar t111 = t62 + t63 + t64 + t65 + t66 + t67 + t68 + t69 + t70 + Scalar(2) * p.l3 * t2 * t6 * t7 * t12 + Scalar(2) * p.l3 * t2 * t7 * t12 * t10 + Scalar(4) * p.d3 * t2 * t6 * t7 * t12 + Scalar(4) * p.d3 * t2 * t7 * t12 * t10;
+  const Scalar t112 = t101 + t102 + t103 + t104;
+  const Scalar t113 = Scalar(0.5) * t7 * t50 * t48 * (t52 + t53 + t54 + t55 + t56 + t57 + t58 + t59 + t60);
+  const Scalar t114 = Scalar(2) * t0 * t2 * t12 + t3 * t7 - t7 * t13;
+  const Scalar t115 = Scalar(4) * p.l1 * p.l2 * t0 * t2 * t6 * t7 * t12;
+  const Scalar t116 = Scalar(-4) * p.l1 * p.l2 * t0 * t2 * t7 * t12 * t10;
+  const Scalar t117 = Scalar(4) * p.l1 * p.l2 * t0 * t3 * t5 * t7 * t9;
+  const Scalar t118 = Scalar(-4) * p.l1 * p.l2 * t0 * t5 * t7 * t13 * t9;
+  const Scalar t119 = Scalar(8) * p.l1 * p.l2 * t2 * t5 * t16 * t12 * t9;
+  const Scalar t120 = Scalar(-12) * p.l1 * p.l2 * t2 * t5 * t12 * t9;
+  const Scalar t121 = Scalar(3) * p.l1 * p.l2 * t3 * t6;
+  const Scalar t122 = Scalar(-2) * p.l1 * p.l2 * t3 * t6 * t16;
+  const Scalar t123 = Scalar(2) * p.l1 * p.l2 * t3 * t16 * t10;
+  const Scalar t124 = Scalar(-3) * p.l1 * p.l2 * t3 * t10;
+  const Scalar t125 = Scalar(2) * p.l1 * p.l2 * t6 * t16 * t13;
+  const Scalar t126 = Scalar(-3) * p.l1 * p.l2 * t6 * t13;
+  const Scalar t127 = Scalar(-2) * p.l1 * p.l2 * t16 * t13 * t10;
+  const Scalar t128 = Scalar(3) * p.l1 * p.l2 * t13 * t10;
+  const Scalar t129 = Scalar(8) * p.l2 * p.d1 * t0 * t2 * t6 * t7 * t12;
+  const Scalar t130 = Scalar(-8) * p.l2 * p.d1 * t0 * t2 * t7 * t12 * t10;
+  const Scalar t131 = Scalar(8) * p.l2 * p.d1 * t0 * t3 * t5 * t7 * t9;
+  const Scalar t132 = Scalar(-8) * p.l2 * p.d1 * t0 * t5 * t7 * t13 * t9;
+  const Scalar t133 = Scalar(16) * p.l2 * p.d1 * t2 * t5 * t16 * t12 * t9;
+  const Scalar t134 = Scalar(-4) * p.l2 * p.d1 * t3 * t6 * t16;
+  const Scalar t135 = Scalar(4) * p.l2 * p.d1 * t3 * t16 * t10;
+  const Scalar t136 = Scalar(4) * p.l2 * p.d1 * t6 * t16 * t13;
+  const Scalar t137 = Scalar(-4) * p.l2 * p.d1 * t16 * t13 * t10;
+  const Scalar t138 = t115 + t116 + t117 + t118 + t119 + t120 + t121 + t122 + t123 + t124 + t125 + t126 + t127 + t128 - Scalar(6) * p.l1 * p.l3 * t0 * t2 * t6 * t7 * t12 - Scalar(6) * p.l1 * p.l3 * t0 * t2 * t7 * t12 * t10 - p.l1 * p.l3 * t3 * t6 * t16 - p.l1 * p.l3 * t3 * t16 * t10 + p.l1 * p.l3 * t6 * t16 * t13 + p.l1 * p.l3 * t16 * t13 * t10 - Scalar(12) * p.l1 * p.d3 * t0 * t2 * t6 * t7 * t12 - Scalar(12) * p.l1 * p.d3 * t0 * t2 * t7 * t12 * t10 - Scalar(2) * p.l1 * p.d3 * t3 * t6 * t16 - Scalar(2) * p.l1 * p.d3 * t3 * t16 * t10 + Scalar(2) * p.l1 * p.d3 * t6 * t16 * t13 + Scalar(2) * p.l1 * p.d3 * t16 * t13 * t10 + t129 + t130 + t131 + t132 + t133 + t134 + t135 + t136 + t137 + Scalar(4) * p.l3 * p.d1 * t3 * t6 * t16 + Scalar(4) * p.l3 * p.d1 * t3 * t16 * t10 - Scalar(4) * p.l3 * p.d1 * t6 * t16 * t13 - Scalar(4) * p.l3 * p.d1 * t16 * t13 * t10 + Scalar(8) * p.d1 * p.d3 * t3 * t6 * t16 + Scalar(8) * p.d1 * p.d3 * t3 * t16 * t10 - Scalar(8) * p.d1 * p.d3 * t6 * t16 * t13 - Scalar(8) * p.d1 * p.d3 * t16 * t13 * t10;
+  const Scalar t139 = Scalar(6) * p.l1 * t0 * t2 * t12 + p.l1 * t3 * t7 - p.l1 * t7 * t13 - Scalar(4) * p.d1 * t3 * t7 + Scalar(4) * p.d1 * t7 * t13;
+  const Scalar t140 = t41 + t42 + t43 + t44 + t45;
+  const Scalar t141 = t7 * t35 * t46 * t47 * t95 + t7 * t48 * t47 * t114 - (t51 * t35 * t105 - t48 * t140);
+  const Scalar t142 = t115 + t116 + t117 + t118 + t119 + t120 + t121 + t122 + t123 + t124 + t125 + t126 + t127 + t128 + t129 + t130 + t131 + t132 + t133 + t134 + t135 + t136 + t137;
+  const Scalar t143 = Scalar(0.25) * t7 * t139 * t48 * t47 + Scalar(0.25) * t7 * t100 * t35 * t46 * t47 + Scalar(0.5) * t16 * t50 * t35 * t61 * t47 * t95 + t110 - (Scalar(0.25) * t94 * t51 * t35 + Scalar(0.25) * t142 * t48);
+  const Scalar t144 = t51 * t51;
+  const Scalar t145 = t8 + t11 + t14 + t15 + t17 + t18 + t19 + t20 + t21 + t22 + t25 + t26 + t27 + t28 + t29 + t30;
+  const Scalar t146 = t72 + t73 + t74 + t75 + t76 + t77 + t78 + t79 + t80 + t81 + t82 + t83 + t84 + t85 + t86 + t87 + t88 + t89 + t90 + t91 + t92 + t93;
+  const Scalar t147 = t48 * t112;
+  out(0, 0) = t107;
+  out(0, 1) = t16 * t108 * t40 * t109 * t47 + t16 * t35 * t49 * t46 * t47 + t110 - Scalar(0.5) * t16 * t48 * (t36 + t37 + t38 + t39) * t47 - (t7 * t50 * t51 * t108 * t61 * t46 + Scalar(0.5) * t7 * t50 * t51 * t35 * t111 - Scalar(0.5) * t7 * t50 * t35 * t71 * t46 + Scalar(0.5) * t7 * t50 * t35 * t61 * t112 + t113) - (Scalar(0.5) * t7 * t94 * t108 * t46 * t47 * t95 + Scalar(0.25) * t7 * t94 * t35 * t47 * t114 - Scalar(0.25) * t7 * t138 * t35 * t47 * t95 - Scalar(0.25) * t7 * t139 * t35 * t105 * t47 - Scalar(0.5) * t7 * t100 * t108 * t46 * t105 * t47 - Scalar(0.25) * t7 * t100 * t35 * t46 * t47) - (Scalar(0.25) * t94 * t48 * t141 - t48 * t105 * t143);
+  out(0, 2) = Scalar(0.5) * t7 * t94 * t51 * t108 * t47 * t95 + Scalar(0.25) * t7 * t142 * t35 * t47 * t95 - Scalar(0.5) * t7 * t100 * t51 * t108 * t105 * t47 + Scalar(0.25) * t7 * t100 * t35 * t140 * t47 + Scalar(0.25) * t7 * t100 * t48 * t47 * t141 - t7 * t48 * t47 * t95 * t143 - t16 * t51 * t108 * t40 * t46 * t47 - Scalar(0.5) * t16 * t51 * t35 * t49 * t47 - Scalar(0.5) * t16 * t35 * t40 * t112 * t47 - (t7 * t50 * t51 * t35 * t71 - t7 * t50 * t144 * t108 * t61 - Scalar(0.5) * t7 * t50 * t35 * t145 * t61 + t113);
+  out(1, 0) = t143;
+  out(1, 1) = Scalar(0.5) * t7 * t50 * t48 * t61 * t141 + Scalar(0.5) * t7 * t139 * t35 * t46 * t47 + Scalar(0.5) * t7 * t100 * t108 * t109 * t47 + t106 - Scalar(0.25) * t7 * (t96 + t97 + t98 + t99) * t48 * t47 + t16 * t50 * t108 * t61 * t46 * t47 * t95 + Scalar(0.5) * t16 * t50 * t35 * t111 * t47 * t95 + Scalar(0.5) * t16 * t50 * t35 * t61 * t47 * t114 - t16 * t108 * t40 * t46 * t105 * t47 - Scalar(0.5) * t16 * t35 * t49 * t105 * t47 - Scalar(0.5) * t16 * t35 * t40 * t46 * t47 - t48 * t105 * t107 - (Scalar(0.5) * t94 * t51 * t108 * t46 + Scalar(0.25) * t94 * t35 * t112 + Scalar(0.25) * t146 * t48 - Scalar(0.25) * t138 * t51 * t35 + Scalar(0.25) * t142 * t35 * t46);
+  out(1, 2) = -Scalar(0.25) * t7 * t139 * t51 * t35 * t47 - Scalar(0.5) * t7 * t100 * t51 * t108 * t46 * t47 - Scalar(0.25) * t7 * t100 * t35 * t112 * t47 + t7 * t48 * t47 * t95 * t107 - t16 * t50 * t51 * t108 * t61 * t47 * t95 + Scalar(0.5) * t16 * t50 * t35 * t71 * t47 * t95 + t16 * t51 * t108 * t40 * t105 * t47 - Scalar(0.5) * t16 * t35 * t40 * t140 * t47 - Scalar(0.5) * t16 * t48 * t40 * t47 * t141 + Scalar(0.5) * t94 * t144 * t108 + Scalar(0.25) * t94 * t35 * t145 - Scalar(0.25) * t146 * t48 + Scalar(0.5) * t142 * t51 * t35;
+  out(2, 0) = t141;
+  out(2, 1) = Scalar(2) * t7 * t108 * t109 * t47 * t95 + Scalar(2) * t7 * t35 * t46 * t47 * t114 - t7 * t35 * t105 * t47 * t95 - t7 * t48 * t47 * t95 - (Scalar(2) * t51 * t108 * t46 * t105 + t51 * t35 * t46 - t35 * t140 * t46 + t35 * t112 * t105 + t147);
+  out(2, 2) = -Scalar(2) * t7 * t51 * t108 * t46 * t47 * t95 - t7 * t51 * t35 * t47 * t114 - t7 * t35 * t112 * t47 * t95 - (Scalar(2) * t51 * t35 * t140 - Scalar(2) * t144 * t108 * t105 - t35 * t145 * t105 + t147);
+  if (determinant != nullptr) *determinant = t34;
+  return runtime::Status::kOk;
+}
+
+// link-poses
+template <typename Scalar>
+void Kernels<Scalar>::LinkPoses(const Shape& r, const Params<Scalar>& p, Eigen::Ref<LinkPosesType> out) noexcept {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  const Scalar t0 = Scalar(0.5) * r(0);
+  const Scalar t1 = sin(t0);
+  const Scalar t2 = t1 * t1;
+  const Scalar t3 = cos(t0);
+  const Scalar t4 = t3 * t3;
+  const Scalar t5 = -r(0);
+  const Scalar t6 = Scalar(0.5) * r(1);
+  const Scalar t7 = sin(t6);
+  const Scalar t8 = t7 * t7;
+  const Scalar t9 = cos(t6);
+  const Scalar t10 = t9 * t9;
+  out(0, 0) = Scalar(-0.25) * p.l1;
+  out(0, 1) = Scalar(0);
+  out(0, 2) = Scalar(0);
+  out(1, 0) = Scalar(-0.25) * (Scalar(3) * p.l1 * t2 + Scalar(3) * p.l1 * t4 - Scalar(2) * p.l2 * t2 + Scalar(2) * p.l2 * t4);
+  out(1, 1) = p.l2 * t1 * t3;
+  out(1, 2) = t5;
+  out(2, 0) = Scalar(-0.25) * (Scalar(3) * p.l1 * t2 * t8 + Scalar(3) * p.l1 * t2 * t10 + Scalar(3) * p.l1 * t8 * t4 + Scalar(3) * p.l1 * t4 * t10 - Scalar(4) * p.l2 * t2 * t8 - Scalar(4) * p.l2 * t2 * t10 + Scalar(4) * p.l2 * t8 * t4 + Scalar(4) * p.l2 * t4 * t10 + Scalar(8) * p.l3 * t1 * t7 * t3 * t9 + Scalar(2) * p.l3 * t2 * t8 - Scalar(2) * p.l3 * t2 * t10 - Scalar(2) * p.l3 * t8 * t4 + Scalar(2) * p.l3 * t4 * t10);
+  out(2, 1) = Scalar(2) * p.l2 * t1 * t8 * t3 + Scalar(2) * p.l2 * t1 * t3 * t10 - p.l3 * t1 * t8 * t3 + p.l3 * t1 * t3 * t10 + p.l3 * t2 * t7 * t9 - p.l3 * t7 * t4 * t9;
+  out(2, 2) = t5 + r(1);
+}
+
+// center-of-mass
+template <typename Scalar>
+void Kernels<Scalar>::CenterOfMass(const Shape& r, const Params<Scalar>& p, Eigen::Ref<CenterOfMassType> out) noexcept {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  const Scalar t0 = Scalar(0.5) * r(0);
+  const Scalar t1 = sin(t0);
+  const Scalar t2 = t1 * t1;
+  const Scalar t3 = Scalar(0.5) * r(1);
+  const Scalar t4 = sin(t3);
+  const Scalar t5 = t4 * t4;
+  const Scalar t6 = cos(t3);
+  const Scalar t7 = t6 * t6;
+  const Scalar t8 = cos(t0);
+  const Scalar t9 = t8 * t8;
+  const Scalar t10 = Scalar(1) / (p.m1 + p.m2 + p.m3);
+  out(0) = (Scalar(-1) / Scalar(100)) * (Scalar(25) * p.l1 * p.m1 * t2 * t5 + Scalar(25) * p.l1 * p.m1 * t2 * t7 + Scalar(25) * p.l1 * p.m1 * t5 * t9 + Scalar(25) * p.l1 * p.m1 * t9 * t7 + Scalar(75) * p.l1 * p.m2 * t2 * t5 + Scalar(75) * p.l1 * p.m2 * t2 * t7 + Scalar(75) * p.l1 * p.m2 * t5 * t9 + Scalar(75) * p.l1 * p.m2 * t9 * t7 + Scalar(75) * p.l1 * p.m3 * t2 * t5 + Scalar(75) * p.l1 * p.m3 * t2 * t7 + Scalar(75) * p.l1 * p.m3 * t5 * t9 + Scalar(75) * p.l1 * p.m3 * t9 * t7 - Scalar(50) * p.l2 * p.m2 * t2 * t5 - Scalar(50) * p.l2 * p.m2 * t2 * t7 + Scalar(50) * p.l2 * p.m2 * t5 * t9 + Scalar(50) * p.l2 * p.m2 * t9 * t7 - Scalar(100) * p.l2 * p.m3 * t2 * t5 - Scalar(100) * p.l2 * p.m3 * t2 * t7 + Scalar(100) * p.l2 * p.m3 * t5 * t9 + Scalar(100) * p.l2 * p.m3 * t9 * t7 + Scalar(200) * p.l3 * p.m3 * t1 * t4 * t8 * t6 + Scalar(50) * p.l3 * p.m3 * t2 * t5 - Scalar(50) * p.l3 * p.m3 * t2 * t7 - Scalar(50) * p.l3 * p.m3 * t5 * t9 + Scalar(50) * p.l3 * p.m3 * t9 * t7 + p.m2 * t2 * t5 + p.m2 * t2 * t7 - p.m2 * t5 * t9 - p.m2 * t9 * t7) * t10;
+  out(1) = (Scalar(1) / Scalar(50)) * (Scalar(50) * p.l2 * p.m2 * t1 * t5 * t8 + Scalar(50) * p.l2 * p.m2 * t1 * t8 * t7 + Scalar(100) * p.l2 * p.m3 * t1 * t5 * t8 + Scalar(100) * p.l2 * p.m3 * t1 * t8 * t7 - Scalar(50) * p.l3 * p.m3 * t1 * t5 * t8 + Scalar(50) * p.l3 * p.m3 * t1 * t8 * t7 + Scalar(50) * p.l3 * p.m3 * t2 * t4 * t6 - Scalar(50) * p.l3 * p.m3 * t4 * t9 * t6 - p.m2 * t1 * t5 * t8 - p.m2 * t1 * t8 * t7) * t10;
 }
 
 }  // namespace locogen::models::offset_wheel_snake

@@ -9,6 +9,8 @@
 // ------------------------------------------------------------------------------------------------
 #include <cmath>
 
+#include <locogen/runtime/linalg.h>
+
 #include "offset_wheel_snake/offset_wheel_snake_kernels-inl.h"
 
 namespace locogen::models::offset_wheel_snake {
@@ -77,6 +79,79 @@ runtime::Status EvalConstraintDeterminant(const runtime::EvalArgs& a, double* ou
   return runtime::Status::kOk;
 }
 
+runtime::Status EvalLieBracket(const runtime::EvalArgs& a, double* out, double* determinant) noexcept {
+  K::LieBracketType m;
+  const runtime::Status status = K::LieBracket(Eigen::Map<const K::Shape>(a.shape), a.theta, ToParams(a.params), m, determinant, a.tolerance);
+  Eigen::Map<Eigen::Matrix<double, 5, 1>> dst(out);
+  dst = m;
+  return status;
+}
+
+runtime::Status EvalHeightFunction(const runtime::EvalArgs& a, double* out, double* determinant) noexcept {
+  K::HeightFunctionType m;
+  const runtime::Status status = K::HeightFunction(Eigen::Map<const K::Shape>(a.shape), ToParams(a.params), m, determinant, a.tolerance);
+  Eigen::Map<Eigen::Matrix<double, 1, 3>> dst(out);
+  dst = m;
+  return status;
+}
+
+runtime::Status EvalHeightFunctionExteriorDerivative(const runtime::EvalArgs& a, double* out, double* determinant) noexcept {
+  K::HeightFunctionExteriorDerivativeType m;
+  const runtime::Status status = K::HeightFunctionExteriorDerivative(Eigen::Map<const K::Shape>(a.shape), ToParams(a.params), m, determinant, a.tolerance);
+  Eigen::Map<Eigen::Matrix<double, 1, 3>> dst(out);
+  dst = m;
+  return status;
+}
+
+runtime::Status EvalHeightFunctionBracketTerm(const runtime::EvalArgs& a, double* out, double* determinant) noexcept {
+  K::HeightFunctionBracketTermType m;
+  const runtime::Status status = K::HeightFunctionBracketTerm(Eigen::Map<const K::Shape>(a.shape), ToParams(a.params), m, determinant, a.tolerance);
+  Eigen::Map<Eigen::Matrix<double, 1, 3>> dst(out);
+  dst = m;
+  return status;
+}
+
+runtime::Status EvalLarcDeterminant(const runtime::EvalArgs& a, double* out, double* determinant) noexcept {
+  return K::LarcDeterminant(Eigen::Map<const K::Shape>(a.shape), ToParams(a.params), out[0], determinant, a.tolerance);
+}
+
+runtime::Status EvalFiberControllabilityDeterminant(const runtime::EvalArgs& a, double* out, double* determinant) noexcept {
+  return K::FiberControllabilityDeterminant(Eigen::Map<const K::Shape>(a.shape), ToParams(a.params), out[0], determinant, a.tolerance);
+}
+
+runtime::Status EvalLarcMatrix(const runtime::EvalArgs& a, double* out, double* determinant) noexcept {
+  K::LarcMatrixType m;
+  const runtime::Status status = K::LarcMatrix(Eigen::Map<const K::Shape>(a.shape), ToParams(a.params), m, determinant, a.tolerance);
+  Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> dst(out);
+  dst = m;
+  return status;
+}
+
+runtime::Status EvalLarcSingularValues(const runtime::EvalArgs& a, double* out, double* determinant) noexcept {
+  K::LarcMatrixType m;
+  const runtime::Status status = K::LarcMatrix(Eigen::Map<const K::Shape>(a.shape), ToParams(a.params), m, determinant, a.tolerance);
+  runtime::SingularValues(m.data(), 3, 3, out);
+  return status;
+}
+
+runtime::Status EvalLinkPoses(const runtime::EvalArgs& a, double* out, double* determinant) noexcept {
+  K::LinkPosesType m;
+  static_cast<void>(determinant);
+  K::LinkPoses(Eigen::Map<const K::Shape>(a.shape), ToParams(a.params), m);
+  Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> dst(out);
+  dst = m;
+  return runtime::Status::kOk;
+}
+
+runtime::Status EvalCenterOfMass(const runtime::EvalArgs& a, double* out, double* determinant) noexcept {
+  K::CenterOfMassType m;
+  static_cast<void>(determinant);
+  K::CenterOfMass(Eigen::Map<const K::Shape>(a.shape), ToParams(a.params), m);
+  Eigen::Map<Eigen::Matrix<double, 2, 1>> dst(out);
+  dst = m;
+  return runtime::Status::kOk;
+}
+
 const char* CheckParams(const double* v) noexcept {
   if (!std::isfinite(v[0])) return "parameter 'l1' must be finite";
   if (!(v[0] > 0)) return "parameter 'l1' must be > 0";
@@ -139,6 +214,16 @@ constexpr runtime::QuantityInfo kQuantities[] = {
     {"world-velocity-matrix", "reconstruction equation in the world frame: gdot = blkdiag(R(theta), 1) K(r) rdot", 3, 2, runtime::kInputTheta, true, &EvalWorldVelocityMatrix},
     {"local-connection", "local connection A(r) = -K(r): xi = -A(r) rdot (Ostrowski, Hatton-Choset sign)", 3, 2, 0u, true, &EvalLocalConnection},
     {"constraint-determinant", "det of the SE(2) block of the body-frame constraint matrix; zero exactly on singular configurations", 1, 1, 0u, false, &EvalConstraintDeterminant},
+    {"lie-bracket", "[X1, X2] on Q = SE(2) x shape, world coordinates (x, y, theta, r); [X,Y] = (DY)X - (DX)Y", 5, 1, runtime::kInputTheta, true, &EvalLieBracket},
+    {"height-function", "height functions H_ij = dK(i,j) + [K_i, K_j], one row [H_x, H_y, H_theta] per pair i < j (body frame): a small CCW loop of area S displaces the body by H S", 1, 3, 0u, true, &EvalHeightFunction},
+    {"height-function-exterior-derivative", "exterior derivative part dK(i,j) = d_i K_j - d_j K_i of the height functions, one row per pair", 1, 3, 0u, true, &EvalHeightFunctionExteriorDerivative},
+    {"height-function-bracket-term", "se(2) bracket part [K_i, K_j] of the height functions, one row per pair", 1, 3, 0u, true, &EvalHeightFunctionBracketTerm},
+    {"larc-determinant", "det[X1, X2, [X1,X2], [X1,[X1,X2]], [X2,[X1,X2]]] on Q (5x5, theta-independent)", 1, 1, 0u, true, &EvalLarcDeterminant},
+    {"fiber-controllability-determinant", "det of the group parts of X1, X2, [X1,X2] (the paper's eq. (14))", 1, 1, 0u, true, &EvalFiberControllabilityDeterminant},
+    {"larc-matrix", "body-frame group parts of the Lie brackets up to the bracket depth (columns: [X_i,X_j], then [X_k,[X_i,X_j]]); the fields span TQ iff it has rank 3", 3, 3, 0u, true, &EvalLarcMatrix},
+    {"larc-singular-values", "singular values (descending) of larc-matrix: the Lie algebra rank condition holds iff the smallest is nonzero", 3, 1, 0u, true, &EvalLarcSingularValues},
+    {"link-poses", "pose (x, y, heading) of every link centre in the body frame, head to tail", 3, 3, 0u, false, &EvalLinkPoses},
+    {"center-of-mass", "centre of mass of the links (link centres if no masses are given), body frame", 2, 1, 0u, false, &EvalCenterOfMass},
 };
 
 }  // namespace

@@ -53,6 +53,13 @@ struct Kernels {
   using BodyVelocityMatrixType = Eigen::Matrix<Scalar, 3, 2>;
   using WorldVelocityMatrixType = Eigen::Matrix<Scalar, 3, 2>;
   using LocalConnectionType = Eigen::Matrix<Scalar, 3, 2>;
+  using LieBracketType = Eigen::Matrix<Scalar, 5, 1>;
+  using HeightFunctionType = Eigen::Matrix<Scalar, 1, 3>;
+  using HeightFunctionExteriorDerivativeType = Eigen::Matrix<Scalar, 1, 3>;
+  using HeightFunctionBracketTermType = Eigen::Matrix<Scalar, 1, 3>;
+  using LarcMatrixType = Eigen::Matrix<Scalar, 3, 3>;
+  using LinkPosesType = Eigen::Matrix<Scalar, 3, 3>;
+  using CenterOfMassType = Eigen::Matrix<Scalar, 2, 1>;
 
   /// constraint-matrix: Pfaffian constraint matrix omega(q), one no-slip row per wheel: omega(q) qdot = 0.
   /// 3 x 5. Ops after CSE: 6 add, 7 mul, 0 div, 8 trig.
@@ -79,6 +86,56 @@ struct Kernels {
   /// constraint-determinant: det of the SE(2) block of the body-frame constraint matrix; zero exactly on singular configurations.
   /// 1 x 1. Ops after CSE: 1 add, 7 mul, 0 div, 3 trig.
   static Scalar ConstraintDeterminant(const Shape& r, const Params<Scalar>& p) noexcept;
+
+  /// lie-bracket: [X1, X2] on Q = SE(2) x shape, world coordinates (x, y, theta, r); [X,Y] = (DY)X - (DX)Y.
+  /// 5 x 1. Ops after CSE: 5 add, 31 mul, 1 div, 6 trig.
+  /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
+  static runtime::Status LieBracket(const Shape& r, Scalar theta, const Params<Scalar>& p, Eigen::Ref<LieBracketType> out,
+      Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
+
+  /// height-function: height functions H_ij = dK(i,j) + [K_i, K_j], one row [H_x, H_y, H_theta] per pair i < j (body frame): a small CCW loop of area S displaces the body by H S.
+  /// 1 x 3. Ops after CSE: 2 add, 20 mul, 1 div, 4 trig.
+  /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
+  static runtime::Status HeightFunction(const Shape& r, const Params<Scalar>& p, Eigen::Ref<HeightFunctionType> out,
+      Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
+
+  /// height-function-exterior-derivative: exterior derivative part dK(i,j) = d_i K_j - d_j K_i of the height functions, one row per pair.
+  /// 1 x 3. Ops after CSE: 2 add, 17 mul, 1 div, 4 trig.
+  /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
+  static runtime::Status HeightFunctionExteriorDerivative(const Shape& r, const Params<Scalar>& p, Eigen::Ref<HeightFunctionExteriorDerivativeType> out,
+      Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
+
+  /// height-function-bracket-term: se(2) bracket part [K_i, K_j] of the height functions, one row per pair.
+  /// 1 x 3. Ops after CSE: 1 add, 11 mul, 1 div, 3 trig.
+  /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
+  static runtime::Status HeightFunctionBracketTerm(const Shape& r, const Params<Scalar>& p, Eigen::Ref<HeightFunctionBracketTermType> out,
+      Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
+
+  /// larc-determinant: det[X1, X2, [X1,X2], [X1,[X1,X2]], [X2,[X1,X2]]] on Q (5x5, theta-independent).
+  /// 1 x 1. Ops after CSE: 1 add, 18 mul, 1 div, 3 trig.
+  /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
+  static runtime::Status LarcDeterminant(const Shape& r, const Params<Scalar>& p, Scalar& out,
+      Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
+
+  /// fiber-controllability-determinant: det of the group parts of X1, X2, [X1,X2] (the paper's eq. (14)).
+  /// 1 x 1. Ops after CSE: 1 add, 15 mul, 1 div, 3 trig.
+  /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
+  static runtime::Status FiberControllabilityDeterminant(const Shape& r, const Params<Scalar>& p, Scalar& out,
+      Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
+
+  /// larc-matrix: body-frame group parts of the Lie brackets up to the bracket depth (columns: [X_i,X_j], then [X_k,[X_i,X_j]]); the fields span TQ iff it has rank 3.
+  /// 3 x 3. Ops after CSE: 18 add, 114 mul, 1 div, 7 trig.
+  /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
+  static runtime::Status LarcMatrix(const Shape& r, const Params<Scalar>& p, Eigen::Ref<LarcMatrixType> out,
+      Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
+
+  /// link-poses: pose (x, y, heading) of every link centre in the body frame, head to tail.
+  /// 3 x 3. Ops after CSE: 2 add, 10 mul, 0 div, 4 trig.
+  static void LinkPoses(const Shape& r, const Params<Scalar>& p, Eigen::Ref<LinkPosesType> out) noexcept;
+
+  /// center-of-mass: centre of mass of the links (link centres if no masses are given), body frame.
+  /// 2 x 1. Ops after CSE: 8 add, 30 mul, 1 div, 4 trig.
+  static void CenterOfMass(const Shape& r, const Params<Scalar>& p, Eigen::Ref<CenterOfMassType> out) noexcept;
 };
 
 extern template struct Kernels<double>;

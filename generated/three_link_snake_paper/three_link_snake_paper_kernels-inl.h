@@ -164,4 +164,250 @@ Scalar Kernels<Scalar>::ConstraintDeterminant(const Shape& r, const Params<Scala
   return Scalar(-2) * p.L * t0 * t1 * t2;
 }
 
+// lie-bracket
+template <typename Scalar>
+runtime::Status Kernels<Scalar>::LieBracket(const Shape& r, Scalar theta, const Params<Scalar>& p, Eigen::Ref<LieBracketType> out,
+    Scalar* determinant, Scalar tolerance) noexcept {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  const Scalar t0 = sin(Scalar(0.5) * (r(0) - r(1)));
+  const Scalar t1 = cos(Scalar(0.5) * r(0));
+  const Scalar t2 = cos(Scalar(0.5) * r(1));
+  const Scalar t3 = Scalar(-2) * p.L * t0 * t1 * t2;
+  if (!(abs(t0) > tolerance) ||
+      !(abs(t1) > tolerance) ||
+      !(abs(t2) > tolerance)) {
+    if (determinant != nullptr) *determinant = t3;
+    out.setZero();
+    return runtime::Status::kSingular;
+  }
+  const Scalar t4 = sin(theta);
+  const Scalar t5 = Scalar(1) / (t0 * t0 * t1 * t2);
+  const Scalar t6 = cos(theta);
+  const Scalar t7 = sin(Scalar(0.5) * (r(0) + r(1)));
+  out(0) = Scalar(0.125) * p.L * t4 * t0 * t5 - Scalar(0.25) * p.L * t6 * t1 * t2 * t5;
+  out(1) = -Scalar(0.25) * p.L * t4 * t1 * t2 * t5 - Scalar(0.125) * p.L * t0 * t6 * t5;
+  out(2) = Scalar(-0.25) * t7 * t5;
+  out(3) = Scalar(0);
+  out(4) = Scalar(0);
+  if (determinant != nullptr) *determinant = t3;
+  return runtime::Status::kOk;
+}
+
+// height-function
+template <typename Scalar>
+runtime::Status Kernels<Scalar>::HeightFunction(const Shape& r, const Params<Scalar>& p, Eigen::Ref<HeightFunctionType> out,
+    Scalar* determinant, Scalar tolerance) noexcept {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  const Scalar t0 = sin(Scalar(0.5) * (r(0) - r(1)));
+  const Scalar t1 = cos(Scalar(0.5) * r(0));
+  const Scalar t2 = cos(Scalar(0.5) * r(1));
+  const Scalar t3 = Scalar(-2) * p.L * t0 * t1 * t2;
+  if (!(abs(t0) > tolerance) ||
+      !(abs(t1) > tolerance) ||
+      !(abs(t2) > tolerance)) {
+    if (determinant != nullptr) *determinant = t3;
+    out.setZero();
+    return runtime::Status::kSingular;
+  }
+  const Scalar t4 = Scalar(1) / (t0 * t0 * t1 * t2);
+  const Scalar t5 = sin(Scalar(0.5) * (r(0) + r(1)));
+  out(0) = Scalar(-0.25) * p.L * t1 * t2 * t4;
+  out(1) = Scalar(-0.125) * p.L * t0 * t4;
+  out(2) = Scalar(-0.25) * t5 * t4;
+  if (determinant != nullptr) *determinant = t3;
+  return runtime::Status::kOk;
+}
+
+// height-function-exterior-derivative
+template <typename Scalar>
+runtime::Status Kernels<Scalar>::HeightFunctionExteriorDerivative(const Shape& r, const Params<Scalar>& p, Eigen::Ref<HeightFunctionExteriorDerivativeType> out,
+    Scalar* determinant, Scalar tolerance) noexcept {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  const Scalar t0 = sin(Scalar(0.5) * (r(0) - r(1)));
+  const Scalar t1 = cos(Scalar(0.5) * r(0));
+  const Scalar t2 = cos(Scalar(0.5) * r(1));
+  const Scalar t3 = Scalar(-2) * p.L * t0 * t1 * t2;
+  if (!(abs(t0) > tolerance) ||
+      !(abs(t1) > tolerance) ||
+      !(abs(t2) > tolerance)) {
+    if (determinant != nullptr) *determinant = t3;
+    out.setZero();
+    return runtime::Status::kSingular;
+  }
+  const Scalar t4 = Scalar(1) / (t0 * t0 * t1 * t2);
+  const Scalar t5 = sin(Scalar(0.5) * (r(0) + r(1)));
+  out(0) = Scalar(-0.25) * p.L * t1 * t2 * t4;
+  out(1) = Scalar(0);
+  out(2) = Scalar(-0.25) * t5 * t4;
+  if (determinant != nullptr) *determinant = t3;
+  return runtime::Status::kOk;
+}
+
+// height-function-bracket-term
+template <typename Scalar>
+runtime::Status Kernels<Scalar>::HeightFunctionBracketTerm(const Shape& r, const Params<Scalar>& p, Eigen::Ref<HeightFunctionBracketTermType> out,
+    Scalar* determinant, Scalar tolerance) noexcept {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  const Scalar t0 = sin(Scalar(0.5) * (r(0) - r(1)));
+  const Scalar t1 = cos(Scalar(0.5) * r(0));
+  const Scalar t2 = cos(Scalar(0.5) * r(1));
+  const Scalar t3 = Scalar(-2) * p.L * t0 * t1 * t2;
+  if (!(abs(t0) > tolerance) ||
+      !(abs(t1) > tolerance) ||
+      !(abs(t2) > tolerance)) {
+    if (determinant != nullptr) *determinant = t3;
+    out.setZero();
+    return runtime::Status::kSingular;
+  }
+  const Scalar t4 = Scalar(1) / (t0 * t1 * t2);
+  out(0) = Scalar(0);
+  out(1) = Scalar(-0.125) * p.L * t4;
+  out(2) = Scalar(0);
+  if (determinant != nullptr) *determinant = t3;
+  return runtime::Status::kOk;
+}
+
+// larc-determinant
+template <typename Scalar>
+runtime::Status Kernels<Scalar>::LarcDeterminant(const Shape& r, const Params<Scalar>& p, Scalar& out,
+    Scalar* determinant, Scalar tolerance) noexcept {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  const Scalar t0 = sin(Scalar(0.5) * (r(0) - r(1)));
+  const Scalar t1 = cos(Scalar(0.5) * r(0));
+  const Scalar t2 = cos(Scalar(0.5) * r(1));
+  const Scalar t3 = Scalar(-2) * p.L * t0 * t1 * t2;
+  if (!(abs(t0) > tolerance) ||
+      !(abs(t1) > tolerance) ||
+      !(abs(t2) > tolerance)) {
+    if (determinant != nullptr) *determinant = t3;
+    out = Scalar(0);
+    return runtime::Status::kSingular;
+  }
+  const Scalar t4 = t0 * t0;
+  const Scalar t5 = t1 * t1;
+  const Scalar t6 = t2 * t2;
+  const Scalar t7 = Scalar(1) / (t4 * t4 * t5 * t5 * t6 * t6);
+  out = Scalar(0.0009765625) * p.L * p.L * t7;
+  if (determinant != nullptr) *determinant = t3;
+  return runtime::Status::kOk;
+}
+
+// fiber-controllability-determinant
+template <typename Scalar>
+runtime::Status Kernels<Scalar>::FiberControllabilityDeterminant(const Shape& r, const Params<Scalar>& p, Scalar& out,
+    Scalar* determinant, Scalar tolerance) noexcept {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  const Scalar t0 = sin(Scalar(0.5) * (r(0) - r(1)));
+  const Scalar t1 = cos(Scalar(0.5) * r(0));
+  const Scalar t2 = cos(Scalar(0.5) * r(1));
+  const Scalar t3 = Scalar(-2) * p.L * t0 * t1 * t2;
+  if (!(abs(t0) > tolerance) ||
+      !(abs(t1) > tolerance) ||
+      !(abs(t2) > tolerance)) {
+    if (determinant != nullptr) *determinant = t3;
+    out = Scalar(0);
+    return runtime::Status::kSingular;
+  }
+  const Scalar t4 = Scalar(1) / (t0 * t0 * t1 * t1 * t2 * t2);
+  out = Scalar(0.015625) * p.L * p.L * t4;
+  if (determinant != nullptr) *determinant = t3;
+  return runtime::Status::kOk;
+}
+
+// larc-matrix
+template <typename Scalar>
+runtime::Status Kernels<Scalar>::LarcMatrix(const Shape& r, const Params<Scalar>& p, Eigen::Ref<LarcMatrixType> out,
+    Scalar* determinant, Scalar tolerance) noexcept {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  const Scalar t0 = Scalar(0.5) * (r(0) - r(1));
+  const Scalar t1 = sin(t0);
+  const Scalar t2 = Scalar(0.5) * r(0);
+  const Scalar t3 = cos(t2);
+  const Scalar t4 = Scalar(0.5) * r(1);
+  const Scalar t5 = cos(t4);
+  const Scalar t6 = Scalar(-2) * p.L * t1 * t3 * t5;
+  if (!(abs(t1) > tolerance) ||
+      !(abs(t3) > tolerance) ||
+      !(abs(t5) > tolerance)) {
+    if (determinant != nullptr) *determinant = t6;
+    out.setZero();
+    return runtime::Status::kSingular;
+  }
+  const Scalar t7 = t3 * t3;
+  const Scalar t8 = t5 * t5;
+  const Scalar t9 = Scalar(1) / (t1 * t1 * t1 * t7 * t8);
+  const Scalar t10 = sin(t2);
+  const Scalar t11 = sin(t4);
+  const Scalar t12 = t10 * t10;
+  const Scalar t13 = t11 * t11;
+  const Scalar t14 = t10 * t10 * t10;
+  const Scalar t15 = t3 * t3 * t3;
+  const Scalar t16 = t11 * t11 * t11;
+  const Scalar t17 = t5 * t5 * t5;
+  const Scalar t18 = cos(t0);
+  const Scalar t19 = sin(Scalar(0.5) * (r(0) + r(1)));
+  out(0, 0) = Scalar(-0.25) * p.L * t1 * t7 * t8 * t9;
+  out(0, 1) = Scalar(0.0625) * p.L * t5 * t9 * (Scalar(5) * t10 * t11 * t7 * t5 - t12 * t13 * t3 + t14 * t11 * t5 - t13 * t15 + Scalar(4) * t15 * t8);
+  out(0, 2) = Scalar(-0.0625) * p.L * t3 * t9 * (Scalar(5) * t10 * t11 * t3 * t8 + t10 * t16 * t3 - t12 * t13 * t5 - t12 * t17 + Scalar(4) * t7 * t17);
+  out(1, 0) = Scalar(-0.125) * p.L * t1 * t1 * t3 * t5 * t9;
+  out(1, 1) = Scalar(0.125) * p.L * t1 * t3 * t5 * t18 * t9;
+  out(1, 2) = Scalar(-0.125) * p.L * t1 * t3 * t5 * t18 * t9;
+  out(2, 0) = Scalar(-0.25) * t1 * t19 * t3 * t5 * t9;
+  out(2, 1) = Scalar(0.125) * t5 * t9 * (Scalar(2) * t10 * t13 * t7 + t10 * t7 * t8 + Scalar(3) * t12 * t11 * t3 * t5 - t14 * t8 + Scalar(3) * t11 * t15 * t5);
+  out(2, 2) = Scalar(-0.125) * t3 * t9 * (Scalar(3) * t10 * t13 * t3 * t5 + Scalar(3) * t10 * t3 * t17 + Scalar(2) * t12 * t11 * t8 + t11 * t7 * t8 - t16 * t7);
+  if (determinant != nullptr) *determinant = t6;
+  return runtime::Status::kOk;
+}
+
+// link-poses
+template <typename Scalar>
+void Kernels<Scalar>::LinkPoses(const Shape& r, const Params<Scalar>& p, Eigen::Ref<LinkPosesType> out) noexcept {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  const Scalar t0 = Scalar(0.5) * r(0);
+  const Scalar t1 = cos(t0);
+  const Scalar t2 = sin(t0);
+  const Scalar t3 = Scalar(0.5) * r(1);
+  const Scalar t4 = cos(t3);
+  const Scalar t5 = sin(t3);
+  out(0, 0) = p.L * t1 * t1;
+  out(0, 1) = p.L * t2 * t1;
+  out(0, 2) = r(0);
+  out(1, 0) = Scalar(0);
+  out(1, 1) = Scalar(0);
+  out(1, 2) = Scalar(0);
+  out(2, 0) = -p.L * t4 * t4;
+  out(2, 1) = p.L * t5 * t4;
+  out(2, 2) = -r(1);
+}
+
+// center-of-mass
+template <typename Scalar>
+void Kernels<Scalar>::CenterOfMass(const Shape& r, const Params<Scalar>& p, Eigen::Ref<CenterOfMassType> out) noexcept {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  const Scalar t0 = Scalar(0.5) * (r(0) - r(1));
+  const Scalar t1 = sin(t0);
+  const Scalar t2 = sin(Scalar(0.5) * (r(0) + r(1)));
+  const Scalar t3 = cos(t0);
+  out(0) = (Scalar(-1) / Scalar(3)) * p.L * t1 * t2;
+  out(1) = (Scalar(1) / Scalar(3)) * p.L * t2 * t3;
+}
+
 }  // namespace locogen::models::three_link_snake_paper

@@ -2,6 +2,11 @@
 // values, exact decimal literals, and one diagnostic per class of error, checked by its exact
 // "file:line:col: error:" prefix. The corpus tests/specs/bad/*.yaml states its expected
 // diagnostic in its first line ("# expect: REGEX").
+#include "locogen/spec/spec_parser.h"
+
+#include <ginac/ginac.h>
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -12,12 +17,8 @@
 #include <string>
 #include <vector>
 
-#include <ginac/ginac.h>
-#include <gtest/gtest.h>
-
 #include "locogen/core/diagnostics.h"
 #include "locogen/spec/model_spec.h"
-#include "locogen/spec/spec_parser.h"
 
 #ifndef LOCOGEN_SOURCE_DIR
 #error "LOCOGEN_SOURCE_DIR must be defined (the repository root)"
@@ -332,8 +333,8 @@ TEST(SpecParserTest, GoodFixturesParse) {
 }
 
 TEST(SpecParserTest, OffsetWheelsFixture) {
-  const ModelSpec spec = ParseSpecFile(std::string(LOCOGEN_SOURCE_DIR) +
-                                       "/tests/specs/good/offset_wheels.yaml");
+  const ModelSpec spec =
+      ParseSpecFile(std::string(LOCOGEN_SOURCE_DIR) + "/tests/specs/good/offset_wheels.yaml");
   EXPECT_EQ(spec.name, "offset_wheels");
   ASSERT_EQ(spec.parameters.size(), 4u);
   EXPECT_EQ(spec.parameters[2].latex, "\\beta_w");
@@ -372,9 +373,9 @@ TEST(SpecParserTest, IsValidIdentifier) {
   for (const char* ok : {"L", "alpha1", "J_3", "l_front", "x2", "Mass", "final", "override"}) {
     EXPECT_TRUE(IsValidIdentifier(ok)) << ok;
   }
-  for (const char* bad : {"", "_x", "1a", "a-b", "a b", "a.b", "\xce\xb1", "class", "int",
-                          "and", "co_await", "char8_t", "requires", "consteval", "nullptr",
-                          "xor_eq", "thread_local"}) {
+  for (const char* bad :
+       {"", "_x", "1a", "a-b", "a b", "a.b", "\xce\xb1", "class", "int", "and", "co_await",
+        "char8_t", "requires", "consteval", "nullptr", "xor_eq", "thread_local"}) {
     EXPECT_FALSE(IsValidIdentifier(bad)) << bad;
   }
 }
@@ -433,8 +434,8 @@ TEST_F(ExpressionTest, IdentifiersWithDigitsAreUntouched) {
 
 TEST_F(ExpressionTest, FunctionsAndPi) {
   EXPECT_TRUE(Parse("pi").is_equal(GiNaC::Pi));
-  EXPECT_TRUE(Equal(Parse("sin(L) + cos(L) + tan(L)"),
-                    GiNaC::sin(L_) + GiNaC::cos(L_) + GiNaC::tan(L_)));
+  EXPECT_TRUE(
+      Equal(Parse("sin(L) + cos(L) + tan(L)"), GiNaC::sin(L_) + GiNaC::cos(L_) + GiNaC::tan(L_)));
   EXPECT_TRUE(Equal(Parse("exp(L) * log(m1)"), GiNaC::exp(L_) * GiNaC::log(m1_)));
   EXPECT_TRUE(Equal(Parse("sqrt(L)"), GiNaC::pow(L_, GiNaC::numeric(1, 2))));
   EXPECT_TRUE(Equal(Parse("sin (pi/6)"), GiNaC::numeric(1, 2)));
@@ -465,12 +466,47 @@ TEST_F(ExpressionTest, Errors) {
   ExpectFails("log(0)", "singular");
   ExpectFails("sqrt(-1)", "not real");
   ExpectFails("sin(L, L)", "unexpected character ','");
+  ExpectFails("cos()", "function 'cos' needs an argument");  // would crash GiNaC 1.8's parser
+  ExpectFails("L*sqrt( )", "function 'sqrt' needs an argument");
+  ExpectFails("cos(())", "syntax error");
   // Deep nesting is refused before GiNaC's recursive parser could exhaust the stack.
   ExpectFails(std::string(20000, '(') + "1" + std::string(20000, ')'), "nested too deeply");
   ExpectFails(std::string(20000, '-') + "1", "too many unary signs");
 }
 
-// ---- diagnostics, one per class of error ---------------------------------------------------------
+// GiNaC computes numbers exactly and eagerly; huge powers are refused before anything is
+// computed (each of these would otherwise take minutes and gigabytes).
+TEST_F(ExpressionTest, HugeExactNumbersAreRefused) {
+  ExpectFails("2^(10^9)", "exponent 1e+09 in expression '2^(10^9)' is too large");
+  ExpectFails("L^100000000", "is too large (at most 1000 in magnitude)");
+  ExpectFails("2^(2^(2^(2^5)))", "is too large");
+  ExpectFails("((1.000001^1000)^1000)^1000", "has a number too large to compute exactly");
+  ExpectFails("(1e300)^1000", "has a number too large to compute exactly");
+  // The exponent is symbolic until 0*L vanishes during substitution.
+  ExpectFails("3^(10^8 + 0*L)", "exponent 1e+08 in expression");
+  // GiNaC merges exponents: (L^1000)^1000 = L^1000000.
+  ExpectFails("((L + 1)^1000)^1000", "exponent 1e+06 in expression");
+  ExpectFails("1e1001", "numeric literal '1e1001' is out of range");
+  ExpectFails("0/0", "division by zero");
+  ExpectFails("1/(1-1)", "division by zero");
+  EXPECT_TRUE(Parse("(2^10)^3").is_equal(GiNaC::numeric(1073741824)));
+  EXPECT_TRUE(Equal(Parse("L^1000"), GiNaC::pow(L_, 1000)));
+  EXPECT_TRUE(Parse("1e-300*1e300").is_equal(GiNaC::numeric(1)));
+}
+
+TEST_F(ExpressionTest, NamesThatLookLikePlaceholders) {
+  // Literals are parsed as placeholder symbols; user names of any spelling must not clash.
+  std::map<std::string, GiNaC::ex> symbols = symbols_;
+  const GiNaC::realsymbol lit0("lit0");
+  const GiNaC::realsymbol zlit0("zlit0");
+  symbols["lit0"] = lit0;
+  symbols["zlit0"] = zlit0;
+  const GiNaC::ex v = ParseExpression("2*lit0 + zlit0/4 + 0.5", symbols, SourceLoc{"e.yaml", 1, 1});
+  EXPECT_TRUE(Equal(v, 2 * lit0 + zlit0 / 4 + GiNaC::numeric(1, 2)));
+}
+
+// ---- diagnostics, one per class of error
+// ---------------------------------------------------------
 
 TEST(SpecErrorTest, InvalidYaml) {
   ExpectError("model: [a, b\nlinks: x\n", "t.yaml:", "invalid YAML: ");
@@ -482,7 +518,10 @@ TEST(SpecErrorTest, EmptyOrNotAMap) {
   ExpectError("# just a comment\n", "t.yaml:1:1: error: ", "the spec is empty");
   ExpectError("just a string\n", "t.yaml:1:1: error: ", "the spec must be a map");
   ExpectError("\n- a\n- b\n", "t.yaml:2:1: error: ", "not a list");
-  ExpectError("a: 1\n---\nb: 2\n", "t.yaml:3:1: error: ", "single YAML document");
+  ExpectError("a: 1\n---\nb: 2\n", "t.yaml:2:1: error: ", "single YAML document");
+  // yaml-cpp 0.7's LoadAll loops forever on these (jbeder/yaml-cpp#1040).
+  ExpectError(",", "t.yaml:1:1: error: ", "invalid YAML: unexpected ','");
+  ExpectError("# c\n,model: m\n", "t.yaml:2:1: error: ", "invalid YAML: unexpected ','");
 }
 
 TEST(SpecErrorTest, UnknownKeys) {
@@ -500,8 +539,8 @@ TEST(SpecErrorTest, UnknownKeys) {
               "t.yaml:22:20: error: ", "unknown key 'angle' in joint");
   ExpectError(Replace(kBlockSpec, "  link: middle", "  link: middle\n  heading: 0"),
               "t.yaml:25:3: error: ", "unknown key 'heading' in body_frame");
-  ExpectError(std::string(kBlockSpec) + "lagrangian: {matrx: []}\n", "t.yaml:25:14: error: ",
-              "unknown key 'matrx' in lagrangian");
+  ExpectError(std::string(kBlockSpec) + "lagrangian: {matrx: []}\n",
+              "t.yaml:25:14: error: ", "unknown key 'matrx' in lagrangian");
   ExpectError(Replace(kBlockSpec, "model: snake", "model: snake\n[a, b]: 1"),
               "t.yaml:2:1: error: ", "keys in model spec must be names, not a list");
 }
@@ -510,8 +549,8 @@ TEST(SpecErrorTest, DuplicateKeys) {
   ExpectError(Replace(kBlockSpec, "    length: L\n    mass: m\n    wheel: {}\n  - name: middle",
                       "    length: L\n    mass: m\n    mass: 2*m\n  - name: middle"),
               "t.yaml:11:5: error: ", "duplicate key 'mass' in link (first at line 10)");
-  ExpectError(std::string(kBlockSpec) + "model: other\n", "t.yaml:25:1: error: ",
-              "duplicate key 'model' in model spec (first at line 1)");
+  ExpectError(std::string(kBlockSpec) + "model: other\n",
+              "t.yaml:25:1: error: ", "duplicate key 'model' in model spec (first at line 1)");
 }
 
 TEST(SpecErrorTest, WrongTypes) {
@@ -521,37 +560,37 @@ TEST(SpecErrorTest, WrongTypes) {
               "t.yaml:9:13: error: ", "'length' must be an expression, not a map");
   ExpectError(Replace(kBlockSpec, "    length: L\n", "    length: [L]\n"),
               "t.yaml:9:13: error: ", "'length' must be an expression, not a list");
-  ExpectError(Replace(kBlockSpec, "    length: L\n", "    length:\n"), "t.yaml:9:5: error: ",
-              "'length' must be an expression, not null");
+  ExpectError(Replace(kBlockSpec, "    length: L\n", "    length:\n"),
+              "t.yaml:9:5: error: ", "'length' must be an expression, not null");
   ExpectError(Replace(kBlockSpec, "  - name: L\n    default: 0.16\n", "  - L\n"),
               "t.yaml:3:5: error: ", "each entry of 'parameters' must be a map, not a scalar");
-  ExpectError(Replace(kBlockSpec, "wheel: {}", "wheel: true"), "t.yaml:11:12: error: ",
-              "'wheel' must be a map (write 'wheel: {}'");
+  ExpectError(Replace(kBlockSpec, "wheel: {}", "wheel: true"),
+              "t.yaml:11:12: error: ", "'wheel' must be a map (write 'wheel: {}'");
   ExpectError(Replace(kBlockSpec, "body_frame:\n  link: middle", "body_frame: middle"),
               "t.yaml:23:13: error: ", "'body_frame' must be a map, not a scalar");
-  ExpectError(Replace(kBlockSpec, "model: snake", "model: [snake]"), "t.yaml:1:8: error: ",
-              "'model' must be a string, not a list");
-  ExpectError(Replace(kBlockSpec, "  - name: alpha2", "  - alpha2"), "t.yaml:22:5: error: ",
-              "each entry of 'joints' must be a map");
+  ExpectError(Replace(kBlockSpec, "model: snake", "model: [snake]"),
+              "t.yaml:1:8: error: ", "'model' must be a string, not a list");
+  ExpectError(Replace(kBlockSpec, "  - name: alpha2", "  - alpha2"),
+              "t.yaml:22:5: error: ", "each entry of 'joints' must be a map");
   ExpectError(Replace(kBlockSpec, "    default: 0.16", "    default: [0.16]"),
               "t.yaml:4:14: error: ", "parameter 'L': default must be a number, not a list");
 }
 
 TEST(SpecErrorTest, MissingRequiredKeys) {
-  ExpectError(Replace(kBlockSpec, "model: snake\n", ""), "t.yaml:1:1: error: ",
-              "missing required key 'model' in model spec");
-  ExpectError(Replace(kBlockSpec, "body_frame:\n  link: middle\n", ""), "t.yaml:1:1: error: ",
-              "missing required key 'body_frame' in model spec");
+  ExpectError(Replace(kBlockSpec, "model: snake\n", ""),
+              "t.yaml:1:1: error: ", "missing required key 'model' in model spec");
+  ExpectError(Replace(kBlockSpec, "body_frame:\n  link: middle\n", ""),
+              "t.yaml:1:1: error: ", "missing required key 'body_frame' in model spec");
   ExpectError(Replace(kBlockSpec, "  - name: middle\n    length: L\n", "  - length: L\n"),
               "t.yaml:12:5: error: ", "missing required key 'name' in link");
   ExpectError(Replace(kBlockSpec, "  - name: middle\n    length: L\n", "  - name: middle\n"),
               "t.yaml:12:5: error: ", "missing required key 'length' in link 'middle'");
-  ExpectError(Replace(kBlockSpec, "    default: 0.05\n", "    unit: kg\n"), "t.yaml:5:5: error: ",
-              "missing required key 'default' in parameter 'm'");
-  ExpectError(Replace(kBlockSpec, "  link: middle", "  position: 0"), "t.yaml:24:3: error: ",
-              "missing required key 'link' in body_frame");
-  ExpectError(std::string(kBlockSpec) + "lagrangian: {}\n", "t.yaml:25:13: error: ",
-              "missing required key 'matrix' in lagrangian");
+  ExpectError(Replace(kBlockSpec, "    default: 0.05\n", "    unit: kg\n"),
+              "t.yaml:5:5: error: ", "missing required key 'default' in parameter 'm'");
+  ExpectError(Replace(kBlockSpec, "  link: middle", "  position: 0"),
+              "t.yaml:24:3: error: ", "missing required key 'link' in body_frame");
+  ExpectError(std::string(kBlockSpec) + "lagrangian: {}\n",
+              "t.yaml:25:13: error: ", "missing required key 'matrix' in lagrangian");
 }
 
 TEST(SpecErrorTest, ValuesAtDefaults) {
@@ -574,28 +613,37 @@ TEST(SpecErrorTest, ValuesAtDefaults) {
               "t.yaml:11:22: error: ", "link 'front': wheel lateral cannot be evaluated");
   ExpectError(Replace(kBlockSpec, "  link: middle", "  link: middle\n  position: exp(exp(L*100))"),
               "t.yaml:25:13: error: ", "body_frame: position is not finite");
+  // Signs are decided beyond the double range: L^1000 is positive, not 0.
+  EXPECT_NO_THROW(
+      ParseSpecText(Replace(kBlockSpec, "    length: L\n", "    length: L^1000\n"), "t.yaml"));
+  ExpectError(Replace(kBlockSpec, "    length: L\n", "    length: -L*1e-1000\n"),
+              "t.yaml:9:13: error: ", "link 'front': length evaluates to -1.6E-1001 at the");
+  // Symbolic exponents are evaluated in floating point, not exactly: (4/25)^(20^8) exactly would
+  // have billions of digits; in floating point it is a (tiny) positive number.
+  EXPECT_NO_THROW(
+      ParseSpecText(Replace(kBlockSpec, "    length: L\n", "    length: L^(1/m^8)\n"), "t.yaml"));
   // A zero mass and inertia is fine (massless links are allowed).
   EXPECT_NO_THROW(ParseSpecText(Replace(kBlockSpec, "    mass: m\n", "    mass: 0\n"), "t.yaml"));
 }
 
 TEST(SpecErrorTest, ParameterDefaults) {
-  ExpectError(Replace(kBlockSpec, "default: 0.16", "default: .nan"), "t.yaml:4:14: error: ",
-              "parameter 'L': default must be a finite number, got '.nan'");
-  ExpectError(Replace(kBlockSpec, "default: 0.16", "default: .inf"), "t.yaml:4:14: error: ",
-              "default must be a finite number, got '.inf'");
-  ExpectError(Replace(kBlockSpec, "default: 0.16", "default: -.Inf"), "t.yaml:4:14: error: ",
-              "default must be a finite number");
-  ExpectError(Replace(kBlockSpec, "default: 0.16", "default: 1e999"), "t.yaml:4:14: error: ",
-              "parameter 'L': default '1e999' is out of range");
-  ExpectError(Replace(kBlockSpec, "default: 0.16", "default: abc"), "t.yaml:4:14: error: ",
-              "parameter 'L': default must be a number, got 'abc'");
-  ExpectError(Replace(kBlockSpec, "default: 0.16", "default: 0.16 m"), "t.yaml:4:14: error: ",
-              "default must be a number, got '0.16 m'");
+  ExpectError(Replace(kBlockSpec, "default: 0.16", "default: .nan"),
+              "t.yaml:4:14: error: ", "parameter 'L': default must be a finite number, got '.nan'");
+  ExpectError(Replace(kBlockSpec, "default: 0.16", "default: .inf"),
+              "t.yaml:4:14: error: ", "default must be a finite number, got '.inf'");
+  ExpectError(Replace(kBlockSpec, "default: 0.16", "default: -.Inf"),
+              "t.yaml:4:14: error: ", "default must be a finite number");
+  ExpectError(Replace(kBlockSpec, "default: 0.16", "default: 1e999"),
+              "t.yaml:4:14: error: ", "parameter 'L': default '1e999' is out of range");
+  ExpectError(Replace(kBlockSpec, "default: 0.16", "default: abc"),
+              "t.yaml:4:14: error: ", "parameter 'L': default must be a number, got 'abc'");
+  ExpectError(Replace(kBlockSpec, "default: 0.16", "default: 0.16 m"),
+              "t.yaml:4:14: error: ", "default must be a number, got '0.16 m'");
   ExpectError(Replace(kBlockSpec, "default: 0.16", "default: 0"), "t.yaml:4:14: error: ",
               "parameter 'L': default 0 is outside the domain 'positive'; it must be > 0");
-  ExpectError(Replace(kBlockSpec, "default: 0.16", "default: -1\n    domain: nonnegative"),
-              "t.yaml:4:14: error: ",
-              "default -1 is outside the domain 'nonnegative'; it must be >= 0");
+  ExpectError(
+      Replace(kBlockSpec, "default: 0.16", "default: -1\n    domain: nonnegative"),
+      "t.yaml:4:14: error: ", "default -1 is outside the domain 'nonnegative'; it must be >= 0");
   ExpectError(Replace(kBlockSpec, "default: 0.16", "default: 0.16\n    domain: Positive"),
               "t.yaml:5:13: error: ", "unknown domain 'Positive'; expected one of: positive");
   const ModelSpec spec = ParseSpecText(
@@ -616,24 +664,24 @@ TEST(SpecErrorTest, Names) {
               "duplicate name 'alpha2': already declared as a parameter at line 5");
   ExpectError(Replace(kBlockSpec, "  - name: alpha2", "  - name: alpha1"), "t.yaml:22:11: error: ",
               "duplicate name 'alpha1': already declared as a shape variable at line 21");
-  ExpectError(Replace(kBlockSpec, "  - name: back", "  - name: front"), "t.yaml:16:11: error: ",
-              "duplicate link name 'front' (first declared at line 8)");
-  ExpectError(Replace(kBlockSpec, "  - name: m\n", "  - name: theta\n"), "t.yaml:5:11: error: ",
-              "invalid name 'theta': it is reserved");
+  ExpectError(Replace(kBlockSpec, "  - name: back", "  - name: front"),
+              "t.yaml:16:11: error: ", "duplicate link name 'front' (first declared at line 8)");
+  ExpectError(Replace(kBlockSpec, "  - name: m\n", "  - name: theta\n"),
+              "t.yaml:5:11: error: ", "invalid name 'theta': it is reserved");
   for (const char* reserved : {"x", "y", "t", "pi", "Pi", "I", "e", "sqrt", "Euler"}) {
     ExpectError(Replace(kBlockSpec, "  - name: alpha2", std::string("  - name: ") + reserved),
                 "t.yaml:22:11: error: ", "it is reserved");
   }
-  ExpectError(Replace(kBlockSpec, "  - name: alpha2", "  - name: struct"), "t.yaml:22:11: error: ",
-              "invalid name 'struct': it is a C++ keyword");
-  ExpectError(Replace(kBlockSpec, "model: snake", "model: delete"), "t.yaml:1:8: error: ",
-              "invalid name 'delete': it is a C++ keyword");
-  ExpectError(Replace(kBlockSpec, "  - name: back", "  - name: 3rd"), "t.yaml:16:11: error: ",
-              "invalid name '3rd': a name must start with a letter");
-  ExpectError(Replace(kBlockSpec, "  - name: m\n", "  - name: _m\n"), "t.yaml:5:11: error: ",
-              "invalid name '_m'");
-  ExpectError(Replace(kBlockSpec, "model: snake", "model: my-snake"), "t.yaml:1:8: error: ",
-              "invalid name 'my-snake'");
+  ExpectError(Replace(kBlockSpec, "  - name: alpha2", "  - name: struct"),
+              "t.yaml:22:11: error: ", "invalid name 'struct': it is a C++ keyword");
+  ExpectError(Replace(kBlockSpec, "model: snake", "model: delete"),
+              "t.yaml:1:8: error: ", "invalid name 'delete': it is a C++ keyword");
+  ExpectError(Replace(kBlockSpec, "  - name: back", "  - name: 3rd"),
+              "t.yaml:16:11: error: ", "invalid name '3rd': a name must start with a letter");
+  ExpectError(Replace(kBlockSpec, "  - name: m\n", "  - name: _m\n"),
+              "t.yaml:5:11: error: ", "invalid name '_m'");
+  ExpectError(Replace(kBlockSpec, "model: snake", "model: my-snake"),
+              "t.yaml:1:8: error: ", "invalid name 'my-snake'");
   // Links have their own namespace: a link may share a name with a parameter.
   EXPECT_NO_THROW(ParseSpecText(Replace(kBlockSpec, "  - name: back", "  - name: L"), "t.yaml"));
 }
@@ -645,9 +693,9 @@ TEST(SpecErrorTest, Expressions) {
               "t.yaml:9:13: error: ", "function 'abs' is not available; expressions may use sin");
   ExpectError(Replace(kBlockSpec, "    length: L\n", "    length: \"(L\"\n"),
               "t.yaml:9:13: error: ", "syntax error in expression '(L': expected ')'");
-  ExpectError(Replace(kBlockSpec, "    length: L\n", "    length: L*cos(alpha2)\n"),
-              "t.yaml:9:13: error: ",
-              "'alpha2' is a shape variable; length may depend on parameters only");
+  ExpectError(
+      Replace(kBlockSpec, "    length: L\n", "    length: L*cos(alpha2)\n"),
+      "t.yaml:9:13: error: ", "'alpha2' is a shape variable; length may depend on parameters only");
   ExpectError(Replace(kBlockSpec, "    mass: m\n", "    mass: alpha1*m\n"),
               "t.yaml:10:11: error: ", "'alpha1' is a shape variable; mass may depend on");
   ExpectError(Replace(kBlockSpec, "    mass: m\n", "    mass: m\n    com: alpha1\n"),
@@ -666,14 +714,14 @@ joints: []
 body_frame: {link: a}
 )",
               "t.yaml:2:1: error: ", "too few links (1); at least 2 are needed");
-  ExpectError("model: m\nlinks: []\njoints: []\nbody_frame: {link: a}\n", "t.yaml:2:1: error: ",
-              "too few links (0)");
+  ExpectError("model: m\nlinks: []\njoints: []\nbody_frame: {link: a}\n",
+              "t.yaml:2:1: error: ", "too few links (0)");
   std::string many = "model: m\nlinks:\n";
   for (int i = 0; i < 13; ++i) many += "  - {name: l" + std::to_string(i) + ", length: 1}\n";
   many += "joints: []\nbody_frame: {link: l0}\n";
   ExpectError(many, "t.yaml:2:1: error: ", "too many links (13); at most 12 are supported");
-  ExpectError(Replace(kBlockSpec, "  - name: alpha2\n", ""), "t.yaml:20:1: error: ",
-              "expected 2 joints for 3 links, found 1");
+  ExpectError(Replace(kBlockSpec, "  - name: alpha2\n", ""),
+              "t.yaml:20:1: error: ", "expected 2 joints for 3 links, found 1");
   ExpectError(Replace(kBlockSpec, "  - name: alpha2\n", "  - name: alpha2\n  - name: alpha3\n"),
               "t.yaml:20:1: error: ", "expected 2 joints for 3 links, found 3");
   ExpectError(Replace(kBlockSpec, "  - name: alpha2", "  - {name: alpha2, sign: 2}"),
@@ -700,11 +748,12 @@ TEST(SpecErrorTest, LagrangianShapeAndSymmetry) {
                   "    - [m, 0, 0, 0, 0]\n    - [0, m, 0, 0, 0]\n    - [0, 0, m, 0]\n"
                   "    - [0, 0, 0, m, 0]\n    - [0, 0, 0, 0, m]\n",
               "t.yaml:29:7: error: ", "row 3 of the lagrangian matrix has 4 entries");
-  ExpectError(base + "    - [m, 0, 0, 0, 0]\n    - m\n    - [0, 0, m, 0, 0]\n"
-                     "    - [0, 0, 0, m, 0]\n    - [0, 0, 0, 0, m]\n",
+  ExpectError(base +
+                  "    - [m, 0, 0, 0, 0]\n    - m\n    - [0, 0, m, 0, 0]\n"
+                  "    - [0, 0, 0, m, 0]\n    - [0, 0, 0, 0, m]\n",
               "t.yaml:28:7: error: ", "row 2 of the lagrangian matrix must be a list");
-  ExpectError(std::string(kBlockSpec) + "lagrangian:\n  matrix: 1\n", "t.yaml:26:11: error: ",
-              "'matrix' must be a list of rows");
+  ExpectError(std::string(kBlockSpec) + "lagrangian:\n  matrix: 1\n",
+              "t.yaml:26:11: error: ", "'matrix' must be a list of rows");
   ExpectError(base +
                   "    - [m, 0, 0, 0, 0]\n    - [0, m, 0, L*cos(alpha1), 0]\n"
                   "    - [0, 0, m, 0, 0]\n    - [0, L*sin(alpha1), 0, m, 0]\n"
@@ -712,11 +761,13 @@ TEST(SpecErrorTest, LagrangianShapeAndSymmetry) {
               "t.yaml:30:11: error: ",
               "the lagrangian matrix is not symmetric: entry (4,2) 'L*sin(alpha1)' differs from "
               "entry (2,4) 'L*cos(alpha1)'");
-  ExpectError(base + "    - [m, 0, 0, 0, 0]\n    - [0, m, 0, 0, 0]\n    - [0, 0, m, 0, 0]\n"
-                     "    - [0, 0, 0, m, 0]\n    - [0, 0, 0, 0, m*q]\n",
+  ExpectError(base +
+                  "    - [m, 0, 0, 0, 0]\n    - [0, m, 0, 0, 0]\n    - [0, 0, m, 0, 0]\n"
+                  "    - [0, 0, 0, m, 0]\n    - [0, 0, 0, 0, m*q]\n",
               "t.yaml:31:20: error: ", "undefined name 'q'");
-  ExpectError(base + "    - [m, 0, 0, 0, 0]\n    - [0, m, 0, 0, 0]\n    - [0, 0, m, 0, 0]\n"
-                     "    - [0, 0, 0, m, 0]\n    - [0, 0, 0, 0, {a: 1}]\n",
+  ExpectError(base +
+                  "    - [m, 0, 0, 0, 0]\n    - [0, m, 0, 0, 0]\n    - [0, 0, m, 0, 0]\n"
+                  "    - [0, 0, 0, m, 0]\n    - [0, 0, 0, 0, {a: 1}]\n",
               "t.yaml:31:20: error: ", "lagrangian matrix entry (5,5) must be an expression");
   // Symmetry is checked symbolically: equal after normalisation is symmetric.
   EXPECT_NO_THROW(ParseSpecText(

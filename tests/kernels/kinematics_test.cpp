@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "kernel_eval.h"
 #include "locogen/models/builtin.h"
 #include "model_chains.h"
 #include "three_link_snake/three_link_snake_kernels.h"
@@ -15,37 +16,10 @@ namespace {
 
 using testing::ChainOf;
 using testing::ParamsOf;
+using testing::Eval;
+using testing::Evaluated;
 using testing::RelativeError;
-
-struct Evaluated {
-  runtime::Status status;
-  Eigen::MatrixXd value;
-  double determinant;
-};
-
-Evaluated Eval(const runtime::ModelInfo& m, const char* quantity, const Eigen::VectorXd& r,
-               double theta, const std::vector<double>& params) {
-  const runtime::QuantityInfo* q = runtime::FindQuantity(m, quantity);
-  EXPECT_NE(q, nullptr) << quantity;
-  std::vector<double> out(static_cast<std::size_t>(q->rows * q->cols), -1.0);
-  runtime::EvalArgs a;
-  a.shape = r.data();
-  a.theta = theta;
-  a.params = params.data();
-  double det = 0;
-  const runtime::Status st = q->eval(a, out.data(), &det);
-  Eigen::MatrixXd v = Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
-      out.data(), q->rows, q->cols);
-  return {st, v, det};
-}
-
-// Distance from singularity: Hadamard ratio |det| / prod(row norms) of the group block.
-double SingularityRatio(const reference::Chain& chain, const Eigen::VectorXd& r) {
-  Eigen::VectorXd q = Eigen::VectorXd::Zero(3 + r.size());
-  q.tail(r.size()) = r;
-  const Eigen::Matrix3d a = reference::ConstraintMatrix(chain, q).leftCols(3);
-  return std::abs(a.determinant()) / (a.row(0).norm() * a.row(1).norm() * a.row(2).norm());
-}
+using testing::SingularityRatio;
 
 class KinematicsTest : public ::testing::TestWithParam<const runtime::ModelInfo*> {};
 
@@ -94,7 +68,7 @@ TEST_P(KinematicsTest, MatchesIndependentReference) {
     ++compared;
   }
   EXPECT_GT(compared, 250) << "too many samples near the singular set";
-  RecordProperty("worst_relative_error", std::to_string(worst));
+  RecordProperty("worst_relative_error", testing::Sci(worst));
 }
 
 INSTANTIATE_TEST_SUITE_P(BuiltinModels, KinematicsTest,

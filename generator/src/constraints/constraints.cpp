@@ -70,6 +70,12 @@ Constraints ComputeConstraints(Context& ctx, const Kinematics& kin) {
     }
   }
   c.determinant = GiNaC::normal(Det3(block));
+  // Its factors are the expected denominators of everything derived from K.
+  const ex factored = GiNaC::factor(GiNaC::numer(c.determinant));
+  for (const ex& f : GiNaC::is_a<GiNaC::mul>(factored) ? factored : GiNaC::ex(GiNaC::lst{factored})) {
+    const ex base = GiNaC::is_a<GiNaC::power>(f) ? f.op(0) : f;
+    if (!GiNaC::is_a<GiNaC::numeric>(base)) ctx.AddKnownFactor(base);
+  }
   if (c.determinant.is_zero()) {
     throw SpecError(spec.links_loc,
                     "the 3 wheel constraints are dependent at every configuration (the "

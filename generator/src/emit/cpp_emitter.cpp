@@ -1,5 +1,6 @@
 #include "locogen/emit/cpp_emitter.h"
 
+#include <cctype>
 #include <cstdio>
 #include <map>
 #include <set>
@@ -247,6 +248,21 @@ bool IsScalar(const Quantity& q) { return q.rows == 1 && q.cols == 1; }
 
 std::string TypeName(const Quantity& q) { return q.function + "Type"; }
 
+// "larc-singular-values" -> "LarcSingularValues"
+std::string Camel(const std::string& name) {
+  std::string out;
+  bool up = true;
+  for (char c : name) {
+    if (c == '-') {
+      up = true;
+    } else {
+      out += up ? static_cast<char>(std::toupper(static_cast<unsigned char>(c))) : c;
+      up = false;
+    }
+  }
+  return out;
+}
+
 struct InputDecl {
   std::uint32_t flag;
   const char* decl;
@@ -493,10 +509,11 @@ std::string EmitHeader(DerivedModel& m, const EmitOptions& o, const std::vector<
      << "template <typename Scalar>\nstruct Kernels {\n"
      << "  using Shape = Eigen::Matrix<Scalar, Dims::kShape, 1>;\n";
   for (const Quantity& q : m.quantities) {
-    if (!IsScalar(q)) os << "  using " << TypeName(q) << " = " << MatrixType(q, false) << ";\n";
+    if (!IsScalar(q) && q.has_kernel()) os << "  using " << TypeName(q) << " = " << MatrixType(q, false) << ";\n";
   }
   for (std::size_t i = 0; i < m.quantities.size(); ++i) {
     const Quantity& q = m.quantities[i];
+    if (!q.has_kernel()) continue;
     os << "\n  /// " << q.name << ": " << q.description << ".\n"
        << "  /// " << q.rows << " x " << q.cols << ". Ops after CSE: " << bodies[i].ops.ToString() << ".\n";
     if (q.divides()) {
@@ -521,6 +538,7 @@ std::string EmitInl(DerivedModel& m, const EmitOptions& o, const std::vector<Ker
      << "_kernels.h\"\n\nnamespace locogen::models::" << spec.name << " {\n";
   for (std::size_t i = 0; i < m.quantities.size(); ++i) {
     const Quantity& q = m.quantities[i];
+    if (!q.has_kernel()) continue;
     os << "\n// " << q.name << "\ntemplate <typename Scalar>\n"
        << Signature(q, false, "Kernels<Scalar>::") << " {\n"
        << bodies[i].code << "}\n";
@@ -535,7 +553,7 @@ std::string EmitSource(DerivedModel& m, const EmitOptions& o) {
   Context& ctx = *m.ctx;
   std::ostringstream os;
   os << Banner(m, o, "explicit instantiations and the registry entry");
-  os << "#include <cmath>\n\n#include \"" << spec.name << "/" << spec.name << "_kernels-inl.h\"\n\n"
+  os << "#include <cmath>\n\n#include <locogen/runtime/linalg.h>\n\n#include \"" << spec.name << "/" << spec.name << "_kernels-inl.h\"\n\n"
      << "namespace locogen::models::" << spec.name << " {\n\n"
      << "template struct Kernels<double>;\ntemplate struct Kernels<float>;\n\nnamespace {\n\n"
      << "using K = Kernels<double>;\n\n";
@@ -546,6 +564,17 @@ std::string EmitSource(DerivedModel& m, const EmitOptions& o) {
   if (spec.parameters.empty()) os << "  static_cast<void>(v);\n";
   os << "  return p;\n}\n";
   for (const Quantity& q : m.quantities) {
+    if (!q.has_kernel()) {
+      const Quantity& src = *m.Find(q.derived_from);
+      os << "\nruntime::Status Eval" << Camel(q.name)
+         << "(const runtime::EvalArgs& a, double* out, double* determinant) noexcept {\n"
+         << "  K::" << TypeName(src) << " m;\n"
+         << "  const runtime::Status status = K::" << src.function
+         << "(Eigen::Map<const K::Shape>(a.shape), ToParams(a.params), m, determinant, a.tolerance);\n"
+         << "  runtime::SingularValues(m.data(), " << src.rows << ", " << src.cols << ", out);\n"
+         << "  return status;\n}\n";
+      continue;
+    }
     os << "\nruntime::Status Eval" << q.function
        << "(const runtime::EvalArgs& a, double* out, double* determinant) noexcept {\n";
     std::string args = "Eigen::Map<const K::Shape>(a.shape)";
@@ -640,7 +669,7 @@ std::string EmitSource(DerivedModel& m, const EmitOptions& o) {
     flags = flags.empty() ? "0u" : flags.substr(3);
     os << "    {" << CppString(q.name) << ", " << CppString(q.description) << ", " << q.rows << ", "
        << q.cols << ", " << flags << ", " << (q.divides() ? "true" : "false") << ", &Eval"
-       << q.function << "},\n";
+       << (q.has_kernel() ? q.function : Camel(q.name)) << "},\n";
   }
   os << "};\n\n}  // namespace\n\n"
      << "const runtime::ModelInfo& Info() noexcept {\n"
@@ -656,7 +685,7 @@ std::string EmitSource(DerivedModel& m, const EmitOptions& o) {
 
 std::vector<GeneratedFile> EmitCpp(DerivedModel& m, const EmitOptions& o) {
   std::vector<KernelBody> bodies;
-  for (const Quantity& q : m.quantities) bodies.push_back(EmitKernel(m, q));
+  for (const Quantity& q : m.quantities) bodies.push_back(q.has_kernel() ? EmitKernel(m, q) : KernelBody{});
   const std::string base = m.spec->name + "_kernels";
   return {{base + ".h", EmitHeader(m, o, bodies)},
           {base + "-inl.h", EmitInl(m, o, bodies)},

@@ -83,25 +83,57 @@ class LatexPrinter {
     std::string prefix, suffix;
     std::vector<std::string> terms;
   };
-  Broken Break(Expr e) {
+  Broken Break(Expr e, Expr delta = -1, const std::string& delta_name = "") {
     Broken b;
     std::vector<std::pair<Expr, long>> num, den;
     numeric c = 1;
-    Collect(e, 1, &c, &num, &den);
+    bool over_delta = false;
+    if (delta >= 0 && g_.node(e).op == Op::kMul) {
+      // e = c * (factors) * delta^-1: print as \frac{c}{Delta} (...)
+      for (Expr a : g_.node(e).args) {
+        const ir::Node& n = g_.node(a);
+        if (n.op == Op::kPow && n.args[0] == delta && n.value == -1) {
+          over_delta = true;
+        } else {
+          Collect(a, 1, &c, &num, &den);
+        }
+      }
+    }
+    if (!over_delta) {
+      num.clear();
+      den.clear();
+      c = 1;
+      Collect(e, 1, &c, &num, &den);
+    }
     Cancel(&num, &den);
     Expr sum = -1;
     for (auto& [x, k] : num) {
       if (k == 1 && g_.node(x).op == Op::kAdd && g_.node(x).args.size() > 4) sum = x;
     }
-    if (sum < 0) {
-      b.terms.push_back(Print(e));
-      return b;
-    }
     std::vector<std::pair<Expr, long>> rest;
     for (auto& f : num) {
       if (f.first != sum) rest.push_back(f);
     }
-    b.prefix = Fraction(c, rest, den, /*allow_empty_numerator=*/true) + "\\Bigl(";
+    std::string prefix;
+    if (over_delta) {
+      const bool negative = c < 0;
+      const numeric a = GiNaC::abs(c);
+      prefix = std::string(negative ? "-" : "") + "\\frac{" + (a.numer() == 1 ? "1" : Num(a.numer())) +
+               "}{" + (a.denom() == 1 ? "" : Num(a.denom()) + " ") + delta_name + "}";
+      const std::string f = Fraction(1, rest, den, true);
+      if (!f.empty()) prefix += " " + f;
+    } else if (sum >= 0) {
+      prefix = Fraction(c, rest, den, /*allow_empty_numerator=*/true);
+    }
+    if (sum < 0) {
+      if (!over_delta) {
+        b.terms.push_back(Print(e));
+        return b;
+      }
+      b.prefix = prefix;
+      return b;
+    }
+    b.prefix = prefix + "\\Bigl(";
     b.suffix = "\\Bigr)";
     bool first = true;
     for (Expr a : g_.node(sum).args) {
@@ -114,6 +146,17 @@ class LatexPrinter {
       first = false;
     }
     return b;
+  }
+
+  /// The factors of a product, each printed on its own (for long denominators).
+  std::vector<std::string> FactorList(Expr e) {
+    std::vector<std::pair<Expr, long>> num, den;
+    numeric c = 1;
+    Collect(e, 1, &c, &num, &den);
+    std::vector<std::string> out;
+    if (c != 1) out.push_back(Num(c));
+    for (const auto& f : num) out.push_back(Factors({f}));
+    return out;
   }
 
  private:
@@ -237,6 +280,9 @@ std::string Escape(const std::string& s) {
   return out;
 }
 
+// Quantities whose entries would print to more TeX than this are shown by their definition.
+constexpr std::size_t kMaxPrintedQuantity = 40000;
+
 }  // namespace
 
 std::string LatexOf(ir::Graph& g, Expr e, const std::function<std::string(int)>& var_latex) {
@@ -297,58 +343,92 @@ std::string EmitLatex(DerivedModel& m, const EmitOptions& o) {
     os << ".\n\n";
   }
 
+  // Prints a quantity entry by entry. When all entries share the kernel's common denominator and
+  // it is long, it is printed once as Delta and the entries over it.
   auto matrix = [&](const Quantity& q, const std::string& name) {
+    Expr delta = -1;
+    for (Expr e : q.entries) {
+      if (g.node(e).op != Op::kMul) continue;
+      for (Expr a : g.node(e).args) {
+        if (g.node(a).op == Op::kPow && g.node(a).value == -1) delta = g.node(a).args[0];
+      }
+    }
+    std::size_t total = 0;
+    for (Expr e : q.entries) total += printer.Print(e).size();
+    if (total > kMaxPrintedQuantity) {
+      os << "\\[ " << name << " = " << (q.definition.empty() ? q.symbol : q.definition) << " \\]\n"
+         << "(" << q.rows << " $\\times$ " << q.cols << "; " << total
+         << " characters of \\TeX{} when expanded: the straight-line program is the kernel \\texttt{"
+         << Escape(q.function) << "} in \\texttt{" << Escape(m.spec->name) << "\\_kernels-inl.h}.)\n\n";
+      return;
+    }
+    const std::string delta_name = "\\Delta_{" + name + "}";
+    if (delta >= 0 && printer.Print(delta).size() < 90) delta = -1;
     os << "\\begin{align*}\n";
+    if (delta >= 0) {
+      os << "  " << delta_name << " &= ";
+      std::size_t width = 0;
+      const std::vector<std::string> fs = printer.FactorList(delta);
+      for (std::size_t i = 0; i < fs.size(); ++i) {
+        LatexPrinter::Broken parts;
+        if (fs[i].size() > 110) {
+          // a long polynomial factor: break it at its terms
+          os << (i ? " \\\\\n  &\\qquad \\cdot " : "");
+          width = 0;
+        } else if (i > 0 && width + fs[i].size() > 110) {
+          os << " \\\\\n  &\\qquad \\cdot ";
+          width = 0;
+        }
+        os << (i && width ? " " : "") << fs[i];
+        width += fs[i].size();
+      }
+      os << " \\\\\n";
+    }
     for (int i = 0; i < q.rows; ++i) {
       for (int j = 0; j < q.cols; ++j) {
         const Expr e = q.entries[static_cast<std::size_t>(i * q.cols + j)];
         std::string idx = q.rows == 1 && q.cols == 1 ? "" : "_{" + std::to_string(i + 1) + std::to_string(j + 1) + "}";
-        if (q.rows * q.cols > 1 && (q.rows > 9 || q.cols > 9)) {
-          idx = "_{" + std::to_string(i + 1) + "," + std::to_string(j + 1) + "}";
-        }
-        LatexPrinter::Broken b = printer.Break(e);
-        os << "  " << name << idx << " &= " << b.prefix;
-        std::size_t width = b.prefix.size();
-        for (std::size_t t = 0; t < b.terms.size(); ++t) {
-          if (t > 0 && width + b.terms[t].size() > 110) {
+        if (q.rows > 9 || q.cols > 9) idx = "_{" + std::to_string(i + 1) + "," + std::to_string(j + 1) + "}";
+        LatexPrinter::Broken br = printer.Break(e, delta, delta_name);
+        os << "  " << name << idx << " &= " << br.prefix;
+        std::size_t width = br.prefix.size();
+        for (std::size_t t = 0; t < br.terms.size(); ++t) {
+          if (t > 0 && width + br.terms[t].size() > 110) {
             os << " \\\\\n  &\\qquad ";
             width = 0;
           }
-          os << (t ? " " : "") << b.terms[t];
-          width += b.terms[t].size();
+          os << (t ? " " : "") << br.terms[t];
+          width += br.terms[t].size();
         }
-        os << b.suffix << (i + 1 < q.rows || j + 1 < q.cols ? " \\\\" : "") << "\n";
+        os << br.suffix << (i + 1 < q.rows || j + 1 < q.cols ? " \\\\" : "") << "\n";
       }
     }
     os << "\\end{align*}\n";
   };
-
-  const Quantity* omega = m.Find("constraint-matrix");
-  const Quantity* K = m.Find("body-velocity-matrix");
-  const Quantity* W = m.Find("world-velocity-matrix");
-  const Quantity* A = m.Find("local-connection");
-  const Quantity* D = m.Find("constraint-determinant");
+  auto print = [&](const char* quantity, const std::string& name) {
+    if (const Quantity* q = m.Find(quantity)) matrix(*q, name);
+  };
 
   os << "\\section{Pfaffian constraints}\n"
      << "One no-slip constraint per wheel (rows in link order): the velocity of the contact point "
         "along $(\\sin\\psi, -\\cos\\psi)$, $\\psi$ the rolling heading, vanishes:\n"
      << "\\[ \\omega(q)\\,\\dot q = 0, \\qquad \\dot q = (\\dot x, \\dot y, \\dot\\theta, \\dot r). \\]\n";
-  matrix(*omega, "\\omega");
+  print("constraint-matrix", "\\omega");
 
   os << "\\section{Reconstruction equation}\n"
      << "Body form $\\xi = K(r)\\,\\dot r$ with\n";
-  matrix(*K, "K");
+  print("body-velocity-matrix", "K");
   os << "World form $\\dot g = \\begin{bmatrix} R(\\theta) & 0 \\\\ 0 & 1\\end{bmatrix} K(r)\\,\\dot r "
         "= W(\\theta, r)\\,\\dot r$ with\n";
-  matrix(*W, "W");
+  print("world-velocity-matrix", "W");
   os << "Local connection (sign of Ostrowski and of Hatton and Choset): $\\xi = -\\mathbb{A}(r)\\,\\dot r$, "
         "$\\mathbb{A} = -K$:\n";
-  matrix(*A, "\\mathbb{A}");
+  print("local-connection", "\\mathbb{A}");
 
   os << "\\section{Constraint determinant and singular configurations}\n"
      << "The determinant of the $SE(2)$ block of the body-frame constraint matrix "
         "($\\omega$ at $\\theta = 0$, first three columns):\n";
-  matrix(*D, "\\det\\omega_g");
+  print("constraint-determinant", "\\det\\omega_g");
   os << "It vanishes exactly on the singular configurations, where the reconstruction equation "
         "does not exist:\n\\begin{itemize}\n";
   for (const SingularCondition& c : m.singular_set) {
@@ -358,7 +438,43 @@ std::string EmitLatex(DerivedModel& m, const EmitOptions& o) {
       os << "  \\item $" << printer.Print(c.factor) << " = 0$\n";
     }
   }
-  os << "\\end{itemize}\n\\end{document}\n";
+  os << "\\end{itemize}\n";
+
+  if (m.Find("lie-bracket")) {
+    os << "\\section{Control vector fields and Lie brackets}\n"
+       << "On $Q$ with coordinates $(x, y, \\theta, r)$ the control vector fields are "
+          "$X_i = (W_i, e_i)$, $W_i$ the $i$-th column of $W$. Bracket convention "
+          "$[X, Y] = (DY)\\,X - (DX)\\,Y$. Every bracket is $\\theta$-independent in the body frame: "
+          "$[X_i, X_j] = (\\mathrm{blkdiag}(R(\\theta), 1)\\, H_{ij}(r), 0)$ with the height functions "
+          "$H_{ij}$ below. World coordinates of $[X_1, X_2]$:\n";
+    print("lie-bracket", "[X_1, X_2]");
+    if (m.Find("larc-determinant")) {
+      os << "Lie algebra rank condition on $Q$: "
+            "$\\det[X_1, X_2, [X_1,X_2], [X_1,[X_1,X_2]], [X_2,[X_1,X_2]]]$ equals the determinant of "
+            "the body group parts of the three brackets:\n";
+      print("larc-determinant", "\\det\\mathcal{L}");
+      os << "Fiber controllability (group parts of $X_1$, $X_2$, $[X_1, X_2]$; the paper's eq. (14)):\n";
+      print("fiber-controllability-determinant", "\\det[h_1, h_2, h_3]");
+    }
+    os << "\\section{Curvature: height functions}\n"
+       << "For each pair $i < j$ (rows, lexicographic), $H_{ij} = \\mathrm{d}K(i,j) + [K_i, K_j]$ with "
+          "$\\mathrm{d}K(i,j) = \\partial_i K_j - \\partial_j K_i$ and the $\\mathfrak{se}(2)$ bracket "
+          "$[U, V] = (-U_\\theta V_y + V_\\theta U_y,\\ U_\\theta V_x - V_\\theta U_x,\\ 0)$. A small "
+          "counter-clockwise loop of area $S$ in the $(r_i, r_j)$ plane displaces the body by "
+          "$H_{ij} S$ to first order (body frame at the start). With $\\mathbb{A} = -K$: "
+          "$H = -(\\mathrm{d}\\mathbb{A} - [\\mathbb{A}_i, \\mathbb{A}_j])$.\n";
+    print("height-function", "H");
+    os << "Its exterior-derivative part:\n";
+    print("height-function-exterior-derivative", "\\mathrm{d}K");
+    os << "Its bracket part:\n";
+    print("height-function-bracket-term", "[K_i, K_j]");
+  }
+  os << "\\section{Geometry}\n"
+     << "Link centres and headings in the body frame (rows head to tail: $x$, $y$, heading):\n";
+  print("link-poses", "P");
+  os << "Centre of mass in the body frame:\n";
+  print("center-of-mass", "c");
+  os << "\\end{document}\n";
   return os.str();
 }
 

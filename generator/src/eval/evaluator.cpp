@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <unordered_map>
 
+#include "locogen/runtime/linalg.h"
+
 namespace locogen::gen {
 namespace {
 
@@ -126,6 +128,23 @@ std::vector<numeric> EvaluateIRExact(const ir::Graph& g, const std::vector<Expr>
 
 QuantityValue EvaluateQuantity(DerivedModel& m, const Quantity& q, const NumericInputs& in,
                                int digits) {
+  if (!q.has_kernel()) {  // post-processed output of another quantity
+    const Quantity& src = *m.Find(q.derived_from);
+    QuantityValue v = EvaluateQuantity(m, src, in, digits);
+    if (v.status == runtime::Status::kOk && q.postprocess == "singular-values") {
+      std::vector<double> column_major(v.values.size());
+      for (int i = 0; i < src.rows; ++i) {
+        for (int j = 0; j < src.cols; ++j) {
+          column_major[static_cast<std::size_t>(i + src.rows * j)] = v.values[static_cast<std::size_t>(i * src.cols + j)];
+        }
+      }
+      v.values.assign(static_cast<std::size_t>(src.rows), 0.0);
+      runtime::SingularValues(column_major.data(), src.rows, src.cols, v.values.data());
+    } else {
+      v.values.assign(static_cast<std::size_t>(q.rows * q.cols), 0.0);
+    }
+    return v;
+  }
   const Context& ctx = *m.ctx;
   std::vector<double> vars(ctx.vars().size(), 0.0);
   for (std::size_t v = 0; v < vars.size(); ++v) {

@@ -373,4 +373,64 @@ Expr Graph::Substitute(Expr e, int var, Expr by) {
   return rec(rec, e);
 }
 
+Expr Graph::Diff(Expr root, int var) {
+  std::map<Expr, Expr> memo;
+  auto rec = [&](auto&& self, Expr x) -> Expr {
+    auto it = memo.find(x);
+    if (it != memo.end()) return it->second;
+    const Node n = node(x);  // copy: interning may grow the deque
+    Expr d = Int(0);
+    switch (n.op) {
+      case Op::kConst:
+      case Op::kPi:
+        break;
+      case Op::kVar:
+        d = n.var == var ? Int(1) : Int(0);
+        break;
+      case Op::kAdd: {
+        std::vector<Expr> terms;
+        for (Expr a : n.args) terms.push_back(self(self, a));
+        d = Add(std::move(terms));
+        break;
+      }
+      case Op::kMul: {
+        std::vector<Expr> terms;
+        for (std::size_t i = 0; i < n.args.size(); ++i) {
+          const Expr di = self(self, n.args[i]);
+          if (IsZero(di)) continue;
+          std::vector<Expr> f{di};
+          for (std::size_t k = 0; k < n.args.size(); ++k) {
+            if (k != i) f.push_back(n.args[k]);
+          }
+          terms.push_back(Mul(std::move(f)));
+        }
+        d = Add(std::move(terms));
+        break;
+      }
+      case Op::kPow: {
+        const Expr du = self(self, n.args[0]);
+        if (!IsZero(du)) d = Mul({Const(n.value), Pow(n.args[0], n.value - 1), du});
+        break;
+      }
+      default: {
+        const Expr u = n.args[0];
+        const Expr du = self(self, u);
+        if (IsZero(du)) break;
+        switch (n.op) {
+          case Op::kSin: d = Mul(Cos(u), du); break;
+          case Op::kCos: d = Neg(Mul(Sin(u), du)); break;
+          case Op::kTan: d = Mul(Add(Int(1), Pow(x, 2)), du); break;
+          case Op::kExp: d = Mul(x, du); break;
+          case Op::kLog: d = Mul(Pow(u, -1), du); break;
+          case Op::kAbs: d = Mul({u, Pow(x, -1), du}); break;
+          default: break;
+        }
+      }
+    }
+    memo[x] = d;
+    return d;
+  };
+  return rec(rec, root);
+}
+
 }  // namespace locogen::gen::ir

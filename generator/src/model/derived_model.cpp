@@ -1,5 +1,8 @@
 #include "locogen/model/derived_model.h"
 
+#include <algorithm>
+#include <map>
+#include <set>
 #include <sstream>
 
 #include "locogen/runtime/model.h"
@@ -77,6 +80,95 @@ SingularCondition DescribeFactor(DerivedModel& m, const Factor& f) {
   return c;
 }
 
+// Ring entries -> common-denominator IR and the guard of the quantity.
+struct RationalMatrix {
+  std::vector<ir::Expr> entries;
+  std::vector<Factor> guard;
+};
+
+// Every stage returns normalised ring elements, so no second normal() is needed; the same element
+// (e.g. a height function in several quantities) is converted once per derivation.
+using HalfAngleCache = std::map<GiNaC::ex, Factored, GiNaC::ex_is_less>;
+
+RationalMatrix ToRational(Context& ctx, HalfAngleCache& cache, const std::vector<GiNaC::ex>& ring) {
+  std::vector<Factored> values;
+  for (const GiNaC::ex& e : ring) {
+    auto it = cache.find(e);
+    if (it == cache.end()) it = cache.emplace(e, ToHalfAngle(ctx, e, /*normalized=*/true)).first;
+    values.push_back(it->second);
+  }
+  CommonDenominator cd = OverCommonDenominator(ctx.graph(), values);
+  return {std::move(cd.entries), Guard(cd.denominator)};
+}
+
+Quantity Make(const char* name, const char* function, const char* description, const char* symbol,
+              int rows, int cols, std::uint32_t inputs, RationalMatrix m) {
+  Quantity q;
+  q.name = name;
+  q.function = function;
+  q.description = description;
+  q.symbol = symbol;
+  q.rows = rows;
+  q.cols = cols;
+  q.inputs = inputs;
+  q.entries = std::move(m.entries);
+  q.guard = std::move(m.guard);
+  return q;
+}
+
+// Above this many terms in the expanded determinant of three vectors (estimated from their
+// numerators), determinants are not formed symbolically: the expansion would dominate generation
+// time; the determinant of the kernels' IR is formed instead.
+constexpr double kSymbolicDeterminantBudget = 20000;
+
+// Brackets are derived in closed form (GiNaC, exact and factored) when every numerator of K has
+// at most this many terms; beyond it, on K's IR.
+constexpr std::size_t kClosedFormBracketTerms = 6;
+
+std::size_t Terms(const GiNaC::ex& e) {
+  const GiNaC::ex n = GiNaC::numer(e);
+  return GiNaC::is_a<GiNaC::add>(n) ? n.nops() : 1;
+}
+
+std::size_t MaxNumeratorTerms(const std::vector<GiNaC::ex>& ring) {
+  std::size_t most = 0;
+  for (const GiNaC::ex& e : ring) most = std::max(most, Terms(e));
+  return most;
+}
+
+double ExpansionSize(const std::vector<RingVec3>& cols) {
+  double total = 0;
+  const int perm[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  for (const auto& p : perm) {
+    double prod = 1;
+    for (int c = 0; c < 3; ++c) {
+      prod *= static_cast<double>(Terms(cols[static_cast<std::size_t>(c)][static_cast<std::size_t>(p[c])]));
+    }
+    total += prod;
+  }
+  return total;
+}
+
+void AddGuard(std::vector<Factor>* guard, const Factor& f) {
+  for (const Factor& g : *guard) {
+    if (g.expr == f.expr) return;
+  }
+  guard->push_back(f);
+}
+
+// World frame: blkdiag(R(theta), 1) applied to the body 3-vectors in the columns of `body`
+// (3 x cols, row-major).
+std::vector<ir::Expr> RotateToWorld(Context& ctx, const std::vector<ir::Expr>& body, int cols) {
+  ir::Graph& g = ctx.graph();
+  const ir::Expr c = g.Cos(g.Var(ctx.ThetaVar())), sn = g.Sin(g.Var(ctx.ThetaVar()));
+  auto at = [&](int i, int j) { return body[static_cast<std::size_t>(i * cols + j)]; };
+  std::vector<ir::Expr> out;
+  for (int j = 0; j < cols; ++j) out.push_back(g.Sub(g.Mul(c, at(0, j)), g.Mul(sn, at(1, j))));
+  for (int j = 0; j < cols; ++j) out.push_back(g.Add(g.Mul(sn, at(0, j)), g.Mul(c, at(1, j))));
+  for (int j = 0; j < cols; ++j) out.push_back(at(2, j));
+  return out;
+}
+
 }  // namespace
 
 const Quantity* DerivedModel::Find(const std::string& name) const {
@@ -86,25 +178,31 @@ const Quantity* DerivedModel::Find(const std::string& name) const {
   return nullptr;
 }
 
-DerivedModel Derive(ModelSpec spec_in) {
+DerivedModel Derive(ModelSpec spec_in, const DeriveOptions& options) {
   DerivedModel m;
   m.spec = std::make_unique<ModelSpec>(std::move(spec_in));
   m.ctx = std::make_unique<Context>(*m.spec);
   Context& ctx = *m.ctx;
   ir::Graph& g = ctx.graph();
   const int s = ctx.shape_dim();
+  using GiNaC::ex;
+  HalfAngleCache cache;
 
   m.kinematics = ComputeKinematics(ctx);
   m.constraints = ComputeConstraints(ctx, m.kinematics);
   m.connection = ComputeConnection(ctx, m.constraints);
+  // Depth 2 is needed whenever the first brackets alone are fewer than the 3 group directions.
+  const int pairs_count = s * (s - 1) / 2;
+  int depth = options.bracket_depth > 0 ? options.bracket_depth : (s == 2 ? 2 : 1);
+  if (pairs_count > 0 && pairs_count < 3) depth = std::max(depth, 2);
 
-  m.determinant = ToHalfAngle(ctx, m.constraints.determinant);
+  m.determinant = ToHalfAngle(ctx, m.constraints.determinant, /*normalized=*/true);
   m.determinant_expr = ToIR(g, m.determinant);
   for (const Factor& f : m.determinant.factors) {
     if (!f.positive) m.singular_set.push_back(DescribeFactor(m, f));
   }
 
-  // constraint-matrix: world frame, x/y columns as sines and cosines of the wheel headings.
+  // ---- kinematics -------------------------------------------------------------------------
   {
     Quantity q;
     q.name = "constraint-matrix";
@@ -115,6 +213,7 @@ DerivedModel Derive(ModelSpec spec_in) {
     q.cols = 3 + s;
     q.inputs = runtime::kInputTheta;
     for (std::size_t i = 0; i < m.constraints.body_rows.size(); ++i) {
+      // x/y columns: sines and cosines of the wheel headings, computed directly.
       const ir::Expr heading =
           HeadingIR(ctx, m.constraints.heading_of[i], m.constraints.axle_angle[i], true);
       q.entries.push_back(g.Sin(heading));
@@ -127,56 +226,24 @@ DerivedModel Derive(ModelSpec spec_in) {
     m.quantities.push_back(std::move(q));
   }
 
-  // body-velocity-matrix K, local-connection A = -K, world-velocity-matrix blkdiag(R, 1) K.
-  std::vector<Factored> k_values;
+  std::vector<ex> k_ring;
   for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < s; ++j) {
-      k_values.push_back(ToHalfAngle(ctx, m.connection.K[static_cast<std::size_t>(i)]
-                                                        [static_cast<std::size_t>(j)]));
-    }
+    for (int j = 0; j < s; ++j) k_ring.push_back(m.connection.K[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)]);
   }
-  const CommonDenominator k = OverCommonDenominator(g, k_values);
-  const std::vector<Factor> k_guard = Guard(k.denominator);
-  auto k_entry = [&](int i, int j) { return k.entries[static_cast<std::size_t>(i * s + j)]; };
+  const RationalMatrix k = ToRational(ctx, cache, k_ring);
+  m.quantities.push_back(Make("body-velocity-matrix", "BodyVelocityMatrix",
+                              "K(r) of the reconstruction equation in the body frame: xi = K(r) rdot",
+                              "K(r)", 3, s, 0, k));
+  m.quantities.push_back(Make(
+      "world-velocity-matrix", "WorldVelocityMatrix",
+      "reconstruction equation in the world frame: gdot = blkdiag(R(theta), 1) K(r) rdot",
+      "W(\\theta, r)", 3, s, runtime::kInputTheta, {RotateToWorld(ctx, k.entries, s), k.guard}));
   {
-    Quantity q;
-    q.name = "body-velocity-matrix";
-    q.function = "BodyVelocityMatrix";
-    q.description = "K(r) of the reconstruction equation in the body frame: xi = K(r) rdot";
-    q.symbol = "K(r)";
-    q.rows = 3;
-    q.cols = s;
-    q.entries = k.entries;
-    q.guard = k_guard;
-    m.quantities.push_back(std::move(q));
-  }
-  {
-    Quantity q;
-    q.name = "world-velocity-matrix";
-    q.function = "WorldVelocityMatrix";
-    q.description = "reconstruction equation in the world frame: gdot = blkdiag(R(theta), 1) K(r) rdot";
-    q.symbol = "\\begin{bmatrix} R(\\theta) & 0 \\\\ 0 & 1 \\end{bmatrix} K(r)";
-    q.rows = 3;
-    q.cols = s;
-    q.inputs = runtime::kInputTheta;
-    const ir::Expr c = g.Cos(g.Var(ctx.ThetaVar())), sn = g.Sin(g.Var(ctx.ThetaVar()));
-    for (int j = 0; j < s; ++j) q.entries.push_back(g.Sub(g.Mul(c, k_entry(0, j)), g.Mul(sn, k_entry(1, j))));
-    for (int j = 0; j < s; ++j) q.entries.push_back(g.Add(g.Mul(sn, k_entry(0, j)), g.Mul(c, k_entry(1, j))));
-    for (int j = 0; j < s; ++j) q.entries.push_back(k_entry(2, j));
-    q.guard = k_guard;
-    m.quantities.push_back(std::move(q));
-  }
-  {
-    Quantity q;
-    q.name = "local-connection";
-    q.function = "LocalConnection";
-    q.description = "local connection A(r) = -K(r): xi = -A(r) rdot (Ostrowski, Hatton-Choset sign)";
-    q.symbol = "\\mathbb{A}(r)";
-    q.rows = 3;
-    q.cols = s;
-    for (ir::Expr e : k.entries) q.entries.push_back(g.Neg(e));
-    q.guard = k_guard;
-    m.quantities.push_back(std::move(q));
+    RationalMatrix a{{}, k.guard};
+    for (ir::Expr e : k.entries) a.entries.push_back(g.Neg(e));
+    m.quantities.push_back(Make("local-connection", "LocalConnection",
+                                "local connection A(r) = -K(r): xi = -A(r) rdot (Ostrowski, Hatton-Choset sign)",
+                                "\\mathbb{A}(r)", 3, s, 0, a));
   }
   {
     Quantity q;
@@ -186,6 +253,185 @@ DerivedModel Derive(ModelSpec spec_in) {
     q.symbol = "\\det \\omega_{g}(r)";
     q.entries = {m.determinant_expr};
     m.quantities.push_back(std::move(q));
+  }
+
+  // ---- brackets, controllability, curvature -------------------------------------------------
+  // Closed forms (exact rational functions, factored) when K is small, as for the paper's snake;
+  // otherwise brackets are differentiated on K's IR (see BracketsIR): same quantities, compact code.
+  const int pairs = s * (s - 1) / 2;
+  if (pairs > 0) {
+    std::vector<std::vector<ir::Expr>> height, exterior, bracket_term, second;  // IR 3-vectors
+    std::vector<Factor> guard = k.guard;
+    auto flatten = [](const std::vector<std::vector<ir::Expr>>& vs) {
+      std::vector<ir::Expr> out;
+      for (const auto& v : vs) out.insert(out.end(), v.begin(), v.end());
+      return out;
+    };
+    auto column = [&](int j) {
+      return std::vector<ir::Expr>{k.entries[static_cast<std::size_t>(j)], k.entries[static_cast<std::size_t>(s + j)],
+                                   k.entries[static_cast<std::size_t>(2 * s + j)]};
+    };
+    const bool closed_form = MaxNumeratorTerms(k_ring) <= kClosedFormBracketTerms;
+    const std::size_t first_bracket_quantity = m.quantities.size();
+    std::set<std::string> formed_on_ir;  // determinants formed on the IR despite closed forms
+    if (closed_form) {
+      m.brackets = ComputeBrackets(ctx, m.connection, depth);
+      auto convert = [&](const std::vector<RingVec3>& vs, std::vector<std::vector<ir::Expr>>* out) {
+        for (const RingVec3& v : vs) {
+          const RationalMatrix r = ToRational(ctx, cache, {v[0], v[1], v[2]});
+          out->push_back(r.entries);
+          for (const Factor& f : r.guard) AddGuard(&guard, f);
+        }
+      };
+      convert(m.brackets.height, &height);
+      convert(m.brackets.exterior, &exterior);
+      convert(m.brackets.bracket_term, &bracket_term);
+      convert(m.brackets.second, &second);
+    } else {
+      const BracketsIR bir = ComputeBracketsIR(ctx, k.entries, depth);
+      for (const IrVec3& v : bir.height) height.push_back({v[0], v[1], v[2]});
+      for (const IrVec3& v : bir.exterior) exterior.push_back({v[0], v[1], v[2]});
+      for (const IrVec3& v : bir.bracket_term) bracket_term.push_back({v[0], v[1], v[2]});
+      for (const IrVec3& v : bir.second) second.push_back({v[0], v[1], v[2]});
+    }
+    // Quantities over several vectors: a common denominator in closed form, the IR as it is else.
+    auto rows = [&](const std::vector<RingVec3>& ring_rows, const std::vector<std::vector<ir::Expr>>& ir_rows) {
+      if (!closed_form) return RationalMatrix{flatten(ir_rows), guard};
+      std::vector<ex> flat;
+      for (const RingVec3& v : ring_rows) flat.insert(flat.end(), v.begin(), v.end());
+      return ToRational(ctx, cache, flat);
+    };
+    {
+      const RationalMatrix h12 = rows({m.brackets.height.empty() ? RingVec3{} : m.brackets.height[0]},
+                                      {height[0]});
+      RationalMatrix lie{RotateToWorld(ctx, h12.entries, 1), h12.guard};
+      for (int j = 0; j < s; ++j) lie.entries.push_back(g.Int(0));
+      m.quantities.push_back(Make("lie-bracket", "LieBracket",
+                                  "[X1, X2] on Q = SE(2) x shape, world coordinates (x, y, theta, r); [X,Y] = (DY)X - (DX)Y",
+                                  "[X_1, X_2](q)", 3 + s, 1, runtime::kInputTheta, lie));
+      m.quantities.back().definition =
+          "\\begin{bmatrix} R(\\theta) & 0 \\\\ 0 & 1 \\end{bmatrix} H_{12}(r) \\text{ and } 0 \\in \\mathbb{R}^{s}";
+    }
+    m.quantities.push_back(Make("height-function", "HeightFunction",
+                                "height functions H_ij = dK(i,j) + [K_i, K_j], one row [H_x, H_y, H_theta] per pair i < j (body frame): a small CCW loop of area S displaces the body by H S",
+                                "H(r)", pairs, 3, 0, rows(m.brackets.height, height)));
+    m.quantities.back().definition = "\\partial_i K_j - \\partial_j K_i + [K_i, K_j]";
+    m.quantities.push_back(Make("height-function-exterior-derivative", "HeightFunctionExteriorDerivative",
+                                "exterior derivative part dK(i,j) = d_i K_j - d_j K_i of the height functions, one row per pair",
+                                "dK(r)", pairs, 3, 0, rows(m.brackets.exterior, exterior)));
+    m.quantities.back().definition = "\\partial_i K_j - \\partial_j K_i";
+    m.quantities.push_back(Make("height-function-bracket-term", "HeightFunctionBracketTerm",
+                                "se(2) bracket part [K_i, K_j] of the height functions, one row per pair",
+                                "[K_i, K_j](r)", pairs, 3, 0, rows(m.brackets.bracket_term, bracket_term)));
+    m.quantities.back().definition = "[K_i, K_j]";
+    if (s == 2) {
+      const RingVec3 k1{k_ring[0], k_ring[2], k_ring[4]}, k2{k_ring[1], k_ring[3], k_ring[5]};
+      auto det = [&](const char* name, const std::vector<RingVec3>& ring_cols,
+                     const std::vector<std::vector<ir::Expr>>& ir_cols) {
+        if (closed_form && ExpansionSize(ring_cols) <= kSymbolicDeterminantBudget) {
+          return ToRational(ctx, cache, {Det3Columns(ring_cols[0], ring_cols[1], ring_cols[2])});
+        }
+        formed_on_ir.insert(name);
+        auto v3 = [](const std::vector<ir::Expr>& v) { return IrVec3{v[0], v[1], v[2]}; };
+        return RationalMatrix{{Det3IR(g, v3(ir_cols[0]), v3(ir_cols[1]), v3(ir_cols[2]))}, guard};
+      };
+      m.quantities.push_back(Make("larc-determinant", "LarcDeterminant",
+                                  "det[X1, X2, [X1,X2], [X1,[X1,X2]], [X2,[X1,X2]]] on Q (5x5, theta-independent)",
+                                  "\\det \\mathcal{L}(r)", 1, 1, 0,
+                                  det("larc-determinant",
+                                      closed_form ? std::vector<RingVec3>{m.brackets.height[0], m.brackets.second[0], m.brackets.second[1]}
+                                                  : std::vector<RingVec3>{},
+                                      {height[0], second[0], second[1]})));
+      m.quantities.back().definition = "\\det[H_{12},\\ \\partial_1 H_{12} + [K_1, H_{12}],\\ \\partial_2 H_{12} + [K_2, H_{12}]]";
+      m.quantities.push_back(Make("fiber-controllability-determinant", "FiberControllabilityDeterminant",
+                                  "det of the group parts of X1, X2, [X1,X2] (the paper's eq. (14))",
+                                  "\\det[h_1, h_2, h_3]", 1, 1, 0,
+                                  det("fiber-controllability-determinant",
+                                      closed_form ? std::vector<RingVec3>{k1, k2, m.brackets.height[0]} : std::vector<RingVec3>{},
+                                      {column(0), column(1), height[0]})));
+      m.quantities.back().definition = "\\det[K_1, K_2, H_{12}]";
+    }
+    // Rank test for any number of shape variables: body group parts of all brackets as columns.
+    std::vector<std::vector<ir::Expr>> cols = height;
+    cols.insert(cols.end(), second.begin(), second.end());
+    RationalMatrix larc;
+    if (closed_form) {
+      std::vector<RingVec3> ring_cols = m.brackets.height;
+      ring_cols.insert(ring_cols.end(), m.brackets.second.begin(), m.brackets.second.end());
+      std::vector<ex> flat;
+      for (int i = 0; i < 3; ++i) {
+        for (const RingVec3& c : ring_cols) flat.push_back(c[static_cast<std::size_t>(i)]);
+      }
+      larc = ToRational(ctx, cache, flat);
+    } else {
+      for (int i = 0; i < 3; ++i) {
+        for (const auto& c : cols) larc.entries.push_back(c[static_cast<std::size_t>(i)]);
+      }
+      larc.guard = guard;
+    }
+    const int ncols = static_cast<int>(cols.size());
+    m.quantities.push_back(Make("larc-matrix", "LarcMatrix",
+                                "body-frame group parts of the Lie brackets up to the bracket depth (columns: [X_i,X_j], then [X_k,[X_i,X_j]]); the fields span TQ iff it has rank 3",
+                                "\\mathcal{B}(r)", 3, ncols, 0, larc));
+    m.quantities.back().definition =
+        "[H_{ij}\\ (i<j),\\ \\partial_k H_{ij} + [K_k, H_{ij}]]";
+    for (std::size_t i = first_bracket_quantity; i < m.quantities.size(); ++i) {
+      m.quantities[i].closed_form = closed_form && !formed_on_ir.count(m.quantities[i].name);
+    }
+    Quantity sv;
+    sv.name = "larc-singular-values";
+    sv.description = "singular values (descending) of larc-matrix: the Lie algebra rank condition holds iff the smallest is nonzero";
+    sv.symbol = "\\sigma(\\mathcal{B}(r))";
+    sv.rows = 3;
+    sv.cols = 1;
+    sv.derived_from = "larc-matrix";
+    sv.postprocess = "singular-values";
+    sv.guard = m.Find("larc-matrix")->guard;
+    m.quantities.push_back(std::move(sv));
+  }
+
+  // ---- geometry for simulation and drawing -----------------------------------------------
+  {
+    const int n = static_cast<int>(m.kinematics.links.size());
+    std::vector<ex> poses;
+    std::vector<ir::Expr> headings;
+    for (const LinkPose& l : m.kinematics.links) {
+      poses.push_back(l.centre.x);
+      poses.push_back(l.centre.y);
+    }
+    RationalMatrix xy = ToRational(ctx, cache, poses);
+    std::vector<ir::Expr> entries;
+    for (int i = 0; i < n; ++i) {
+      entries.push_back(xy.entries[static_cast<std::size_t>(2 * i)]);
+      entries.push_back(xy.entries[static_cast<std::size_t>(2 * i + 1)]);
+      entries.push_back(HeadingIR(ctx, m.kinematics.links[static_cast<std::size_t>(i)].heading_of, 0, false));
+    }
+    m.quantities.push_back(Make("link-poses", "LinkPoses",
+                                "pose (x, y, heading) of every link centre in the body frame, head to tail",
+                                "P(r)", n, 3, 0, {entries, xy.guard}));
+    // Centre of mass; equal weights on the link centres when the spec gives no masses.
+    ex total = 0, cx = 0, cy = 0;
+    for (int i = 0; i < n; ++i) {
+      const LinkPose& l = m.kinematics.links[static_cast<std::size_t>(i)];
+      const Link& spec_link = m.spec->links[static_cast<std::size_t>(i)];
+      const ex mass = ctx.ToRing(spec_link.mass.value);
+      const ex com = ctx.ToRing(spec_link.com.value);
+      total += mass;
+      cx += mass * (l.centre.x + com * l.heading.c);
+      cy += mass * (l.centre.y + com * l.heading.s);
+    }
+    if (GiNaC::normal(total).is_zero()) {
+      total = 0;
+      cx = cy = 0;
+      for (const LinkPose& l : m.kinematics.links) {
+        total += 1;
+        cx += l.centre.x;
+        cy += l.centre.y;
+      }
+    }
+    m.quantities.push_back(Make("center-of-mass", "CenterOfMass",
+                                "centre of mass of the links (link centres if no masses are given), body frame",
+                                "c(r)", 2, 1, 0, ToRational(ctx, cache, {GiNaC::normal(cx / total), GiNaC::normal(cy / total)})));
   }
   return m;
 }

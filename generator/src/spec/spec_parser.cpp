@@ -1,11 +1,15 @@
 // Spec parsing: YAML text -> validated ModelSpec. The contract is docs/spec-format.md; every
 // problem is reported as a SpecError at the offending YAML node (1-based line and column).
 //
-// Expressions are scanned before GiNaC sees them: the scan rewrites decimal literals into exact
-// rationals (0.16 -> (16/100)), checks every name (declared parameter, allowed shape variable,
-// allowed function) so that errors name the culprit, and bounds the nesting depth so GiNaC's
-// recursive-descent parser cannot exhaust the stack. GiNaC then parses the rewritten text.
+// Expressions are scanned before GiNaC sees them: the scan reads numeric literals as exact
+// rationals (0.16 -> 4/25), checks every name (declared parameter, allowed shape variable, allowed
+// function) so that errors name the culprit, and bounds the nesting depth so GiNaC's
+// recursive-descent parser cannot exhaust the stack. GiNaC then parses the text with placeholders
+// for the literals, and the exact values go in once the tree has been checked.
 #include "locogen/spec/spec_parser.h"
+
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <array>
@@ -22,8 +26,6 @@
 #include <utility>
 #include <vector>
 
-#include <yaml-cpp/yaml.h>
-
 namespace locogen::gen {
 
 int ModelSpec::num_wheels() const {
@@ -35,43 +37,46 @@ namespace {
 
 constexpr int kMinLinks = 2;
 constexpr int kMaxLinks = 12;
-constexpr int kMaxParenDepth = 128;          // GiNaC's parser recurses once per level
-constexpr int kMaxUnaryOperators = 256;      // ... and once per unary sign
-constexpr long kMaxLiteralExponent = 1000;   // |decimal exponent| of an exact literal
+constexpr int kMaxParenDepth = 128;         // GiNaC's parser recurses once per level
+constexpr int kMaxUnaryOperators = 256;     // ... and once per unary sign
+constexpr long kMaxLiteralExponent = 1000;  // |decimal exponent| of an exact literal
 constexpr std::size_t kMaxExponentDigits = 6;
+constexpr std::size_t kMaxLiteralDigits = 1000;
+constexpr int kMaxExponent = 1000;        // |constant exponent| in an expression
+constexpr double kMaxExactBits = 100000;  // size of an exactly computed power
 
+// clang-format off
 constexpr auto kCppKeywords = std::to_array<std::string_view>({
-    "alignas",   "alignof",     "and",          "and_eq",    "asm",          "auto",
-    "bitand",    "bitor",       "bool",         "break",     "case",         "catch",
-    "char",      "char8_t",     "char16_t",     "char32_t",  "class",        "compl",
-    "concept",   "const",       "consteval",    "constexpr", "constinit",    "const_cast",
-    "continue",  "co_await",    "co_return",    "co_yield",  "decltype",     "default",
-    "delete",    "do",          "double",       "dynamic_cast", "else",      "enum",
-    "explicit",  "export",      "extern",       "false",     "float",        "for",
-    "friend",    "goto",        "if",           "inline",    "int",          "long",
-    "mutable",   "namespace",   "new",          "noexcept",  "not",          "not_eq",
-    "nullptr",   "operator",    "or",           "or_eq",     "private",      "protected",
-    "public",    "register",    "reinterpret_cast", "requires", "return",    "short",
-    "signed",    "sizeof",      "static",       "static_assert", "static_cast", "struct",
-    "switch",    "template",    "this",         "thread_local", "throw",     "true",
-    "try",       "typedef",     "typeid",       "typename",  "union",        "unsigned",
-    "using",     "virtual",     "void",         "volatile",  "wchar_t",      "while",
-    "xor",       "xor_eq"});
+    "alignas", "alignof", "and", "and_eq", "asm", "auto", "bitand",
+    "bitor", "bool", "break", "case", "catch", "char", "char8_t",
+    "char16_t", "char32_t", "class", "compl", "concept", "const", "consteval",
+    "constexpr", "constinit", "const_cast", "continue", "co_await", "co_return", "co_yield",
+    "decltype", "default", "delete", "do", "double", "dynamic_cast", "else",
+    "enum", "explicit", "export", "extern", "false", "float", "for",
+    "friend", "goto", "if", "inline", "int", "long", "mutable",
+    "namespace", "new", "noexcept", "not", "not_eq", "nullptr", "operator",
+    "or", "or_eq", "private", "protected", "public", "register", "reinterpret_cast",
+    "requires", "return", "short", "signed", "sizeof", "static", "static_assert",
+    "static_cast", "struct", "switch", "template", "this", "thread_local", "throw",
+    "true", "try", "typedef", "typeid", "typename", "union", "unsigned",
+    "using", "virtual", "void", "volatile", "wchar_t", "while", "xor",
+    "xor_eq"});
 
 // Names that cannot be parameters or shape variables. Euler and Catalan are GiNaC constants that
 // GiNaC's parser resolves before the symbol table, so a symbol of that name could never be used.
-constexpr auto kReservedNames = std::to_array<std::string_view>(
-    {"theta", "x", "y", "t", "pi", "Pi", "I", "e", "sin", "cos", "tan", "exp", "log", "sqrt",
-     "Euler", "Catalan"});
+constexpr auto kReservedNames = std::to_array<std::string_view>({
+    "theta", "x", "y", "t", "pi", "Pi", "I", "e", "sin", "cos",
+    "tan", "exp", "log", "sqrt", "Euler", "Catalan"});
 
-constexpr auto kFunctions =
-    std::to_array<std::string_view>({"sin", "cos", "tan", "exp", "log", "sqrt"});
+constexpr auto kFunctions = std::to_array<std::string_view>({
+    "sin", "cos", "tan", "exp", "log", "sqrt"});
 
-constexpr auto kGreekLetters = std::to_array<std::string_view>(
-    {"alpha", "beta",  "gamma",   "delta", "epsilon", "zeta",  "eta",   "theta", "iota",
-     "kappa", "lambda", "mu",     "nu",    "xi",      "pi",    "rho",   "sigma", "tau",
-     "upsilon", "phi", "chi",     "psi",   "omega",   "Gamma", "Delta", "Theta", "Lambda",
-     "Xi",    "Pi",    "Sigma",   "Upsilon", "Phi",   "Psi",   "Omega"});
+constexpr auto kGreekLetters = std::to_array<std::string_view>({
+    "alpha", "beta", "gamma", "delta", "epsilon", "zeta", "eta", "theta", "iota",
+    "kappa", "lambda", "mu", "nu", "xi", "pi", "rho", "sigma", "tau",
+    "upsilon", "phi", "chi", "psi", "omega", "Gamma", "Delta", "Theta", "Lambda",
+    "Xi", "Pi", "Sigma", "Upsilon", "Phi", "Psi", "Omega"});
+// clang-format on
 
 template <std::size_t N>
 bool Contains(const std::array<std::string_view, N>& list, std::string_view s) {
@@ -147,21 +152,33 @@ std::string DescribeChar(char c) {
 }
 
 // ---- expressions ------------------------------------------------------------------------------
+//
+// GiNaC evaluates numbers eagerly and exactly, so a short text such as 3^(10^9) would take minutes
+// and gigabytes inside GiNaC's parser. The parser therefore sees every numeric literal as a
+// placeholder symbol; the parsed tree is checked (node types, functions), and the exact literal
+// values are substituted bottom-up with every power checked (exponent and size of the result)
+// before GiNaC computes it.
 
 /// Names the scan treats specially: name -> the error to report when it is used.
 using ForbiddenNames = std::map<std::string, std::string>;
 
-/// Rewrites one numeric literal starting at s[i] (a digit, or '.' before a digit) and advances i.
-std::string RewriteNumber(const std::string& s, std::size_t& i, const SourceLoc& loc) {
+/// The scanned form of an expression.
+struct PreparedExpression {
+  std::string text;                      ///< for GiNaC: literals replaced by placeholder names
+  std::vector<GiNaC::numeric> literals;  ///< exact value of placeholder k
+  std::string placeholder_prefix;        ///< placeholder k is prefix + k
+};
+
+/// Reads the numeric literal starting at s[i] (a digit, or '.' before a digit), advances i, and
+/// returns its exact value.
+GiNaC::numeric ReadNumber(const std::string& s, std::size_t& i, const SourceLoc& loc) {
   const std::size_t n = s.size();
   const std::size_t start = i;
   std::size_t j = i;
   std::string int_digits;
   std::string frac_digits;
-  bool exact_decimal = false;
   while (j < n && IsDigit(s[j])) int_digits += s[j++];
   if (j < n && s[j] == '.') {
-    exact_decimal = true;
     ++j;
     while (j < n && IsDigit(s[j])) frac_digits += s[j++];
   }
@@ -175,11 +192,11 @@ std::string RewriteNumber(const std::string& s, std::size_t& i, const SourceLoc&
       while (k < n && IsDigit(s[k])) exp_digits += s[k++];
       exp_digits.erase(0, std::min(exp_digits.find_first_not_of('0'), exp_digits.size()));
       if (exp_digits.size() > kMaxExponentDigits) {
-        throw SpecError(loc, "numeric literal '" + s.substr(start, k - start) + "' is out of range");
+        throw SpecError(loc,
+                        "numeric literal '" + s.substr(start, k - start) + "' is out of range");
       }
       exponent = exp_digits.empty() ? 0 : std::stol(exp_digits);
       if (negative) exponent = -exponent;
-      exact_decimal = true;
       j = k;
     }
   }
@@ -192,24 +209,47 @@ std::string RewriteNumber(const std::string& s, std::size_t& i, const SourceLoc&
 
   std::string mantissa = int_digits + frac_digits;
   mantissa.erase(0, std::min(mantissa.find_first_not_of('0'), mantissa.size()));
-  if (mantissa.empty()) return "0";
-  if (!exact_decimal) return mantissa;
+  if (mantissa.empty()) return GiNaC::numeric(0);
+  if (mantissa.size() > kMaxLiteralDigits) {
+    throw SpecError(
+        loc, "numeric literal '" + Excerpt(s.substr(start, j - start)) + "' has too many digits");
+  }
   const long scale = exponent - static_cast<long>(frac_digits.size());
   if (scale > kMaxLiteralExponent || scale < -kMaxLiteralExponent) {
     throw SpecError(loc, "numeric literal '" + s.substr(start, j - start) + "' is out of range");
   }
-  if (scale >= 0) return "(" + mantissa + std::string(static_cast<std::size_t>(scale), '0') + ")";
-  return "(" + mantissa + "/1" + std::string(static_cast<std::size_t>(-scale), '0') + ")";
+  const GiNaC::numeric value(mantissa.c_str());
+  const GiNaC::numeric ten_power = GiNaC::numeric(10).power(static_cast<int>(scale));
+  return value * ten_power;
 }
 
-/// Scans `text`: checks characters, names and nesting, and rewrites decimal literals exactly.
-std::string PrepareExpression(const std::string& text,
-                              const std::map<std::string, GiNaC::ex>& symbols,
-                              const ForbiddenNames& forbidden, const SourceLoc& loc) {
+/// A prefix that neither a known name nor an identifier in `text` starts with.
+std::string ChoosePlaceholderPrefix(const std::string& text,
+                                    const std::map<std::string, GiNaC::ex>& symbols) {
+  std::string prefix = "lit";
+  auto clashes = [&](const std::string& p) {
+    for (const auto& [name, sym] : symbols) {
+      if (name.rfind(p, 0) == 0) return true;
+    }
+    for (std::size_t i = 0; i < text.size(); ++i) {
+      const bool starts = IsAsciiLetter(text[i]) && (i == 0 || !IsIdentChar(text[i - 1]));
+      if (starts && text.compare(i, p.size(), p) == 0) return true;
+    }
+    return false;
+  };
+  while (clashes(prefix)) prefix = "z" + prefix;
+  return prefix;
+}
+
+/// Scans `text`: checks characters, names and nesting, and replaces the literals by placeholders.
+PreparedExpression PrepareExpression(const std::string& text,
+                                     const std::map<std::string, GiNaC::ex>& symbols,
+                                     const ForbiddenNames& forbidden, const SourceLoc& loc) {
   const std::size_t n = text.size();
   if (std::all_of(text.begin(), text.end(), IsSpace)) throw SpecError(loc, "empty expression");
-  std::string out;
-  out.reserve(n + 16);
+  PreparedExpression out;
+  out.placeholder_prefix = ChoosePlaceholderPrefix(text, symbols);
+  out.text.reserve(n + 16);
   int depth = 0;
   int unary = 0;
   bool expect_operand = true;
@@ -217,7 +257,7 @@ std::string PrepareExpression(const std::string& text,
   while (i < n) {
     const char c = text[i];
     if (IsSpace(c)) {
-      out += c;
+      out.text += c;
       ++i;
     } else if (IsAsciiLetter(c) || c == '_') {
       std::size_t j = i;
@@ -232,9 +272,14 @@ std::string PrepareExpression(const std::string& text,
           if (known || forbidden.count(name) > 0) {
             throw SpecError(loc, "'" + name + "' is not a function");
           }
-          throw SpecError(loc, "function '" + name +
-                                   "' is not available; expressions may use " +
+          throw SpecError(loc, "function '" + name + "' is not available; expressions may use " +
                                    Join(kFunctions, ", "));
+        }
+        // GiNaC 1.8's parser crashes on a call without arguments, e.g. cos().
+        std::size_t arg = k + 1;
+        while (arg < n && IsSpace(text[arg])) ++arg;
+        if (arg < n && text[arg] == ')') {
+          throw SpecError(loc, "function '" + name + "' needs an argument, e.g. " + name + "(x)");
         }
       } else if (!known) {
         if (auto it = forbidden.find(name); it != forbidden.end()) throw SpecError(loc, it->second);
@@ -243,27 +288,28 @@ std::string PrepareExpression(const std::string& text,
         }
         throw SpecError(loc, "undefined name '" + name + "'");
       }
-      out += name;
+      out.text += name;
       i = j;
       expect_operand = false;
     } else if (IsDigit(c) || (c == '.' && i + 1 < n && IsDigit(text[i + 1]))) {
-      out += RewriteNumber(text, i, loc);
+      out.text += " " + out.placeholder_prefix + std::to_string(out.literals.size()) + " ";
+      out.literals.push_back(ReadNumber(text, i, loc));
       expect_operand = false;
     } else if (c == '(') {
       if (++depth > kMaxParenDepth) throw SpecError(loc, "expression is nested too deeply");
-      out += c;
+      out.text += c;
       ++i;
       expect_operand = true;
     } else if (c == ')') {
       --depth;
-      out += c;
+      out.text += c;
       ++i;
       expect_operand = false;
     } else if (c == '+' || c == '-' || c == '*' || c == '/' || c == '^') {
       if (expect_operand && (c == '+' || c == '-') && ++unary > kMaxUnaryOperators) {
         throw SpecError(loc, "expression has too many unary signs");
       }
-      out += c;
+      out.text += c;
       ++i;
       expect_operand = true;
     } else {
@@ -272,6 +318,25 @@ std::string PrepareExpression(const std::string& text,
     }
   }
   return out;
+}
+
+std::string FormatExponent(const GiNaC::numeric& p) {
+  try {
+    return FormatNumber(p.to_double());
+  } catch (const std::exception&) {
+    return "(huge)";
+  }
+}
+
+[[noreturn]] void ThrowExponentTooLarge(const GiNaC::numeric& p, const std::string& text,
+                                        const SourceLoc& loc) {
+  throw SpecError(loc, "exponent " + FormatExponent(p) + " in expression '" + Excerpt(text) +
+                           "' is too large (at most " + std::to_string(kMaxExponent) +
+                           " in magnitude)");
+}
+
+bool ExponentTooLarge(const GiNaC::numeric& p) {
+  return !p.is_real() || GiNaC::abs(p) > GiNaC::numeric(kMaxExponent);
 }
 
 /// Only numbers, symbols, pi, + * ^ and the allowed functions may appear in a parsed expression.
@@ -293,33 +358,95 @@ void CheckExpressionTree(const GiNaC::ex& e, const std::string& text, const Sour
       throw SpecError(loc, "function '" + name + "' is not available; expressions may use " +
                                Join(kFunctions, ", "));
     }
-  } else if (!GiNaC::is_a<GiNaC::add>(e) && !GiNaC::is_a<GiNaC::mul>(e) &&
-             !GiNaC::is_a<GiNaC::power>(e)) {
+  } else if (GiNaC::is_a<GiNaC::power>(e)) {
+    // Also after GiNaC merged exponents, e.g. (L^1000)^1000 = L^1000000.
+    if (GiNaC::is_a<GiNaC::numeric>(e.op(1)) &&
+        ExponentTooLarge(GiNaC::ex_to<GiNaC::numeric>(e.op(1)))) {
+      ThrowExponentTooLarge(GiNaC::ex_to<GiNaC::numeric>(e.op(1)), text, loc);
+    }
+  } else if (!GiNaC::is_a<GiNaC::add>(e) && !GiNaC::is_a<GiNaC::mul>(e)) {
     throw SpecError(loc, "unsupported expression '" + Excerpt(text) + "'");
   }
   for (std::size_t k = 0; k < e.nops(); ++k) CheckExpressionTree(e.op(k), text, loc);
 }
 
+/// Substitutes the exact literal values into a placeholder tree, bottom-up, and refuses every
+/// power that would be too expensive to compute exactly before GiNaC computes it.
+class LiteralSubstituter : public GiNaC::map_function {
+ public:
+  LiteralSubstituter(const GiNaC::exmap& literals, const std::string& text, const SourceLoc& loc)
+      : literals_(literals), text_(text), loc_(loc) {}
+
+  GiNaC::ex operator()(const GiNaC::ex& e) override {
+    if (GiNaC::is_a<GiNaC::symbol>(e)) {
+      auto it = literals_.find(e);
+      return it == literals_.end() ? e : it->second;
+    }
+    if (GiNaC::is_a<GiNaC::power>(e)) {
+      const GiNaC::ex base = (*this)(e.op(0));
+      const GiNaC::ex exponent = (*this)(e.op(1));
+      CheckPower(base, exponent);
+      return GiNaC::pow(base, exponent);
+    }
+    return e.map(*this);
+  }
+
+ private:
+  static double Bits(const GiNaC::numeric& n) {
+    if (!n.is_rational()) return 64;
+    return static_cast<double>(n.numer().int_length() + n.denom().int_length()) + 2;
+  }
+
+  void CheckPower(const GiNaC::ex& base, const GiNaC::ex& exponent) const {
+    if (!GiNaC::is_a<GiNaC::numeric>(exponent)) return;  // symbolic: never expanded
+    const auto& p = GiNaC::ex_to<GiNaC::numeric>(exponent);
+    if (ExponentTooLarge(p)) ThrowExponentTooLarge(p, text_, loc_);
+    if (!GiNaC::is_a<GiNaC::numeric>(base)) return;
+    const double bits =
+        Bits(GiNaC::ex_to<GiNaC::numeric>(base)) * (std::floor(std::abs(p.to_double())) + 1);
+    if (bits > kMaxExactBits) {
+      throw SpecError(
+          loc_, "expression '" + Excerpt(text_) + "' has a number too large to compute exactly");
+    }
+  }
+
+  const GiNaC::exmap& literals_;
+  const std::string& text_;
+  const SourceLoc& loc_;
+};
+
 GiNaC::ex ParseExpressionImpl(const std::string& text,
                               const std::map<std::string, GiNaC::ex>& symbols,
                               const ForbiddenNames& forbidden, const SourceLoc& loc) {
-  const std::string prepared = PrepareExpression(text, symbols, forbidden, loc);
+  const PreparedExpression prepared = PrepareExpression(text, symbols, forbidden, loc);
   GiNaC::symtab table(symbols.begin(), symbols.end());
   table.emplace("pi", GiNaC::Pi);
+  GiNaC::exmap literals;
+  for (std::size_t k = 0; k < prepared.literals.size(); ++k) {
+    const std::string name = prepared.placeholder_prefix + std::to_string(k);
+    const GiNaC::symbol placeholder(name);
+    table.emplace(name, placeholder);
+    literals.emplace(placeholder, prepared.literals[k]);
+  }
   GiNaC::ex value;
   try {
     GiNaC::parser reader(table, /*strict=*/true);
-    value = reader(prepared);
+    const GiNaC::ex tree = reader(prepared.text);
+    CheckExpressionTree(tree, text, loc);
+    LiteralSubstituter substitute(literals, text, loc);
+    value = substitute(tree);
+  } catch (const SpecError&) {
+    throw;
   } catch (const GiNaC::parse_error& e) {
-    throw SpecError(loc, "syntax error in expression '" + Excerpt(text) +
-                             "': " + CleanGinacMessage(e.what()));
+    throw SpecError(
+        loc, "syntax error in expression '" + Excerpt(text) + "': " + CleanGinacMessage(e.what()));
   } catch (const GiNaC::pole_error& e) {
     const std::string what = e.what();
     if (what.find("division by zero") != std::string::npos) {
       throw SpecError(loc, "division by zero in expression '" + Excerpt(text) + "'");
     }
-    throw SpecError(loc, "expression '" + Excerpt(text) + "' is singular (" + FirstLine(what) +
-                             ")");
+    throw SpecError(loc,
+                    "expression '" + Excerpt(text) + "' is singular (" + FirstLine(what) + ")");
   } catch (const std::exception& e) {
     throw SpecError(loc, "invalid expression '" + Excerpt(text) + "': " + FirstLine(e.what()));
   }
@@ -480,8 +607,8 @@ class SpecReader {
     } else {
       ForbiddenNames forbidden;
       for (const std::string& s : shape_names_) {
-        forbidden[s] = "'" + s + "' is a shape variable; " + field +
-                       " may depend on parameters only";
+        forbidden[s] =
+            "'" + s + "' is a shape variable; " + field + " may depend on parameters only";
       }
       out.value = ParseExpressionImpl(out.text, param_symbols_, forbidden, loc);
     }
@@ -501,7 +628,9 @@ class SpecReader {
   }
 
   /// The value of a parameter-only expression at the default parameters; finite and real.
-  double Evaluate(const SpecExpr& e, const std::string& what) const {
+  /// Floating-point (CLN long floats) rather than exact: exact substitution of a symbolic exponent
+  /// such as L^(1/m^8) could produce numbers with billions of digits.
+  GiNaC::numeric Evaluate(const SpecExpr& e, const std::string& what) const {
     GiNaC::ex v;
     try {
       v = e.value.subs(defaults_).evalf();
@@ -512,7 +641,7 @@ class SpecReader {
     if (!GiNaC::is_a<GiNaC::numeric>(v)) {
       throw SpecError(e.loc, what + " does not evaluate to a number at the default parameters");
     }
-    const auto& num = GiNaC::ex_to<GiNaC::numeric>(v);
+    const GiNaC::numeric num = GiNaC::ex_to<GiNaC::numeric>(v);
     if (!num.is_real()) {
       throw SpecError(e.loc, what + " is not real at the default parameters");
     }
@@ -525,21 +654,29 @@ class SpecReader {
     if (!std::isfinite(d)) {
       throw SpecError(e.loc, what + " is not finite at the default parameters");
     }
-    return d;
+    return num;
+  }
+
+  static std::string FormatValue(const GiNaC::numeric& num) {
+    const double d = num.to_double();
+    if (d != 0 || num.is_zero()) return FormatNumber(d);
+    std::ostringstream os;  // below the double range: print the long float
+    os << num;
+    return os.str();
   }
 
   void CheckPositive(const SpecExpr& e, const std::string& what) const {
-    const double v = Evaluate(e, what);
-    if (!(v > 0)) {
-      throw SpecError(e.loc, what + " evaluates to " + FormatNumber(v) +
+    const GiNaC::numeric v = Evaluate(e, what);
+    if (!v.is_positive()) {
+      throw SpecError(e.loc, what + " evaluates to " + FormatValue(v) +
                                  " at the default parameters; it must be > 0");
     }
   }
 
   void CheckNonnegative(const SpecExpr& e, const std::string& what) const {
-    const double v = Evaluate(e, what);
-    if (!(v >= 0)) {
-      throw SpecError(e.loc, what + " evaluates to " + FormatNumber(v) +
+    const GiNaC::numeric v = Evaluate(e, what);
+    if (v.is_negative()) {
+      throw SpecError(e.loc, what + " evaluates to " + FormatValue(v) +
                                  " at the default parameters; it must be >= 0");
     }
   }
@@ -556,7 +693,7 @@ class SpecReader {
   std::vector<std::string> shape_names_;
   std::vector<GiNaC::ex> shape_symbols_;
   std::map<std::string, SourceLoc> link_names_;
-  GiNaC::exmap defaults_;  // parameter symbol -> exact default
+  GiNaC::exmap defaults_;  // parameter symbol -> default, as a (long) float
 };
 
 MapView::MapView(const SpecReader& reader, const YAML::Node& node, SourceLoc loc,
@@ -567,8 +704,8 @@ MapView::MapView(const SpecReader& reader, const YAML::Node& node, SourceLoc loc
     const YAML::Node value = it->second;
     const SourceLoc key_loc = reader.Loc(key, loc_);
     if (!key.IsScalar()) {
-      throw SpecError(key_loc, "keys in " + context_ + " must be names, not " +
-                                   WithArticle(TypeName(key)));
+      throw SpecError(key_loc,
+                      "keys in " + context_ + " must be names, not " + WithArticle(TypeName(key)));
     }
     const std::string name = key.Scalar();
     if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
@@ -576,9 +713,8 @@ MapView::MapView(const SpecReader& reader, const YAML::Node& node, SourceLoc loc
                                    "; expected one of: " + Join(allowed, ", "));
     }
     if (const Entry* first = Find(name)) {
-      throw SpecError(key_loc, "duplicate key '" + name + "' in " + context_ +
-                                   " (first at line " + std::to_string(first->key_loc.line) +
-                                   ")");
+      throw SpecError(key_loc, "duplicate key '" + name + "' in " + context_ + " (first at line " +
+                                   std::to_string(first->key_loc.line) + ")");
     }
     entries_.push_back(
         Entry{name, value, key_loc, value.IsNull() ? key_loc : reader.Loc(value, key_loc)});
@@ -634,9 +770,9 @@ void SpecReader::Read(const YAML::Node& root, ModelSpec& spec) {
                     "the spec must be a map with keys model, links, joints and body_frame, not " +
                         WithArticle(TypeName(root)));
   }
-  const MapView top(*this, root, root_loc, "model spec",
-                    {"model", "description", "parameters", "links", "joints", "body_frame",
-                     "lagrangian"});
+  const MapView top(
+      *this, root, root_loc, "model spec",
+      {"model", "description", "parameters", "links", "joints", "body_frame", "lagrangian"});
   const Entry& model = top.Require("model");
   const Entry& links = top.Require("links");
   const Entry& joints = top.Require("joints");
@@ -650,8 +786,8 @@ void SpecReader::Read(const YAML::Node& root, ModelSpec& spec) {
     for (const YAML::Node& item : RequireList(*e)) {
       const SourceLoc loc = Loc(item, e->value_loc);
       if (!item.IsMap()) {
-        throw SpecError(loc, "each entry of 'parameters' must be a map, not " +
-                                 WithArticle(TypeName(item)));
+        throw SpecError(
+            loc, "each entry of 'parameters' must be a map, not " + WithArticle(TypeName(item)));
       }
       ReadParameter(item, loc, spec);
     }
@@ -669,14 +805,12 @@ void SpecReader::Read(const YAML::Node& root, ModelSpec& spec) {
   const YAML::Node& link_list = RequireList(links);
   const auto num_links = static_cast<int>(link_list.size());
   if (num_links < kMinLinks) {
-    throw SpecError(links.key_loc, "too few links (" + std::to_string(num_links) +
-                                       "); at least " + std::to_string(kMinLinks) +
-                                       " are needed");
+    throw SpecError(links.key_loc, "too few links (" + std::to_string(num_links) + "); at least " +
+                                       std::to_string(kMinLinks) + " are needed");
   }
   if (num_links > kMaxLinks) {
-    throw SpecError(links.key_loc, "too many links (" + std::to_string(num_links) +
-                                       "); at most " + std::to_string(kMaxLinks) +
-                                       " are supported");
+    throw SpecError(links.key_loc, "too many links (" + std::to_string(num_links) + "); at most " +
+                                       std::to_string(kMaxLinks) + " are supported");
   }
   for (const YAML::Node& item : link_list) {
     const SourceLoc loc = Loc(item, links.value_loc);
@@ -744,7 +878,7 @@ void SpecReader::ReadParameter(const YAML::Node& node, const SourceLoc& loc, Mod
   }
   param_symbols_[p.name] = p.symbol;
   all_symbols_[p.name] = p.symbol;
-  defaults_[p.symbol] = exact;
+  defaults_[p.symbol] = exact.evalf();
   spec.parameters.push_back(std::move(p));
 }
 
@@ -764,8 +898,8 @@ void SpecReader::ReadJoint(const YAML::Node& node, const SourceLoc& loc, ModelSp
     } else if (sign == "-1") {
       j.sign = -1;
     } else {
-      const std::string got = e->value.IsScalar() ? "'" + Excerpt(sign) + "'"
-                                                  : WithArticle(TypeName(e->value));
+      const std::string got =
+          e->value.IsScalar() ? "'" + Excerpt(sign) + "'" : WithArticle(TypeName(e->value));
       throw SpecError(e->value_loc, context + ": sign must be 1 or -1, got " + got);
     }
   }
@@ -779,8 +913,8 @@ void SpecReader::ReadJoint(const YAML::Node& node, const SourceLoc& loc, ModelSp
 }
 
 void SpecReader::ReadLink(const YAML::Node& node, const SourceLoc& loc, ModelSpec& spec) {
-  MapView m = ViewMap(node, loc, "a link", "link",
-                      {"name", "length", "mass", "inertia", "com", "wheel"});
+  MapView m =
+      ViewMap(node, loc, "a link", "link", {"name", "length", "mass", "inertia", "com", "wheel"});
   Link link;
   link.loc = loc;
   const Entry& name = m.Require("name");
@@ -808,21 +942,22 @@ void SpecReader::ReadLink(const YAML::Node& node, const SourceLoc& loc, ModelSpe
 
   if (const Entry* w = m.Find("wheel")) {
     if (!w->value.IsMap()) {
-      throw SpecError(w->value_loc, "'wheel' must be a map (write 'wheel: {}' for a wheel with "
-                                    "the default placement), not " +
-                                        WithArticle(TypeName(w->value)));
+      throw SpecError(w->value_loc,
+                      "'wheel' must be a map (write 'wheel: {}' for a wheel with "
+                      "the default placement), not " +
+                          WithArticle(TypeName(w->value)));
     }
     const MapView wm(*this, w->value, w->value_loc, "the wheel of " + context,
                      {"position", "lateral", "axle_angle"});
     Wheel wheel;
     wheel.loc = w->value_loc;
-    const std::pair<const char*, SpecExpr*> fields[] = {
-        {"position", &wheel.position}, {"lateral", &wheel.lateral},
-        {"axle_angle", &wheel.axle_angle}};
+    const std::pair<const char*, SpecExpr*> fields[] = {{"position", &wheel.position},
+                                                        {"lateral", &wheel.lateral},
+                                                        {"axle_angle", &wheel.axle_angle}};
     for (const auto& [key, target] : fields) {
       const Entry* e = wm.Find(key);
-      *target = e != nullptr ? ReadExpr(*e, std::string("wheel ") + key, false)
-                             : DefaultExpr(wheel.loc);
+      *target =
+          e != nullptr ? ReadExpr(*e, std::string("wheel ") + key, false) : DefaultExpr(wheel.loc);
       Evaluate(*target, context + ": wheel " + key);
     }
     link.wheel = std::move(wheel);
@@ -831,8 +966,8 @@ void SpecReader::ReadLink(const YAML::Node& node, const SourceLoc& loc, ModelSpe
 }
 
 void SpecReader::ReadBodyFrame(const Entry& entry, ModelSpec& spec) {
-  const MapView m = ViewMap(entry.value, entry.value_loc, "'body_frame'", "body_frame",
-                            {"link", "position"});
+  const MapView m =
+      ViewMap(entry.value, entry.value_loc, "'body_frame'", "body_frame", {"link", "position"});
   BodyFrame& body = spec.body;
   body.loc = entry.value_loc;
   const Entry& link = m.Require("link");
@@ -842,9 +977,9 @@ void SpecReader::ReadBodyFrame(const Entry& entry, ModelSpec& spec) {
   if (it == spec.links.end()) {
     std::vector<std::string> names;
     for (const Link& l : spec.links) names.push_back(l.name);
-    throw SpecError(link.value_loc, "body_frame link '" + Excerpt(name) +
-                                        "' is not a link of the model (links: " +
-                                        Join(names, ", ") + ")");
+    throw SpecError(link.value_loc,
+                    "body_frame link '" + Excerpt(name) +
+                        "' is not a link of the model (links: " + Join(names, ", ") + ")");
   }
   body.link_index = static_cast<int>(it - spec.links.begin());
   const Entry* pos = m.Find("position");
@@ -854,22 +989,21 @@ void SpecReader::ReadBodyFrame(const Entry& entry, ModelSpec& spec) {
 }
 
 void SpecReader::ReadLagrangian(const Entry& entry, ModelSpec& spec) {
-  const MapView m = ViewMap(entry.value, entry.value_loc, "'lagrangian'", "lagrangian",
-                            {"matrix"});
+  const MapView m = ViewMap(entry.value, entry.value_loc, "'lagrangian'", "lagrangian", {"matrix"});
   BodyLagrangian lag;
   lag.loc = entry.value_loc;
   const Entry& matrix = m.Require("matrix");
   const std::size_t dim = 3 + spec.joints.size();
   const std::string size = std::to_string(dim) + " x " + std::to_string(dim);
   if (!matrix.value.IsSequence()) {
-    throw SpecError(matrix.value_loc, "'matrix' must be a list of rows, not " +
-                                          WithArticle(TypeName(matrix.value)));
+    throw SpecError(matrix.value_loc,
+                    "'matrix' must be a list of rows, not " + WithArticle(TypeName(matrix.value)));
   }
   if (matrix.value.size() != dim) {
-    throw SpecError(matrix.value_loc,
-                    "the lagrangian matrix must be " + size + " (3 + " +
-                        std::to_string(spec.joints.size()) + " shape variables), but it has " +
-                        std::to_string(matrix.value.size()) + " rows");
+    throw SpecError(matrix.value_loc, "the lagrangian matrix must be " + size + " (3 + " +
+                                          std::to_string(spec.joints.size()) +
+                                          " shape variables), but it has " +
+                                          std::to_string(matrix.value.size()) + " rows");
   }
   std::size_t i = 0;
   for (const YAML::Node& row : matrix.value) {
@@ -905,20 +1039,39 @@ void SpecReader::ReadLagrangian(const Entry& entry, ModelSpec& spec) {
       try {
         symmetric = GiNaC::normal(lower.value - upper.value).is_zero();
       } catch (const std::exception& ex) {
-        throw SpecError(lower.loc, "cannot compare lagrangian matrix entries (" +
-                                       FirstLine(ex.what()) + ")");
+        throw SpecError(lower.loc,
+                        "cannot compare lagrangian matrix entries (" + FirstLine(ex.what()) + ")");
       }
       if (!symmetric) {
-        throw SpecError(lower.loc,
-                        "the lagrangian matrix is not symmetric: entry (" + std::to_string(r + 1) +
-                            "," + std::to_string(c + 1) + ") '" + Excerpt(lower.text) +
-                            "' differs from entry (" + std::to_string(c + 1) + "," +
-                            std::to_string(r + 1) + ") '" + Excerpt(upper.text) + "'");
+        throw SpecError(lower.loc, "the lagrangian matrix is not symmetric: entry (" +
+                                       std::to_string(r + 1) + "," + std::to_string(c + 1) + ") '" +
+                                       Excerpt(lower.text) + "' differs from entry (" +
+                                       std::to_string(c + 1) + "," + std::to_string(r + 1) + ") '" +
+                                       Excerpt(upper.text) + "'");
       }
     }
   }
   spec.lagrangian = std::move(lag);
 }
+
+/// Records where each document of a YAML stream starts.
+class DocumentCounter : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> starts;
+
+  void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
 
 SourceLoc MarkLoc(const YAML::Mark& mark, const std::string& path) {
   if (mark.line < 0) return SourceLoc{path, 1, 1};
@@ -985,27 +1138,43 @@ ModelSpec ParseSpecText(const std::string& text, const std::string& display_path
   ModelSpec spec;
   spec.path = display_path;
   spec.source_text = text;
-  std::vector<YAML::Node> docs;
+  YAML::Node root;
   try {
-    docs = YAML::LoadAll(text);
+    // Count the documents first (at most two). YAML::LoadAll is not used: yaml-cpp 0.7 loops
+    // forever, allocating, on streams such as a stray top-level ',' (jbeder/yaml-cpp#1040), where
+    // the parser reports empty documents without consuming anything.
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    DocumentCounter counter;
+    while (counter.starts.size() < 2 && parser.HandleNextDocument(counter)) {
+    }
+    if (counter.starts.empty()) {
+      throw SpecError(SourceLoc{display_path, 1, 1},
+                      "the spec is empty; expected a map with keys model, links, joints and "
+                      "body_frame");
+    }
+    if (counter.starts.size() > 1) {
+      const YAML::Mark& first = counter.starts[0];
+      const YAML::Mark& second = counter.starts[1];
+      if (second.pos == first.pos && second.pos >= 0 &&
+          static_cast<std::size_t>(second.pos) < text.size()) {
+        throw SpecError(
+            MarkLoc(second, display_path),
+            "invalid YAML: unexpected " + DescribeChar(text[static_cast<std::size_t>(second.pos)]));
+      }
+      throw SpecError(MarkLoc(second, display_path), "the spec must be a single YAML document");
+    }
+    root = YAML::Load(text);
+  } catch (const SpecError&) {
+    throw;
   } catch (const YAML::Exception& e) {
     throw SpecError(MarkLoc(e.mark, display_path), "invalid YAML: " + e.msg);
   } catch (const std::exception& e) {
     throw SpecError(SourceLoc{display_path, 1, 1}, std::string("invalid YAML: ") + e.what());
   }
-  if (docs.empty()) {
-    throw SpecError(SourceLoc{display_path, 1, 1},
-                    "the spec is empty; expected a map with keys model, links, joints and "
-                    "body_frame");
-  }
-  const SourceLoc root_loc = MarkLoc(docs.front().Mark(), display_path);
-  if (docs.size() > 1) {
-    SourceLoc loc = MarkLoc(docs[1].Mark(), display_path);
-    if (docs[1].Mark().line < 0) loc = root_loc;
-    throw SpecError(loc, "the spec must be a single YAML document");
-  }
+  const SourceLoc root_loc = MarkLoc(root.Mark(), display_path);
   try {
-    SpecReader(display_path).Read(docs.front(), spec);
+    SpecReader(display_path).Read(root, spec);
   } catch (const SpecError&) {
     throw;
   } catch (const YAML::Exception& e) {

@@ -55,6 +55,7 @@ Context::Context(const ModelSpec& spec) : spec_(spec) {
     a.cos_half = graph_.Cos(Half(graph_, a.value));
     ring_index_[a.t] = static_cast<int>(ring_.size());
     ring_.push_back({RingVar::kHalfTangent, a.t, j, -1, false});
+    known_factors_.push_back(1 + a.t * a.t);
     angles_.push_back(std::move(a));
   }
   for (std::size_t k = 0; k < spec.parameters.size(); ++k) {
@@ -80,6 +81,14 @@ const GiNaC::ex& Context::ShapeSymbol(int j) const {
 int Context::RingIndex(const ex& symbol) const {
   auto it = ring_index_.find(symbol);
   return it == ring_index_.end() ? -1 : it->second;
+}
+
+void Context::AddKnownFactor(const ex& f) {
+  if (GiNaC::is_a<GiNaC::numeric>(f)) return;
+  for (const ex& g : known_factors_) {
+    if (g.is_equal(f) || g.is_equal(-f)) return;
+  }
+  known_factors_.push_back(f);
 }
 
 std::pair<ex, ex> Context::ParamAngleCosSin(const ex& definition) {

@@ -272,26 +272,52 @@ void SplitFactors(const ex& factored, numeric* coefficient, std::vector<std::pai
   }
 }
 
+// Factors a polynomial: known factors (of the constraint determinant, the half-angle tangents
+// and 1 + t^2) come out by exact division; what remains goes through GiNaC's factor() only when
+// it is small, because factoring large multivariate polynomials dominates generation time.
+void FactorPolynomial(const Context& ctx, const ex& polynomial, numeric* coefficient,
+                      std::vector<std::pair<ex, int>>* out) {
+  constexpr std::size_t kFactorTermLimit = 120;
+  ex rest = GiNaC::expand(polynomial);
+  for (const ex& f : ctx.known_factors()) {
+    int k = 0;
+    ex q;
+    while (!rest.is_zero() && GiNaC::divide(rest, f, q)) {
+      rest = q;
+      ++k;
+    }
+    if (k > 0) out->push_back({f, k});
+  }
+  const std::size_t terms = GiNaC::is_a<GiNaC::add>(rest) ? rest.nops() : 1;
+  if (terms <= kFactorTermLimit) {
+    SplitFactors(GiNaC::factor(rest), coefficient, out);
+  } else {
+    SplitFactors(rest, coefficient, out);
+  }
+}
+
 }  // namespace
 
-Factored ToHalfAngle(Context& ctx, const ex& rational) {
+Factored ToHalfAngle(Context& ctx, const ex& rational, bool normalized) {
   Factored out;
-  // Normalise, apply cos^2 + sin^2 = 1 of parameter angles to both sides, and normalise again.
-  ex r = GiNaC::normal(rational);
+  // Normalise; with parameter angles, apply cos^2 + sin^2 = 1 to both sides and normalise again.
+  ex r = normalized ? rational : GiNaC::normal(rational);
   if (r.is_zero()) return out;
-  for (int pass = 0; pass < 2; ++pass) {
-    const ex nd = GiNaC::numer_denom(r);
-    r = GiNaC::normal(ctx.ReduceTrig(nd.op(0)) / ctx.ReduceTrig(nd.op(1)));
-    if (r.is_zero()) return out;
-  }
   ex nd = GiNaC::numer_denom(r);
-  nd = GiNaC::lst{ctx.ReduceTrig(nd.op(0)), ctx.ReduceTrig(nd.op(1))};
+  if (ctx.has_trig_pairs()) {
+    for (int pass = 0; pass < 2; ++pass) {
+      r = GiNaC::normal(ctx.ReduceTrig(nd.op(0)) / ctx.ReduceTrig(nd.op(1)));
+      if (r.is_zero()) return out;
+      nd = GiNaC::numer_denom(r);
+    }
+    nd = GiNaC::lst{ctx.ReduceTrig(nd.op(0)), ctx.ReduceTrig(nd.op(1))};
+  }
   numeric coefficient = 1;
   std::vector<std::pair<ex, int>> parts;  // exponent sign: numerator > 0, denominator < 0
   for (int side = 0; side < 2; ++side) {
     numeric c = 1;
     std::vector<std::pair<ex, int>> fs;
-    SplitFactors(GiNaC::factor(nd.op(static_cast<std::size_t>(side))), &c, &fs);
+    FactorPolynomial(ctx, nd.op(static_cast<std::size_t>(side)), &c, &fs);
     coefficient = side == 0 ? coefficient * c : coefficient / c;
     for (auto& [f, k] : fs) parts.push_back({f, side == 0 ? k : -k});
   }

@@ -1,4 +1,4 @@
-# expect: tests/specs/bad/multiple_documents.yaml:15:1: error: the spec must be a single YAML document
+# expect: tests/specs/bad/multiple_documents.yaml:14:1: error: the spec must be a single YAML document
 model: snake
 parameters:
   - {name: L, default: 0.16, unit: m}

@@ -94,6 +94,11 @@ class Graph {
   /// e with variable `var` replaced by `by` (rebuilt through the smart constructors).
   Expr Substitute(Expr e, int var, Expr by);
 
+  /// d e / d var, by the chain rule on the DAG (memoised per call, so shared subexpressions are
+  /// differentiated once and the result stays a DAG). |x| is differentiated as sign(x) where it
+  /// appears (only in guard scales, which are never differentiated).
+  Expr Diff(Expr e, int var);
+
  private:
   Expr Intern(Node n);
   int CompareBase(Expr a, Expr b) const;

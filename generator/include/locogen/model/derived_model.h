@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "locogen/brackets/brackets.h"
 #include "locogen/connection/connection.h"
 #include "locogen/constraints/constraints.h"
 #include "locogen/ir/expr.h"
@@ -28,6 +29,17 @@ struct Quantity {
   std::uint32_t inputs = 0;        ///< runtime::InputFlags beyond r and the parameters
   std::vector<ir::Expr> entries;   ///< row-major
   std::vector<Factor> guard;       ///< denominator factors; empty = never singular
+  /// A quantity computed from another one's kernel output instead of a kernel of its own:
+  /// `derived_from` names the source quantity; postprocess "singular-values" gives the singular
+  /// values (descending, Eigen's JacobiSVD) of the source's 3 x M matrix.
+  std::string derived_from;
+  std::string postprocess;
+  bool has_kernel() const { return derived_from.empty(); }
+  /// Exact rational closed form (simplified, factored) rather than a DAG built on another
+  /// quantity's IR (e.g. brackets differentiated on K for large models).
+  bool closed_form = true;
+  /// How the quantity is defined, in TeX (printed when its entries are too large to print).
+  std::string definition;
   bool divides() const { return !guard.empty(); }
 };
 
@@ -44,6 +56,7 @@ struct DerivedModel {
   Kinematics kinematics;
   Constraints constraints;
   Connection connection;
+  Brackets brackets;  ///< closed-form brackets (empty when derived on the IR instead)
   Factored determinant;
   ir::Expr determinant_expr = -1;
   std::vector<SingularCondition> singular_set;
@@ -54,7 +67,12 @@ struct DerivedModel {
   const ir::Graph& graph() const { return ctx->graph(); }
 };
 
+struct DeriveOptions {
+  /// Lie bracket depth for the rank test: 0 = automatic (2 for two shape variables, else 1).
+  int bracket_depth = 0;
+};
+
 /// Runs every stage. Throws SpecError for unsupported systems (see ComputeConstraints).
-DerivedModel Derive(ModelSpec spec);
+DerivedModel Derive(ModelSpec spec, const DeriveOptions& options = {});
 
 }  // namespace locogen::gen

@@ -83,12 +83,18 @@ class Context {
   std::pair<GiNaC::ex, GiNaC::ex> ParamAngleCosSin(const GiNaC::ex& definition);
   /// A polynomial reduced modulo s^2 = 1 - c^2 for every parameter-angle pair (degree <= 1 in s).
   GiNaC::ex ReduceTrig(const GiNaC::ex& polynomial) const;
+  bool has_trig_pairs() const { return !trig_pairs_.empty(); }
 
   GiNaC::ex Sin(int angle) const;  ///< rational in t
   GiNaC::ex Cos(int angle) const;
 
   /// d/d r_j of a rational ring element (through t_j), normalised.
   GiNaC::ex DiffShape(const GiNaC::ex& e, int j) const;
+
+  /// Irreducible polynomials expected in denominators (factors of the constraint determinant,
+  /// 1 + t^2, t): divided out first when results are factored.
+  const std::vector<GiNaC::ex>& known_factors() const { return known_factors_; }
+  void AddKnownFactor(const GiNaC::ex& f);
 
   // ---- ring ----------------------------------------------------------------------------------
   const std::vector<RingVar>& ring() const { return ring_; }
@@ -118,6 +124,7 @@ class Context {
   std::vector<VarInfo> vars_;
   std::vector<Angle> angles_;
   std::vector<RingVar> ring_;
+  std::vector<GiNaC::ex> known_factors_;
   std::map<GiNaC::ex, int, GiNaC::ex_is_less> ring_index_;
   std::map<GiNaC::ex, GiNaC::ex, GiNaC::ex_is_less> derived_;  // definition -> symbol
   std::map<GiNaC::ex, std::pair<GiNaC::ex, GiNaC::ex>, GiNaC::ex_is_less> trig_pairs_;  // u -> (c, s)

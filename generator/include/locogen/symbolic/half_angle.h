@@ -36,7 +36,8 @@ struct Factored {
 };
 
 /// Converts a rational ring element. Throws std::logic_error on anything outside the ring.
-Factored ToHalfAngle(Context& ctx, const GiNaC::ex& rational);
+/// `normalized`: the caller guarantees `rational` is already GiNaC::normal()'s output.
+Factored ToHalfAngle(Context& ctx, const GiNaC::ex& rational, bool normalized = false);
 
 /// The IR of a Factored value.
 ir::Expr ToIR(ir::Graph& g, const Factored& f);

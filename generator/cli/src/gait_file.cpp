@@ -1,0 +1,418 @@
+// Gait files (gait_file.h, docs/gaits.md): YAML -> runtime::FourierGait or
+// runtime::ExpressionGait, with every problem reported as a gen::SpecError at the offending node.
+#include "gait_file.h"
+
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <exception>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <string_view>
+#include <system_error>
+#include <utility>
+
+#include "locogen/core/diagnostics.h"
+#include "locogen/runtime/expression.h"
+
+namespace locogen::cli {
+
+namespace {
+
+using gen::SourceLoc;
+using gen::SpecError;
+
+std::string Join(const std::vector<std::string>& items, std::string_view sep,
+                 std::string_view quote = "") {
+  std::string out;
+  for (const std::string& item : items) {
+    if (!out.empty()) out += sep;
+    out += std::string(quote) + item + std::string(quote);
+  }
+  return out;
+}
+
+/// One line, at most 40 characters, for messages.
+std::string Excerpt(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    out += (byte < 0x20 || byte == 0x7f) ? ' ' : c;
+  }
+  constexpr std::size_t kMax = 40;
+  if (out.size() > kMax) out = out.substr(0, kMax - 3) + "...";
+  return out;
+}
+
+std::string WithArticle(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Map:
+      return "a map";
+    case YAML::NodeType::Sequence:
+      return "a list";
+    case YAML::NodeType::Scalar:
+      return "a scalar";
+    case YAML::NodeType::Null:
+      return "null";
+    default:
+      return "an undefined node";
+  }
+}
+
+std::string DescribeChar(char c) {
+  const auto byte = static_cast<unsigned char>(c);
+  if (byte < 0x20 || byte >= 0x7f) {
+    static constexpr char kHex[] = "0123456789abcdef";
+    return std::string("byte 0x") + kHex[byte >> 4] + kHex[byte & 0xf];
+  }
+  return std::string("'") + c + "'";
+}
+
+SourceLoc MarkLoc(const YAML::Mark& mark, const std::string& path) {
+  if (mark.line < 0) return SourceLoc{path, 1, 1};
+  return SourceLoc{path, mark.line + 1, mark.column + 1};
+}
+
+/// Records where each document of a YAML stream starts.
+class DocumentCounter : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> starts;
+
+  void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+/// A map entry with the positions of its key and value.
+struct Entry {
+  std::string key;
+  YAML::Node value;
+  SourceLoc key_loc;
+  SourceLoc value_loc;
+};
+
+class GaitReader {
+ public:
+  GaitReader(const std::string& text, std::string path, const std::vector<std::string>& names)
+      : text_(text), path_(std::move(path)), names_(names) {}
+
+  std::unique_ptr<runtime::Gait> Read(const YAML::Node& root) {
+    const SourceLoc root_loc = Loc(root, SourceLoc{path_, 1, 1});
+    if (root.IsNull()) {
+      throw SpecError(root_loc, "the gait file is empty; expected a map with keys gait and shape");
+    }
+    if (!root.IsMap()) {
+      throw SpecError(root_loc, "the gait file must be a map with keys gait and shape, not " +
+                                    WithArticle(root));
+    }
+    const std::vector<Entry> top = Entries(root, root_loc, "the gait file", {"gait", "shape"});
+    const Entry& gait = Require(top, "gait", root_loc, "the gait file");
+    const Entry& shape = Require(top, "shape", root_loc, "the gait file");
+    if (!gait.value.IsScalar()) {
+      throw SpecError(gait.value_loc,
+                      "'gait' must be fourier or expression, not " + WithArticle(gait.value));
+    }
+    const std::string kind = gait.value.Scalar();
+    if (kind != "fourier" && kind != "expression") {
+      throw SpecError(gait.value_loc, "unknown gait type '" + Excerpt(kind) +
+                                          "'; expected one of: fourier, expression");
+    }
+    if (!shape.value.IsMap()) {
+      throw SpecError(shape.value_loc, "'shape' must be a map from the shape variables (" +
+                                           Join(names_, ", ") + ") to their " +
+                                           (kind == "fourier" ? "series" : "expressions") +
+                                           ", not " + WithArticle(shape.value));
+    }
+    const std::vector<const Entry*> per_variable = ShapeEntries(shape);
+    if (kind == "fourier") {
+      std::vector<runtime::FourierGait::Series> series;
+      for (const Entry* e : per_variable) series.push_back(ReadSeries(*e));
+      return std::make_unique<runtime::FourierGait>(std::move(series), names_);
+    }
+    std::vector<runtime::Expression> expressions;
+    for (const Entry* e : per_variable) expressions.push_back(ReadExpression(*e));
+    return std::make_unique<runtime::ExpressionGait>(std::move(expressions), names_);
+  }
+
+ private:
+  SourceLoc Loc(const YAML::Node& node, const SourceLoc& fallback) const {
+    const YAML::Mark mark = node.Mark();
+    if (mark.line < 0) return fallback;
+    return SourceLoc{path_, mark.line + 1, mark.column + 1};
+  }
+
+  /// The entries of a map, checking that keys are allowed names and unique. An empty `allowed`
+  /// allows any scalar key.
+  std::vector<Entry> Entries(const YAML::Node& map, const SourceLoc& map_loc,
+                             const std::string& context,
+                             const std::vector<std::string>& allowed) const {
+    std::vector<Entry> entries;
+    for (auto it = map.begin(); it != map.end(); ++it) {
+      const YAML::Node key = it->first;
+      const YAML::Node value = it->second;
+      const SourceLoc key_loc = Loc(key, map_loc);
+      if (!key.IsScalar()) {
+        throw SpecError(key_loc, "keys in " + context + " must be names, not " + WithArticle(key));
+      }
+      const std::string name = key.Scalar();
+      if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
+        throw SpecError(key_loc, "unknown key '" + Excerpt(name) + "' in " + context +
+                                     "; expected one of: " + Join(allowed, ", "));
+      }
+      for (const Entry& first : entries) {
+        if (first.key == name) {
+          throw SpecError(key_loc, "duplicate key '" + Excerpt(name) + "' in " + context +
+                                       " (first at line " + std::to_string(first.key_loc.line) +
+                                       ")");
+        }
+      }
+      // The mark of a null value is that of the next token: use the key's position.
+      entries.push_back(
+          Entry{name, value, key_loc, value.IsNull() ? key_loc : Loc(value, key_loc)});
+    }
+    return entries;
+  }
+
+  static const Entry* Find(const std::vector<Entry>& entries, std::string_view key) {
+    for (const Entry& e : entries) {
+      if (e.key == key) return &e;
+    }
+    return nullptr;
+  }
+
+  static const Entry& Require(const std::vector<Entry>& entries, std::string_view key,
+                              const SourceLoc& loc, const std::string& context) {
+    const Entry* e = Find(entries, key);
+    if (e == nullptr) {
+      throw SpecError(loc, "missing required key '" + std::string(key) + "' in " + context);
+    }
+    return *e;
+  }
+
+  /// The entries of `shape`, one per shape variable, in the order of names_.
+  std::vector<const Entry*> ShapeEntries(const Entry& shape) {
+    shape_entries_ = Entries(shape.value, shape.value_loc, "'shape'", {});
+    for (const Entry& e : shape_entries_) {
+      if (std::find(names_.begin(), names_.end(), e.key) == names_.end()) {
+        throw SpecError(e.key_loc, "unknown shape variable '" + Excerpt(e.key) +
+                                       "'; the model's shape variables are: " + Join(names_, ", "));
+      }
+    }
+    std::vector<const Entry*> out;
+    std::vector<std::string> missing;
+    for (const std::string& name : names_) {
+      const Entry* e = Find(shape_entries_, name);
+      if (e == nullptr) missing.push_back(name);
+      out.push_back(e);
+    }
+    if (!missing.empty()) {
+      throw SpecError(shape.value_loc,
+                      std::string(missing.size() == 1 ? "missing shape variable "
+                                                      : "missing shape variables ") +
+                          Join(missing, ", ", "'") + " in 'shape'");
+    }
+    return out;
+  }
+
+  runtime::FourierGait::Series ReadSeries(const Entry& entry) const {
+    const std::string context = "the series of '" + entry.key + "'";
+    if (!entry.value.IsMap()) {
+      throw SpecError(entry.value_loc, context + " must be a map with keys a0, cos and sin, not " +
+                                           WithArticle(entry.value));
+    }
+    const std::vector<Entry> keys =
+        Entries(entry.value, entry.value_loc, context, {"a0", "cos", "sin"});
+    runtime::FourierGait::Series series;
+    if (const Entry* a0 = Find(keys, "a0")) {
+      series.a0 = ReadNumber(a0->value, a0->value_loc, "a0 of '" + entry.key + "'");
+    }
+    if (const Entry* c = Find(keys, "cos")) series.cos = ReadCoefficients(*c, entry.key);
+    if (const Entry* s = Find(keys, "sin")) series.sin = ReadCoefficients(*s, entry.key);
+    return series;
+  }
+
+  std::vector<double> ReadCoefficients(const Entry& list, const std::string& variable) const {
+    const std::string what = list.key + " of '" + variable + "'";
+    if (!list.value.IsSequence()) {
+      throw SpecError(list.value_loc,
+                      what + " must be a list of numbers, not " + WithArticle(list.value));
+    }
+    std::vector<double> out;
+    int k = 0;
+    for (auto it = list.value.begin(); it != list.value.end(); ++it) {
+      const YAML::Node item = *it;
+      const SourceLoc loc = Loc(item, list.value_loc);
+      if (++k > kMaxHarmonics) {
+        throw SpecError(loc, "too many harmonics in " + what + " (at most " +
+                                 std::to_string(kMaxHarmonics) + ")");
+      }
+      out.push_back(ReadNumber(item, loc,
+                               list.key + "[" + std::to_string(k - 1) + "] of '" + variable + "'"));
+    }
+    return out;
+  }
+
+  /// A finite number written as a plain YAML scalar.
+  static double ReadNumber(const YAML::Node& node, const SourceLoc& loc, const std::string& what) {
+    if (!node.IsScalar()) {
+      throw SpecError(loc, what + " must be a number, not " + WithArticle(node));
+    }
+    const std::string text = node.Scalar();
+    if (node.Tag() == "!") {
+      throw SpecError(loc, what + " must be a number, not the string '" + Excerpt(text) + "'");
+    }
+    std::string lower;
+    for (char c : text) lower += (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c;
+    std::string_view body = lower;
+    if (!body.empty() && (body.front() == '+' || body.front() == '-')) body.remove_prefix(1);
+    if (body == ".inf" || body == "inf" || body == "infinity" || body == ".nan" || body == "nan") {
+      throw SpecError(loc, what + " must be a finite number, got '" + text + "'");
+    }
+    std::string_view digits = text;
+    if (digits.size() > 1 && digits.front() == '+' && digits[1] != '-' && digits[1] != '+') {
+      digits.remove_prefix(1);
+    }
+    double value = 0;
+    const char* end = digits.data() + digits.size();
+    const auto [ptr, ec] = std::from_chars(digits.data(), end, value);
+    if (ec == std::errc::result_out_of_range) {
+      throw SpecError(loc, what + " is out of range for a double, got '" + Excerpt(text) + "'");
+    }
+    if (ec != std::errc() || ptr != end || digits.empty()) {
+      throw SpecError(loc, what + " must be a number, got '" + Excerpt(text) + "'");
+    }
+    if (!std::isfinite(value)) {
+      throw SpecError(loc, what + " must be a finite number, got '" + Excerpt(text) + "'");
+    }
+    return value;
+  }
+
+  runtime::Expression ReadExpression(const Entry& entry) const {
+    if (!entry.value.IsScalar()) {
+      throw SpecError(entry.value_loc, "the expression for '" + entry.key +
+                                           "' must be a string, not " + WithArticle(entry.value));
+    }
+    const std::string expr = entry.value.Scalar();
+    try {
+      return runtime::Expression::Parse(expr, {"t"});
+    } catch (const runtime::ExpressionError& e) {
+      bool exact = false;
+      const SourceLoc loc = ExpressionLoc(entry, e.offset(), exact);
+      std::string msg = "in the expression for '" + entry.key + "': " + e.what();
+      if (!exact) msg += " (at character " + std::to_string(e.offset() + 1) + ")";
+      throw SpecError(loc, msg);
+    }
+  }
+
+  /// The position of character `offset` of a scalar's value in the file: exact when the value is
+  /// written verbatim (a plain or quoted scalar without escapes before the offset, on one line);
+  /// otherwise the scalar's own position, with `exact` false.
+  SourceLoc ExpressionLoc(const Entry& entry, std::size_t offset, bool& exact) const {
+    exact = false;
+    const YAML::Mark mark = entry.value.Mark();
+    if (mark.line < 0 || mark.pos < 0) return entry.value_loc;
+    std::size_t start = static_cast<std::size_t>(mark.pos);
+    if (start >= text_.size()) return entry.value_loc;
+    int column = mark.column + 1;
+    if (text_[start] == '"' || text_[start] == '\'') {
+      ++start;
+      ++column;
+    }
+    const std::string& value = entry.value.Scalar();
+    if (offset > value.size() || start + offset > text_.size()) return entry.value_loc;
+    const std::string_view source = std::string_view(text_).substr(start, offset);
+    if (source != std::string_view(value).substr(0, offset) ||
+        source.find('\n') != std::string_view::npos) {
+      return entry.value_loc;
+    }
+    exact = true;
+    return SourceLoc{path_, mark.line + 1, column + static_cast<int>(offset)};
+  }
+
+  const std::string& text_;
+  std::string path_;
+  const std::vector<std::string>& names_;
+  std::vector<Entry> shape_entries_;
+};
+
+}  // namespace
+
+std::unique_ptr<runtime::Gait> ReadGaitText(const std::string& text,
+                                            const std::string& display_path,
+                                            const std::vector<std::string>& shape_names) {
+  YAML::Node root;
+  try {
+    // Count the documents first (at most two). YAML::LoadAll is not used: yaml-cpp 0.7 loops
+    // forever on streams such as a stray top-level ',' (jbeder/yaml-cpp#1040).
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    DocumentCounter counter;
+    while (counter.starts.size() < 2 && parser.HandleNextDocument(counter)) {
+    }
+    if (counter.starts.empty()) {
+      throw SpecError(SourceLoc{display_path, 1, 1},
+                      "the gait file is empty; expected a map with keys gait and shape");
+    }
+    if (counter.starts.size() > 1) {
+      const YAML::Mark& first = counter.starts[0];
+      const YAML::Mark& second = counter.starts[1];
+      if (second.pos == first.pos && second.pos >= 0 &&
+          static_cast<std::size_t>(second.pos) < text.size()) {
+        throw SpecError(
+            MarkLoc(second, display_path),
+            "invalid YAML: unexpected " + DescribeChar(text[static_cast<std::size_t>(second.pos)]));
+      }
+      throw SpecError(MarkLoc(second, display_path),
+                      "the gait file must be a single YAML document");
+    }
+    root = YAML::Load(text);
+  } catch (const SpecError&) {
+    throw;
+  } catch (const YAML::Exception& e) {
+    throw SpecError(MarkLoc(e.mark, display_path), "invalid YAML: " + e.msg);
+  } catch (const std::exception& e) {
+    throw SpecError(SourceLoc{display_path, 1, 1}, std::string("invalid YAML: ") + e.what());
+  }
+  const SourceLoc root_loc = MarkLoc(root.Mark(), display_path);
+  try {
+    return GaitReader(text, display_path, shape_names).Read(root);
+  } catch (const SpecError&) {
+    throw;
+  } catch (const YAML::Exception& e) {
+    throw SpecError(e.mark.line >= 0 ? MarkLoc(e.mark, display_path) : root_loc, e.msg);
+  } catch (const std::exception& e) {
+    throw SpecError(root_loc, std::string("internal error while reading the gait: ") + e.what());
+  }
+}
+
+std::unique_ptr<runtime::Gait> ReadGaitFile(const std::string& path,
+                                            const std::vector<std::string>& shape_names) {
+  std::string text;
+  bool ok = false;
+  try {
+    std::ifstream in(path, std::ios::binary);
+    if (in) {
+      text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+      ok = !in.bad();
+    }
+  } catch (const std::exception&) {
+    ok = false;
+  }
+  if (!ok) throw SpecError(SourceLoc{path, 0, 0}, "cannot read gait file");
+  return ReadGaitText(text, path, shape_names);
+}
+
+}  // namespace locogen::cli

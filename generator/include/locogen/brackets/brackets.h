@@ -1,0 +1,65 @@
+// Stage 4: control vector fields on Q = SE(2) x shape, their Lie brackets, and the curvature of
+// the local connection (height functions).
+//
+// X_i = (blkdiag(R(theta), 1) K_i(r), e_i) with K_i the i-th column of K (xi = K rdot). Bracket
+// convention [X, Y] = (DY) X - (DX) Y (the paper's eq. (11)). For fields of the form
+// Z = (blkdiag(R, 1) U(r), u) with constant shape part u,
+//     [Z, W] = (blkdiag(R, 1) (d_u V - d_w U + [U, V]), 0),
+// where d_u = sum_k u_k d/dr_k and [U, V] is the se(2) bracket of twists (matrix commutator):
+//     [U, V] = (-U_th V_y + V_th U_y,  U_th V_x - V_th U_x,  0).
+// Hence every bracket is theta-independent in the body frame. For a pair i < j,
+//     H_ij = dK(i, j) + [K_i, K_j],   dK(i, j) = d_i K_j - d_j K_i,
+// is the body-frame group part of [X_i, X_j]: a small counter-clockwise loop of area S in the
+// (r_i, r_j) plane displaces the body by H_ij S (first order, body frame at the start). With the
+// literature's A = -K this is H = -(dA - [A_i, A_j]) in our bracket convention.
+#pragma once
+
+#include <array>
+#include <utility>
+#include <vector>
+
+#include <ginac/ginac.h>
+
+#include "locogen/connection/connection.h"
+#include "locogen/symbolic/context.h"
+
+namespace locogen::gen {
+
+using RingVec3 = std::array<GiNaC::ex, 3>;
+
+/// The se(2) bracket [u, v] of body twists (vx, vy, omega), normalised.
+RingVec3 Se2Bracket(const RingVec3& u, const RingVec3& v);
+
+struct Brackets {
+  std::vector<std::pair<int, int>> pairs;  ///< (i, j), i < j, lexicographic
+  std::vector<RingVec3> exterior;          ///< dK(i, j) per pair
+  std::vector<RingVec3> bracket_term;      ///< [K_i, K_j] per pair
+  std::vector<RingVec3> height;            ///< H_ij = exterior + bracket_term
+  /// Depth 2: [X_k, [X_i, X_j]] body group parts, for k = 0..s-1 and each pair (k major).
+  std::vector<RingVec3> second;
+  int depth = 1;
+};
+
+/// depth 1: first brackets only; depth 2: also [X_k, [X_i, X_j]].
+Brackets ComputeBrackets(Context& ctx, const Connection& conn, int depth);
+
+/// The determinant of three ring 3-vectors as columns, normalised.
+GiNaC::ex Det3Columns(const RingVec3& a, const RingVec3& b, const RingVec3& c);
+
+// ---- the same on the kernel IR, for models whose closed forms would be too large ------------
+// Differentiation happens on the (unexpanded, hash-consed) IR of K, so sizes stay linear in the
+// structure instead of exploding through expansion and gcds.
+using IrVec3 = std::array<ir::Expr, 3>;
+
+struct BracketsIR {
+  std::vector<std::pair<int, int>> pairs;
+  std::vector<IrVec3> exterior, bracket_term, height, second;
+  int depth = 1;
+};
+
+/// `k` is K(r) as IR, 3 x s row-major.
+BracketsIR ComputeBracketsIR(Context& ctx, const std::vector<ir::Expr>& k, int depth);
+IrVec3 Se2BracketIR(ir::Graph& g, const IrVec3& u, const IrVec3& v);
+ir::Expr Det3IR(ir::Graph& g, const IrVec3& a, const IrVec3& b, const IrVec3& c);
+
+}  // namespace locogen::gen
