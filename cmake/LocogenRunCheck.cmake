@@ -1,7 +1,7 @@
 # cmake -DEXIT_CODE=<n> [-DSTDOUT_REGEX=re] [-DSTDERR_REGEX=re] [-DSTDOUT_NOT_REGEX=re]
 #       -P LocogenRunCheck.cmake PROGRAM ARGS...
 # Runs PROGRAM ARGS... and checks its exit code and output; a crash (signal, uncaught exception)
-# fails.
+# fails. CMake lists cannot carry ';', so an argument may spell it <SEMI>.
 set(COMMAND "")
 set(after_script FALSE)
 math(EXPR last "${CMAKE_ARGC} - 1")
@@ -12,7 +12,13 @@ foreach(i RANGE ${last})
     set(after_script TRUE)
   endif()
 endforeach()
-execute_process(COMMAND ${COMMAND} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+set(cmdline "")
+foreach(arg IN LISTS COMMAND)
+  string(REPLACE "'" "'\\''" arg "${arg}")
+  string(REPLACE "<SEMI>" ";" arg "${arg}")
+  string(APPEND cmdline " '${arg}'")
+endforeach()
+execute_process(COMMAND sh -c "${cmdline}" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 set(context "command: ${COMMAND}\nexit: ${rc}\nstdout: ${out}\nstderr: ${err}")
 if(NOT rc STREQUAL "${EXIT_CODE}")
   message(FATAL_ERROR "expected exit code ${EXIT_CODE}\n${context}")

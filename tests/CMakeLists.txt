@@ -68,7 +68,7 @@ locogen_target_sanitizers(reference_test)
 gtest_discover_tests(reference_test DISCOVERY_TIMEOUT 60)
 
 # ---- compiled kernels (runtime + generated code only, no GiNaC) ------------------------------
-add_executable(kernels_test kernels/kinematics_test.cpp kernels/brackets_test.cpp)
+add_executable(kernels_test kernels/kinematics_test.cpp kernels/brackets_test.cpp kernels/simulate_test.cpp)
 target_link_libraries(kernels_test PRIVATE locogen::builtin_models locogen_reference GTest::gtest_main)
 locogen_target_warnings(kernels_test)
 locogen_target_sanitizers(kernels_test)
@@ -169,3 +169,32 @@ endif()
 add_test(NAME runtime.no_ginac_symbols
   COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} "-DLIBS=$<TARGET_FILE:locogen_runtime>;$<TARGET_FILE:locogen_model_three_link_snake>;$<TARGET_FILE:locogen_builtin_models>"
           -P ${PROJECT_SOURCE_DIR}/cmake/LocogenNoGinac.cmake)
+
+# ---- simulate (kinematic) -------------------------------------------------------------------
+if(TARGET locogen)
+  file(GLOB bad_gaits CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gaits/bad/*.yaml)
+  foreach(gait ${bad_gaits})
+    get_filename_component(name ${gait} NAME_WE)
+    file(STRINGS ${gait} expect_line LIMIT_COUNT 1 REGEX "^# expect: ")
+    string(REGEX REPLACE "^# expect: " "" expect "${expect_line}")
+    locogen_cli_test(badgait.${name} 2 STDERR "${expect}"
+                     ARGS simulate --model three_link_snake --gait-file tests/gaits/bad/${name}.yaml)
+  endforeach()
+  locogen_cli_test(cli.simulate 0
+                   STDOUT "\"net_displacement_body\":.-0.4620831624.*\"net_displacement_world\":.*\"com_displacement\":.*\"path_length\":0.4921166937.*\"min_abs_determinant\":"
+                   ARGS simulate --model three_link_snake --gait "alpha1 = 0.5*sin(t)<SEMI> alpha2 = 0.5*cos(t)")
+  locogen_cli_test(cli.simulate.file 0 STDOUT "\"periods\":2,\"steps\":500"
+                   ARGS simulate --model three_link_snake --gait-file tests/gaits/circle_fourier.yaml --periods 2 --steps 500
+                        --out ${CMAKE_CURRENT_BINARY_DIR}/circle.csv)
+  locogen_cli_test(cli.simulate.spec 0 STDOUT "\"net_displacement_body\":.-0.00343195918987"
+                   ARGS simulate --spec models/three_link_snake.yaml --steps 100
+                        --gait "alpha1 = 0.8 + 0.1*cos(t)<SEMI> alpha2 = -0.5 + 0.1*sin(t)")
+  locogen_cli_test(cli.simulate.stokes 0 STDOUT "\"stokes_prediction_body\":.-0.0034579014"
+                   ARGS simulate --model three_link_snake --gait "alpha1 = 0.8 + 0.1*cos(t)<SEMI> alpha2 = -0.5 + 0.1*sin(t)")
+  locogen_cli_test(cli.simulate.singular 3 STDERR "crosses the singular set at t = 0, r = .0.3, 3.14159265" NOT_STDOUT "nan"
+                   ARGS simulate --model three_link_snake --gait "alpha1 = 0.3<SEMI> alpha2 = 3.141592653589793 + 0.4*sin(t)")
+  locogen_cli_test(cli.simulate.bad_gait 2 STDERR "unknown name 'x'"
+                   ARGS simulate --model three_link_snake --gait "alpha1 = x<SEMI> alpha2 = 0")
+  locogen_cli_test(cli.simulate.missing_variable 2 STDERR "alpha2"
+                   ARGS simulate --model three_link_snake --gait "alpha1 = sin(t)")
+endif()

@@ -208,6 +208,8 @@ constexpr runtime::ParameterInfo kParameters[] = {
     {"J3", "kg m^2", "", 0.0001, runtime::ParamDomain::kPositive},
 };
 
+constexpr const char* kSingularSet[] = {"l1*sin(beta)*sin(a1/2)^2*sin(a2/2)^2*cos(beta) - l1*sin(beta)*sin(a1/2)^2*cos(beta)*cos(a2/2)^2 + l1*sin(beta)*sin(a2/2)^2*cos(beta)*cos(a1/2)^2 - l1*sin(beta)*cos(beta)*cos(a1/2)^2*cos(a2/2)^2 + 2*l1*sin(a1/2)^2*sin(a2/2)*cos(beta)^2*cos(a2/2) + 2*l1*sin(a2/2)*cos(beta)^2*cos(a1/2)^2*cos(a2/2) - 2*l2*sin(a1/2)*sin(a2/2)^2*cos(a1/2) + 2*l2*sin(a1/2)*cos(a1/2)*cos(a2/2)^2 - 2*l2*sin(a1/2)^2*sin(a2/2)*cos(a2/2) + 2*l2*sin(a2/2)*cos(a1/2)^2*cos(a2/2) - l3*sin(beta)*sin(a1/2)^2*sin(a2/2)^2*cos(beta) - l3*sin(beta)*sin(a1/2)^2*cos(beta)*cos(a2/2)^2 + l3*sin(beta)*sin(a2/2)^2*cos(beta)*cos(a1/2)^2 + l3*sin(beta)*cos(beta)*cos(a1/2)^2*cos(a2/2)^2 + 2*l3*sin(a1/2)*sin(a2/2)^2*cos(beta)^2*cos(a1/2) + 2*l3*sin(a1/2)*cos(beta)^2*cos(a1/2)*cos(a2/2)^2 + 2*d1*sin(beta)*sin(a1/2)^2*sin(a2/2)^2*cos(beta) - 2*d1*sin(beta)*sin(a1/2)^2*cos(beta)*cos(a2/2)^2 + 2*d1*sin(beta)*sin(a2/2)^2*cos(beta)*cos(a1/2)^2 - 2*d1*sin(beta)*cos(beta)*cos(a1/2)^2*cos(a2/2)^2 + 4*d1*sin(a1/2)^2*sin(a2/2)*cos(beta)^2*cos(a2/2) + 4*d1*sin(a2/2)*cos(beta)^2*cos(a1/2)^2*cos(a2/2) - 2*d3*sin(beta)*sin(a1/2)^2*sin(a2/2)^2*cos(beta) - 2*d3*sin(beta)*sin(a1/2)^2*cos(beta)*cos(a2/2)^2 + 2*d3*sin(beta)*sin(a2/2)^2*cos(beta)*cos(a1/2)^2 + 2*d3*sin(beta)*cos(beta)*cos(a1/2)^2*cos(a2/2)^2 + 4*d3*sin(a1/2)*sin(a2/2)^2*cos(beta)^2*cos(a1/2) + 4*d3*sin(a1/2)*cos(beta)^2*cos(a1/2)*cos(a2/2)^2 = 0"};
+
 constexpr runtime::QuantityInfo kQuantities[] = {
     {"constraint-matrix", "Pfaffian constraint matrix omega(q), one no-slip row per wheel: omega(q) qdot = 0", 3, 5, runtime::kInputTheta, false, &EvalConstraintMatrix},
     {"body-velocity-matrix", "K(r) of the reconstruction equation in the body frame: xi = K(r) rdot", 3, 2, 0u, true, &EvalBodyVelocityMatrix},
@@ -229,7 +231,7 @@ constexpr runtime::QuantityInfo kQuantities[] = {
 }  // namespace
 
 const runtime::ModelInfo& Info() noexcept {
-  static constexpr runtime::ModelInfo kInfo{"offset_wheel_snake", "Unequal links, offset wheels with toed axles, body frame on the front link", 2, kShapeNames, kParameters, kQuantities, &CheckParams};
+  static constexpr runtime::ModelInfo kInfo{"offset_wheel_snake", "Unequal links, offset wheels with toed axles, body frame on the front link", 2, kShapeNames, kParameters, kQuantities, &CheckParams, kSingularSet};
   return kInfo;
 }
 

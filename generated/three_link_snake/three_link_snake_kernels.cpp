@@ -184,6 +184,8 @@ constexpr runtime::ParameterInfo kParameters[] = {
     {"J3", "kg m^2", "inertia of the back link about its centre", 7.487727e-05, runtime::ParamDomain::kPositive},
 };
 
+constexpr const char* kSingularSet[] = {"alpha1 - alpha2 = 0 (mod 2 pi)", "alpha1 = pi (mod 2 pi)", "alpha2 = pi (mod 2 pi)"};
+
 constexpr runtime::QuantityInfo kQuantities[] = {
     {"constraint-matrix", "Pfaffian constraint matrix omega(q), one no-slip row per wheel: omega(q) qdot = 0", 3, 5, runtime::kInputTheta, false, &EvalConstraintMatrix},
     {"body-velocity-matrix", "K(r) of the reconstruction equation in the body frame: xi = K(r) rdot", 3, 2, 0u, true, &EvalBodyVelocityMatrix},
@@ -205,7 +207,7 @@ constexpr runtime::QuantityInfo kQuantities[] = {
 }  // namespace
 
 const runtime::ModelInfo& Info() noexcept {
-  static constexpr runtime::ModelInfo kInfo{"three_link_snake", "Three-link kinematic snake of Liptak et al. (2016), exact link Lagrangian", 2, kShapeNames, kParameters, kQuantities, &CheckParams};
+  static constexpr runtime::ModelInfo kInfo{"three_link_snake", "Three-link kinematic snake of Liptak et al. (2016), exact link Lagrangian", 2, kShapeNames, kParameters, kQuantities, &CheckParams, kSingularSet};
   return kInfo;
 }
 

@@ -162,6 +162,8 @@ constexpr runtime::ParameterInfo kParameters[] = {
     {"J", "kg m^2", "moment of inertia (paper)", 7.487727e-05, runtime::ParamDomain::kPositive},
 };
 
+constexpr const char* kSingularSet[] = {"alpha1 - alpha2 = 0 (mod 2 pi)", "alpha1 = pi (mod 2 pi)", "alpha2 = pi (mod 2 pi)"};
+
 constexpr runtime::QuantityInfo kQuantities[] = {
     {"constraint-matrix", "Pfaffian constraint matrix omega(q), one no-slip row per wheel: omega(q) qdot = 0", 3, 5, runtime::kInputTheta, false, &EvalConstraintMatrix},
     {"body-velocity-matrix", "K(r) of the reconstruction equation in the body frame: xi = K(r) rdot", 3, 2, 0u, true, &EvalBodyVelocityMatrix},
@@ -183,7 +185,7 @@ constexpr runtime::QuantityInfo kQuantities[] = {
 }  // namespace
 
 const runtime::ModelInfo& Info() noexcept {
-  static constexpr runtime::ModelInfo kInfo{"three_link_snake_paper", "Three-link snake of Liptak et al. (2016) with the simplified Lagrangian (20) as printed", 2, kShapeNames, kParameters, kQuantities, &CheckParams};
+  static constexpr runtime::ModelInfo kInfo{"three_link_snake_paper", "Three-link snake of Liptak et al. (2016) with the simplified Lagrangian (20) as printed", 2, kShapeNames, kParameters, kQuantities, &CheckParams, kSingularSet};
   return kInfo;
 }
 

@@ -7,6 +7,7 @@
 // 3 singular configuration for a quantity that divides; 1 internal error.
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -15,8 +16,11 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "gait_file.h"
 #include "locogen/core/diagnostics.h"
 #include "locogen/model/pipeline.h"
+#include "locogen/runtime/expression.h"
+#include "locogen/runtime/simulate.h"
 #include "model_handle.h"
 
 namespace {
@@ -25,6 +29,7 @@ using locogen::cli::ModelHandle;
 
 constexpr int kExitBadInput = 2;
 constexpr int kExitSingular = 3;
+constexpr const char* kSingularSet = "singular-set";
 
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -137,9 +142,8 @@ int CmdModels() {
              ",\"default\":" + Number(params[k].default_value) + ",\"unit\":" + String(params[k].unit) + "}";
     }
     out += "],\"quantities\":[";
-    const auto qs = m->quantities();
-    for (std::size_t i = 0; i < qs.size(); ++i) out += (i ? "," : "") + String(qs[i].name);
-    out += "]}";
+    for (const auto& q : m->quantities()) out += String(q.name) + ",";
+    out += String(kSingularSet) + "]}";
   }
   std::cout << out << "\n]\n";
   return 0;
@@ -149,10 +153,13 @@ int CmdEval(const std::string& model, const std::string& spec, const std::string
             const std::string& shape_text, const std::string& theta_text,
             const std::vector<std::string>& params, const std::string& tolerance_text) {
   auto m = Open(model, spec);
-  const auto q = m->FindQuantity(quantity);
+  const bool singular_set = quantity == kSingularSet;
+  const auto q = singular_set ? std::optional<locogen::cli::QuantityDesc>(locogen::cli::QuantityDesc{})
+                              : m->FindQuantity(quantity);
   if (!q) {
     std::vector<std::string> names;
     for (const auto& x : m->quantities()) names.push_back(x.name);
+    names.push_back(kSingularSet);
     throw UsageError("unknown quantity '" + quantity + "' for model " + m->name() + " (quantities: " +
                      Join(names) + ")");
   }
@@ -169,6 +176,16 @@ int CmdEval(const std::string& model, const std::string& spec, const std::string
     if (!(in.tolerance >= 0)) throw UsageError("--tolerance must be >= 0");
   }
   in.params = Params(*m, params);
+  std::string out = "{\"model\":" + String(m->name()) + ",\"quantity\":" + String(quantity) + ",\"shape\":[";
+  for (std::size_t j = 0; j < in.shape.size(); ++j) out += (j ? "," : "") + Number(in.shape[j]);
+  out += "],\"theta\":" + Number(in.theta) + ",\"value\":";
+  if (singular_set) {  // the conditions as text; independent of the configuration
+    out += "[";
+    const std::vector<std::string> conditions = m->singular_set();
+    for (std::size_t i = 0; i < conditions.size(); ++i) out += (i ? "," : "") + String(conditions[i]);
+    std::cout << out << "]}\n";
+    return 0;
+  }
   const locogen::cli::Result r = m->Evaluate(quantity, in);
   if (r.status == locogen::runtime::Status::kSingular) {
     throw SingularError("singular configuration: " + quantity + " divides by a factor of the "
@@ -178,10 +195,65 @@ int CmdEval(const std::string& model, const std::string& spec, const std::string
   for (double v : r.values) {
     if (!std::isfinite(v)) throw SingularError("non-finite result: the configuration is numerically singular");
   }
-  std::string out = "{\"model\":" + String(m->name()) + ",\"quantity\":" + String(quantity) + ",\"shape\":[";
-  for (std::size_t j = 0; j < in.shape.size(); ++j) out += (j ? "," : "") + Number(in.shape[j]);
-  out += "],\"theta\":" + Number(in.theta) + ",\"value\":" + Value(*q, r.values) + "}";
-  std::cout << out << "\n";
+  std::cout << out << Value(*q, r.values) << "}\n";
+  return 0;
+}
+
+std::string Array(const double* v, int n) {
+  std::string s = "[";
+  for (int i = 0; i < n; ++i) s += (i ? "," : "") + Number(v[i]);
+  return s + "]";
+}
+
+std::unique_ptr<locogen::runtime::Gait> OpenGait(const ModelHandle& m, const std::string& text,
+                                                 const std::string& file) {
+  if (text.empty() == file.empty()) throw UsageError("give exactly one of --gait TEXT or --gait-file FILE");
+  if (!file.empty()) return locogen::cli::ReadGaitFile(file, m.shape_names());
+  try {
+    return std::make_unique<locogen::runtime::ExpressionGait>(
+        locogen::runtime::ExpressionGait::Parse(text, m.shape_names()));
+  } catch (const locogen::runtime::ExpressionError& e) {
+    throw UsageError("--gait: " + locogen::runtime::FormatExpressionError(text, e));
+  }
+}
+
+struct SimulateArgs {
+  std::string model, spec, gait, gait_file, out;
+  std::vector<std::string> params;
+  int periods = 1, steps = 1000;
+};
+
+int CmdSimulate(const SimulateArgs& a) {
+  auto m = Open(a.model, a.spec);
+  if (a.periods < 1 || a.periods > 100000) throw UsageError("--periods must be in 1..100000");
+  if (a.steps < 1 || a.steps > 10000000) throw UsageError("--steps must be in 1..10000000");
+  const std::unique_ptr<locogen::runtime::Gait> gait = OpenGait(*m, a.gait, a.gait_file);
+  const std::vector<double> params = Params(*m, a.params);
+  const locogen::runtime::KinematicModel km = m->Kinematic(params);
+  locogen::runtime::SimulationOptions opt;
+  opt.periods = a.periods;
+  opt.steps_per_period = a.steps;
+  opt.record = !a.out.empty();
+  const locogen::runtime::SimulationResult r = locogen::runtime::SimulateKinematic(km, *gait, opt);
+  if (!a.out.empty()) {
+    std::ofstream f(a.out);
+    f << locogen::runtime::TrajectoryCsv(r, m->shape_names());
+    if (!f) throw UsageError("cannot write " + a.out);
+  }
+  if (r.singular) throw SingularError(r.singular->message);
+  std::string out = "{\"model\":" + String(m->name()) + ",\"gait\":" + String(gait->Describe()) +
+                    ",\"periods\":" + std::to_string(r.periods) + ",\"steps\":" + std::to_string(r.steps) +
+                    ",\"net_displacement_body\":" + Array(r.net_displacement_body.data(), 3) +
+                    ",\"net_displacement_world\":" + Array(r.net_displacement_world.data(), 3) +
+                    ",\"com_displacement\":" + Array(r.com_displacement.data(), 2) +
+                    ",\"path_length\":" + Number(r.path_length) +
+                    ",\"min_abs_determinant\":" + Number(r.min_abs_determinant) +
+                    ",\"removable_crossings\":" + std::to_string(r.removable_crossings);
+  if (const auto stokes = locogen::runtime::StokesPrediction(km, *gait)) {
+    const Eigen::Vector3d per_run = *stokes * r.periods;
+    out += ",\"stokes_prediction_body\":" + Array(per_run.data(), 3);
+  }
+  std::cout << out << "}\n";
   return 0;
 }
 
@@ -210,6 +282,17 @@ int main(int argc, char** argv) {
   eval->add_option("--param", params, "NAME=VALUE (repeatable)")->allow_extra_args(false);
   eval->add_option("--tolerance", tolerance, "relative singularity tolerance (default 1e-12)");
 
+  SimulateArgs sim;
+  CLI::App* simulate = app.add_subcommand("simulate", "integrate the reconstruction equation along a gait (JSON)");
+  simulate->add_option("--model", sim.model, "built-in model name");
+  simulate->add_option("--spec", sim.spec, "derive this spec in-process instead of a built-in model");
+  simulate->add_option("--gait", sim.gait, "'alpha1 = EXPR; alpha2 = EXPR' in t over one period [0, 2 pi)");
+  simulate->add_option("--gait-file", sim.gait_file, "YAML gait file (Fourier series or expressions; docs/gaits.md)");
+  simulate->add_option("--periods", sim.periods, "number of gait periods (default 1)");
+  simulate->add_option("--steps", sim.steps, "RKMK4 steps per period (default 1000)");
+  simulate->add_option("--param", sim.params, "NAME=VALUE (repeatable)")->allow_extra_args(false);
+  simulate->add_option("--out", sim.out, "write the trajectory as CSV (t, x, y, theta, r..., xi...)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -227,6 +310,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (app.got_subcommand("eval")) return CmdEval(model, spec, quantity, shape, theta, params, tolerance);
+    if (app.got_subcommand("simulate")) return CmdSimulate(sim);
   } catch (const locogen::gen::SpecError& e) {
     std::cerr << e.what() << "\n";
     return kExitBadInput;

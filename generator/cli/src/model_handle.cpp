@@ -35,10 +35,18 @@ class BuiltinModel : public ModelHandle {
     return out;
   }
 
+  std::vector<std::string> singular_set() const override {
+    return {info_.singular_set.begin(), info_.singular_set.end()};
+  }
+
   std::optional<std::string> CheckParams(const std::vector<double>& params) const override {
     const char* msg = info_.check_params(params.data());
     if (msg == nullptr) return std::nullopt;
     return std::string(msg);
+  }
+
+  runtime::KinematicModel Kinematic(const std::vector<double>& params) override {
+    return runtime::FromRegistry(info_, params);
   }
 
   Result Evaluate(const std::string& quantity, const Inputs& in) override {
@@ -98,6 +106,12 @@ class SpecModel : public ModelHandle {
     return out;
   }
 
+  std::vector<std::string> singular_set() const override {
+    std::vector<std::string> out;
+    for (const gen::SingularCondition& c : m_.singular_set) out.push_back(c.text);
+    return out;
+  }
+
   std::optional<std::string> CheckParams(const std::vector<double>& v) const override {
     const gen::ModelSpec& spec = *m_.spec;
     GiNaC::exmap values;
@@ -124,6 +138,29 @@ class SpecModel : public ModelHandle {
     return std::nullopt;
   }
 
+  runtime::KinematicModel Kinematic(const std::vector<double>& params) override {
+    runtime::KinematicModel k;
+    k.shape_dim = m_.spec->shape_dim();
+    const int s = k.shape_dim;
+    auto eval = [this, params, s](const char* quantity, const double* r, double* out, double* det) {
+      Inputs in;
+      in.shape.assign(r, r + s);
+      in.params = params;
+      const Result v = Evaluate(quantity, in);
+      std::copy(v.values.begin(), v.values.end(), out);
+      if (det) *det = v.determinant;
+      return v.status;
+    };
+    k.body_velocity_matrix = [eval](const double* r, double* K, double* det) {
+      return eval("body-velocity-matrix", r, K, det);
+    };
+    if (m_.Find("height-function")) {
+      k.height_function = [eval](const double* r, double* H) { return eval("height-function", r, H, nullptr); };
+    }
+    k.center_of_mass = [eval](const double* r, double* c) { return eval("center-of-mass", r, c, nullptr); };
+    return k;
+  }
+
   Result Evaluate(const std::string& quantity, const Inputs& in) override {
     gen::NumericInputs n;
     n.shape = in.shape;
@@ -133,7 +170,7 @@ class SpecModel : public ModelHandle {
     n.shape_acceleration = in.shape_acceleration;
     n.torque = in.torque;
     n.tolerance = in.tolerance;
-    const gen::QuantityValue v = gen::EvaluateQuantity(m_, *m_.Find(quantity), n);
+    const gen::QuantityValue v = gen::EvaluateQuantity(m_, *m_.Find(quantity), n, /*digits=*/20);
     return {v.status, v.values, v.determinant};
   }
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "locogen/runtime/model.h"
+#include "locogen/runtime/simulate.h"
 
 namespace locogen::cli {
 
@@ -47,9 +48,13 @@ class ModelHandle {
   virtual std::vector<std::string> shape_names() const = 0;
   virtual std::vector<ParamDesc> params() const = 0;
   virtual std::vector<QuantityDesc> quantities() const = 0;
+  /// The singular configurations, one condition per factor of the constraint determinant.
+  virtual std::vector<std::string> singular_set() const = 0;
   /// nullopt if the parameter vector is admissible, else the reason.
   virtual std::optional<std::string> CheckParams(const std::vector<double>& params) const = 0;
   virtual Result Evaluate(const std::string& quantity, const Inputs& in) = 0;
+  /// The callbacks the simulators need, at fixed parameters.
+  virtual runtime::KinematicModel Kinematic(const std::vector<double>& params) = 0;
 
   std::optional<QuantityDesc> FindQuantity(const std::string& name) const;
 };

@@ -659,6 +659,12 @@ std::string EmitSource(DerivedModel& m, const EmitOptions& o) {
     }
     os << "};\n\n";
   }
+  os << "constexpr const char* kSingularSet[] = {";
+  for (std::size_t i = 0; i < m.singular_set.size(); ++i) {
+    os << (i ? ", " : "") << CppString(m.singular_set[i].text);
+  }
+  if (m.singular_set.empty()) os << "nullptr";
+  os << "};\n\n";
   os << "constexpr runtime::QuantityInfo kQuantities[] = {\n";
   for (const Quantity& q : m.quantities) {
     std::string flags;
@@ -675,7 +681,8 @@ std::string EmitSource(DerivedModel& m, const EmitOptions& o) {
      << "const runtime::ModelInfo& Info() noexcept {\n"
      << "  static constexpr runtime::ModelInfo kInfo{" << CppString(spec.name) << ", "
      << CppString(spec.description) << ", " << spec.shape_dim() << ", kShapeNames, "
-     << (spec.parameters.empty() ? "{}" : "kParameters") << ", kQuantities, &CheckParams};\n"
+     << (spec.parameters.empty() ? "{}" : "kParameters") << ", kQuantities, &CheckParams, "
+     << (m.singular_set.empty() ? "{}" : "kSingularSet") << "};\n"
      << "  return kInfo;\n}\n\n"
      << "}  // namespace locogen::models::" << spec.name << "\n";
   return os.str();

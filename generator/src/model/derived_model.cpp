@@ -5,6 +5,7 @@
 #include <set>
 #include <sstream>
 
+#include "locogen/ir/text.h"
 #include "locogen/runtime/model.h"
 
 namespace locogen::gen {
@@ -74,7 +75,9 @@ SingularCondition DescribeFactor(DerivedModel& m, const Factor& f) {
     c.text = lhs + (sine ? " = 0" : " = pi") + " (mod 2 pi)";
     c.latex = lhs_tex + (sine ? " \\equiv 0" : " \\equiv \\pi") + " \\pmod{2\\pi}";
   } else {
-    c.text = "a polynomial factor in sin/cos of half angles vanishes (see the LaTeX)";
+    const Context& ctx = *m.ctx;
+    c.text = ir::TextOf(g, f.expr, [&ctx](int v) { return ctx.vars()[static_cast<std::size_t>(v)].name; }) +
+             " = 0";
     c.latex = "";
   }
   return c;

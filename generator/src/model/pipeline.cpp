@@ -33,7 +33,7 @@ std::string Summary(DerivedModel& m) {
   os << ")\n  constraint determinant: " << ir::TextOf(m.graph(), m.determinant_expr, name) << "\n"
      << "  singular configurations:";
   for (const SingularCondition& c : m.singular_set) {
-    os << "\n    " << (c.latex.empty() ? ir::TextOf(m.graph(), c.factor, name) + " = 0" : c.text);
+    os << "\n    " << c.text;
   }
   os << "\n  quantities:";
   for (const Quantity& q : m.quantities) {

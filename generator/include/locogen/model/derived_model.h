@@ -46,8 +46,8 @@ struct Quantity {
 /// One factor of the constraint determinant: the configurations where it vanishes.
 struct SingularCondition {
   ir::Expr factor;
-  std::string text;   ///< e.g. "alpha1 - alpha2 = 0 (mod 2 pi)"
-  std::string latex;  ///< e.g. "\\alpha_{1} - \\alpha_{2} \\equiv 0 \\pmod{2\\pi}"
+  std::string text;   ///< e.g. "alpha1 - alpha2 = 0 (mod 2 pi)", or "<polynomial> = 0"
+  std::string latex;  ///< e.g. "\\alpha_{1} - \\alpha_{2} \\equiv 0 \\pmod{2\\pi}"; empty for polynomials
 };
 
 struct DerivedModel {

@@ -66,6 +66,9 @@ struct ModelInfo {
   std::span<const ParameterInfo> params;
   std::span<const QuantityInfo> quantities;
   ParamCheckFn check_params;
+  /// The singular configurations: one condition per factor of the constraint determinant, e.g.
+  /// "alpha1 - alpha2 = 0 (mod 2 pi)".
+  std::span<const char* const> singular_set;
 };
 
 /// Looks a quantity up by name; nullptr if the model has none by that name.

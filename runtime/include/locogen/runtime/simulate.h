@@ -1,0 +1,101 @@
+// Kinematic simulation of a principally kinematic system along a gait r(t):
+// the reconstruction equation gdot = g xi, xi = K(r) rdot, integrated on SE(2) with the
+// Runge-Kutta-Munthe-Kaas method of order 4 and the exact SE(2) exponential (so g stays on the
+// group exactly), and the first-order (Stokes) prediction of the net displacement from the height
+// functions.
+//
+// Singular crossings. Where the path meets the singular set with a shape velocity in the
+// removable direction (numerator and determinant of K rdot vanish together, e.g. every circle
+// about the paper snake's straight shape crosses alpha1 = alpha2 that way), xi(t) has a limit and
+// the run integrates through: evaluations with |det| below 1e-7 of the largest |det| seen use the
+// limit, estimated from samples at t +- d, t +- 2d (d = 1e-3 of a step, Richardson, O(d^4)). If
+// the samples on the two sides disagree (a pole), the run stops with a SingularEvent naming t
+// and r. A sign change of the determinant inside a step is located by bisection and checked the
+// same way.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "locogen/runtime/gait.h"
+#include "locogen/runtime/model.h"
+#include "locogen/runtime/status.h"
+
+namespace locogen::runtime {
+
+/// What the simulator needs from a model (double precision). Every callback returns kSingular
+/// (and writes `det`) where the quantity is not defined.
+struct KinematicModel {
+  int shape_dim = 0;
+  /// K(r), 3 x s row-major; det = the constraint determinant.
+  std::function<Status(const double* r, double* K, double* det)> body_velocity_matrix;
+  /// Height functions, one row [Hx, Hy, Htheta] per pair i < j (row-major, s(s-1)/2 x 3).
+  std::function<Status(const double* r, double* H)> height_function;
+  /// Centre of mass in the body frame (2 values).
+  std::function<Status(const double* r, double* c)> center_of_mass;
+};
+
+/// The callbacks of a built-in or generated model's registry entry.
+KinematicModel FromRegistry(const ModelInfo& model, const std::vector<double>& params);
+
+struct SimulationOptions {
+  int periods = 1;
+  int steps_per_period = 1000;
+  double period = kGaitPeriod;
+  bool record = false;  ///< keep the trajectory (one sample per step)
+};
+
+struct TrajectorySample {
+  double t;
+  Eigen::Vector3d g;       ///< (x, y, theta) of the body frame, world = initial body frame
+  std::vector<double> r;
+  Eigen::Vector3d xi;      ///< body velocity
+};
+
+/// Where a gait meets the singular set.
+struct SingularEvent {
+  double t = 0;
+  std::vector<double> r;
+  /// True if the body velocity stays bounded approaching t (the numerator vanishes with the
+  /// determinant: a removable singularity along this path).
+  bool removable = false;
+  std::string message;
+};
+
+struct SimulationResult {
+  Eigen::Vector3d net_displacement_body = Eigen::Vector3d::Zero();   ///< g(0)^{-1} g(T)
+  Eigen::Vector3d net_displacement_world = Eigen::Vector3d::Zero();  ///< g(T) - g(0)
+  Eigen::Vector2d com_displacement = Eigen::Vector2d::Zero();        ///< world (= initial body) frame
+  double path_length = 0;  ///< of the body-frame origin in the plane
+  double min_abs_determinant = 0;
+  /// Crossings of the singular set in the removable direction (integrated through).
+  int removable_crossings = 0;
+  /// Stage evaluations on or next to the singular set replaced by the limit along the path.
+  int regularised_evaluations = 0;
+  int periods = 0;
+  int steps = 0;           ///< steps per period
+  std::vector<TrajectorySample> trajectory;
+  std::optional<SingularEvent> singular;  ///< set if the run stopped at the singular set
+};
+
+/// Integrates from g = identity at t = 0 to t = periods * period. Non-finite gait values stop
+/// the run with a SingularEvent whose message says so.
+SimulationResult SimulateKinematic(const KinematicModel& model, const Gait& gait,
+                                   const SimulationOptions& options);
+
+/// First-order prediction of the body-frame net displacement over one period, by Stokes:
+///   sum_{i<j} integral of H_ij over the cone spanned from the gait's mean shape to the curve,
+/// with `radial` Gauss-Legendre points and `samples` points in t. Exact to first order in the
+/// enclosed area (agrees with the simulation up to higher-order terms for small gaits).
+/// Returns nullopt if the cone meets a singular configuration.
+std::optional<Eigen::Vector3d> StokesPrediction(const KinematicModel& model, const Gait& gait,
+                                                int samples = 512, double period = kGaitPeriod);
+
+/// One row "t,x,y,theta,r...,xi_x,xi_y,xi_theta" per sample, with a header line.
+std::string TrajectoryCsv(const SimulationResult& result, const std::vector<std::string>& shape_names);
+
+}  // namespace locogen::runtime
