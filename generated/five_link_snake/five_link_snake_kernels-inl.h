@@ -942,18 +942,23 @@ void Kernels<Scalar>::LinkPoses(const Shape& r, const Params<Scalar>& p, Eigen::
   out(0, 0) = -(Scalar(2) * p.L * t1 * t3 * t4 * t5 - p.L * t6 * t7 - p.L * t8 * t9 + p.l * t6 * t7 - p.l * t6 * t9 + p.l * t7 * t8 - p.l * t8 * t9);
   out(0, 1) = -(p.L * t1 * t7 * t4 - p.L * t1 * t4 * t9 + p.L * t6 * t3 * t5 - p.L * t3 * t8 * t5 - Scalar(2) * p.l * t6 * t3 * t5 - Scalar(2) * p.l * t3 * t8 * t5);
   out(0, 2) = r(0) + r(1);
+  out(0, 3) = p.L;
   out(1, 0) = Scalar(0.5) * (p.L * t7 + p.L * t9 - p.l * t7 + p.l * t9);
   out(1, 1) = p.l * t3 * t5;
   out(1, 2) = r(1);
+  out(1, 3) = p.l;
   out(2, 0) = Scalar(0);
   out(2, 1) = Scalar(0);
   out(2, 2) = Scalar(0);
+  out(2, 3) = p.L;
   out(3, 0) = Scalar(-0.5) * (p.L * t12 + p.L * t14 - p.l * t12 + p.l * t14);
   out(3, 1) = p.l * t11 * t13;
   out(3, 2) = t15;
+  out(3, 3) = p.l;
   out(4, 0) = Scalar(2) * p.L * t11 * t17 * t13 * t18 - p.L * t12 * t19 - p.L * t14 * t20 + p.l * t12 * t19 + p.l * t12 * t20 - p.l * t19 * t14 - p.l * t14 * t20;
   out(4, 1) = -(p.L * t11 * t19 * t13 - p.L * t11 * t13 * t20 + p.L * t12 * t17 * t18 - p.L * t17 * t14 * t18 - Scalar(2) * p.l * t11 * t19 * t13 - Scalar(2) * p.l * t11 * t13 * t20);
   out(4, 2) = t15 - r(3);
+  out(4, 3) = p.L;
 }
 
 // center-of-mass

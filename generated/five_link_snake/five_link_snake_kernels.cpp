@@ -123,7 +123,7 @@ runtime::Status EvalLinkPoses(const runtime::EvalArgs& a, double* out, double* d
   K::LinkPosesType m;
   static_cast<void>(determinant);
   K::LinkPoses(Eigen::Map<const K::Shape>(a.shape), ToParams(a.params), m);
-  Eigen::Map<Eigen::Matrix<double, 5, 3, Eigen::RowMajor>> dst(out);
+  Eigen::Map<Eigen::Matrix<double, 5, 4, Eigen::RowMajor>> dst(out);
   dst = m;
   return runtime::Status::kOk;
 }
@@ -171,6 +171,8 @@ constexpr runtime::ParameterInfo kParameters[] = {
     {"Jf", "kg m^2", "inertia of each free link", 6.0000000000000002e-06, runtime::ParamDomain::kPositive},
 };
 
+constexpr const char* kSpecText = "# A five-link chain with wheels on links 1, 3 and 5 only (links 2 and 4 ride free), body frame\n# at the centre of the middle link: four shape variables.\nmodel: five_link_snake\ndescription: Five links, wheels on links 1, 3 and 5, body frame on the middle link\nparameters:\n  - {name: L, default: 0.1, unit: m, description: length of the wheeled links}\n  - {name: l, default: 0.06, unit: m, description: length of the free links}\n  - {name: m, default: 0.05, unit: kg, description: mass of each wheeled link}\n  - {name: mf, default: 0.02, unit: kg, description: mass of each free link}\n  - {name: J, default: 0.00004, unit: kg m^2, description: inertia of each wheeled link}\n  - {name: Jf, default: 0.000006, unit: kg m^2, description: inertia of each free link}\nlinks:\n  - {name: head, length: L, mass: m, inertia: J, wheel: {}}\n  - {name: neck, length: l, mass: mf, inertia: Jf}\n  - {name: body, length: L, mass: m, inertia: J, wheel: {}}\n  - {name: hip, length: l, mass: mf, inertia: Jf}\n  - {name: tail, length: L, mass: m, inertia: J, wheel: {}}\njoints:\n  - {name: q1}\n  - {name: q2}\n  - {name: q3}\n  - {name: q4}\nbody_frame: {link: body}\n";
+
 constexpr const char* kSingularSet[] = {"2*L*sin(q1/2)*sin(q2/2)*sin(q3/2)*sin(q4/2)^2*cos(q1/2)*cos(q2/2)*cos(q3/2) - 2*L*sin(q1/2)*sin(q2/2)*sin(q3/2)*cos(q1/2)*cos(q2/2)*cos(q3/2)*cos(q4/2)^2 + 2*L*sin(q1/2)*sin(q2/2)*sin(q3/2)^2*sin(q4/2)*cos(q1/2)*cos(q2/2)*cos(q4/2) - 2*L*sin(q1/2)*sin(q2/2)*sin(q4/2)*cos(q1/2)*cos(q2/2)*cos(q3/2)^2*cos(q4/2) - 2*L*sin(q1/2)*sin(q2/2)^2*sin(q3/2)*sin(q4/2)*cos(q1/2)*cos(q3/2)*cos(q4/2) + L*sin(q1/2)*sin(q2/2)^2*sin(q3/2)^2*sin(q4/2)^2*cos(q1/2) + L*sin(q1/2)*sin(q2/2)^2*cos(q1/2)*cos(q3/2)^2*cos(q4/2)^2 + 2*L*sin(q1/2)*sin(q3/2)*sin(q4/2)*cos(q1/2)*cos(q2/2)^2*cos(q3/2)*cos(q4/2) - L*sin(q1/2)*sin(q3/2)^2*sin(q4/2)^2*cos(q1/2)*cos(q2/2)^2 - L*sin(q1/2)*cos(q1/2)*cos(q2/2)^2*cos(q3/2)^2*cos(q4/2)^2 - 2*L*sin(q1/2)^2*sin(q2/2)*sin(q3/2)*sin(q4/2)*cos(q2/2)*cos(q3/2)*cos(q4/2) + L*sin(q1/2)^2*sin(q2/2)*sin(q3/2)^2*sin(q4/2)^2*cos(q2/2) + L*sin(q1/2)^2*sin(q2/2)*cos(q2/2)*cos(q3/2)^2*cos(q4/2)^2 - L*sin(q1/2)^2*sin(q2/2)^2*sin(q3/2)*sin(q4/2)^2*cos(q3/2) + L*sin(q1/2)^2*sin(q2/2)^2*sin(q3/2)*cos(q3/2)*cos(q4/2)^2 - L*sin(q1/2)^2*sin(q2/2)^2*sin(q3/2)^2*sin(q4/2)*cos(q4/2) + L*sin(q1/2)^2*sin(q2/2)^2*sin(q4/2)*cos(q3/2)^2*cos(q4/2) + 2*L*sin(q2/2)*sin(q3/2)*sin(q4/2)*cos(q1/2)^2*cos(q2/2)*cos(q3/2)*cos(q4/2) - L*sin(q2/2)*sin(q3/2)^2*sin(q4/2)^2*cos(q1/2)^2*cos(q2/2) - L*sin(q2/2)*cos(q1/2)^2*cos(q2/2)*cos(q3/2)^2*cos(q4/2)^2 - L*sin(q3/2)*sin(q4/2)^2*cos(q1/2)^2*cos(q2/2)^2*cos(q3/2) + L*sin(q3/2)*cos(q1/2)^2*cos(q2/2)^2*cos(q3/2)*cos(q4/2)^2 - L*sin(q3/2)^2*sin(q4/2)*cos(q1/2)^2*cos(q2/2)^2*cos(q4/2) + L*sin(q4/2)*cos(q1/2)^2*cos(q2/2)^2*cos(q3/2)^2*cos(q4/2) - l*sin(q1/2)*sin(q2/2)^2*sin(q3/2)^2*sin(q4/2)^2*cos(q1/2) + l*sin(q1/2)*sin(q2/2)^2*sin(q3/2)^2*cos(q1/2)*cos(q4/2)^2 - l*sin(q1/2)*sin(q2/2)^2*sin(q4/2)^2*cos(q1/2)*cos(q3/2)^2 + l*sin(q1/2)*sin(q2/2)^2*cos(q1/2)*cos(q3/2)^2*cos(q4/2)^2 + l*sin(q1/2)*sin(q3/2)^2*sin(q4/2)^2*cos(q1/2)*cos(q2/2)^2 - l*sin(q1/2)*sin(q3/2)^2*cos(q1/2)*cos(q2/2)^2*cos(q4/2)^2 + l*sin(q1/2)*sin(q4/2)^2*cos(q1/2)*cos(q2/2)^2*cos(q3/2)^2 - l*sin(q1/2)*cos(q1/2)*cos(q2/2)^2*cos(q3/2)^2*cos(q4/2)^2 - l*sin(q1/2)^2*sin(q2/2)*sin(q3/2)^2*sin(q4/2)^2*cos(q2/2) + l*sin(q1/2)^2*sin(q2/2)*sin(q3/2)^2*cos(q2/2)*cos(q4/2)^2 - l*sin(q1/2)^2*sin(q2/2)*sin(q4/2)^2*cos(q2/2)*cos(q3/2)^2 + l*sin(q1/2)^2*sin(q2/2)*cos(q2/2)*cos(q3/2)^2*cos(q4/2)^2 + l*sin(q1/2)^2*sin(q2/2)^2*sin(q3/2)*sin(q4/2)^2*cos(q3/2) - l*sin(q1/2)^2*sin(q2/2)^2*sin(q3/2)*cos(q3/2)*cos(q4/2)^2 + l*sin(q1/2)^2*sin(q2/2)^2*sin(q3/2)^2*sin(q4/2)*cos(q4/2) - l*sin(q1/2)^2*sin(q2/2)^2*sin(q4/2)*cos(q3/2)^2*cos(q4/2) + l*sin(q1/2)^2*sin(q3/2)*sin(q4/2)^2*cos(q2/2)^2*cos(q3/2) - l*sin(q1/2)^2*sin(q3/2)*cos(q2/2)^2*cos(q3/2)*cos(q4/2)^2 + l*sin(q1/2)^2*sin(q3/2)^2*sin(q4/2)*cos(q2/2)^2*cos(q4/2) - l*sin(q1/2)^2*sin(q4/2)*cos(q2/2)^2*cos(q3/2)^2*cos(q4/2) + l*sin(q2/2)*sin(q3/2)^2*sin(q4/2)^2*cos(q1/2)^2*cos(q2/2) - l*sin(q2/2)*sin(q3/2)^2*cos(q1/2)^2*cos(q2/2)*cos(q4/2)^2 + l*sin(q2/2)*sin(q4/2)^2*cos(q1/2)^2*cos(q2/2)*cos(q3/2)^2 - l*sin(q2/2)*cos(q1/2)^2*cos(q2/2)*cos(q3/2)^2*cos(q4/2)^2 - l*sin(q2/2)^2*sin(q3/2)*sin(q4/2)^2*cos(q1/2)^2*cos(q3/2) + l*sin(q2/2)^2*sin(q3/2)*cos(q1/2)^2*cos(q3/2)*cos(q4/2)^2 - l*sin(q2/2)^2*sin(q3/2)^2*sin(q4/2)*cos(q1/2)^2*cos(q4/2) + l*sin(q2/2)^2*sin(q4/2)*cos(q1/2)^2*cos(q3/2)^2*cos(q4/2) - l*sin(q3/2)*sin(q4/2)^2*cos(q1/2)^2*cos(q2/2)^2*cos(q3/2) + l*sin(q3/2)*cos(q1/2)^2*cos(q2/2)^2*cos(q3/2)*cos(q4/2)^2 - l*sin(q3/2)^2*sin(q4/2)*cos(q1/2)^2*cos(q2/2)^2*cos(q4/2) + l*sin(q4/2)*cos(q1/2)^2*cos(q2/2)^2*cos(q3/2)^2*cos(q4/2) = 0"};
 
 constexpr runtime::QuantityInfo kQuantities[] = {
@@ -185,14 +187,14 @@ constexpr runtime::QuantityInfo kQuantities[] = {
     {"height-function-bracket-term", "se(2) bracket part [K_i, K_j] of the height functions, one row per pair", 6, 3, 0u, true, &EvalHeightFunctionBracketTerm},
     {"larc-matrix", "body-frame group parts of the Lie brackets up to the bracket depth (columns: [X_i,X_j], then [X_k,[X_i,X_j]]); the fields span TQ iff it has rank 3", 3, 6, 0u, true, &EvalLarcMatrix},
     {"larc-singular-values", "singular values (descending) of larc-matrix: the Lie algebra rank condition holds iff the smallest is nonzero", 3, 1, 0u, true, &EvalLarcSingularValues},
-    {"link-poses", "pose (x, y, heading) of every link centre in the body frame, head to tail", 5, 3, 0u, false, &EvalLinkPoses},
+    {"link-poses", "pose (x, y, heading) and length of every link, centre in the body frame, head to tail", 5, 4, 0u, false, &EvalLinkPoses},
     {"center-of-mass", "centre of mass of the links (link centres if no masses are given), body frame", 2, 1, 0u, false, &EvalCenterOfMass},
 };
 
 }  // namespace
 
 const runtime::ModelInfo& Info() noexcept {
-  static constexpr runtime::ModelInfo kInfo{"five_link_snake", "Five links, wheels on links 1, 3 and 5, body frame on the middle link", 4, kShapeNames, kParameters, kQuantities, &CheckParams, kSingularSet};
+  static constexpr runtime::ModelInfo kInfo{"five_link_snake", "Five links, wheels on links 1, 3 and 5, body frame on the middle link", 4, kShapeNames, kParameters, kQuantities, &CheckParams, kSingularSet, kSpecText};
   return kInfo;
 }
 

@@ -859,12 +859,15 @@ void Kernels<Scalar>::LinkPoses(const Shape& r, const Params<Scalar>& p, Eigen::
   out(0, 0) = Scalar(-0.25) * p.l1;
   out(0, 1) = Scalar(0);
   out(0, 2) = Scalar(0);
+  out(0, 3) = p.l1;
   out(1, 0) = Scalar(-0.25) * (Scalar(3) * p.l1 * t2 + Scalar(3) * p.l1 * t4 - Scalar(2) * p.l2 * t2 + Scalar(2) * p.l2 * t4);
   out(1, 1) = p.l2 * t1 * t3;
   out(1, 2) = t5;
+  out(1, 3) = p.l2;
   out(2, 0) = Scalar(-0.25) * (Scalar(3) * p.l1 * t2 * t8 + Scalar(3) * p.l1 * t2 * t10 + Scalar(3) * p.l1 * t8 * t4 + Scalar(3) * p.l1 * t4 * t10 - Scalar(4) * p.l2 * t2 * t8 - Scalar(4) * p.l2 * t2 * t10 + Scalar(4) * p.l2 * t8 * t4 + Scalar(4) * p.l2 * t4 * t10 + Scalar(8) * p.l3 * t1 * t7 * t3 * t9 + Scalar(2) * p.l3 * t2 * t8 - Scalar(2) * p.l3 * t2 * t10 - Scalar(2) * p.l3 * t8 * t4 + Scalar(2) * p.l3 * t4 * t10);
   out(2, 1) = Scalar(2) * p.l2 * t1 * t8 * t3 + Scalar(2) * p.l2 * t1 * t3 * t10 - p.l3 * t1 * t8 * t3 + p.l3 * t1 * t3 * t10 + p.l3 * t2 * t7 * t9 - p.l3 * t7 * t4 * t9;
   out(2, 2) = t5 + r(1);
+  out(2, 3) = p.l3;
 }
 
 // center-of-mass

@@ -138,7 +138,7 @@ runtime::Status EvalLinkPoses(const runtime::EvalArgs& a, double* out, double* d
   K::LinkPosesType m;
   static_cast<void>(determinant);
   K::LinkPoses(Eigen::Map<const K::Shape>(a.shape), ToParams(a.params), m);
-  Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> dst(out);
+  Eigen::Map<Eigen::Matrix<double, 3, 4, Eigen::RowMajor>> dst(out);
   dst = m;
   return runtime::Status::kOk;
 }
@@ -208,6 +208,8 @@ constexpr runtime::ParameterInfo kParameters[] = {
     {"J3", "kg m^2", "", 0.0001, runtime::ParamDomain::kPositive},
 };
 
+constexpr const char* kSpecText = "# A three-link snake with unequal links, wheels off the link centres (one of them lateral) and\n# toed-in axles on the outer links; the body frame sits on the front link, ahead of its centre.\nmodel: offset_wheel_snake\ndescription: Unequal links, offset wheels with toed axles, body frame on the front link\nparameters:\n  - {name: l1, default: 0.12, unit: m, description: front link length}\n  - {name: l2, default: 0.18, unit: m, description: middle link length}\n  - {name: l3, default: 0.15, unit: m, description: back link length}\n  - {name: d1, default: 0.02, unit: m, description: front wheel offset towards the head}\n  - {name: d3, default: 0.03, unit: m, description: back wheel offset towards the tail}\n  - {name: w2, default: 0.01, unit: m, domain: real, description: lateral offset of the middle wheel}\n  - {name: beta, default: 0.2, unit: rad, domain: real, description: toe angle of the outer axles}\n  - {name: m1, default: 0.04, unit: kg}\n  - {name: m2, default: 0.06, unit: kg}\n  - {name: m3, default: 0.05, unit: kg}\n  - {name: J1, default: 0.00005, unit: kg m^2}\n  - {name: J2, default: 0.00016, unit: kg m^2}\n  - {name: J3, default: 0.0001, unit: kg m^2}\nlinks:\n  - name: front\n    length: l1\n    mass: m1\n    inertia: J1\n    wheel: {position: d1, axle_angle: beta}\n  - name: middle\n    length: l2\n    mass: m2\n    inertia: J2\n    com: 0.01\n    wheel: {lateral: w2}\n  - name: back\n    length: l3\n    mass: m3\n    inertia: J3\n    wheel: {position: -d3, axle_angle: -beta}\njoints:\n  - {name: a1, sign: 1, latex: 'a_{1}'}\n  - {name: a2, sign: -1, latex: 'a_{2}'}   # opposite convention: a2 = phi_back - phi_middle\nbody_frame: {link: front, position: l1/4}\n";
+
 constexpr const char* kSingularSet[] = {"l1*sin(beta)*sin(a1/2)^2*sin(a2/2)^2*cos(beta) - l1*sin(beta)*sin(a1/2)^2*cos(beta)*cos(a2/2)^2 + l1*sin(beta)*sin(a2/2)^2*cos(beta)*cos(a1/2)^2 - l1*sin(beta)*cos(beta)*cos(a1/2)^2*cos(a2/2)^2 + 2*l1*sin(a1/2)^2*sin(a2/2)*cos(beta)^2*cos(a2/2) + 2*l1*sin(a2/2)*cos(beta)^2*cos(a1/2)^2*cos(a2/2) - 2*l2*sin(a1/2)*sin(a2/2)^2*cos(a1/2) + 2*l2*sin(a1/2)*cos(a1/2)*cos(a2/2)^2 - 2*l2*sin(a1/2)^2*sin(a2/2)*cos(a2/2) + 2*l2*sin(a2/2)*cos(a1/2)^2*cos(a2/2) - l3*sin(beta)*sin(a1/2)^2*sin(a2/2)^2*cos(beta) - l3*sin(beta)*sin(a1/2)^2*cos(beta)*cos(a2/2)^2 + l3*sin(beta)*sin(a2/2)^2*cos(beta)*cos(a1/2)^2 + l3*sin(beta)*cos(beta)*cos(a1/2)^2*cos(a2/2)^2 + 2*l3*sin(a1/2)*sin(a2/2)^2*cos(beta)^2*cos(a1/2) + 2*l3*sin(a1/2)*cos(beta)^2*cos(a1/2)*cos(a2/2)^2 + 2*d1*sin(beta)*sin(a1/2)^2*sin(a2/2)^2*cos(beta) - 2*d1*sin(beta)*sin(a1/2)^2*cos(beta)*cos(a2/2)^2 + 2*d1*sin(beta)*sin(a2/2)^2*cos(beta)*cos(a1/2)^2 - 2*d1*sin(beta)*cos(beta)*cos(a1/2)^2*cos(a2/2)^2 + 4*d1*sin(a1/2)^2*sin(a2/2)*cos(beta)^2*cos(a2/2) + 4*d1*sin(a2/2)*cos(beta)^2*cos(a1/2)^2*cos(a2/2) - 2*d3*sin(beta)*sin(a1/2)^2*sin(a2/2)^2*cos(beta) - 2*d3*sin(beta)*sin(a1/2)^2*cos(beta)*cos(a2/2)^2 + 2*d3*sin(beta)*sin(a2/2)^2*cos(beta)*cos(a1/2)^2 + 2*d3*sin(beta)*cos(beta)*cos(a1/2)^2*cos(a2/2)^2 + 4*d3*sin(a1/2)*sin(a2/2)^2*cos(beta)^2*cos(a1/2) + 4*d3*sin(a1/2)*cos(beta)^2*cos(a1/2)*cos(a2/2)^2 = 0"};
 
 constexpr runtime::QuantityInfo kQuantities[] = {
@@ -224,14 +226,14 @@ constexpr runtime::QuantityInfo kQuantities[] = {
     {"fiber-controllability-determinant", "det of the group parts of X1, X2, [X1,X2] (the paper's eq. (14))", 1, 1, 0u, true, &EvalFiberControllabilityDeterminant},
     {"larc-matrix", "body-frame group parts of the Lie brackets up to the bracket depth (columns: [X_i,X_j], then [X_k,[X_i,X_j]]); the fields span TQ iff it has rank 3", 3, 3, 0u, true, &EvalLarcMatrix},
     {"larc-singular-values", "singular values (descending) of larc-matrix: the Lie algebra rank condition holds iff the smallest is nonzero", 3, 1, 0u, true, &EvalLarcSingularValues},
-    {"link-poses", "pose (x, y, heading) of every link centre in the body frame, head to tail", 3, 3, 0u, false, &EvalLinkPoses},
+    {"link-poses", "pose (x, y, heading) and length of every link, centre in the body frame, head to tail", 3, 4, 0u, false, &EvalLinkPoses},
     {"center-of-mass", "centre of mass of the links (link centres if no masses are given), body frame", 2, 1, 0u, false, &EvalCenterOfMass},
 };
 
 }  // namespace
 
 const runtime::ModelInfo& Info() noexcept {
-  static constexpr runtime::ModelInfo kInfo{"offset_wheel_snake", "Unequal links, offset wheels with toed axles, body frame on the front link", 2, kShapeNames, kParameters, kQuantities, &CheckParams, kSingularSet};
+  static constexpr runtime::ModelInfo kInfo{"offset_wheel_snake", "Unequal links, offset wheels with toed axles, body frame on the front link", 2, kShapeNames, kParameters, kQuantities, &CheckParams, kSingularSet, kSpecText};
   return kInfo;
 }
 

@@ -388,12 +388,15 @@ void Kernels<Scalar>::LinkPoses(const Shape& r, const Params<Scalar>& p, Eigen::
   out(0, 0) = p.L * t1 * t1;
   out(0, 1) = p.L * t2 * t1;
   out(0, 2) = r(0);
+  out(0, 3) = p.L;
   out(1, 0) = Scalar(0);
   out(1, 1) = Scalar(0);
   out(1, 2) = Scalar(0);
+  out(1, 3) = p.L;
   out(2, 0) = -p.L * t4 * t4;
   out(2, 1) = p.L * t5 * t4;
   out(2, 2) = -r(1);
+  out(2, 3) = p.L;
 }
 
 // center-of-mass

@@ -132,7 +132,7 @@ runtime::Status EvalLinkPoses(const runtime::EvalArgs& a, double* out, double* d
   K::LinkPosesType m;
   static_cast<void>(determinant);
   K::LinkPoses(Eigen::Map<const K::Shape>(a.shape), ToParams(a.params), m);
-  Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> dst(out);
+  Eigen::Map<Eigen::Matrix<double, 3, 4, Eigen::RowMajor>> dst(out);
   dst = m;
   return runtime::Status::kOk;
 }
@@ -184,6 +184,8 @@ constexpr runtime::ParameterInfo kParameters[] = {
     {"J3", "kg m^2", "inertia of the back link about its centre", 7.487727e-05, runtime::ParamDomain::kPositive},
 };
 
+constexpr const char* kSpecText = "# The three-link kinematic snake of Lipták et al., \"Base Space of Nonholonomic System\" (2016):\n# three links of length L, wheels at the link centres with axles perpendicular to the links,\n# body frame at the centre of the middle link. Front link heading theta + alpha1, back link\n# heading theta - alpha2. Masses and inertias (about the link centres) are per link; the\n# defaults split the paper's total mass m = 0.05225 kg evenly and use J = 7.487727e-5 kg m^2.\nmodel: three_link_snake\ndescription: Three-link kinematic snake of Liptak et al. (2016), exact link Lagrangian\nparameters:\n  - {name: L, default: 0.16, unit: m, description: link length}\n  - {name: m1, default: 0.05225, unit: kg, description: mass of the front link}\n  - {name: m2, default: 0.05225, unit: kg, description: mass of the middle link}\n  - {name: m3, default: 0.05225, unit: kg, description: mass of the back link}\n  - {name: J1, default: 0.00007487727, unit: kg m^2, description: inertia of the front link about its centre}\n  - {name: J2, default: 0.00007487727, unit: kg m^2, description: inertia of the middle link about its centre}\n  - {name: J3, default: 0.00007487727, unit: kg m^2, description: inertia of the back link about its centre}\nlinks:\n  - {name: front, length: L, mass: m1, inertia: J1, wheel: {}}\n  - {name: middle, length: L, mass: m2, inertia: J2, wheel: {}}\n  - {name: back, length: L, mass: m3, inertia: J3, wheel: {}}\njoints:\n  - {name: alpha1, sign: 1}   # alpha1 = phi_front - phi_middle\n  - {name: alpha2, sign: 1}   # alpha2 = phi_middle - phi_back\nbody_frame: {link: middle, position: 0}\n";
+
 constexpr const char* kSingularSet[] = {"alpha1 - alpha2 = 0 (mod 2 pi)", "alpha1 = pi (mod 2 pi)", "alpha2 = pi (mod 2 pi)"};
 
 constexpr runtime::QuantityInfo kQuantities[] = {
@@ -200,14 +202,14 @@ constexpr runtime::QuantityInfo kQuantities[] = {
     {"fiber-controllability-determinant", "det of the group parts of X1, X2, [X1,X2] (the paper's eq. (14))", 1, 1, 0u, true, &EvalFiberControllabilityDeterminant},
     {"larc-matrix", "body-frame group parts of the Lie brackets up to the bracket depth (columns: [X_i,X_j], then [X_k,[X_i,X_j]]); the fields span TQ iff it has rank 3", 3, 3, 0u, true, &EvalLarcMatrix},
     {"larc-singular-values", "singular values (descending) of larc-matrix: the Lie algebra rank condition holds iff the smallest is nonzero", 3, 1, 0u, true, &EvalLarcSingularValues},
-    {"link-poses", "pose (x, y, heading) of every link centre in the body frame, head to tail", 3, 3, 0u, false, &EvalLinkPoses},
+    {"link-poses", "pose (x, y, heading) and length of every link, centre in the body frame, head to tail", 3, 4, 0u, false, &EvalLinkPoses},
     {"center-of-mass", "centre of mass of the links (link centres if no masses are given), body frame", 2, 1, 0u, false, &EvalCenterOfMass},
 };
 
 }  // namespace
 
 const runtime::ModelInfo& Info() noexcept {
-  static constexpr runtime::ModelInfo kInfo{"three_link_snake", "Three-link kinematic snake of Liptak et al. (2016), exact link Lagrangian", 2, kShapeNames, kParameters, kQuantities, &CheckParams, kSingularSet};
+  static constexpr runtime::ModelInfo kInfo{"three_link_snake", "Three-link kinematic snake of Liptak et al. (2016), exact link Lagrangian", 2, kShapeNames, kParameters, kQuantities, &CheckParams, kSingularSet, kSpecText};
   return kInfo;
 }
 

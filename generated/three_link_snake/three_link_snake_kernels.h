@@ -58,7 +58,7 @@ struct Kernels {
   using HeightFunctionExteriorDerivativeType = Eigen::Matrix<Scalar, 1, 3>;
   using HeightFunctionBracketTermType = Eigen::Matrix<Scalar, 1, 3>;
   using LarcMatrixType = Eigen::Matrix<Scalar, 3, 3>;
-  using LinkPosesType = Eigen::Matrix<Scalar, 3, 3>;
+  using LinkPosesType = Eigen::Matrix<Scalar, 3, 4>;
   using CenterOfMassType = Eigen::Matrix<Scalar, 2, 1>;
 
   /// constraint-matrix: Pfaffian constraint matrix omega(q), one no-slip row per wheel: omega(q) qdot = 0.
@@ -129,8 +129,8 @@ struct Kernels {
   static runtime::Status LarcMatrix(const Shape& r, const Params<Scalar>& p, Eigen::Ref<LarcMatrixType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
-  /// link-poses: pose (x, y, heading) of every link centre in the body frame, head to tail.
-  /// 3 x 3. Ops after CSE: 2 add, 10 mul, 0 div, 4 trig.
+  /// link-poses: pose (x, y, heading) and length of every link, centre in the body frame, head to tail.
+  /// 3 x 4. Ops after CSE: 2 add, 10 mul, 0 div, 4 trig.
   static void LinkPoses(const Shape& r, const Params<Scalar>& p, Eigen::Ref<LinkPosesType> out) noexcept;
 
   /// center-of-mass: centre of mass of the links (link centres if no masses are given), body frame.

@@ -128,7 +128,7 @@ runtime::Status EvalLinkPoses(const runtime::EvalArgs& a, double* out, double* d
   K::LinkPosesType m;
   static_cast<void>(determinant);
   K::LinkPoses(Eigen::Map<const K::Shape>(a.shape), ToParams(a.params), m);
-  Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> dst(out);
+  Eigen::Map<Eigen::Matrix<double, 3, 4, Eigen::RowMajor>> dst(out);
   dst = m;
   return runtime::Status::kOk;
 }
@@ -162,6 +162,8 @@ constexpr runtime::ParameterInfo kParameters[] = {
     {"J", "kg m^2", "moment of inertia (paper)", 7.487727e-05, runtime::ParamDomain::kPositive},
 };
 
+constexpr const char* kSpecText = "# The paper's geometry with its simplified Lagrangian, eq. (20), exactly as printed:\n#   l = 1/2 v^T M v,  v = (xi_x, xi_y, xi_theta, alpha1dot, alpha2dot).\n# NOTE: the printed matrix couples theta and alpha2 with +J, which is the sign of a back link\n# with heading theta + alpha2 and contradicts the paper's own constraint (4); it also drops every\n# translation-rotation coupling. It is offered as printed, for comparison (docs/paper-differences.md).\nmodel: three_link_snake_paper\ndescription: Three-link snake of Liptak et al. (2016) with the simplified Lagrangian (20) as printed\nparameters:\n  - {name: L, default: 0.16, unit: m, description: link length}\n  - {name: m, default: 0.05225, unit: kg, description: total mass (paper)}\n  - {name: J, default: 0.00007487727, unit: kg m^2, description: moment of inertia (paper)}\nlinks:\n  - {name: front, length: L, wheel: {}}\n  - {name: middle, length: L, wheel: {}}\n  - {name: back, length: L, wheel: {}}\njoints:\n  - {name: alpha1, sign: 1}\n  - {name: alpha2, sign: 1}\nbody_frame: {link: middle}\nlagrangian:\n  matrix:\n    - [3*m, 0,   0,   0, 0]\n    - [0,   3*m, 0,   0, 0]\n    - [0,   0,   5*J, J, J]\n    - [0,   0,   J,   J, 0]\n    - [0,   0,   J,   0, J]\n";
+
 constexpr const char* kSingularSet[] = {"alpha1 - alpha2 = 0 (mod 2 pi)", "alpha1 = pi (mod 2 pi)", "alpha2 = pi (mod 2 pi)"};
 
 constexpr runtime::QuantityInfo kQuantities[] = {
@@ -178,14 +180,14 @@ constexpr runtime::QuantityInfo kQuantities[] = {
     {"fiber-controllability-determinant", "det of the group parts of X1, X2, [X1,X2] (the paper's eq. (14))", 1, 1, 0u, true, &EvalFiberControllabilityDeterminant},
     {"larc-matrix", "body-frame group parts of the Lie brackets up to the bracket depth (columns: [X_i,X_j], then [X_k,[X_i,X_j]]); the fields span TQ iff it has rank 3", 3, 3, 0u, true, &EvalLarcMatrix},
     {"larc-singular-values", "singular values (descending) of larc-matrix: the Lie algebra rank condition holds iff the smallest is nonzero", 3, 1, 0u, true, &EvalLarcSingularValues},
-    {"link-poses", "pose (x, y, heading) of every link centre in the body frame, head to tail", 3, 3, 0u, false, &EvalLinkPoses},
+    {"link-poses", "pose (x, y, heading) and length of every link, centre in the body frame, head to tail", 3, 4, 0u, false, &EvalLinkPoses},
     {"center-of-mass", "centre of mass of the links (link centres if no masses are given), body frame", 2, 1, 0u, false, &EvalCenterOfMass},
 };
 
 }  // namespace
 
 const runtime::ModelInfo& Info() noexcept {
-  static constexpr runtime::ModelInfo kInfo{"three_link_snake_paper", "Three-link snake of Liptak et al. (2016) with the simplified Lagrangian (20) as printed", 2, kShapeNames, kParameters, kQuantities, &CheckParams, kSingularSet};
+  static constexpr runtime::ModelInfo kInfo{"three_link_snake_paper", "Three-link snake of Liptak et al. (2016) with the simplified Lagrangian (20) as printed", 2, kShapeNames, kParameters, kQuantities, &CheckParams, kSingularSet, kSpecText};
   return kInfo;
 }
 

@@ -1,5 +1,5 @@
 # The `locogen` CLI (GPL-2.0-or-later: it links the generator for `derive` and `--spec`).
-add_executable(locogen src/main.cpp src/model_handle.cpp src/gait_file.cpp)
+add_executable(locogen src/main.cpp src/model_handle.cpp src/gait_file.cpp src/report.cpp)
 target_link_libraries(locogen PRIVATE locogen_core locogen::builtin_models CLI11::CLI11
                       nlohmann_json::nlohmann_json yaml-cpp)
 locogen_target_warnings(locogen)

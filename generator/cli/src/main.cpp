@@ -22,6 +22,7 @@
 #include "locogen/runtime/expression.h"
 #include "locogen/runtime/simulate.h"
 #include "model_handle.h"
+#include "report.h"
 
 namespace {
 
@@ -257,6 +258,34 @@ int CmdSimulate(const SimulateArgs& a) {
   return 0;
 }
 
+struct ReportArgs {
+  std::string model, spec, gait, gait_file, out;
+  std::vector<std::string> params;
+  int periods = 1, steps = 1000, grid = 41;
+};
+
+int CmdReport(const ReportArgs& a) {
+  auto m = Open(a.model, a.spec);
+  if (a.grid < 5 || a.grid > 401) throw UsageError("--grid must be in 5..401");
+  if (a.periods < 1 || a.periods > 1000) throw UsageError("--periods must be in 1..1000");
+  if (a.steps < 10 || a.steps > 1000000) throw UsageError("--steps must be in 10..1000000");
+  std::unique_ptr<locogen::runtime::Gait> gait;
+  if (!a.gait.empty() || !a.gait_file.empty()) gait = OpenGait(*m, a.gait, a.gait_file);
+  locogen::cli::ReportOptions o;
+  o.out_dir = a.out;
+  o.params = Params(*m, a.params);
+  o.gait = gait.get();
+  o.gait_description = !a.gait_file.empty() ? a.gait_file : a.gait;
+  o.periods = a.periods;
+  o.steps = a.steps;
+  o.grid = a.grid;
+  const std::vector<std::string> files = locogen::cli::WriteReport(*m, o);
+  std::cout << "{\"model\":" << String(m->name()) << ",\"out\":" << String(a.out) << ",\"files\":[";
+  for (std::size_t i = 0; i < files.size(); ++i) std::cout << (i ? "," : "") << String(files[i]);
+  std::cout << "]}\n";
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -293,6 +322,18 @@ int main(int argc, char** argv) {
   simulate->add_option("--param", sim.params, "NAME=VALUE (repeatable)")->allow_extra_args(false);
   simulate->add_option("--out", sim.out, "write the trajectory as CSV (t, x, y, theta, r..., xi...)");
 
+  ReportArgs rep;
+  CLI::App* report = app.add_subcommand("report", "LaTeX/PDF of every formula, plots and index.html in DIR");
+  report->add_option("--model", rep.model, "built-in model name");
+  report->add_option("--spec", rep.spec, "derive this spec in-process instead of a built-in model");
+  report->add_option("--gait", rep.gait, "gait to simulate and overlay: 'alpha1 = EXPR; alpha2 = EXPR'");
+  report->add_option("--gait-file", rep.gait_file, "YAML gait file");
+  report->add_option("--periods", rep.periods, "gait periods to simulate (default 1)");
+  report->add_option("--steps", rep.steps, "RKMK4 steps per period (default 1000)");
+  report->add_option("--grid", rep.grid, "samples per shape axis for field plots (default 41)");
+  report->add_option("--param", rep.params, "NAME=VALUE (repeatable)")->allow_extra_args(false);
+  report->add_option("--out", rep.out, "output directory")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -311,6 +352,7 @@ int main(int argc, char** argv) {
     }
     if (app.got_subcommand("eval")) return CmdEval(model, spec, quantity, shape, theta, params, tolerance);
     if (app.got_subcommand("simulate")) return CmdSimulate(sim);
+    if (app.got_subcommand("report")) return CmdReport(rep);
   } catch (const locogen::gen::SpecError& e) {
     std::cerr << e.what() << "\n";
     return kExitBadInput;

@@ -5,6 +5,7 @@
 #include "locogen/eval/evaluator.h"
 #include "locogen/model/pipeline.h"
 #include "locogen/models/builtin.h"
+#include "locogen/spec/spec_parser.h"
 
 namespace locogen::cli {
 namespace {
@@ -47,6 +48,12 @@ class BuiltinModel : public ModelHandle {
 
   runtime::KinematicModel Kinematic(const std::vector<double>& params) override {
     return runtime::FromRegistry(info_, params);
+  }
+
+  std::string Latex() override {
+    const std::string path = std::string("models/") + info_.name + ".yaml";
+    gen::DerivedModel m = gen::Derive(gen::ParseSpecText(info_.spec_text, path));
+    return gen::LatexDocument(m, path);
   }
 
   Result Evaluate(const std::string& quantity, const Inputs& in) override {
@@ -137,6 +144,8 @@ class SpecModel : public ModelHandle {
     }
     return std::nullopt;
   }
+
+  std::string Latex() override { return gen::LatexDocument(m_, m_.spec->path); }
 
   runtime::KinematicModel Kinematic(const std::vector<double>& params) override {
     runtime::KinematicModel k;

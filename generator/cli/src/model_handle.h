@@ -53,6 +53,8 @@ class ModelHandle {
   /// nullopt if the parameter vector is admissible, else the reason.
   virtual std::optional<std::string> CheckParams(const std::vector<double>& params) const = 0;
   virtual Result Evaluate(const std::string& quantity, const Inputs& in) = 0;
+  /// The LaTeX document of every derived formula (derived in-process from the model's spec).
+  virtual std::string Latex() = 0;
   /// The callbacks the simulators need, at fixed parameters.
   virtual runtime::KinematicModel Kinematic(const std::vector<double>& params) = 0;
 

@@ -659,6 +659,7 @@ std::string EmitSource(DerivedModel& m, const EmitOptions& o) {
     }
     os << "};\n\n";
   }
+  os << "constexpr const char* kSpecText = " << CppString(spec.source_text) << ";\n\n";
   os << "constexpr const char* kSingularSet[] = {";
   for (std::size_t i = 0; i < m.singular_set.size(); ++i) {
     os << (i ? ", " : "") << CppString(m.singular_set[i].text);
@@ -682,7 +683,7 @@ std::string EmitSource(DerivedModel& m, const EmitOptions& o) {
      << "  static constexpr runtime::ModelInfo kInfo{" << CppString(spec.name) << ", "
      << CppString(spec.description) << ", " << spec.shape_dim() << ", kShapeNames, "
      << (spec.parameters.empty() ? "{}" : "kParameters") << ", kQuantities, &CheckParams, "
-     << (m.singular_set.empty() ? "{}" : "kSingularSet") << "};\n"
+     << (m.singular_set.empty() ? "{}" : "kSingularSet") << ", kSpecText};\n"
      << "  return kInfo;\n}\n\n"
      << "}  // namespace locogen::models::" << spec.name << "\n";
   return os.str();

@@ -470,7 +470,7 @@ std::string EmitLatex(DerivedModel& m, const EmitOptions& o) {
     print("height-function-bracket-term", "[K_i, K_j]");
   }
   os << "\\section{Geometry}\n"
-     << "Link centres and headings in the body frame (rows head to tail: $x$, $y$, heading):\n";
+     << "Link centres, headings and lengths in the body frame (rows head to tail: $x$, $y$, heading, length):\n";
   print("link-poses", "P");
   os << "Centre of mass in the body frame:\n";
   print("center-of-mass", "c");

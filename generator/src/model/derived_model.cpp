@@ -408,10 +408,11 @@ DerivedModel Derive(ModelSpec spec_in, const DeriveOptions& options) {
       entries.push_back(xy.entries[static_cast<std::size_t>(2 * i)]);
       entries.push_back(xy.entries[static_cast<std::size_t>(2 * i + 1)]);
       entries.push_back(HeadingIR(ctx, m.kinematics.links[static_cast<std::size_t>(i)].heading_of, 0, false));
+      entries.push_back(ctx.ParamExprToIR(m.spec->links[static_cast<std::size_t>(i)].length.value));
     }
     m.quantities.push_back(Make("link-poses", "LinkPoses",
-                                "pose (x, y, heading) of every link centre in the body frame, head to tail",
-                                "P(r)", n, 3, 0, {entries, xy.guard}));
+                                "pose (x, y, heading) and length of every link, centre in the body frame, head to tail",
+                                "P(r)", n, 4, 0, {entries, xy.guard}));
     // Centre of mass; equal weights on the link centres when the spec gives no masses.
     ex total = 0, cx = 0, cy = 0;
     for (int i = 0; i < n; ++i) {

@@ -14,12 +14,25 @@ DerivedModel DeriveSpecFile(const std::string& spec_path) {
   return Derive(ParseSpecFile(spec_path));
 }
 
-void EmitModel(DerivedModel& model, const std::string& display_path, OutputSink& sink) {
+namespace {
+
+EmitOptions Options(const DerivedModel& model, const std::string& display_path) {
   EmitOptions options;
   options.spec_path = display_path;
   options.spec_sha256 = Sha256Hex(model.spec->source_text);
+  return options;
+}
+
+}  // namespace
+
+void EmitModel(DerivedModel& model, const std::string& display_path, OutputSink& sink) {
+  const EmitOptions options = Options(model, display_path);
   for (const GeneratedFile& f : EmitCpp(model, options)) sink.Write(f.name, f.contents);
   sink.Write(model.spec->name + ".tex", EmitLatex(model, options));
+}
+
+std::string LatexDocument(DerivedModel& model, const std::string& display_path) {
+  return EmitLatex(model, Options(model, display_path));
 }
 
 std::string Summary(DerivedModel& m) {

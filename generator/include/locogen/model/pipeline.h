@@ -15,6 +15,9 @@ DerivedModel DeriveSpecFile(const std::string& spec_path);
 /// `display_path` is the spec path printed in the files' headers.
 void EmitModel(DerivedModel& model, const std::string& display_path, OutputSink& sink);
 
+/// The model's LaTeX document (as EmitModel writes it).
+std::string LatexDocument(DerivedModel& model, const std::string& display_path);
+
 /// A short human-readable summary: classification, determinant, singular set, kernels.
 std::string Summary(DerivedModel& model);
 

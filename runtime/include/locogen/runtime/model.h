@@ -69,6 +69,8 @@ struct ModelInfo {
   /// The singular configurations: one condition per factor of the constraint determinant, e.g.
   /// "alpha1 - alpha2 = 0 (mod 2 pi)".
   std::span<const char* const> singular_set;
+  /// The spec the model was generated from (YAML text), so tools can re-derive it (reports).
+  const char* spec_text;
 };
 
 /// Looks a quantity up by name; nullptr if the model has none by that name.
