@@ -19,6 +19,7 @@ add_library(locogen_core STATIC
   src/constraints/constraints.cpp
   src/connection/connection.cpp
   src/brackets/brackets.cpp
+  src/dynamics/dynamics.cpp
   src/model/derived_model.cpp
   src/emit/cpp_emitter.cpp
   src/emit/latex_emitter.cpp

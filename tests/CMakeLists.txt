@@ -68,7 +68,8 @@ locogen_target_sanitizers(reference_test)
 gtest_discover_tests(reference_test DISCOVERY_TIMEOUT 60)
 
 # ---- compiled kernels (runtime + generated code only, no GiNaC) ------------------------------
-add_executable(kernels_test kernels/kinematics_test.cpp kernels/brackets_test.cpp kernels/simulate_test.cpp)
+add_executable(kernels_test kernels/kinematics_test.cpp kernels/brackets_test.cpp kernels/simulate_test.cpp
+                            kernels/dynamics_test.cpp)
 target_link_libraries(kernels_test PRIVATE locogen::builtin_models locogen_reference GTest::gtest_main)
 locogen_target_warnings(kernels_test)
 locogen_target_sanitizers(kernels_test)

@@ -373,6 +373,513 @@ runtime::Status Kernels<Scalar>::LarcMatrix(const Shape& r, const Params<Scalar>
   return runtime::Status::kOk;
 }
 
+// lagrangian-matrix
+template <typename Scalar>
+void Kernels<Scalar>::LagrangianMatrix(const Shape& r, const Params<Scalar>& p, Eigen::Ref<LagrangianMatrixType> out) noexcept {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  const Scalar t0 = p.m1 + p.m2 + p.m3;
+  const Scalar t1 = Scalar(0.5) * r(0);
+  const Scalar t2 = sin(t1);
+  const Scalar t3 = Scalar(0.5) * r(1);
+  const Scalar t4 = sin(t3);
+  const Scalar t5 = t4 * t4;
+  const Scalar t6 = cos(t1);
+  const Scalar t7 = cos(t3);
+  const Scalar t8 = t7 * t7;
+  const Scalar t9 = t2 * t2;
+  const Scalar t10 = t6 * t6;
+  const Scalar t11 = -p.L * (p.m1 * t2 * t5 * t6 + p.m1 * t2 * t6 * t8 + p.m3 * t9 * t4 * t7 + p.m3 * t4 * t10 * t7);
+  const Scalar t12 = -p.L * p.m1 * t2 * t6;
+  const Scalar t13 = p.L * p.m3 * t4 * t7;
+  const Scalar t14 = p.L * (p.m1 * t5 * t10 + p.m1 * t10 * t8 - p.m3 * t9 * t8 - p.m3 * t10 * t8);
+  const Scalar t15 = Scalar(-0.5) * p.L * p.m1 * (t2 - t6) * (t2 + t6);
+  const Scalar t16 = Scalar(-0.5) * p.L * p.m3 * (t4 - t7) * (t4 + t7);
+  const Scalar t17 = p.L * p.L;
+  const Scalar t18 = Scalar(0.5) * (t17 * p.m1 * t10 + Scalar(2) * p.J1 * t9 + Scalar(2) * p.J1 * t10);
+  const Scalar t19 = Scalar(-0.5) * (t17 * p.m3 * t8 + Scalar(2) * p.J3 * t5 + Scalar(2) * p.J3 * t8);
+  out(0, 0) = t0;
+  out(0, 1) = Scalar(0);
+  out(0, 2) = t11;
+  out(0, 3) = t12;
+  out(0, 4) = t13;
+  out(1, 0) = Scalar(0);
+  out(1, 1) = t0;
+  out(1, 2) = t14;
+  out(1, 3) = t15;
+  out(1, 4) = t16;
+  out(2, 0) = t11;
+  out(2, 1) = t14;
+  out(2, 2) = t17 * p.m1 * t5 * t10 + t17 * p.m1 * t10 * t8 + t17 * p.m3 * t9 * t8 + t17 * p.m3 * t10 * t8 + p.J1 * t9 * t5 + p.J1 * t9 * t8 + p.J1 * t5 * t10 + p.J1 * t10 * t8 + p.J2 * t9 * t5 + p.J2 * t9 * t8 + p.J2 * t5 * t10 + p.J2 * t10 * t8 + p.J3 * t9 * t5 + p.J3 * t9 * t8 + p.J3 * t5 * t10 + p.J3 * t10 * t8;
+  out(2, 3) = t18;
+  out(2, 4) = t19;
+  out(3, 0) = t12;
+  out(3, 1) = t15;
+  out(3, 2) = t18;
+  out(3, 3) = Scalar(0.25) * (t17 * p.m1 + Scalar(4) * p.J1);
+  out(3, 4) = Scalar(0);
+  out(4, 0) = t13;
+  out(4, 1) = t16;
+  out(4, 2) = t19;
+  out(4, 3) = Scalar(0);
+  out(4, 4) = Scalar(0.25) * (t17 * p.m3 + Scalar(4) * p.J3);
+}
+
+// mass-matrix
+template <typename Scalar>
+runtime::Status Kernels<Scalar>::MassMatrix(const Shape& r, const Params<Scalar>& p, Eigen::Ref<MassMatrixType> out,
+    Scalar* determinant, Scalar tolerance) noexcept {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  const Scalar t0 = sin(Scalar(0.5) * (r(0) - r(1)));
+  const Scalar t1 = Scalar(0.5) * r(0);
+  const Scalar t2 = cos(t1);
+  const Scalar t3 = Scalar(0.5) * r(1);
+  const Scalar t4 = cos(t3);
+  const Scalar t5 = Scalar(-2) * p.L * t0 * t2 * t4;
+  if (!(abs(t0) > tolerance) ||
+      !(abs(t2) > tolerance) ||
+      !(abs(t4) > tolerance)) {
+    if (determinant != nullptr) *determinant = t5;
+    out.setZero();
+    return runtime::Status::kSingular;
+  }
+  const Scalar t6 = p.L * p.L;
+  const Scalar t7 = sin(t1);
+  const Scalar t8 = t4 * t4;
+  const Scalar t9 = t0 * t2 * t4;
+  const Scalar t10 = Scalar(1) / t9;
+  const Scalar t11 = sin(t3);
+  const Scalar t12 = t4 * t4 * t4;
+  const Scalar t13 = Scalar(1) / (t9 * t9);
+  const Scalar t14 = t11 * t11;
+  const Scalar t15 = t7 * t7;
+  const Scalar t16 = t2 * t2;
+  const Scalar t17 = p.m1 * t7 * t14 * t2 + p.m1 * t7 * t2 * t8 + p.m3 * t15 * t11 * t4 + p.m3 * t11 * t16 * t4;
+  const Scalar t18 = p.m1 + p.m2 + p.m3;
+  const Scalar t19 = t6 * p.m1 * t16 + Scalar(2) * p.J1 * t15 + Scalar(2) * p.J1 * t16;
+  const Scalar t20 = t6 * p.m1 * t14 * t16 + t6 * p.m1 * t16 * t8 + t6 * p.m3 * t15 * t8 + t6 * p.m3 * t16 * t8 + p.J1 * t15 * t14 + p.J1 * t15 * t8 + p.J1 * t14 * t16 + p.J1 * t16 * t8 + p.J2 * t15 * t14 + p.J2 * t15 * t8 + p.J2 * t14 * t16 + p.J2 * t16 * t8 + p.J3 * t15 * t14 + p.J3 * t15 * t8 + p.J3 * t14 * t16 + p.J3 * t16 * t8;
+  const Scalar t21 = t2 * t2 * t2;
+  const Scalar t22 = t6 * p.m3 * t8 + Scalar(2) * p.J3 * t14 + Scalar(2) * p.J3 * t8;
+  const Scalar t23 = -Scalar(0.25) * t6 * p.m1 * t7 * t21 * t10 + Scalar(0.25) * t6 * p.m3 * t11 * t12 * t10 - Scalar(0.125) * t6 * t7 * t2 * t8 * t13 * t17 - Scalar(0.125) * t6 * t11 * t16 * t4 * t13 * t17 + Scalar(0.0625) * t6 * t16 * t8 * t13 * t18 + Scalar(0.25) * t7 * t11 * t2 * t4 * t13 * t20 + Scalar(0.25) * t7 * t2 * t10 * t19 - Scalar(0.25) * t11 * t4 * t10 * t22;
+  out(0, 0) = -Scalar(0.5) * t6 * p.m1 * t7 * t2 * t8 * t10 - Scalar(0.25) * t6 * t11 * t12 * t13 * t17 + Scalar(0.0625) * t6 * t8 * t8 * t13 * t18 + Scalar(0.5) * t11 * t4 * t10 * t19 + Scalar(0.25) * t14 * t8 * t13 * t20 + Scalar(0.25) * (t6 * p.m1 + Scalar(4) * p.J1);
+  out(0, 1) = t23;
+  out(1, 0) = t23;
+  out(1, 1) = Scalar(0.5) * t6 * p.m3 * t11 * t16 * t4 * t10 - Scalar(0.25) * t6 * t7 * t21 * t13 * t17 + Scalar(0.0625) * t6 * t16 * t16 * t13 * t18 - Scalar(0.5) * t7 * t2 * t10 * t22 + Scalar(0.25) * t15 * t16 * t13 * t20 + Scalar(0.25) * (t6 * p.m3 + Scalar(4) * p.J3);
+  if (determinant != nullptr) *determinant = t5;
+  return runtime::Status::kOk;
+}
+
+// paper-eq21-mass-matrix
+template <typename Scalar>
+runtime::Status Kernels<Scalar>::PaperEq21MassMatrix(const Shape& r, const Params<Scalar>& p, Eigen::Ref<PaperEq21MassMatrixType> out,
+    Scalar* determinant, Scalar tolerance) noexcept {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  const Scalar t0 = sin(Scalar(0.5) * (r(0) - r(1)));
+  const Scalar t1 = Scalar(0.5) * r(0);
+  const Scalar t2 = cos(t1);
+  const Scalar t3 = Scalar(0.5) * r(1);
+  const Scalar t4 = cos(t3);
+  const Scalar t5 = Scalar(-2) * p.L * t0 * t2 * t4;
+  if (!(abs(t0) > tolerance) ||
+      !(abs(t2) > tolerance) ||
+      !(abs(t4) > tolerance)) {
+    if (determinant != nullptr) *determinant = t5;
+    out.setZero();
+    return runtime::Status::kSingular;
+  }
+  const Scalar t6 = p.L * p.L;
+  const Scalar t7 = sin(t3);
+  const Scalar t8 = t0 * t2 * t4;
+  const Scalar t9 = Scalar(1) / (t8 * t8);
+  const Scalar t10 = sin(t1);
+  const Scalar t11 = t7 * t7;
+  const Scalar t12 = t4 * t4;
+  const Scalar t13 = t10 * t10;
+  const Scalar t14 = t2 * t2;
+  const Scalar t15 = p.m1 * t10 * t11 * t2 + p.m1 * t10 * t2 * t12 + p.m3 * t13 * t7 * t4 + p.m3 * t7 * t14 * t4;
+  const Scalar t16 = p.m1 + p.m2 + p.m3;
+  const Scalar t17 = t6 * p.m1 * t11 * t14 + t6 * p.m1 * t14 * t12 + t6 * p.m3 * t13 * t12 + t6 * p.m3 * t14 * t12 + p.J1 * t13 * t11 + p.J1 * t13 * t12 + p.J1 * t11 * t14 + p.J1 * t14 * t12 + p.J2 * t13 * t11 + p.J2 * t13 * t12 + p.J2 * t11 * t14 + p.J2 * t14 * t12 + p.J3 * t13 * t11 + p.J3 * t13 * t12 + p.J3 * t11 * t14 + p.J3 * t14 * t12;
+  const Scalar t18 = Scalar(0.125) * t6 * t10 * t2 * t12 * t9 * t15 + Scalar(0.125) * t6 * t7 * t14 * t4 * t9 * t15 - Scalar(0.0625) * t6 * t14 * t12 * t9 * t16 - Scalar(0.25) * t10 * t7 * t2 * t4 * t9 * t17;
+  out(0, 0) = Scalar(0.25) * t6 * t7 * t4 * t4 * t4 * t9 * t15 - Scalar(0.0625) * t6 * t12 * t12 * t9 * t16 - Scalar(0.25) * t11 * t12 * t9 * t17 + Scalar(0.25) * (t6 * p.m1 + Scalar(4) * p.J1);
+  out(0, 1) = t18;
+  out(1, 0) = t18;
+  out(1, 1) = Scalar(0.25) * t6 * t10 * t2 * t2 * t2 * t9 * t15 - Scalar(0.0625) * t6 * t14 * t14 * t9 * t16 - Scalar(0.25) * t13 * t14 * t9 * t17 + Scalar(0.25) * (t6 * p.m3 + Scalar(4) * p.J3);
+  if (determinant != nullptr) *determinant = t5;
+  return runtime::Status::kOk;
+}
+
+// coriolis
+template <typename Scalar>
+runtime::Status Kernels<Scalar>::Coriolis(const Shape& r, const Shape& rdot, const Params<Scalar>& p, Eigen::Ref<CoriolisType> out,
+    Scalar* determinant, Scalar tolerance) noexcept {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  const Scalar t0 = Scalar(0.5) * (r(0) - r(1));
+  const Scalar t1 = sin(t0);
+  const Scalar t2 = Scalar(0.5) * r(0);
+  const Scalar t3 = cos(t2);
+  const Scalar t4 = Scalar(0.5) * r(1);
+  const Scalar t5 = cos(t4);
+  const Scalar t6 = Scalar(-2) * p.L * t1 * t3 * t5;
+  if (!(abs(t1) > tolerance) ||
+      !(abs(t3) > tolerance) ||
+      !(abs(t5) > tolerance)) {
+    if (determinant != nullptr) *determinant = t6;
+    out.setZero();
+    return runtime::Status::kSingular;
+  }
+  const Scalar t7 = p.L * p.L;
+  const Scalar t8 = sin(t2);
+  const Scalar t9 = sin(t4);
+  const Scalar t10 = t1 * t3 * t5;
+  const Scalar t11 = Scalar(1) / t10;
+  const Scalar t12 = Scalar(0.5) * t7 * p.m1 * t8 * t9 * t3 * t5 * t11;
+  const Scalar t13 = t5 * t5;
+  const Scalar t14 = Scalar(1) / (t10 * t10);
+  const Scalar t15 = cos(t0);
+  const Scalar t16 = Scalar(0.5) * t9 * t1 * t3 + Scalar(0.5) * t3 * t5 * t15;
+  const Scalar t17 = t5 * t5 * t5;
+  const Scalar t18 = Scalar(1) / (t10 * t10 * t10);
+  const Scalar t19 = t9 * t9;
+  const Scalar t20 = t8 * t8;
+  const Scalar t21 = t3 * t3;
+  const Scalar t22 = p.m1 * t8 * t19 * t3 + p.m1 * t8 * t3 * t13 + p.m3 * t20 * t9 * t5 + p.m3 * t9 * t21 * t5;
+  const Scalar t23 = p.m1 + p.m2 + p.m3;
+  const Scalar t24 = Scalar(0.5) * p.m3 * t20 * t19 - Scalar(0.5) * p.m3 * t20 * t13 + Scalar(0.5) * p.m3 * t19 * t21 - Scalar(0.5) * p.m3 * t21 * t13;
+  const Scalar t25 = t13 * t13;
+  const Scalar t26 = t7 * p.m1 * t21 + Scalar(2) * p.J1 * t20 + Scalar(2) * p.J1 * t21;
+  const Scalar t27 = t7 * p.m1 * t19 * t21 + t7 * p.m1 * t21 * t13 + t7 * p.m3 * t20 * t13 + t7 * p.m3 * t21 * t13 + p.J1 * t20 * t19 + p.J1 * t20 * t13 + p.J1 * t19 * t21 + p.J1 * t21 * t13 + p.J2 * t20 * t19 + p.J2 * t20 * t13 + p.J2 * t19 * t21 + p.J2 * t21 * t13 + p.J3 * t20 * t19 + p.J3 * t20 * t13 + p.J3 * t19 * t21 + p.J3 * t21 * t13;
+  const Scalar t28 = t7 * p.m3 * t20 * t9 * t5 + t7 * p.m3 * t9 * t21 * t5;
+  const Scalar t29 = t12 - Scalar(0.5) * t7 * p.m1 * t8 * t3 * t13 * t14 * t16 - Scalar(0.5) * t7 * t9 * t17 * t18 * t22 * t16 - Scalar(0.125) * t7 * t9 * t17 * t14 * t23 + Scalar(0.25) * t7 * t9 * t17 * t14 * t24 + Scalar(0.375) * t7 * t19 * t13 * t14 * t22 + Scalar(0.125) * t7 * t25 * t18 * t23 * t16 - Scalar(0.125) * t7 * t25 * t14 * t22 + Scalar(0.5) * t9 * t5 * t14 * t26 * t16 + Scalar(0.25) * t9 * t17 * t14 * t27 + Scalar(0.5) * t19 * t13 * t18 * t27 * t16 - Scalar(0.25) * t19 * t13 * t14 * t28 - Scalar(0.25) * t19 * t11 * t26 - Scalar(0.25) * t9 * t9 * t9 * t5 * t14 * t27 + Scalar(0.25) * t13 * t11 * t26;
+  const Scalar t30 = rdot(0) * rdot(0);
+  const Scalar t31 = Scalar(0.5) * t8 * t1 * t5 - Scalar(0.5) * t3 * t5 * t15;
+  const Scalar t32 = Scalar(0.5) * p.m1 * t20 * t19 + Scalar(0.5) * p.m1 * t20 * t13 - Scalar(0.5) * p.m1 * t19 * t21 - Scalar(0.5) * p.m1 * t21 * t13;
+  const Scalar t33 = t7 * p.m1 * t8 * t19 * t3 + t7 * p.m1 * t8 * t3 * t13;
+  const Scalar t34 = rdot(1) * rdot(1);
+  const Scalar t35 = t3 * t3 * t3;
+  const Scalar t36 = Scalar(-0.125) * t7 * t8 * t9 * t3 * t5 * t14 * t22;
+  const Scalar t37 = Scalar(0.0625) * t7 * t21 * t13 * t14 * t22;
+  const Scalar t38 = t7 * p.m3 * t13 + Scalar(2) * p.J3 * t19 + Scalar(2) * p.J3 * t13;
+  const Scalar t39 = Scalar(0.5) * t7 * p.m3 * t8 * t9 * t3 * t5 * t11;
+  const Scalar t40 = t21 * t21;
+  const Scalar t41 = t39 - Scalar(0.5) * t7 * p.m3 * t9 * t21 * t5 * t14 * t31 + Scalar(0.5) * t7 * t8 * t35 * t18 * t22 * t31 + Scalar(0.125) * t7 * t8 * t35 * t14 * t23 - Scalar(0.25) * t7 * t8 * t35 * t14 * t32 - Scalar(0.375) * t7 * t20 * t21 * t14 * t22 - Scalar(0.125) * t7 * t40 * t18 * t23 * t31 + Scalar(0.125) * t7 * t40 * t14 * t22 + Scalar(0.5) * t8 * t3 * t14 * t38 * t31 - Scalar(0.25) * t8 * t35 * t14 * t27 - Scalar(0.5) * t20 * t21 * t18 * t27 * t31 + Scalar(0.25) * t20 * t21 * t14 * t33 - Scalar(0.25) * t20 * t11 * t38 + Scalar(0.25) * t8 * t8 * t8 * t3 * t14 * t27 + Scalar(0.25) * t21 * t11 * t38;
+  out(0) = rdot(0) * rdot(1) * t29 - Scalar(0.5) * t30 * (t12 + Scalar(0.5) * t7 * p.m1 * t8 * t3 * t13 * t14 * t31 - Scalar(0.25) * t7 * p.m1 * t20 * t13 * t11 + Scalar(0.25) * t7 * p.m1 * t21 * t13 * t11 + Scalar(0.5) * t7 * t9 * t17 * t18 * t22 * t31 - Scalar(0.25) * t7 * t9 * t17 * t14 * t32 - Scalar(0.125) * t7 * t25 * t18 * t23 * t31 - Scalar(0.5) * t9 * t5 * t14 * t26 * t31 - Scalar(0.5) * t19 * t13 * t18 * t27 * t31 + Scalar(0.25) * t19 * t13 * t14 * t33) - t34 * (Scalar(0.25) * t7 * p.m1 * t8 * t35 * t14 * t16 - Scalar(0.25) * t7 * p.m3 * t9 * t17 * t14 * t16 + Scalar(0.125) * t7 * p.m3 * t19 * t13 * t11 - Scalar(0.125) * t7 * p.m3 * t25 * t11 + t36 + Scalar(0.25) * t7 * t8 * t3 * t13 * t18 * t22 * t16 - Scalar(0.125) * t7 * t8 * t3 * t13 * t14 * t24 + Scalar(0.25) * t7 * t9 * t21 * t5 * t18 * t22 * t16 + Scalar(0.0625) * t7 * t9 * t21 * t5 * t14 * t23 - Scalar(0.125) * t7 * t9 * t21 * t5 * t14 * t24 - Scalar(0.0625) * t7 * t19 * t21 * t14 * t22 - Scalar(0.125) * t7 * t21 * t13 * t18 * t23 * t16 + t37 - Scalar(0.5) * t8 * t9 * t3 * t5 * t18 * t27 * t16 + Scalar(0.25) * t8 * t9 * t3 * t5 * t14 * t28 + Scalar(0.125) * t8 * t19 * t3 * t14 * t27 - Scalar(0.125) * t8 * t3 * t13 * t14 * t27 - Scalar(0.25) * t8 * t3 * t14 * t26 * t16 + Scalar(0.25) * t9 * t5 * t14 * t38 * t16 - Scalar(0.125) * t19 * t11 * t38 + Scalar(0.125) * t13 * t11 * t38) + Scalar(0.5) * t34 * t41;
+  out(1) = -rdot(0) * rdot(1) * t41 - Scalar(0.5) * t30 * t29 - t30 * (Scalar(0.25) * t7 * p.m1 * t8 * t35 * t14 * t31 - Scalar(0.125) * t7 * p.m1 * t20 * t21 * t11 + Scalar(0.125) * t7 * p.m1 * t40 * t11 - Scalar(0.25) * t7 * p.m3 * t9 * t17 * t14 * t31 + t36 + Scalar(0.25) * t7 * t8 * t3 * t13 * t18 * t22 * t31 + Scalar(0.0625) * t7 * t8 * t3 * t13 * t14 * t23 - Scalar(0.125) * t7 * t8 * t3 * t13 * t14 * t32 - Scalar(0.0625) * t7 * t20 * t13 * t14 * t22 + Scalar(0.25) * t7 * t9 * t21 * t5 * t18 * t22 * t31 - Scalar(0.125) * t7 * t9 * t21 * t5 * t14 * t32 - Scalar(0.125) * t7 * t21 * t13 * t18 * t23 * t31 + t37 - Scalar(0.5) * t8 * t9 * t3 * t5 * t18 * t27 * t31 + Scalar(0.25) * t8 * t9 * t3 * t5 * t14 * t33 - Scalar(0.25) * t8 * t3 * t14 * t26 * t31 + Scalar(0.125) * t20 * t9 * t5 * t14 * t27 + Scalar(0.125) * t20 * t11 * t26 - Scalar(0.125) * t9 * t21 * t5 * t14 * t27 + Scalar(0.25) * t9 * t5 * t14 * t38 * t31 - Scalar(0.125) * t21 * t11 * t26) + Scalar(0.5) * t34 * (t39 + Scalar(0.5) * t7 * p.m3 * t9 * t21 * t5 * t14 * t16 - Scalar(0.25) * t7 * p.m3 * t19 * t21 * t11 + Scalar(0.25) * t7 * p.m3 * t21 * t13 * t11 - Scalar(0.5) * t7 * t8 * t35 * t18 * t22 * t16 + Scalar(0.25) * t7 * t8 * t35 * t14 * t24 + Scalar(0.125) * t7 * t40 * t18 * t23 * t16 - Scalar(0.5) * t8 * t3 * t14 * t38 * t16 + Scalar(0.5) * t20 * t21 * t18 * t27 * t16 - Scalar(0.25) * t20 * t21 * t14 * t28);
+  if (determinant != nullptr) *determinant = t6;
+  return runtime::Status::kOk;
+}
+
+// nonholonomic-term
+template <typename Scalar>
+runtime::Status Kernels<Scalar>::NonholonomicTerm(const Shape& r, const Shape& rdot, const Params<Scalar>& p, Eigen::Ref<NonholonomicTermType> out,
+    Scalar* determinant, Scalar tolerance) noexcept {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  const Scalar t0 = sin(Scalar(0.5) * (r(0) - r(1)));
+  const Scalar t1 = Scalar(0.5) * r(0);
+  const Scalar t2 = cos(t1);
+  const Scalar t3 = Scalar(0.5) * r(1);
+  const Scalar t4 = cos(t3);
+  const Scalar t5 = Scalar(-2) * p.L * t0 * t2 * t4;
+  if (!(abs(t0) > tolerance) ||
+      !(abs(t2) > tolerance) ||
+      !(abs(t4) > tolerance)) {
+    if (determinant != nullptr) *determinant = t5;
+    out.setZero();
+    return runtime::Status::kSingular;
+  }
+  const Scalar t6 = Scalar(1) / (t0 * t0 * t2 * t4);
+  const Scalar t7 = sin(t1);
+  const Scalar t8 = sin(t3);
+  const Scalar t9 = t8 * t8;
+  const Scalar t10 = t2 * t2;
+  const Scalar t11 = t4 * t4;
+  const Scalar t12 = t7 * t7;
+  const Scalar t13 = Scalar(1) / (t0 * t2 * t4);
+  const Scalar t14 = Scalar(0.5) * rdot(0) * t8 * t4 * t13 + Scalar(0.5) * rdot(1) * t7 * t2 * t13;
+  const Scalar t15 = Scalar(0.5) * p.L * p.m1 * rdot(0) * (t7 - t2) * (t7 + t2) + Scalar(0.5) * p.L * p.m3 * rdot(1) * (t8 - t4) * (t8 + t4) - p.L * (p.m1 * t9 * t10 + p.m1 * t10 * t11 - p.m3 * t12 * t11 - p.m3 * t10 * t11) * t14;
+  const Scalar t16 = p.m1 * t7 * t9 * t2 + p.m1 * t7 * t2 * t11 + p.m3 * t12 * t8 * t4 + p.m3 * t8 * t10 * t4;
+  const Scalar t17 = Scalar(0.25) * p.L * rdot(0) * t11 * t13 + Scalar(0.25) * p.L * rdot(1) * t10 * t13;
+  const Scalar t18 = p.L * p.m1 * rdot(0) * t7 * t2 - p.L * p.m3 * rdot(1) * t8 * t4 + p.L * t16 * t14 - t17 * (p.m1 + p.m2 + p.m3);
+  const Scalar t19 = sin(Scalar(0.5) * (r(0) + r(1)));
+  const Scalar t20 = p.L * p.L;
+  const Scalar t21 = p.L * t17 * t16 - Scalar(0.5) * rdot(0) * (t20 * p.m1 * t10 + Scalar(2) * p.J1 * t12 + Scalar(2) * p.J1 * t10) + Scalar(0.5) * rdot(1) * (t20 * p.m3 * t11 + Scalar(2) * p.J3 * t9 + Scalar(2) * p.J3 * t11) - (t20 * p.m1 * t9 * t10 + t20 * p.m1 * t10 * t11 + t20 * p.m3 * t12 * t11 + t20 * p.m3 * t10 * t11 + p.J1 * t12 * t9 + p.J1 * t12 * t11 + p.J1 * t9 * t10 + p.J1 * t10 * t11 + p.J2 * t12 * t9 + p.J2 * t12 * t11 + p.J2 * t9 * t10 + p.J2 * t10 * t11 + p.J3 * t12 * t9 + p.J3 * t12 * t11 + p.J3 * t9 * t10 + p.J3 * t10 * t11) * t14;
+  out(0) = Scalar(0.125) * p.L * rdot(1) * t0 * t6 * t15 + Scalar(0.25) * p.L * rdot(1) * t2 * t4 * t6 * t18 + Scalar(0.25) * rdot(1) * t19 * t6 * t21;
+  out(1) = -Scalar(0.125) * p.L * rdot(0) * t0 * t6 * t15 - Scalar(0.25) * p.L * rdot(0) * t2 * t4 * t6 * t18 - Scalar(0.25) * rdot(0) * t19 * t6 * t21;
+  if (determinant != nullptr) *determinant = t5;
+  return runtime::Status::kOk;
+}
+
+// forward-dynamics
+template <typename Scalar>
+runtime::Status Kernels<Scalar>::ForwardDynamics(const Shape& r, const Shape& rdot, const Shape& tau, const Params<Scalar>& p, Eigen::Ref<ForwardDynamicsType> out,
+    Scalar* determinant, Scalar tolerance) noexcept {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  const Scalar t0 = Scalar(0.5) * (r(0) - r(1));
+  const Scalar t1 = sin(t0);
+  const Scalar t2 = Scalar(0.5) * r(0);
+  const Scalar t3 = cos(t2);
+  const Scalar t4 = Scalar(0.5) * r(1);
+  const Scalar t5 = cos(t4);
+  const Scalar t6 = p.L * p.L;
+  const Scalar t7 = sin(t2);
+  const Scalar t8 = t5 * t5;
+  const Scalar t9 = t1 * t3 * t5;
+  const Scalar t10 = Scalar(1) / t9;
+  const Scalar t11 = sin(t4);
+  const Scalar t12 = t5 * t5 * t5;
+  const Scalar t13 = Scalar(1) / (t9 * t9);
+  const Scalar t14 = t11 * t11;
+  const Scalar t15 = t7 * t7;
+  const Scalar t16 = t3 * t3;
+  const Scalar t17 = p.m1 * t7 * t14 * t3 + p.m1 * t7 * t3 * t8 + p.m3 * t15 * t11 * t5 + p.m3 * t11 * t16 * t5;
+  const Scalar t18 = t8 * t8;
+  const Scalar t19 = p.m1 + p.m2 + p.m3;
+  const Scalar t20 = t6 * p.m1 * t16 + Scalar(2) * p.J1 * t15 + Scalar(2) * p.J1 * t16;
+  const Scalar t21 = t6 * p.m1 * t14 * t16 + t6 * p.m1 * t16 * t8 + t6 * p.m3 * t15 * t8 + t6 * p.m3 * t16 * t8 + p.J1 * t15 * t14 + p.J1 * t15 * t8 + p.J1 * t14 * t16 + p.J1 * t16 * t8 + p.J2 * t15 * t14 + p.J2 * t15 * t8 + p.J2 * t14 * t16 + p.J2 * t16 * t8 + p.J3 * t15 * t14 + p.J3 * t15 * t8 + p.J3 * t14 * t16 + p.J3 * t16 * t8;
+  const Scalar t22 = t6 * p.m1 + Scalar(4) * p.J1;
+  const Scalar t23 = -Scalar(0.5) * t6 * p.m1 * t7 * t3 * t8 * t10 - Scalar(0.25) * t6 * t11 * t12 * t13 * t17 + Scalar(0.0625) * t6 * t18 * t13 * t19 + Scalar(0.5) * t11 * t5 * t10 * t20 + Scalar(0.25) * t14 * t8 * t13 * t21 + Scalar(0.25) * t22;
+  const Scalar t24 = t3 * t3 * t3;
+  const Scalar t25 = t16 * t16;
+  const Scalar t26 = t6 * p.m3 * t8 + Scalar(2) * p.J3 * t14 + Scalar(2) * p.J3 * t8;
+  const Scalar t27 = Scalar(1) / (Scalar(0.5) * t6 * p.m1 * t7 * t3 * t8 * t10 + Scalar(0.25) * t6 * t11 * t12 * t13 * t17 - Scalar(0.0625) * t6 * t18 * t13 * t19 - Scalar(0.5) * t11 * t5 * t10 * t20 - Scalar(0.25) * t14 * t8 * t13 * t21 - Scalar(0.25) * t22);
+  const Scalar t28 = Scalar(0.25) * t6 * p.m1 * t7 * t24 * t10 - Scalar(0.25) * t6 * p.m3 * t11 * t12 * t10 + Scalar(0.125) * t6 * t7 * t3 * t8 * t13 * t17 + Scalar(0.125) * t6 * t11 * t16 * t5 * t13 * t17 - Scalar(0.0625) * t6 * t16 * t8 * t13 * t19 - Scalar(0.25) * t7 * t11 * t3 * t5 * t13 * t21 - Scalar(0.25) * t7 * t3 * t10 * t20 + Scalar(0.25) * t11 * t5 * t10 * t26;
+  const Scalar t29 = t27 * t28 * t28;
+  const Scalar t30 = t6 * p.m3 + Scalar(4) * p.J3;
+  const Scalar t31 = Scalar(0.5) * t6 * p.m3 * t11 * t16 * t5 * t10 - Scalar(0.25) * t6 * t7 * t24 * t13 * t17 + Scalar(0.0625) * t6 * t25 * t13 * t19 - Scalar(0.5) * t7 * t3 * t10 * t26 + Scalar(0.25) * t15 * t16 * t13 * t21 + t29 + Scalar(0.25) * t30;
+  const Scalar t32 = Scalar(-2) * p.L * t1 * t3 * t5;
+  if (!(abs(t1) > tolerance) ||
+      !(abs(t3) > tolerance) ||
+      !(abs(t5) > tolerance) ||
+      !(abs(t23) > tolerance * (Scalar(0.5) * abs(t6 * p.m1 * t7 * t3 * t8 * t10) + Scalar(0.25) * abs(t6 * t11 * t12 * t13 * t17) + Scalar(0.0625) * abs(t6 * t18 * t13 * t19) + Scalar(0.5) * abs(t11 * t5 * t10 * t20) + Scalar(0.25) * abs(t14 * t8 * t13 * t21) + Scalar(0.25) * abs(t22))) ||
+      !(abs(t31) > tolerance * (Scalar(0.5) * abs(t6 * p.m3 * t11 * t16 * t5 * t10) + Scalar(0.25) * abs(t6 * t7 * t24 * t13 * t17) + Scalar(0.0625) * abs(t6 * t25 * t13 * t19) + Scalar(0.5) * abs(t7 * t3 * t10 * t26) + Scalar(0.25) * abs(t15 * t16 * t13 * t21) + abs(t29) + Scalar(0.25) * abs(t30)))) {
+    if (determinant != nullptr) *determinant = t32;
+    out.setZero();
+    return runtime::Status::kSingular;
+  }
+  const Scalar t33 = Scalar(1) / (t1 * t1 * t3 * t5);
+  const Scalar t34 = Scalar(0.5) * rdot(0) * t11 * t5 * t10 + Scalar(0.5) * rdot(1) * t7 * t3 * t10;
+  const Scalar t35 = Scalar(0.5) * p.L * p.m1 * rdot(0) * (t7 - t3) * (t7 + t3) + Scalar(0.5) * p.L * p.m3 * rdot(1) * (t11 - t5) * (t11 + t5) - p.L * (p.m1 * t14 * t16 + p.m1 * t16 * t8 - p.m3 * t15 * t8 - p.m3 * t16 * t8) * t34;
+  const Scalar t36 = Scalar(0.25) * p.L * rdot(0) * t8 * t10 + Scalar(0.25) * p.L * rdot(1) * t16 * t10;
+  const Scalar t37 = p.L * p.m1 * rdot(0) * t7 * t3 - p.L * p.m3 * rdot(1) * t11 * t5 + p.L * t17 * t34 - t36 * t19;
+  const Scalar t38 = Scalar(0.5) * t6 * p.m3 * t7 * t11 * t3 * t5 * t10;
+  const Scalar t39 = cos(t0);
+  const Scalar t40 = Scalar(0.5) * t7 * t1 * t5 - Scalar(0.5) * t3 * t5 * t39;
+  const Scalar t41 = Scalar(1) / (t9 * t9 * t9);
+  const Scalar t42 = Scalar(0.5) * p.m1 * t15 * t14 + Scalar(0.5) * p.m1 * t15 * t8 - Scalar(0.5) * p.m1 * t14 * t16 - Scalar(0.5) * p.m1 * t16 * t8;
+  const Scalar t43 = t6 * p.m1 * t7 * t14 * t3 + t6 * p.m1 * t7 * t3 * t8;
+  const Scalar t44 = t38 - Scalar(0.5) * t6 * p.m3 * t11 * t16 * t5 * t13 * t40 + Scalar(0.5) * t6 * t7 * t24 * t41 * t17 * t40 + Scalar(0.125) * t6 * t7 * t24 * t13 * t19 - Scalar(0.25) * t6 * t7 * t24 * t13 * t42 - Scalar(0.375) * t6 * t15 * t16 * t13 * t17 - Scalar(0.125) * t6 * t25 * t41 * t19 * t40 + Scalar(0.125) * t6 * t25 * t13 * t17 + Scalar(0.5) * t7 * t3 * t13 * t26 * t40 - Scalar(0.25) * t7 * t24 * t13 * t21 - Scalar(0.5) * t15 * t16 * t41 * t21 * t40 + Scalar(0.25) * t15 * t16 * t13 * t43 - Scalar(0.25) * t15 * t10 * t26 + Scalar(0.25) * t7 * t7 * t7 * t3 * t13 * t21 + Scalar(0.25) * t16 * t10 * t26;
+  const Scalar t45 = sin(Scalar(0.5) * (r(0) + r(1)));
+  const Scalar t46 = p.L * t36 * t17 - Scalar(0.5) * rdot(0) * t20 + Scalar(0.5) * rdot(1) * t26 - t21 * t34;
+  const Scalar t47 = rdot(0) * rdot(0);
+  const Scalar t48 = Scalar(0.5) * t6 * p.m1 * t7 * t11 * t3 * t5 * t10;
+  const Scalar t49 = Scalar(0.5) * t11 * t1 * t3 + Scalar(0.5) * t3 * t5 * t39;
+  const Scalar t50 = Scalar(0.5) * p.m3 * t15 * t14 - Scalar(0.5) * p.m3 * t15 * t8 + Scalar(0.5) * p.m3 * t14 * t16 - Scalar(0.5) * p.m3 * t16 * t8;
+  const Scalar t51 = t6 * p.m3 * t15 * t11 * t5 + t6 * p.m3 * t11 * t16 * t5;
+  const Scalar t52 = t48 - Scalar(0.5) * t6 * p.m1 * t7 * t3 * t8 * t13 * t49 - Scalar(0.5) * t6 * t11 * t12 * t41 * t17 * t49 - Scalar(0.125) * t6 * t11 * t12 * t13 * t19 + Scalar(0.25) * t6 * t11 * t12 * t13 * t50 + Scalar(0.375) * t6 * t14 * t8 * t13 * t17 + Scalar(0.125) * t6 * t18 * t41 * t19 * t49 - Scalar(0.125) * t6 * t18 * t13 * t17 + Scalar(0.5) * t11 * t5 * t13 * t20 * t49 + Scalar(0.25) * t11 * t12 * t13 * t21 + Scalar(0.5) * t14 * t8 * t41 * t21 * t49 - Scalar(0.25) * t14 * t8 * t13 * t51 - Scalar(0.25) * t14 * t10 * t20 - Scalar(0.25) * t11 * t11 * t11 * t5 * t13 * t21 + Scalar(0.25) * t8 * t10 * t20;
+  const Scalar t53 = Scalar(-0.125) * t6 * t7 * t11 * t3 * t5 * t13 * t17;
+  const Scalar t54 = Scalar(0.0625) * t6 * t16 * t8 * t13 * t17;
+  const Scalar t55 = rdot(1) * rdot(1);
+  const Scalar t56 = tau(0) - (Scalar(0.125) * p.L * rdot(1) * t1 * t33 * t35 + Scalar(0.25) * p.L * rdot(1) * t3 * t5 * t33 * t37 + Scalar(0.25) * rdot(1) * t45 * t33 * t46) - (rdot(0) * rdot(1) * t52 - Scalar(0.5) * t47 * (t48 + Scalar(0.5) * t6 * p.m1 * t7 * t3 * t8 * t13 * t40 - Scalar(0.25) * t6 * p.m1 * t15 * t8 * t10 + Scalar(0.25) * t6 * p.m1 * t16 * t8 * t10 + Scalar(0.5) * t6 * t11 * t12 * t41 * t17 * t40 - Scalar(0.25) * t6 * t11 * t12 * t13 * t42 - Scalar(0.125) * t6 * t18 * t41 * t19 * t40 - Scalar(0.5) * t11 * t5 * t13 * t20 * t40 - Scalar(0.5) * t14 * t8 * t41 * t21 * t40 + Scalar(0.25) * t14 * t8 * t13 * t43) - t55 * (Scalar(0.25) * t6 * p.m1 * t7 * t24 * t13 * t49 - Scalar(0.25) * t6 * p.m3 * t11 * t12 * t13 * t49 + Scalar(0.125) * t6 * p.m3 * t14 * t8 * t10 - Scalar(0.125) * t6 * p.m3 * t18 * t10 + t53 + Scalar(0.25) * t6 * t7 * t3 * t8 * t41 * t17 * t49 - Scalar(0.125) * t6 * t7 * t3 * t8 * t13 * t50 + Scalar(0.25) * t6 * t11 * t16 * t5 * t41 * t17 * t49 + Scalar(0.0625) * t6 * t11 * t16 * t5 * t13 * t19 - Scalar(0.125) * t6 * t11 * t16 * t5 * t13 * t50 - Scalar(0.0625) * t6 * t14 * t16 * t13 * t17 - Scalar(0.125) * t6 * t16 * t8 * t41 * t19 * t49 + t54 - Scalar(0.5) * t7 * t11 * t3 * t5 * t41 * t21 * t49 + Scalar(0.25) * t7 * t11 * t3 * t5 * t13 * t51 + Scalar(0.125) * t7 * t14 * t3 * t13 * t21 - Scalar(0.125) * t7 * t3 * t8 * t13 * t21 - Scalar(0.25) * t7 * t3 * t13 * t20 * t49 + Scalar(0.25) * t11 * t5 * t13 * t26 * t49 - Scalar(0.125) * t14 * t10 * t26 + Scalar(0.125) * t8 * t10 * t26) + Scalar(0.5) * t55 * t44);
+  const Scalar t57 = Scalar(0.125) * p.L * rdot(0) * t1 * t33 * t35 + Scalar(0.25) * p.L * rdot(0) * t3 * t5 * t33 * t37 + rdot(0) * rdot(1) * t44 + Scalar(0.25) * rdot(0) * t45 * t33 * t46 + Scalar(0.5) * t47 * t52 + t47 * (Scalar(0.25) * t6 * p.m1 * t7 * t24 * t13 * t40 - Scalar(0.125) * t6 * p.m1 * t15 * t16 * t10 + Scalar(0.125) * t6 * p.m1 * t25 * t10 - Scalar(0.25) * t6 * p.m3 * t11 * t12 * t13 * t40 + t53 + Scalar(0.25) * t6 * t7 * t3 * t8 * t41 * t17 * t40 + Scalar(0.0625) * t6 * t7 * t3 * t8 * t13 * t19 - Scalar(0.125) * t6 * t7 * t3 * t8 * t13 * t42 - Scalar(0.0625) * t6 * t15 * t8 * t13 * t17 + Scalar(0.25) * t6 * t11 * t16 * t5 * t41 * t17 * t40 - Scalar(0.125) * t6 * t11 * t16 * t5 * t13 * t42 - Scalar(0.125) * t6 * t16 * t8 * t41 * t19 * t40 + t54 - Scalar(0.5) * t7 * t11 * t3 * t5 * t41 * t21 * t40 + Scalar(0.25) * t7 * t11 * t3 * t5 * t13 * t43 - Scalar(0.25) * t7 * t3 * t13 * t20 * t40 + Scalar(0.125) * t15 * t11 * t5 * t13 * t21 + Scalar(0.125) * t15 * t10 * t20 - Scalar(0.125) * t11 * t16 * t5 * t13 * t21 + Scalar(0.25) * t11 * t5 * t13 * t26 * t40 - Scalar(0.125) * t16 * t10 * t20) - Scalar(0.5) * t55 * (t38 + Scalar(0.5) * t6 * p.m3 * t11 * t16 * t5 * t13 * t49 - Scalar(0.25) * t6 * p.m3 * t14 * t16 * t10 + Scalar(0.25) * t6 * p.m3 * t16 * t8 * t10 - Scalar(0.5) * t6 * t7 * t24 * t41 * t17 * t49 + Scalar(0.25) * t6 * t7 * t24 * t13 * t50 + Scalar(0.125) * t6 * t25 * t41 * t19 * t49 - Scalar(0.5) * t7 * t3 * t13 * t26 * t49 + Scalar(0.5) * t15 * t16 * t41 * t21 * t49 - Scalar(0.25) * t15 * t16 * t13 * t51) + tau(1) - t27 * t28 * t56;
+  const Scalar t58 = Scalar(1) / t31;
+  out(0) = -t57 * t27 * t28 * t58 - t27 * t56;
+  out(1) = t57 * t58;
+  if (determinant != nullptr) *determinant = t32;
+  return runtime::Status::kOk;
+}
+
+// inverse-dynamics
+template <typename Scalar>
+runtime::Status Kernels<Scalar>::InverseDynamics(const Shape& r, const Shape& rdot, const Shape& rddot, const Params<Scalar>& p, Eigen::Ref<InverseDynamicsType> out,
+    Scalar* determinant, Scalar tolerance) noexcept {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  const Scalar t0 = Scalar(0.5) * (r(0) - r(1));
+  const Scalar t1 = sin(t0);
+  const Scalar t2 = Scalar(0.5) * r(0);
+  const Scalar t3 = cos(t2);
+  const Scalar t4 = Scalar(0.5) * r(1);
+  const Scalar t5 = cos(t4);
+  const Scalar t6 = Scalar(-2) * p.L * t1 * t3 * t5;
+  if (!(abs(t1) > tolerance) ||
+      !(abs(t3) > tolerance) ||
+      !(abs(t5) > tolerance)) {
+    if (determinant != nullptr) *determinant = t6;
+    out.setZero();
+    return runtime::Status::kSingular;
+  }
+  const Scalar t7 = Scalar(1) / (t1 * t1 * t3 * t5);
+  const Scalar t8 = sin(t2);
+  const Scalar t9 = sin(t4);
+  const Scalar t10 = t9 * t9;
+  const Scalar t11 = t3 * t3;
+  const Scalar t12 = t5 * t5;
+  const Scalar t13 = t8 * t8;
+  const Scalar t14 = t1 * t3 * t5;
+  const Scalar t15 = Scalar(1) / t14;
+  const Scalar t16 = Scalar(0.5) * rdot(0) * t9 * t5 * t15 + Scalar(0.5) * rdot(1) * t8 * t3 * t15;
+  const Scalar t17 = Scalar(0.5) * p.L * p.m1 * rdot(0) * (t8 - t3) * (t8 + t3) + Scalar(0.5) * p.L * p.m3 * rdot(1) * (t9 - t5) * (t9 + t5) - p.L * (p.m1 * t10 * t11 + p.m1 * t11 * t12 - p.m3 * t13 * t12 - p.m3 * t11 * t12) * t16;
+  const Scalar t18 = p.m1 * t8 * t10 * t3 + p.m1 * t8 * t3 * t12 + p.m3 * t13 * t9 * t5 + p.m3 * t9 * t11 * t5;
+  const Scalar t19 = Scalar(0.25) * p.L * rdot(0) * t12 * t15 + Scalar(0.25) * p.L * rdot(1) * t11 * t15;
+  const Scalar t20 = p.m1 + p.m2 + p.m3;
+  const Scalar t21 = p.L * p.m1 * rdot(0) * t8 * t3 - p.L * p.m3 * rdot(1) * t9 * t5 + p.L * t18 * t16 - t19 * t20;
+  const Scalar t22 = p.L * p.L;
+  const Scalar t23 = Scalar(0.5) * t22 * p.m1 * t8 * t9 * t3 * t5 * t15;
+  const Scalar t24 = Scalar(1) / (t14 * t14);
+  const Scalar t25 = cos(t0);
+  const Scalar t26 = Scalar(0.5) * t9 * t1 * t3 + Scalar(0.5) * t3 * t5 * t25;
+  const Scalar t27 = t5 * t5 * t5;
+  const Scalar t28 = Scalar(1) / (t14 * t14 * t14);
+  const Scalar t29 = Scalar(0.5) * p.m3 * t13 * t10 - Scalar(0.5) * p.m3 * t13 * t12 + Scalar(0.5) * p.m3 * t10 * t11 - Scalar(0.5) * p.m3 * t11 * t12;
+  const Scalar t30 = t12 * t12;
+  const Scalar t31 = t22 * p.m1 * t11 + Scalar(2) * p.J1 * t13 + Scalar(2) * p.J1 * t11;
+  const Scalar t32 = t22 * p.m1 * t10 * t11 + t22 * p.m1 * t11 * t12 + t22 * p.m3 * t13 * t12 + t22 * p.m3 * t11 * t12 + p.J1 * t13 * t10 + p.J1 * t13 * t12 + p.J1 * t10 * t11 + p.J1 * t11 * t12 + p.J2 * t13 * t10 + p.J2 * t13 * t12 + p.J2 * t10 * t11 + p.J2 * t11 * t12 + p.J3 * t13 * t10 + p.J3 * t13 * t12 + p.J3 * t10 * t11 + p.J3 * t11 * t12;
+  const Scalar t33 = t22 * p.m3 * t13 * t9 * t5 + t22 * p.m3 * t9 * t11 * t5;
+  const Scalar t34 = t23 - Scalar(0.5) * t22 * p.m1 * t8 * t3 * t12 * t24 * t26 - Scalar(0.5) * t22 * t9 * t27 * t28 * t18 * t26 - Scalar(0.125) * t22 * t9 * t27 * t24 * t20 + Scalar(0.25) * t22 * t9 * t27 * t24 * t29 + Scalar(0.375) * t22 * t10 * t12 * t24 * t18 + Scalar(0.125) * t22 * t30 * t28 * t20 * t26 - Scalar(0.125) * t22 * t30 * t24 * t18 + Scalar(0.5) * t9 * t5 * t24 * t31 * t26 + Scalar(0.25) * t9 * t27 * t24 * t32 + Scalar(0.5) * t10 * t12 * t28 * t32 * t26 - Scalar(0.25) * t10 * t12 * t24 * t33 - Scalar(0.25) * t10 * t15 * t31 - Scalar(0.25) * t9 * t9 * t9 * t5 * t24 * t32 + Scalar(0.25) * t12 * t15 * t31;
+  const Scalar t35 = rdot(0) * rdot(0);
+  const Scalar t36 = Scalar(0.5) * t8 * t1 * t5 - Scalar(0.5) * t3 * t5 * t25;
+  const Scalar t37 = Scalar(0.5) * p.m1 * t13 * t10 + Scalar(0.5) * p.m1 * t13 * t12 - Scalar(0.5) * p.m1 * t10 * t11 - Scalar(0.5) * p.m1 * t11 * t12;
+  const Scalar t38 = t22 * p.m1 * t8 * t10 * t3 + t22 * p.m1 * t8 * t3 * t12;
+  const Scalar t39 = sin(Scalar(0.5) * (r(0) + r(1)));
+  const Scalar t40 = t22 * p.m3 * t12 + Scalar(2) * p.J3 * t10 + Scalar(2) * p.J3 * t12;
+  const Scalar t41 = p.L * t19 * t18 - Scalar(0.5) * rdot(0) * t31 + Scalar(0.5) * rdot(1) * t40 - t32 * t16;
+  const Scalar t42 = rdot(1) * rdot(1);
+  const Scalar t43 = t3 * t3 * t3;
+  const Scalar t44 = Scalar(-0.125) * t22 * t8 * t9 * t3 * t5 * t24 * t18;
+  const Scalar t45 = Scalar(0.0625) * t22 * t11 * t12 * t24 * t18;
+  const Scalar t46 = Scalar(0.5) * t22 * p.m3 * t8 * t9 * t3 * t5 * t15;
+  const Scalar t47 = t11 * t11;
+  const Scalar t48 = t46 - Scalar(0.5) * t22 * p.m3 * t9 * t11 * t5 * t24 * t36 + Scalar(0.5) * t22 * t8 * t43 * t28 * t18 * t36 + Scalar(0.125) * t22 * t8 * t43 * t24 * t20 - Scalar(0.25) * t22 * t8 * t43 * t24 * t37 - Scalar(0.375) * t22 * t13 * t11 * t24 * t18 - Scalar(0.125) * t22 * t47 * t28 * t20 * t36 + Scalar(0.125) * t22 * t47 * t24 * t18 + Scalar(0.5) * t8 * t3 * t24 * t40 * t36 - Scalar(0.25) * t8 * t43 * t24 * t32 - Scalar(0.5) * t13 * t11 * t28 * t32 * t36 + Scalar(0.25) * t13 * t11 * t24 * t38 - Scalar(0.25) * t13 * t15 * t40 + Scalar(0.25) * t8 * t8 * t8 * t3 * t24 * t32 + Scalar(0.25) * t11 * t15 * t40;
+  const Scalar t49 = Scalar(0.25) * t22 * p.m1 * t8 * t43 * t15 - Scalar(0.25) * t22 * p.m3 * t9 * t27 * t15 + Scalar(0.125) * t22 * t8 * t3 * t12 * t24 * t18 + Scalar(0.125) * t22 * t9 * t11 * t5 * t24 * t18 - Scalar(0.0625) * t22 * t11 * t12 * t24 * t20 - Scalar(0.25) * t8 * t9 * t3 * t5 * t24 * t32 - Scalar(0.25) * t8 * t3 * t15 * t31 + Scalar(0.25) * t9 * t5 * t15 * t40;
+  out(0) = Scalar(0.125) * p.L * rdot(1) * t1 * t7 * t17 + Scalar(0.25) * p.L * rdot(1) * t3 * t5 * t7 * t21 + rdot(0) * rdot(1) * t34 - Scalar(0.5) * t35 * (t23 + Scalar(0.5) * t22 * p.m1 * t8 * t3 * t12 * t24 * t36 - Scalar(0.25) * t22 * p.m1 * t13 * t12 * t15 + Scalar(0.25) * t22 * p.m1 * t11 * t12 * t15 + Scalar(0.5) * t22 * t9 * t27 * t28 * t18 * t36 - Scalar(0.25) * t22 * t9 * t27 * t24 * t37 - Scalar(0.125) * t22 * t30 * t28 * t20 * t36 - Scalar(0.5) * t9 * t5 * t24 * t31 * t36 - Scalar(0.5) * t10 * t12 * t28 * t32 * t36 + Scalar(0.25) * t10 * t12 * t24 * t38) + Scalar(0.25) * rdot(1) * t39 * t7 * t41 - t42 * (Scalar(0.25) * t22 * p.m1 * t8 * t43 * t24 * t26 - Scalar(0.25) * t22 * p.m3 * t9 * t27 * t24 * t26 + Scalar(0.125) * t22 * p.m3 * t10 * t12 * t15 - Scalar(0.125) * t22 * p.m3 * t30 * t15 + t44 + Scalar(0.25) * t22 * t8 * t3 * t12 * t28 * t18 * t26 - Scalar(0.125) * t22 * t8 * t3 * t12 * t24 * t29 + Scalar(0.25) * t22 * t9 * t11 * t5 * t28 * t18 * t26 + Scalar(0.0625) * t22 * t9 * t11 * t5 * t24 * t20 - Scalar(0.125) * t22 * t9 * t11 * t5 * t24 * t29 - Scalar(0.0625) * t22 * t10 * t11 * t24 * t18 - Scalar(0.125) * t22 * t11 * t12 * t28 * t20 * t26 + t45 - Scalar(0.5) * t8 * t9 * t3 * t5 * t28 * t32 * t26 + Scalar(0.25) * t8 * t9 * t3 * t5 * t24 * t33 + Scalar(0.125) * t8 * t10 * t3 * t24 * t32 - Scalar(0.125) * t8 * t3 * t12 * t24 * t32 - Scalar(0.25) * t8 * t3 * t24 * t31 * t26 + Scalar(0.25) * t9 * t5 * t24 * t40 * t26 - Scalar(0.125) * t10 * t15 * t40 + Scalar(0.125) * t12 * t15 * t40) + Scalar(0.5) * t42 * t48 - rddot(0) * (Scalar(0.5) * t22 * p.m1 * t8 * t3 * t12 * t15 + Scalar(0.25) * t22 * t9 * t27 * t24 * t18 - Scalar(0.0625) * t22 * t30 * t24 * t20 - Scalar(0.5) * t9 * t5 * t15 * t31 - Scalar(0.25) * t10 * t12 * t24 * t32 - Scalar(0.25) * (t22 * p.m1 + Scalar(4) * p.J1)) - rddot(1) * t49;
+  out(1) = -Scalar(0.125) * p.L * rdot(0) * t1 * t7 * t17 - Scalar(0.25) * p.L * rdot(0) * t3 * t5 * t7 * t21 - rdot(0) * rdot(1) * t48 - Scalar(0.25) * rdot(0) * t39 * t7 * t41 - Scalar(0.5) * t35 * t34 - t35 * (Scalar(0.25) * t22 * p.m1 * t8 * t43 * t24 * t36 - Scalar(0.125) * t22 * p.m1 * t13 * t11 * t15 + Scalar(0.125) * t22 * p.m1 * t47 * t15 - Scalar(0.25) * t22 * p.m3 * t9 * t27 * t24 * t36 + t44 + Scalar(0.25) * t22 * t8 * t3 * t12 * t28 * t18 * t36 + Scalar(0.0625) * t22 * t8 * t3 * t12 * t24 * t20 - Scalar(0.125) * t22 * t8 * t3 * t12 * t24 * t37 - Scalar(0.0625) * t22 * t13 * t12 * t24 * t18 + Scalar(0.25) * t22 * t9 * t11 * t5 * t28 * t18 * t36 - Scalar(0.125) * t22 * t9 * t11 * t5 * t24 * t37 - Scalar(0.125) * t22 * t11 * t12 * t28 * t20 * t36 + t45 - Scalar(0.5) * t8 * t9 * t3 * t5 * t28 * t32 * t36 + Scalar(0.25) * t8 * t9 * t3 * t5 * t24 * t38 - Scalar(0.25) * t8 * t3 * t24 * t31 * t36 + Scalar(0.125) * t13 * t9 * t5 * t24 * t32 + Scalar(0.125) * t13 * t15 * t31 - Scalar(0.125) * t9 * t11 * t5 * t24 * t32 + Scalar(0.25) * t9 * t5 * t24 * t40 * t36 - Scalar(0.125) * t11 * t15 * t31) + Scalar(0.5) * t42 * (t46 + Scalar(0.5) * t22 * p.m3 * t9 * t11 * t5 * t24 * t26 - Scalar(0.25) * t22 * p.m3 * t10 * t11 * t15 + Scalar(0.25) * t22 * p.m3 * t11 * t12 * t15 - Scalar(0.5) * t22 * t8 * t43 * t28 * t18 * t26 + Scalar(0.25) * t22 * t8 * t43 * t24 * t29 + Scalar(0.125) * t22 * t47 * t28 * t20 * t26 - Scalar(0.5) * t8 * t3 * t24 * t40 * t26 + Scalar(0.5) * t13 * t11 * t28 * t32 * t26 - Scalar(0.25) * t13 * t11 * t24 * t33) - rddot(0) * t49 + rddot(1) * (Scalar(0.5) * t22 * p.m3 * t9 * t11 * t5 * t15 - Scalar(0.25) * t22 * t8 * t43 * t24 * t18 + Scalar(0.0625) * t22 * t47 * t24 * t20 - Scalar(0.5) * t8 * t3 * t15 * t40 + Scalar(0.25) * t13 * t11 * t24 * t32 + Scalar(0.25) * (t22 * p.m3 + Scalar(4) * p.J3));
+  if (determinant != nullptr) *determinant = t6;
+  return runtime::Status::kOk;
+}
+
+// kinetic-energy
+template <typename Scalar>
+runtime::Status Kernels<Scalar>::KineticEnergy(const Shape& r, const Shape& rdot, const Params<Scalar>& p, Scalar& out,
+    Scalar* determinant, Scalar tolerance) noexcept {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  const Scalar t0 = sin(Scalar(0.5) * (r(0) - r(1)));
+  const Scalar t1 = Scalar(0.5) * r(0);
+  const Scalar t2 = cos(t1);
+  const Scalar t3 = Scalar(0.5) * r(1);
+  const Scalar t4 = cos(t3);
+  const Scalar t5 = Scalar(-2) * p.L * t0 * t2 * t4;
+  if (!(abs(t0) > tolerance) ||
+      !(abs(t2) > tolerance) ||
+      !(abs(t4) > tolerance)) {
+    if (determinant != nullptr) *determinant = t5;
+    out = Scalar(0);
+    return runtime::Status::kSingular;
+  }
+  const Scalar t6 = p.L * p.L;
+  const Scalar t7 = sin(t1);
+  const Scalar t8 = t2 * t2 * t2;
+  const Scalar t9 = t0 * t2 * t4;
+  const Scalar t10 = Scalar(1) / t9;
+  const Scalar t11 = sin(t3);
+  const Scalar t12 = t4 * t4 * t4;
+  const Scalar t13 = t4 * t4;
+  const Scalar t14 = Scalar(1) / (t9 * t9);
+  const Scalar t15 = t11 * t11;
+  const Scalar t16 = t7 * t7;
+  const Scalar t17 = t2 * t2;
+  const Scalar t18 = p.m1 * t7 * t15 * t2 + p.m1 * t7 * t2 * t13 + p.m3 * t16 * t11 * t4 + p.m3 * t11 * t17 * t4;
+  const Scalar t19 = p.m1 + p.m2 + p.m3;
+  const Scalar t20 = t6 * p.m1 * t15 * t17 + t6 * p.m1 * t17 * t13 + t6 * p.m3 * t16 * t13 + t6 * p.m3 * t17 * t13 + p.J1 * t16 * t15 + p.J1 * t16 * t13 + p.J1 * t15 * t17 + p.J1 * t17 * t13 + p.J2 * t16 * t15 + p.J2 * t16 * t13 + p.J2 * t15 * t17 + p.J2 * t17 * t13 + p.J3 * t16 * t15 + p.J3 * t16 * t13 + p.J3 * t15 * t17 + p.J3 * t17 * t13;
+  const Scalar t21 = t6 * p.m1 * t17 + Scalar(2) * p.J1 * t16 + Scalar(2) * p.J1 * t17;
+  const Scalar t22 = t6 * p.m3 * t13 + Scalar(2) * p.J3 * t15 + Scalar(2) * p.J3 * t13;
+  out = -rdot(0) * rdot(1) * (Scalar(0.25) * t6 * p.m1 * t7 * t8 * t10 - Scalar(0.25) * t6 * p.m3 * t11 * t12 * t10 + Scalar(0.125) * t6 * t7 * t2 * t13 * t14 * t18 + Scalar(0.125) * t6 * t11 * t17 * t4 * t14 * t18 - Scalar(0.0625) * t6 * t17 * t13 * t14 * t19 - Scalar(0.25) * t7 * t11 * t2 * t4 * t14 * t20 - Scalar(0.25) * t7 * t2 * t10 * t21 + Scalar(0.25) * t11 * t4 * t10 * t22) - Scalar(0.5) * rdot(0) * rdot(0) * (Scalar(0.5) * t6 * p.m1 * t7 * t2 * t13 * t10 + Scalar(0.25) * t6 * t11 * t12 * t14 * t18 - Scalar(0.0625) * t6 * t13 * t13 * t14 * t19 - Scalar(0.5) * t11 * t4 * t10 * t21 - Scalar(0.25) * t15 * t13 * t14 * t20 - Scalar(0.25) * (t6 * p.m1 + Scalar(4) * p.J1)) + Scalar(0.5) * rdot(1) * rdot(1) * (Scalar(0.5) * t6 * p.m3 * t11 * t17 * t4 * t10 - Scalar(0.25) * t6 * t7 * t8 * t14 * t18 + Scalar(0.0625) * t6 * t17 * t17 * t14 * t19 - Scalar(0.5) * t7 * t2 * t10 * t22 + Scalar(0.25) * t16 * t17 * t14 * t20 + Scalar(0.25) * (t6 * p.m3 + Scalar(4) * p.J3));
+  if (determinant != nullptr) *determinant = t5;
+  return runtime::Status::kOk;
+}
+
+// body-velocity
+template <typename Scalar>
+runtime::Status Kernels<Scalar>::BodyVelocity(const Shape& r, const Shape& rdot, const Params<Scalar>& p, Eigen::Ref<BodyVelocityType> out,
+    Scalar* determinant, Scalar tolerance) noexcept {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  const Scalar t0 = sin(Scalar(0.5) * (r(0) - r(1)));
+  const Scalar t1 = Scalar(0.5) * r(0);
+  const Scalar t2 = cos(t1);
+  const Scalar t3 = Scalar(0.5) * r(1);
+  const Scalar t4 = cos(t3);
+  const Scalar t5 = Scalar(-2) * p.L * t0 * t2 * t4;
+  if (!(abs(t0) > tolerance) ||
+      !(abs(t2) > tolerance) ||
+      !(abs(t4) > tolerance)) {
+    if (determinant != nullptr) *determinant = t5;
+    out.setZero();
+    return runtime::Status::kSingular;
+  }
+  const Scalar t6 = Scalar(1) / (t0 * t2 * t4);
+  const Scalar t7 = sin(t3);
+  const Scalar t8 = sin(t1);
+  out(0) = Scalar(0.25) * p.L * rdot(0) * t4 * t4 * t6 + Scalar(0.25) * p.L * rdot(1) * t2 * t2 * t6;
+  out(1) = Scalar(0);
+  out(2) = Scalar(0.5) * rdot(0) * t7 * t4 * t6 + Scalar(0.5) * rdot(1) * t8 * t2 * t6;
+  if (determinant != nullptr) *determinant = t5;
+  return runtime::Status::kOk;
+}
+
+// body-acceleration
+template <typename Scalar>
+runtime::Status Kernels<Scalar>::BodyAcceleration(const Shape& r, const Shape& rdot, const Shape& rddot, const Params<Scalar>& p, Eigen::Ref<BodyAccelerationType> out,
+    Scalar* determinant, Scalar tolerance) noexcept {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  const Scalar t0 = Scalar(0.5) * (r(0) - r(1));
+  const Scalar t1 = sin(t0);
+  const Scalar t2 = Scalar(0.5) * r(0);
+  const Scalar t3 = cos(t2);
+  const Scalar t4 = Scalar(0.5) * r(1);
+  const Scalar t5 = cos(t4);
+  const Scalar t6 = Scalar(-2) * p.L * t1 * t3 * t5;
+  if (!(abs(t1) > tolerance) ||
+      !(abs(t3) > tolerance) ||
+      !(abs(t5) > tolerance)) {
+    if (determinant != nullptr) *determinant = t6;
+    out.setZero();
+    return runtime::Status::kSingular;
+  }
+  const Scalar t7 = rdot(0) * rdot(0);
+  const Scalar t8 = t5 * t5;
+  const Scalar t9 = t1 * t3 * t5;
+  const Scalar t10 = Scalar(1) / (t9 * t9);
+  const Scalar t11 = sin(t2);
+  const Scalar t12 = cos(t0);
+  const Scalar t13 = Scalar(0.5) * t11 * t1 * t5 - Scalar(0.5) * t3 * t5 * t12;
+  const Scalar t14 = rdot(1) * rdot(1);
+  const Scalar t15 = t3 * t3;
+  const Scalar t16 = sin(t4);
+  const Scalar t17 = Scalar(0.5) * t16 * t1 * t3 + Scalar(0.5) * t3 * t5 * t12;
+  const Scalar t18 = Scalar(1) / t9;
+  out(0) = Scalar(0.25) * p.L * t7 * t8 * t10 * t13 + Scalar(0.25) * p.L * t14 * t15 * t10 * t17 + Scalar(0.25) * p.L * rddot(0) * t8 * t18 + Scalar(0.25) * p.L * rddot(1) * t15 * t18 - rdot(0) * rdot(1) * (Scalar(0.25) * p.L * t11 * t3 * t18 - Scalar(0.25) * p.L * t15 * t10 * t13) - rdot(0) * rdot(1) * (Scalar(0.25) * p.L * t16 * t5 * t18 - Scalar(0.25) * p.L * t8 * t10 * t17);
+  out(1) = Scalar(0);
+  out(2) = rdot(0) * rdot(1) * (Scalar(0.5) * t11 * t3 * t10 * t13 - Scalar(0.25) * t11 * t11 * t18 + Scalar(0.25) * t15 * t18) + rdot(0) * rdot(1) * (Scalar(0.5) * t16 * t5 * t10 * t17 - Scalar(0.25) * t16 * t16 * t18 + Scalar(0.25) * t8 * t18) + Scalar(0.5) * t7 * t16 * t5 * t10 * t13 + Scalar(0.5) * t14 * t11 * t3 * t10 * t17 + Scalar(0.5) * rddot(0) * t16 * t5 * t18 + Scalar(0.5) * rddot(1) * t11 * t3 * t18;
+  if (determinant != nullptr) *determinant = t6;
+  return runtime::Status::kOk;
+}
+
 // link-poses
 template <typename Scalar>
 void Kernels<Scalar>::LinkPoses(const Shape& r, const Params<Scalar>& p, Eigen::Ref<LinkPosesType> out) noexcept {

@@ -58,6 +58,15 @@ struct Kernels {
   using HeightFunctionExteriorDerivativeType = Eigen::Matrix<Scalar, 1, 3>;
   using HeightFunctionBracketTermType = Eigen::Matrix<Scalar, 1, 3>;
   using LarcMatrixType = Eigen::Matrix<Scalar, 3, 3>;
+  using LagrangianMatrixType = Eigen::Matrix<Scalar, 5, 5>;
+  using MassMatrixType = Eigen::Matrix<Scalar, 2, 2>;
+  using PaperEq21MassMatrixType = Eigen::Matrix<Scalar, 2, 2>;
+  using CoriolisType = Eigen::Matrix<Scalar, 2, 1>;
+  using NonholonomicTermType = Eigen::Matrix<Scalar, 2, 1>;
+  using ForwardDynamicsType = Eigen::Matrix<Scalar, 2, 1>;
+  using InverseDynamicsType = Eigen::Matrix<Scalar, 2, 1>;
+  using BodyVelocityType = Eigen::Matrix<Scalar, 3, 1>;
+  using BodyAccelerationType = Eigen::Matrix<Scalar, 3, 1>;
   using LinkPosesType = Eigen::Matrix<Scalar, 3, 4>;
   using CenterOfMassType = Eigen::Matrix<Scalar, 2, 1>;
 
@@ -127,6 +136,64 @@ struct Kernels {
   /// 3 x 3. Ops after CSE: 18 add, 114 mul, 1 div, 7 trig.
   /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
   static runtime::Status LarcMatrix(const Shape& r, const Params<Scalar>& p, Eigen::Ref<LarcMatrixType> out,
+      Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
+
+  /// lagrangian-matrix: reduced Lagrangian matrix M(r) from the links: l = 1/2 v^T M v, v = (xi, rdot).
+  /// 5 x 5. Ops after CSE: 35 add, 99 mul, 0 div, 4 trig.
+  static void LagrangianMatrix(const Shape& r, const Params<Scalar>& p, Eigen::Ref<LagrangianMatrixType> out) noexcept;
+
+  /// mass-matrix: constrained reduced mass matrix Mt(r) = [K; I]^T M [K; I]: l_c = 1/2 rdot^T Mt rdot.
+  /// 2 x 2. Ops after CSE: 46 add, 174 mul, 2 div, 5 trig.
+  /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
+  static runtime::Status MassMatrix(const Shape& r, const Params<Scalar>& p, Eigen::Ref<MassMatrixType> out,
+      Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
+
+  /// paper-eq21-mass-matrix: the paper's eq. (21) M = m - A^T I A (m shape block, I locked inertia, A = -K): for comparison only, not the mass matrix of this system.
+  /// 2 x 2. Ops after CSE: 32 add, 124 mul, 1 div, 5 trig.
+  /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
+  static runtime::Status PaperEq21MassMatrix(const Shape& r, const Params<Scalar>& p, Eigen::Ref<PaperEq21MassMatrixType> out,
+      Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
+
+  /// coriolis: Coriolis and centripetal terms C(r, rdot) from the Christoffel symbols of Mt.
+  /// 2 x 1. Ops after CSE: 128 add, 611 mul, 3 div, 6 trig.
+  /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
+  static runtime::Status Coriolis(const Shape& r, const Shape& rdot, const Params<Scalar>& p, Eigen::Ref<CoriolisType> out,
+      Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
+
+  /// nonholonomic-term: nonholonomic term N(r, rdot): the momentum dl/dxi paired with the curvature, N_k = sum_j rdot_j <mu, H_kj>; does no work.
+  /// 2 x 1. Ops after CSE: 48 add, 162 mul, 2 div, 6 trig.
+  /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
+  static runtime::Status NonholonomicTerm(const Shape& r, const Shape& rdot, const Params<Scalar>& p, Eigen::Ref<NonholonomicTermType> out,
+      Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
+
+  /// forward-dynamics: shape acceleration rddot = Mt^{-1} (tau - C - N) (LDL^T solve).
+  /// 2 x 1. Ops after CSE: 193 add, 873 mul, 6 div, 7 trig, 13 other.
+  /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
+  static runtime::Status ForwardDynamics(const Shape& r, const Shape& rdot, const Shape& tau, const Params<Scalar>& p, Eigen::Ref<ForwardDynamicsType> out,
+      Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
+
+  /// inverse-dynamics: joint torques tau = Mt rddot + C + N (computed-torque control).
+  /// 2 x 1. Ops after CSE: 175 add, 796 mul, 4 div, 7 trig.
+  /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
+  static runtime::Status InverseDynamics(const Shape& r, const Shape& rdot, const Shape& rddot, const Params<Scalar>& p, Eigen::Ref<InverseDynamicsType> out,
+      Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
+
+  /// kinetic-energy: kinetic energy of the constrained motion l_c = 1/2 rdot^T Mt rdot.
+  /// 1 x 1. Ops after CSE: 47 add, 182 mul, 2 div, 5 trig.
+  /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
+  static runtime::Status KineticEnergy(const Shape& r, const Shape& rdot, const Params<Scalar>& p, Scalar& out,
+      Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
+
+  /// body-velocity: body velocity xi = K(r) rdot.
+  /// 3 x 1. Ops after CSE: 3 add, 27 mul, 1 div, 5 trig.
+  /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
+  static runtime::Status BodyVelocity(const Shape& r, const Shape& rdot, const Params<Scalar>& p, Eigen::Ref<BodyVelocityType> out,
+      Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
+
+  /// body-acceleration: body acceleration xidot = K rddot + (dK/dt) rdot.
+  /// 3 x 1. Ops after CSE: 19 add, 104 mul, 2 div, 6 trig.
+  /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
+  static runtime::Status BodyAcceleration(const Shape& r, const Shape& rdot, const Shape& rddot, const Params<Scalar>& p, Eigen::Ref<BodyAccelerationType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// link-poses: pose (x, y, heading) and length of every link, centre in the body frame, head to tail.

@@ -373,6 +373,419 @@ runtime::Status Kernels<Scalar>::LarcMatrix(const Shape& r, const Params<Scalar>
   return runtime::Status::kOk;
 }
 
+// lagrangian-matrix
+template <typename Scalar>
+void Kernels<Scalar>::LagrangianMatrix(const Shape& r, const Params<Scalar>& p, Eigen::Ref<LagrangianMatrixType> out) noexcept {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  static_cast<void>(r);
+  const Scalar t0 = Scalar(3) * p.m;
+  out(0, 0) = t0;
+  out(0, 1) = Scalar(0);
+  out(0, 2) = Scalar(0);
+  out(0, 3) = Scalar(0);
+  out(0, 4) = Scalar(0);
+  out(1, 0) = Scalar(0);
+  out(1, 1) = t0;
+  out(1, 2) = Scalar(0);
+  out(1, 3) = Scalar(0);
+  out(1, 4) = Scalar(0);
+  out(2, 0) = Scalar(0);
+  out(2, 1) = Scalar(0);
+  out(2, 2) = Scalar(5) * p.J;
+  out(2, 3) = p.J;
+  out(2, 4) = p.J;
+  out(3, 0) = Scalar(0);
+  out(3, 1) = Scalar(0);
+  out(3, 2) = p.J;
+  out(3, 3) = p.J;
+  out(3, 4) = Scalar(0);
+  out(4, 0) = Scalar(0);
+  out(4, 1) = Scalar(0);
+  out(4, 2) = p.J;
+  out(4, 3) = Scalar(0);
+  out(4, 4) = p.J;
+}
+
+// mass-matrix
+template <typename Scalar>
+runtime::Status Kernels<Scalar>::MassMatrix(const Shape& r, const Params<Scalar>& p, Eigen::Ref<MassMatrixType> out,
+    Scalar* determinant, Scalar tolerance) noexcept {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  const Scalar t0 = sin(Scalar(0.5) * (r(0) - r(1)));
+  const Scalar t1 = Scalar(0.5) * r(0);
+  const Scalar t2 = cos(t1);
+  const Scalar t3 = Scalar(0.5) * r(1);
+  const Scalar t4 = cos(t3);
+  const Scalar t5 = Scalar(-2) * p.L * t0 * t2 * t4;
+  if (!(abs(t0) > tolerance) ||
+      !(abs(t2) > tolerance) ||
+      !(abs(t4) > tolerance)) {
+    if (determinant != nullptr) *determinant = t5;
+    out.setZero();
+    return runtime::Status::kSingular;
+  }
+  const Scalar t6 = p.L * p.L;
+  const Scalar t7 = t4 * t4;
+  const Scalar t8 = t0 * t2 * t4;
+  const Scalar t9 = Scalar(1) / (t8 * t8);
+  const Scalar t10 = sin(t3);
+  const Scalar t11 = Scalar(1) / t8;
+  const Scalar t12 = t2 * t2;
+  const Scalar t13 = sin(t1);
+  const Scalar t14 = Scalar(0.1875) * t6 * p.m * t12 * t7 * t9 + Scalar(1.25) * p.J * t13 * t10 * t2 * t4 * t9 + Scalar(0.5) * p.J * t13 * t2 * t11 + Scalar(0.5) * p.J * t10 * t4 * t11;
+  out(0, 0) = Scalar(0.1875) * t6 * p.m * t7 * t7 * t9 + p.J + p.J * t10 * t4 * t11 + Scalar(1.25) * p.J * t10 * t10 * t7 * t9;
+  out(0, 1) = t14;
+  out(1, 0) = t14;
+  out(1, 1) = Scalar(0.1875) * t6 * p.m * t12 * t12 * t9 + p.J + p.J * t13 * t2 * t11 + Scalar(1.25) * p.J * t13 * t13 * t12 * t9;
+  if (determinant != nullptr) *determinant = t5;
+  return runtime::Status::kOk;
+}
+
+// paper-eq21-mass-matrix
+template <typename Scalar>
+runtime::Status Kernels<Scalar>::PaperEq21MassMatrix(const Shape& r, const Params<Scalar>& p, Eigen::Ref<PaperEq21MassMatrixType> out,
+    Scalar* determinant, Scalar tolerance) noexcept {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  const Scalar t0 = sin(Scalar(0.5) * (r(0) - r(1)));
+  const Scalar t1 = Scalar(0.5) * r(0);
+  const Scalar t2 = cos(t1);
+  const Scalar t3 = Scalar(0.5) * r(1);
+  const Scalar t4 = cos(t3);
+  const Scalar t5 = Scalar(-2) * p.L * t0 * t2 * t4;
+  if (!(abs(t0) > tolerance) ||
+      !(abs(t2) > tolerance) ||
+      !(abs(t4) > tolerance)) {
+    if (determinant != nullptr) *determinant = t5;
+    out.setZero();
+    return runtime::Status::kSingular;
+  }
+  const Scalar t6 = p.L * p.L;
+  const Scalar t7 = t4 * t4;
+  const Scalar t8 = t0 * t2 * t4;
+  const Scalar t9 = Scalar(1) / (t8 * t8);
+  const Scalar t10 = sin(t3);
+  const Scalar t11 = t2 * t2;
+  const Scalar t12 = sin(t1);
+  const Scalar t13 = -Scalar(0.1875) * t6 * p.m * t11 * t7 * t9 - Scalar(1.25) * p.J * t12 * t10 * t2 * t4 * t9;
+  out(0, 0) = -Scalar(0.1875) * t6 * p.m * t7 * t7 * t9 + p.J - Scalar(1.25) * p.J * t10 * t10 * t7 * t9;
+  out(0, 1) = t13;
+  out(1, 0) = t13;
+  out(1, 1) = -Scalar(0.1875) * t6 * p.m * t11 * t11 * t9 + p.J - Scalar(1.25) * p.J * t12 * t12 * t11 * t9;
+  if (determinant != nullptr) *determinant = t5;
+  return runtime::Status::kOk;
+}
+
+// coriolis
+template <typename Scalar>
+runtime::Status Kernels<Scalar>::Coriolis(const Shape& r, const Shape& rdot, const Params<Scalar>& p, Eigen::Ref<CoriolisType> out,
+    Scalar* determinant, Scalar tolerance) noexcept {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  const Scalar t0 = Scalar(0.5) * (r(0) - r(1));
+  const Scalar t1 = sin(t0);
+  const Scalar t2 = Scalar(0.5) * r(0);
+  const Scalar t3 = cos(t2);
+  const Scalar t4 = Scalar(0.5) * r(1);
+  const Scalar t5 = cos(t4);
+  const Scalar t6 = Scalar(-2) * p.L * t1 * t3 * t5;
+  if (!(abs(t1) > tolerance) ||
+      !(abs(t3) > tolerance) ||
+      !(abs(t5) > tolerance)) {
+    if (determinant != nullptr) *determinant = t6;
+    out.setZero();
+    return runtime::Status::kSingular;
+  }
+  const Scalar t7 = p.L * p.L;
+  const Scalar t8 = sin(t4);
+  const Scalar t9 = t5 * t5 * t5;
+  const Scalar t10 = t1 * t3 * t5;
+  const Scalar t11 = Scalar(1) / (t10 * t10);
+  const Scalar t12 = t5 * t5;
+  const Scalar t13 = t12 * t12;
+  const Scalar t14 = Scalar(1) / (t10 * t10 * t10);
+  const Scalar t15 = cos(t0);
+  const Scalar t16 = Scalar(0.5) * t8 * t1 * t3 + Scalar(0.5) * t3 * t5 * t15;
+  const Scalar t17 = t8 * t8;
+  const Scalar t18 = Scalar(1) / t10;
+  const Scalar t19 = Scalar(0.375) * t7 * p.m * t8 * t9 * t11 - Scalar(0.375) * t7 * p.m * t13 * t14 * t16 - p.J * t8 * t5 * t11 * t16 - Scalar(1.25) * p.J * t8 * t9 * t11 - Scalar(2.5) * p.J * t17 * t12 * t14 * t16 + Scalar(0.5) * p.J * t17 * t18 + Scalar(1.25) * p.J * t8 * t8 * t8 * t5 * t11 - Scalar(0.5) * p.J * t12 * t18;
+  const Scalar t20 = rdot(0) * rdot(0);
+  const Scalar t21 = sin(t2);
+  const Scalar t22 = Scalar(0.5) * t21 * t1 * t5 - Scalar(0.5) * t3 * t5 * t15;
+  const Scalar t23 = rdot(1) * rdot(1);
+  const Scalar t24 = t3 * t3 * t3;
+  const Scalar t25 = t3 * t3;
+  const Scalar t26 = t25 * t25;
+  const Scalar t27 = t21 * t21;
+  const Scalar t28 = Scalar(0.375) * t7 * p.m * t21 * t24 * t11 - Scalar(0.375) * t7 * p.m * t26 * t14 * t22 - p.J * t21 * t3 * t11 * t22 - Scalar(1.25) * p.J * t21 * t24 * t11 - Scalar(2.5) * p.J * t27 * t25 * t14 * t22 + Scalar(0.5) * p.J * t27 * t18 + Scalar(1.25) * p.J * t21 * t21 * t21 * t3 * t11 - Scalar(0.5) * p.J * t25 * t18;
+  out(0) = -rdot(0) * rdot(1) * t19 + Scalar(0.5) * t20 * (Scalar(0.375) * t7 * p.m * t13 * t14 * t22 + p.J * t8 * t5 * t11 * t22 + Scalar(2.5) * p.J * t17 * t12 * t14 * t22) + Scalar(0.5) * t23 * t28 - t23 * (Scalar(0.1875) * t7 * p.m * t8 * t25 * t5 * t11 - Scalar(0.375) * t7 * p.m * t25 * t12 * t14 * t16 - Scalar(2.5) * p.J * t21 * t8 * t3 * t5 * t14 * t16 + Scalar(0.625) * p.J * t21 * t17 * t3 * t11 - Scalar(0.625) * p.J * t21 * t3 * t12 * t11 - Scalar(0.5) * p.J * t21 * t3 * t11 * t16 - Scalar(0.5) * p.J * t8 * t5 * t11 * t16 + Scalar(0.25) * p.J * t17 * t18 - Scalar(0.25) * p.J * t12 * t18);
+  out(1) = -rdot(0) * rdot(1) * t28 - t20 * (Scalar(0.1875) * t7 * p.m * t21 * t3 * t12 * t11 - Scalar(0.375) * t7 * p.m * t25 * t12 * t14 * t22 - Scalar(2.5) * p.J * t21 * t8 * t3 * t5 * t14 * t22 - Scalar(0.5) * p.J * t21 * t3 * t11 * t22 + Scalar(0.625) * p.J * t27 * t8 * t5 * t11 + Scalar(0.25) * p.J * t27 * t18 - Scalar(0.625) * p.J * t8 * t25 * t5 * t11 - Scalar(0.5) * p.J * t8 * t5 * t11 * t22 - Scalar(0.25) * p.J * t25 * t18) + Scalar(0.5) * t20 * t19 + Scalar(0.5) * t23 * (Scalar(0.375) * t7 * p.m * t26 * t14 * t16 + p.J * t21 * t3 * t11 * t16 + Scalar(2.5) * p.J * t27 * t25 * t14 * t16);
+  if (determinant != nullptr) *determinant = t6;
+  return runtime::Status::kOk;
+}
+
+// nonholonomic-term
+template <typename Scalar>
+runtime::Status Kernels<Scalar>::NonholonomicTerm(const Shape& r, const Shape& rdot, const Params<Scalar>& p, Eigen::Ref<NonholonomicTermType> out,
+    Scalar* determinant, Scalar tolerance) noexcept {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  const Scalar t0 = sin(Scalar(0.5) * (r(0) - r(1)));
+  const Scalar t1 = Scalar(0.5) * r(0);
+  const Scalar t2 = cos(t1);
+  const Scalar t3 = Scalar(0.5) * r(1);
+  const Scalar t4 = cos(t3);
+  const Scalar t5 = Scalar(-2) * p.L * t0 * t2 * t4;
+  if (!(abs(t0) > tolerance) ||
+      !(abs(t2) > tolerance) ||
+      !(abs(t4) > tolerance)) {
+    if (determinant != nullptr) *determinant = t5;
+    out.setZero();
+    return runtime::Status::kSingular;
+  }
+  const Scalar t6 = Scalar(1) / (t0 * t0 * t2 * t4);
+  const Scalar t7 = Scalar(1) / (t0 * t2 * t4);
+  const Scalar t8 = Scalar(0.25) * p.L * rdot(0) * t4 * t4 * t7 + Scalar(0.25) * p.L * rdot(1) * t2 * t2 * t7;
+  const Scalar t9 = sin(Scalar(0.5) * (r(0) + r(1)));
+  const Scalar t10 = sin(t3);
+  const Scalar t11 = sin(t1);
+  const Scalar t12 = p.J * rdot(0) + p.J * rdot(1) + Scalar(5) * p.J * (Scalar(0.5) * rdot(0) * t10 * t4 * t7 + Scalar(0.5) * rdot(1) * t11 * t2 * t7);
+  out(0) = -Scalar(0.75) * p.L * p.m * rdot(1) * t2 * t4 * t6 * t8 - Scalar(0.25) * rdot(1) * t9 * t6 * t12;
+  out(1) = Scalar(0.75) * p.L * p.m * rdot(0) * t2 * t4 * t6 * t8 + Scalar(0.25) * rdot(0) * t9 * t6 * t12;
+  if (determinant != nullptr) *determinant = t5;
+  return runtime::Status::kOk;
+}
+
+// forward-dynamics
+template <typename Scalar>
+runtime::Status Kernels<Scalar>::ForwardDynamics(const Shape& r, const Shape& rdot, const Shape& tau, const Params<Scalar>& p, Eigen::Ref<ForwardDynamicsType> out,
+    Scalar* determinant, Scalar tolerance) noexcept {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  const Scalar t0 = Scalar(0.5) * (r(0) - r(1));
+  const Scalar t1 = sin(t0);
+  const Scalar t2 = Scalar(0.5) * r(0);
+  const Scalar t3 = cos(t2);
+  const Scalar t4 = Scalar(0.5) * r(1);
+  const Scalar t5 = cos(t4);
+  const Scalar t6 = p.L * p.L;
+  const Scalar t7 = t5 * t5;
+  const Scalar t8 = t7 * t7;
+  const Scalar t9 = t1 * t3 * t5;
+  const Scalar t10 = Scalar(1) / (t9 * t9);
+  const Scalar t11 = sin(t4);
+  const Scalar t12 = Scalar(1) / t9;
+  const Scalar t13 = p.J * t11 * t5 * t12;
+  const Scalar t14 = t11 * t11;
+  const Scalar t15 = Scalar(0.1875) * t6 * p.m * t8 * t10 + p.J + t13 + Scalar(1.25) * p.J * t14 * t7 * t10;
+  const Scalar t16 = abs(p.J);
+  const Scalar t17 = t3 * t3;
+  const Scalar t18 = t17 * t17;
+  const Scalar t19 = sin(t2);
+  const Scalar t20 = p.J * t19 * t3 * t12;
+  const Scalar t21 = t19 * t19;
+  const Scalar t22 = Scalar(0.1875) * t6 * p.m * t17 * t7 * t10 + Scalar(1.25) * p.J * t19 * t11 * t3 * t5 * t10 + Scalar(0.5) * p.J * t19 * t3 * t12 + Scalar(0.5) * p.J * t11 * t5 * t12;
+  const Scalar t23 = t22 * t22;
+  const Scalar t24 = Scalar(1) / t15;
+  const Scalar t25 = Scalar(0.1875) * t6 * p.m * t18 * t10 + p.J + t20 + Scalar(1.25) * p.J * t21 * t17 * t10 - t23 * t24;
+  const Scalar t26 = Scalar(-2) * p.L * t1 * t3 * t5;
+  if (!(abs(t1) > tolerance) ||
+      !(abs(t3) > tolerance) ||
+      !(abs(t5) > tolerance) ||
+      !(abs(t15) > tolerance * (t16 + Scalar(0.1875) * abs(t6 * p.m * t8 * t10) + abs(t13) + Scalar(1.25) * abs(p.J * t14 * t7 * t10))) ||
+      !(abs(t25) > tolerance * (t16 + Scalar(0.1875) * abs(t6 * p.m * t18 * t10) + abs(t20) + Scalar(1.25) * abs(p.J * t21 * t17 * t10) + abs(t23 * t24)))) {
+    if (determinant != nullptr) *determinant = t26;
+    out.setZero();
+    return runtime::Status::kSingular;
+  }
+  const Scalar t27 = Scalar(1) / (t1 * t1 * t3 * t5);
+  const Scalar t28 = Scalar(0.25) * p.L * rdot(0) * t7 * t12 + Scalar(0.25) * p.L * rdot(1) * t17 * t12;
+  const Scalar t29 = t5 * t5 * t5;
+  const Scalar t30 = Scalar(1) / (t9 * t9 * t9);
+  const Scalar t31 = cos(t0);
+  const Scalar t32 = Scalar(0.5) * t11 * t1 * t3 + Scalar(0.5) * t3 * t5 * t31;
+  const Scalar t33 = Scalar(0.375) * t6 * p.m * t11 * t29 * t10 - Scalar(0.375) * t6 * p.m * t8 * t30 * t32 - p.J * t11 * t5 * t10 * t32 - Scalar(1.25) * p.J * t11 * t29 * t10 - Scalar(2.5) * p.J * t14 * t7 * t30 * t32 + Scalar(0.5) * p.J * t14 * t12 + Scalar(1.25) * p.J * t11 * t11 * t11 * t5 * t10 - Scalar(0.5) * p.J * t7 * t12;
+  const Scalar t34 = rdot(0) * rdot(0);
+  const Scalar t35 = Scalar(0.5) * t19 * t1 * t5 - Scalar(0.5) * t3 * t5 * t31;
+  const Scalar t36 = sin(Scalar(0.5) * (r(0) + r(1)));
+  const Scalar t37 = p.J * rdot(0) + p.J * rdot(1) + Scalar(5) * p.J * (Scalar(0.5) * rdot(0) * t11 * t5 * t12 + Scalar(0.5) * rdot(1) * t19 * t3 * t12);
+  const Scalar t38 = rdot(1) * rdot(1);
+  const Scalar t39 = t3 * t3 * t3;
+  const Scalar t40 = Scalar(0.375) * t6 * p.m * t19 * t39 * t10 - Scalar(0.375) * t6 * p.m * t18 * t30 * t35 - p.J * t19 * t3 * t10 * t35 - Scalar(1.25) * p.J * t19 * t39 * t10 - Scalar(2.5) * p.J * t21 * t17 * t30 * t35 + Scalar(0.5) * p.J * t21 * t12 + Scalar(1.25) * p.J * t19 * t19 * t19 * t3 * t10 - Scalar(0.5) * p.J * t17 * t12;
+  const Scalar t41 = Scalar(0.75) * p.L * p.m * rdot(1) * t3 * t5 * t27 * t28 + rdot(0) * rdot(1) * t33 - Scalar(0.5) * t34 * (Scalar(0.375) * t6 * p.m * t8 * t30 * t35 + p.J * t11 * t5 * t10 * t35 + Scalar(2.5) * p.J * t14 * t7 * t30 * t35) + Scalar(0.25) * rdot(1) * t36 * t27 * t37 - Scalar(0.5) * t38 * t40 + t38 * (Scalar(0.1875) * t6 * p.m * t11 * t17 * t5 * t10 - Scalar(0.375) * t6 * p.m * t17 * t7 * t30 * t32 - Scalar(2.5) * p.J * t19 * t11 * t3 * t5 * t30 * t32 + Scalar(0.625) * p.J * t19 * t14 * t3 * t10 - Scalar(0.625) * p.J * t19 * t3 * t7 * t10 - Scalar(0.5) * p.J * t19 * t3 * t10 * t32 - Scalar(0.5) * p.J * t11 * t5 * t10 * t32 + Scalar(0.25) * p.J * t14 * t12 - Scalar(0.25) * p.J * t7 * t12) + tau(0);
+  const Scalar t42 = Scalar(1) / t25;
+  const Scalar t43 = rdot(0) * rdot(1) * t40 + t34 * (Scalar(0.1875) * t6 * p.m * t19 * t3 * t7 * t10 - Scalar(0.375) * t6 * p.m * t17 * t7 * t30 * t35 - Scalar(2.5) * p.J * t19 * t11 * t3 * t5 * t30 * t35 - Scalar(0.5) * p.J * t19 * t3 * t10 * t35 + Scalar(0.625) * p.J * t21 * t11 * t5 * t10 + Scalar(0.25) * p.J * t21 * t12 - Scalar(0.625) * p.J * t11 * t17 * t5 * t10 - Scalar(0.5) * p.J * t11 * t5 * t10 * t35 - Scalar(0.25) * p.J * t17 * t12) - Scalar(0.5) * t34 * t33 - Scalar(0.5) * t38 * (Scalar(0.375) * t6 * p.m * t18 * t30 * t32 + p.J * t19 * t3 * t10 * t32 + Scalar(2.5) * p.J * t21 * t17 * t30 * t32) + tau(1) - (Scalar(0.75) * p.L * p.m * rdot(0) * t3 * t5 * t27 * t28 + Scalar(0.25) * rdot(0) * t36 * t27 * t37) - t41 * t22 * t24;
+  out(0) = t41 * t24 - t22 * t42 * t24 * t43;
+  out(1) = t42 * t43;
+  if (determinant != nullptr) *determinant = t26;
+  return runtime::Status::kOk;
+}
+
+// inverse-dynamics
+template <typename Scalar>
+runtime::Status Kernels<Scalar>::InverseDynamics(const Shape& r, const Shape& rdot, const Shape& rddot, const Params<Scalar>& p, Eigen::Ref<InverseDynamicsType> out,
+    Scalar* determinant, Scalar tolerance) noexcept {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  const Scalar t0 = Scalar(0.5) * (r(0) - r(1));
+  const Scalar t1 = sin(t0);
+  const Scalar t2 = Scalar(0.5) * r(0);
+  const Scalar t3 = cos(t2);
+  const Scalar t4 = Scalar(0.5) * r(1);
+  const Scalar t5 = cos(t4);
+  const Scalar t6 = Scalar(-2) * p.L * t1 * t3 * t5;
+  if (!(abs(t1) > tolerance) ||
+      !(abs(t3) > tolerance) ||
+      !(abs(t5) > tolerance)) {
+    if (determinant != nullptr) *determinant = t6;
+    out.setZero();
+    return runtime::Status::kSingular;
+  }
+  const Scalar t7 = Scalar(1) / (t1 * t1 * t3 * t5);
+  const Scalar t8 = t5 * t5;
+  const Scalar t9 = t1 * t3 * t5;
+  const Scalar t10 = Scalar(1) / t9;
+  const Scalar t11 = t3 * t3;
+  const Scalar t12 = Scalar(0.25) * p.L * rdot(0) * t8 * t10 + Scalar(0.25) * p.L * rdot(1) * t11 * t10;
+  const Scalar t13 = p.L * p.L;
+  const Scalar t14 = sin(t4);
+  const Scalar t15 = t5 * t5 * t5;
+  const Scalar t16 = Scalar(1) / (t9 * t9);
+  const Scalar t17 = t8 * t8;
+  const Scalar t18 = Scalar(1) / (t9 * t9 * t9);
+  const Scalar t19 = cos(t0);
+  const Scalar t20 = Scalar(0.5) * t14 * t1 * t3 + Scalar(0.5) * t3 * t5 * t19;
+  const Scalar t21 = t14 * t14;
+  const Scalar t22 = Scalar(0.375) * t13 * p.m * t14 * t15 * t16 - Scalar(0.375) * t13 * p.m * t17 * t18 * t20 - p.J * t14 * t5 * t16 * t20 - Scalar(1.25) * p.J * t14 * t15 * t16 - Scalar(2.5) * p.J * t21 * t8 * t18 * t20 + Scalar(0.5) * p.J * t21 * t10 + Scalar(1.25) * p.J * t14 * t14 * t14 * t5 * t16 - Scalar(0.5) * p.J * t8 * t10;
+  const Scalar t23 = rdot(0) * rdot(0);
+  const Scalar t24 = sin(t2);
+  const Scalar t25 = Scalar(0.5) * t24 * t1 * t5 - Scalar(0.5) * t3 * t5 * t19;
+  const Scalar t26 = sin(Scalar(0.5) * (r(0) + r(1)));
+  const Scalar t27 = p.J * rdot(0) + p.J * rdot(1) + Scalar(5) * p.J * (Scalar(0.5) * rdot(0) * t14 * t5 * t10 + Scalar(0.5) * rdot(1) * t24 * t3 * t10);
+  const Scalar t28 = rdot(1) * rdot(1);
+  const Scalar t29 = t3 * t3 * t3;
+  const Scalar t30 = t11 * t11;
+  const Scalar t31 = t24 * t24;
+  const Scalar t32 = Scalar(0.375) * t13 * p.m * t24 * t29 * t16 - Scalar(0.375) * t13 * p.m * t30 * t18 * t25 - p.J * t24 * t3 * t16 * t25 - Scalar(1.25) * p.J * t24 * t29 * t16 - Scalar(2.5) * p.J * t31 * t11 * t18 * t25 + Scalar(0.5) * p.J * t31 * t10 + Scalar(1.25) * p.J * t24 * t24 * t24 * t3 * t16 - Scalar(0.5) * p.J * t11 * t10;
+  const Scalar t33 = Scalar(0.1875) * t13 * p.m * t11 * t8 * t16 + Scalar(1.25) * p.J * t24 * t14 * t3 * t5 * t16 + Scalar(0.5) * p.J * t24 * t3 * t10 + Scalar(0.5) * p.J * t14 * t5 * t10;
+  out(0) = -Scalar(0.75) * p.L * p.m * rdot(1) * t3 * t5 * t7 * t12 - rdot(0) * rdot(1) * t22 + Scalar(0.5) * t23 * (Scalar(0.375) * t13 * p.m * t17 * t18 * t25 + p.J * t14 * t5 * t16 * t25 + Scalar(2.5) * p.J * t21 * t8 * t18 * t25) - Scalar(0.25) * rdot(1) * t26 * t7 * t27 + Scalar(0.5) * t28 * t32 - t28 * (Scalar(0.1875) * t13 * p.m * t14 * t11 * t5 * t16 - Scalar(0.375) * t13 * p.m * t11 * t8 * t18 * t20 - Scalar(2.5) * p.J * t24 * t14 * t3 * t5 * t18 * t20 + Scalar(0.625) * p.J * t24 * t21 * t3 * t16 - Scalar(0.625) * p.J * t24 * t3 * t8 * t16 - Scalar(0.5) * p.J * t24 * t3 * t16 * t20 - Scalar(0.5) * p.J * t14 * t5 * t16 * t20 + Scalar(0.25) * p.J * t21 * t10 - Scalar(0.25) * p.J * t8 * t10) + rddot(0) * (Scalar(0.1875) * t13 * p.m * t17 * t16 + p.J + p.J * t14 * t5 * t10 + Scalar(1.25) * p.J * t21 * t8 * t16) + rddot(1) * t33;
+  out(1) = Scalar(0.75) * p.L * p.m * rdot(0) * t3 * t5 * t7 * t12 - rdot(0) * rdot(1) * t32 + Scalar(0.25) * rdot(0) * t26 * t7 * t27 - t23 * (Scalar(0.1875) * t13 * p.m * t24 * t3 * t8 * t16 - Scalar(0.375) * t13 * p.m * t11 * t8 * t18 * t25 - Scalar(2.5) * p.J * t24 * t14 * t3 * t5 * t18 * t25 - Scalar(0.5) * p.J * t24 * t3 * t16 * t25 + Scalar(0.625) * p.J * t31 * t14 * t5 * t16 + Scalar(0.25) * p.J * t31 * t10 - Scalar(0.625) * p.J * t14 * t11 * t5 * t16 - Scalar(0.5) * p.J * t14 * t5 * t16 * t25 - Scalar(0.25) * p.J * t11 * t10) + Scalar(0.5) * t23 * t22 + Scalar(0.5) * t28 * (Scalar(0.375) * t13 * p.m * t30 * t18 * t20 + p.J * t24 * t3 * t16 * t20 + Scalar(2.5) * p.J * t31 * t11 * t18 * t20) + rddot(0) * t33 + rddot(1) * (Scalar(0.1875) * t13 * p.m * t30 * t16 + p.J + p.J * t24 * t3 * t10 + Scalar(1.25) * p.J * t31 * t11 * t16);
+  if (determinant != nullptr) *determinant = t6;
+  return runtime::Status::kOk;
+}
+
+// kinetic-energy
+template <typename Scalar>
+runtime::Status Kernels<Scalar>::KineticEnergy(const Shape& r, const Shape& rdot, const Params<Scalar>& p, Scalar& out,
+    Scalar* determinant, Scalar tolerance) noexcept {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  const Scalar t0 = sin(Scalar(0.5) * (r(0) - r(1)));
+  const Scalar t1 = Scalar(0.5) * r(0);
+  const Scalar t2 = cos(t1);
+  const Scalar t3 = Scalar(0.5) * r(1);
+  const Scalar t4 = cos(t3);
+  const Scalar t5 = Scalar(-2) * p.L * t0 * t2 * t4;
+  if (!(abs(t0) > tolerance) ||
+      !(abs(t2) > tolerance) ||
+      !(abs(t4) > tolerance)) {
+    if (determinant != nullptr) *determinant = t5;
+    out = Scalar(0);
+    return runtime::Status::kSingular;
+  }
+  const Scalar t6 = p.L * p.L;
+  const Scalar t7 = t2 * t2;
+  const Scalar t8 = t4 * t4;
+  const Scalar t9 = t0 * t2 * t4;
+  const Scalar t10 = Scalar(1) / (t9 * t9);
+  const Scalar t11 = sin(t1);
+  const Scalar t12 = sin(t3);
+  const Scalar t13 = Scalar(1) / t9;
+  out = rdot(0) * rdot(1) * (Scalar(0.1875) * t6 * p.m * t7 * t8 * t10 + Scalar(1.25) * p.J * t11 * t12 * t2 * t4 * t10 + Scalar(0.5) * p.J * t11 * t2 * t13 + Scalar(0.5) * p.J * t12 * t4 * t13) + Scalar(0.5) * rdot(0) * rdot(0) * (Scalar(0.1875) * t6 * p.m * t8 * t8 * t10 + p.J + p.J * t12 * t4 * t13 + Scalar(1.25) * p.J * t12 * t12 * t8 * t10) + Scalar(0.5) * rdot(1) * rdot(1) * (Scalar(0.1875) * t6 * p.m * t7 * t7 * t10 + p.J + p.J * t11 * t2 * t13 + Scalar(1.25) * p.J * t11 * t11 * t7 * t10);
+  if (determinant != nullptr) *determinant = t5;
+  return runtime::Status::kOk;
+}
+
+// body-velocity
+template <typename Scalar>
+runtime::Status Kernels<Scalar>::BodyVelocity(const Shape& r, const Shape& rdot, const Params<Scalar>& p, Eigen::Ref<BodyVelocityType> out,
+    Scalar* determinant, Scalar tolerance) noexcept {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  const Scalar t0 = sin(Scalar(0.5) * (r(0) - r(1)));
+  const Scalar t1 = Scalar(0.5) * r(0);
+  const Scalar t2 = cos(t1);
+  const Scalar t3 = Scalar(0.5) * r(1);
+  const Scalar t4 = cos(t3);
+  const Scalar t5 = Scalar(-2) * p.L * t0 * t2 * t4;
+  if (!(abs(t0) > tolerance) ||
+      !(abs(t2) > tolerance) ||
+      !(abs(t4) > tolerance)) {
+    if (determinant != nullptr) *determinant = t5;
+    out.setZero();
+    return runtime::Status::kSingular;
+  }
+  const Scalar t6 = Scalar(1) / (t0 * t2 * t4);
+  const Scalar t7 = sin(t3);
+  const Scalar t8 = sin(t1);
+  out(0) = Scalar(0.25) * p.L * rdot(0) * t4 * t4 * t6 + Scalar(0.25) * p.L * rdot(1) * t2 * t2 * t6;
+  out(1) = Scalar(0);
+  out(2) = Scalar(0.5) * rdot(0) * t7 * t4 * t6 + Scalar(0.5) * rdot(1) * t8 * t2 * t6;
+  if (determinant != nullptr) *determinant = t5;
+  return runtime::Status::kOk;
+}
+
+// body-acceleration
+template <typename Scalar>
+runtime::Status Kernels<Scalar>::BodyAcceleration(const Shape& r, const Shape& rdot, const Shape& rddot, const Params<Scalar>& p, Eigen::Ref<BodyAccelerationType> out,
+    Scalar* determinant, Scalar tolerance) noexcept {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  const Scalar t0 = Scalar(0.5) * (r(0) - r(1));
+  const Scalar t1 = sin(t0);
+  const Scalar t2 = Scalar(0.5) * r(0);
+  const Scalar t3 = cos(t2);
+  const Scalar t4 = Scalar(0.5) * r(1);
+  const Scalar t5 = cos(t4);
+  const Scalar t6 = Scalar(-2) * p.L * t1 * t3 * t5;
+  if (!(abs(t1) > tolerance) ||
+      !(abs(t3) > tolerance) ||
+      !(abs(t5) > tolerance)) {
+    if (determinant != nullptr) *determinant = t6;
+    out.setZero();
+    return runtime::Status::kSingular;
+  }
+  const Scalar t7 = rdot(0) * rdot(0);
+  const Scalar t8 = t5 * t5;
+  const Scalar t9 = t1 * t3 * t5;
+  const Scalar t10 = Scalar(1) / (t9 * t9);
+  const Scalar t11 = sin(t2);
+  const Scalar t12 = cos(t0);
+  const Scalar t13 = Scalar(0.5) * t11 * t1 * t5 - Scalar(0.5) * t3 * t5 * t12;
+  const Scalar t14 = rdot(1) * rdot(1);
+  const Scalar t15 = t3 * t3;
+  const Scalar t16 = sin(t4);
+  const Scalar t17 = Scalar(0.5) * t16 * t1 * t3 + Scalar(0.5) * t3 * t5 * t12;
+  const Scalar t18 = Scalar(1) / t9;
+  out(0) = Scalar(0.25) * p.L * t7 * t8 * t10 * t13 + Scalar(0.25) * p.L * t14 * t15 * t10 * t17 + Scalar(0.25) * p.L * rddot(0) * t8 * t18 + Scalar(0.25) * p.L * rddot(1) * t15 * t18 - rdot(0) * rdot(1) * (Scalar(0.25) * p.L * t11 * t3 * t18 - Scalar(0.25) * p.L * t15 * t10 * t13) - rdot(0) * rdot(1) * (Scalar(0.25) * p.L * t16 * t5 * t18 - Scalar(0.25) * p.L * t8 * t10 * t17);
+  out(1) = Scalar(0);
+  out(2) = rdot(0) * rdot(1) * (Scalar(0.5) * t11 * t3 * t10 * t13 - Scalar(0.25) * t11 * t11 * t18 + Scalar(0.25) * t15 * t18) + rdot(0) * rdot(1) * (Scalar(0.5) * t16 * t5 * t10 * t17 - Scalar(0.25) * t16 * t16 * t18 + Scalar(0.25) * t8 * t18) + Scalar(0.5) * t7 * t16 * t5 * t10 * t13 + Scalar(0.5) * t14 * t11 * t3 * t10 * t17 + Scalar(0.5) * rddot(0) * t16 * t5 * t18 + Scalar(0.5) * rddot(1) * t11 * t3 * t18;
+  if (determinant != nullptr) *determinant = t6;
+  return runtime::Status::kOk;
+}
+
 // link-poses
 template <typename Scalar>
 void Kernels<Scalar>::LinkPoses(const Shape& r, const Params<Scalar>& p, Eigen::Ref<LinkPosesType> out) noexcept {

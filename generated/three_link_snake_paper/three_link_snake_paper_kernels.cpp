@@ -31,6 +31,7 @@ Params<double> ToParams(const double* v) noexcept {
 }
 
 runtime::Status EvalConstraintMatrix(const runtime::EvalArgs& a, double* out, double* determinant) noexcept {
+  if (a.shape == nullptr || a.params == nullptr) return runtime::Status::kMissingInput;
   K::ConstraintMatrixType m;
   static_cast<void>(determinant);
   K::ConstraintMatrix(Eigen::Map<const K::Shape>(a.shape), a.theta, ToParams(a.params), m);
@@ -40,6 +41,7 @@ runtime::Status EvalConstraintMatrix(const runtime::EvalArgs& a, double* out, do
 }
 
 runtime::Status EvalBodyVelocityMatrix(const runtime::EvalArgs& a, double* out, double* determinant) noexcept {
+  if (a.shape == nullptr || a.params == nullptr) return runtime::Status::kMissingInput;
   K::BodyVelocityMatrixType m;
   const runtime::Status status = K::BodyVelocityMatrix(Eigen::Map<const K::Shape>(a.shape), ToParams(a.params), m, determinant, a.tolerance);
   Eigen::Map<Eigen::Matrix<double, 3, 2, Eigen::RowMajor>> dst(out);
@@ -48,6 +50,7 @@ runtime::Status EvalBodyVelocityMatrix(const runtime::EvalArgs& a, double* out, 
 }
 
 runtime::Status EvalWorldVelocityMatrix(const runtime::EvalArgs& a, double* out, double* determinant) noexcept {
+  if (a.shape == nullptr || a.params == nullptr) return runtime::Status::kMissingInput;
   K::WorldVelocityMatrixType m;
   const runtime::Status status = K::WorldVelocityMatrix(Eigen::Map<const K::Shape>(a.shape), a.theta, ToParams(a.params), m, determinant, a.tolerance);
   Eigen::Map<Eigen::Matrix<double, 3, 2, Eigen::RowMajor>> dst(out);
@@ -56,6 +59,7 @@ runtime::Status EvalWorldVelocityMatrix(const runtime::EvalArgs& a, double* out,
 }
 
 runtime::Status EvalLocalConnection(const runtime::EvalArgs& a, double* out, double* determinant) noexcept {
+  if (a.shape == nullptr || a.params == nullptr) return runtime::Status::kMissingInput;
   K::LocalConnectionType m;
   const runtime::Status status = K::LocalConnection(Eigen::Map<const K::Shape>(a.shape), ToParams(a.params), m, determinant, a.tolerance);
   Eigen::Map<Eigen::Matrix<double, 3, 2, Eigen::RowMajor>> dst(out);
@@ -64,12 +68,14 @@ runtime::Status EvalLocalConnection(const runtime::EvalArgs& a, double* out, dou
 }
 
 runtime::Status EvalConstraintDeterminant(const runtime::EvalArgs& a, double* out, double* determinant) noexcept {
+  if (a.shape == nullptr || a.params == nullptr) return runtime::Status::kMissingInput;
   static_cast<void>(determinant);
   out[0] = K::ConstraintDeterminant(Eigen::Map<const K::Shape>(a.shape), ToParams(a.params));
   return runtime::Status::kOk;
 }
 
 runtime::Status EvalLieBracket(const runtime::EvalArgs& a, double* out, double* determinant) noexcept {
+  if (a.shape == nullptr || a.params == nullptr) return runtime::Status::kMissingInput;
   K::LieBracketType m;
   const runtime::Status status = K::LieBracket(Eigen::Map<const K::Shape>(a.shape), a.theta, ToParams(a.params), m, determinant, a.tolerance);
   Eigen::Map<Eigen::Matrix<double, 5, 1>> dst(out);
@@ -78,6 +84,7 @@ runtime::Status EvalLieBracket(const runtime::EvalArgs& a, double* out, double* 
 }
 
 runtime::Status EvalHeightFunction(const runtime::EvalArgs& a, double* out, double* determinant) noexcept {
+  if (a.shape == nullptr || a.params == nullptr) return runtime::Status::kMissingInput;
   K::HeightFunctionType m;
   const runtime::Status status = K::HeightFunction(Eigen::Map<const K::Shape>(a.shape), ToParams(a.params), m, determinant, a.tolerance);
   Eigen::Map<Eigen::Matrix<double, 1, 3>> dst(out);
@@ -86,6 +93,7 @@ runtime::Status EvalHeightFunction(const runtime::EvalArgs& a, double* out, doub
 }
 
 runtime::Status EvalHeightFunctionExteriorDerivative(const runtime::EvalArgs& a, double* out, double* determinant) noexcept {
+  if (a.shape == nullptr || a.params == nullptr) return runtime::Status::kMissingInput;
   K::HeightFunctionExteriorDerivativeType m;
   const runtime::Status status = K::HeightFunctionExteriorDerivative(Eigen::Map<const K::Shape>(a.shape), ToParams(a.params), m, determinant, a.tolerance);
   Eigen::Map<Eigen::Matrix<double, 1, 3>> dst(out);
@@ -94,6 +102,7 @@ runtime::Status EvalHeightFunctionExteriorDerivative(const runtime::EvalArgs& a,
 }
 
 runtime::Status EvalHeightFunctionBracketTerm(const runtime::EvalArgs& a, double* out, double* determinant) noexcept {
+  if (a.shape == nullptr || a.params == nullptr) return runtime::Status::kMissingInput;
   K::HeightFunctionBracketTermType m;
   const runtime::Status status = K::HeightFunctionBracketTerm(Eigen::Map<const K::Shape>(a.shape), ToParams(a.params), m, determinant, a.tolerance);
   Eigen::Map<Eigen::Matrix<double, 1, 3>> dst(out);
@@ -102,14 +111,17 @@ runtime::Status EvalHeightFunctionBracketTerm(const runtime::EvalArgs& a, double
 }
 
 runtime::Status EvalLarcDeterminant(const runtime::EvalArgs& a, double* out, double* determinant) noexcept {
+  if (a.shape == nullptr || a.params == nullptr) return runtime::Status::kMissingInput;
   return K::LarcDeterminant(Eigen::Map<const K::Shape>(a.shape), ToParams(a.params), out[0], determinant, a.tolerance);
 }
 
 runtime::Status EvalFiberControllabilityDeterminant(const runtime::EvalArgs& a, double* out, double* determinant) noexcept {
+  if (a.shape == nullptr || a.params == nullptr) return runtime::Status::kMissingInput;
   return K::FiberControllabilityDeterminant(Eigen::Map<const K::Shape>(a.shape), ToParams(a.params), out[0], determinant, a.tolerance);
 }
 
 runtime::Status EvalLarcMatrix(const runtime::EvalArgs& a, double* out, double* determinant) noexcept {
+  if (a.shape == nullptr || a.params == nullptr) return runtime::Status::kMissingInput;
   K::LarcMatrixType m;
   const runtime::Status status = K::LarcMatrix(Eigen::Map<const K::Shape>(a.shape), ToParams(a.params), m, determinant, a.tolerance);
   Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> dst(out);
@@ -124,7 +136,95 @@ runtime::Status EvalLarcSingularValues(const runtime::EvalArgs& a, double* out, 
   return status;
 }
 
+runtime::Status EvalLagrangianMatrix(const runtime::EvalArgs& a, double* out, double* determinant) noexcept {
+  if (a.shape == nullptr || a.params == nullptr) return runtime::Status::kMissingInput;
+  K::LagrangianMatrixType m;
+  static_cast<void>(determinant);
+  K::LagrangianMatrix(Eigen::Map<const K::Shape>(a.shape), ToParams(a.params), m);
+  Eigen::Map<Eigen::Matrix<double, 5, 5, Eigen::RowMajor>> dst(out);
+  dst = m;
+  return runtime::Status::kOk;
+}
+
+runtime::Status EvalMassMatrix(const runtime::EvalArgs& a, double* out, double* determinant) noexcept {
+  if (a.shape == nullptr || a.params == nullptr) return runtime::Status::kMissingInput;
+  K::MassMatrixType m;
+  const runtime::Status status = K::MassMatrix(Eigen::Map<const K::Shape>(a.shape), ToParams(a.params), m, determinant, a.tolerance);
+  Eigen::Map<Eigen::Matrix<double, 2, 2, Eigen::RowMajor>> dst(out);
+  dst = m;
+  return status;
+}
+
+runtime::Status EvalPaperEq21MassMatrix(const runtime::EvalArgs& a, double* out, double* determinant) noexcept {
+  if (a.shape == nullptr || a.params == nullptr) return runtime::Status::kMissingInput;
+  K::PaperEq21MassMatrixType m;
+  const runtime::Status status = K::PaperEq21MassMatrix(Eigen::Map<const K::Shape>(a.shape), ToParams(a.params), m, determinant, a.tolerance);
+  Eigen::Map<Eigen::Matrix<double, 2, 2, Eigen::RowMajor>> dst(out);
+  dst = m;
+  return status;
+}
+
+runtime::Status EvalCoriolis(const runtime::EvalArgs& a, double* out, double* determinant) noexcept {
+  if (a.shape == nullptr || a.params == nullptr || a.shape_velocity == nullptr) return runtime::Status::kMissingInput;
+  K::CoriolisType m;
+  const runtime::Status status = K::Coriolis(Eigen::Map<const K::Shape>(a.shape), Eigen::Map<const K::Shape>(a.shape_velocity), ToParams(a.params), m, determinant, a.tolerance);
+  Eigen::Map<Eigen::Matrix<double, 2, 1>> dst(out);
+  dst = m;
+  return status;
+}
+
+runtime::Status EvalNonholonomicTerm(const runtime::EvalArgs& a, double* out, double* determinant) noexcept {
+  if (a.shape == nullptr || a.params == nullptr || a.shape_velocity == nullptr) return runtime::Status::kMissingInput;
+  K::NonholonomicTermType m;
+  const runtime::Status status = K::NonholonomicTerm(Eigen::Map<const K::Shape>(a.shape), Eigen::Map<const K::Shape>(a.shape_velocity), ToParams(a.params), m, determinant, a.tolerance);
+  Eigen::Map<Eigen::Matrix<double, 2, 1>> dst(out);
+  dst = m;
+  return status;
+}
+
+runtime::Status EvalForwardDynamics(const runtime::EvalArgs& a, double* out, double* determinant) noexcept {
+  if (a.shape == nullptr || a.params == nullptr || a.shape_velocity == nullptr || a.torque == nullptr) return runtime::Status::kMissingInput;
+  K::ForwardDynamicsType m;
+  const runtime::Status status = K::ForwardDynamics(Eigen::Map<const K::Shape>(a.shape), Eigen::Map<const K::Shape>(a.shape_velocity), Eigen::Map<const K::Shape>(a.torque), ToParams(a.params), m, determinant, a.tolerance);
+  Eigen::Map<Eigen::Matrix<double, 2, 1>> dst(out);
+  dst = m;
+  return status;
+}
+
+runtime::Status EvalInverseDynamics(const runtime::EvalArgs& a, double* out, double* determinant) noexcept {
+  if (a.shape == nullptr || a.params == nullptr || a.shape_velocity == nullptr || a.shape_acceleration == nullptr) return runtime::Status::kMissingInput;
+  K::InverseDynamicsType m;
+  const runtime::Status status = K::InverseDynamics(Eigen::Map<const K::Shape>(a.shape), Eigen::Map<const K::Shape>(a.shape_velocity), Eigen::Map<const K::Shape>(a.shape_acceleration), ToParams(a.params), m, determinant, a.tolerance);
+  Eigen::Map<Eigen::Matrix<double, 2, 1>> dst(out);
+  dst = m;
+  return status;
+}
+
+runtime::Status EvalKineticEnergy(const runtime::EvalArgs& a, double* out, double* determinant) noexcept {
+  if (a.shape == nullptr || a.params == nullptr || a.shape_velocity == nullptr) return runtime::Status::kMissingInput;
+  return K::KineticEnergy(Eigen::Map<const K::Shape>(a.shape), Eigen::Map<const K::Shape>(a.shape_velocity), ToParams(a.params), out[0], determinant, a.tolerance);
+}
+
+runtime::Status EvalBodyVelocity(const runtime::EvalArgs& a, double* out, double* determinant) noexcept {
+  if (a.shape == nullptr || a.params == nullptr || a.shape_velocity == nullptr) return runtime::Status::kMissingInput;
+  K::BodyVelocityType m;
+  const runtime::Status status = K::BodyVelocity(Eigen::Map<const K::Shape>(a.shape), Eigen::Map<const K::Shape>(a.shape_velocity), ToParams(a.params), m, determinant, a.tolerance);
+  Eigen::Map<Eigen::Matrix<double, 3, 1>> dst(out);
+  dst = m;
+  return status;
+}
+
+runtime::Status EvalBodyAcceleration(const runtime::EvalArgs& a, double* out, double* determinant) noexcept {
+  if (a.shape == nullptr || a.params == nullptr || a.shape_velocity == nullptr || a.shape_acceleration == nullptr) return runtime::Status::kMissingInput;
+  K::BodyAccelerationType m;
+  const runtime::Status status = K::BodyAcceleration(Eigen::Map<const K::Shape>(a.shape), Eigen::Map<const K::Shape>(a.shape_velocity), Eigen::Map<const K::Shape>(a.shape_acceleration), ToParams(a.params), m, determinant, a.tolerance);
+  Eigen::Map<Eigen::Matrix<double, 3, 1>> dst(out);
+  dst = m;
+  return status;
+}
+
 runtime::Status EvalLinkPoses(const runtime::EvalArgs& a, double* out, double* determinant) noexcept {
+  if (a.shape == nullptr || a.params == nullptr) return runtime::Status::kMissingInput;
   K::LinkPosesType m;
   static_cast<void>(determinant);
   K::LinkPoses(Eigen::Map<const K::Shape>(a.shape), ToParams(a.params), m);
@@ -134,6 +234,7 @@ runtime::Status EvalLinkPoses(const runtime::EvalArgs& a, double* out, double* d
 }
 
 runtime::Status EvalCenterOfMass(const runtime::EvalArgs& a, double* out, double* determinant) noexcept {
+  if (a.shape == nullptr || a.params == nullptr) return runtime::Status::kMissingInput;
   K::CenterOfMassType m;
   static_cast<void>(determinant);
   K::CenterOfMass(Eigen::Map<const K::Shape>(a.shape), ToParams(a.params), m);
@@ -180,6 +281,16 @@ constexpr runtime::QuantityInfo kQuantities[] = {
     {"fiber-controllability-determinant", "det of the group parts of X1, X2, [X1,X2] (the paper's eq. (14))", 1, 1, 0u, true, &EvalFiberControllabilityDeterminant},
     {"larc-matrix", "body-frame group parts of the Lie brackets up to the bracket depth (columns: [X_i,X_j], then [X_k,[X_i,X_j]]); the fields span TQ iff it has rank 3", 3, 3, 0u, true, &EvalLarcMatrix},
     {"larc-singular-values", "singular values (descending) of larc-matrix: the Lie algebra rank condition holds iff the smallest is nonzero", 3, 1, 0u, true, &EvalLarcSingularValues},
+    {"lagrangian-matrix", "user-supplied reduced Lagrangian matrix M(r): l = 1/2 v^T M v, v = (xi, rdot)", 5, 5, 0u, false, &EvalLagrangianMatrix},
+    {"mass-matrix", "constrained reduced mass matrix Mt(r) = [K; I]^T M [K; I]: l_c = 1/2 rdot^T Mt rdot", 2, 2, 0u, true, &EvalMassMatrix},
+    {"paper-eq21-mass-matrix", "the paper's eq. (21) M = m - A^T I A (m shape block, I locked inertia, A = -K): for comparison only, not the mass matrix of this system", 2, 2, 0u, true, &EvalPaperEq21MassMatrix},
+    {"coriolis", "Coriolis and centripetal terms C(r, rdot) from the Christoffel symbols of Mt", 2, 1, runtime::kInputShapeVelocity, true, &EvalCoriolis},
+    {"nonholonomic-term", "nonholonomic term N(r, rdot): the momentum dl/dxi paired with the curvature, N_k = sum_j rdot_j <mu, H_kj>; does no work", 2, 1, runtime::kInputShapeVelocity, true, &EvalNonholonomicTerm},
+    {"forward-dynamics", "shape acceleration rddot = Mt^{-1} (tau - C - N) (LDL^T solve)", 2, 1, runtime::kInputShapeVelocity | runtime::kInputTorque, true, &EvalForwardDynamics},
+    {"inverse-dynamics", "joint torques tau = Mt rddot + C + N (computed-torque control)", 2, 1, runtime::kInputShapeVelocity | runtime::kInputShapeAcceleration, true, &EvalInverseDynamics},
+    {"kinetic-energy", "kinetic energy of the constrained motion l_c = 1/2 rdot^T Mt rdot", 1, 1, runtime::kInputShapeVelocity, true, &EvalKineticEnergy},
+    {"body-velocity", "body velocity xi = K(r) rdot", 3, 1, runtime::kInputShapeVelocity, true, &EvalBodyVelocity},
+    {"body-acceleration", "body acceleration xidot = K rddot + (dK/dt) rdot", 3, 1, runtime::kInputShapeVelocity | runtime::kInputShapeAcceleration, true, &EvalBodyAcceleration},
     {"link-poses", "pose (x, y, heading) and length of every link, centre in the body frame, head to tail", 3, 4, 0u, false, &EvalLinkPoses},
     {"center-of-mass", "centre of mass of the links (link centres if no masses are given), body frame", 2, 1, 0u, false, &EvalCenterOfMass},
 };

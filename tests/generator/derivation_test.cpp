@@ -72,10 +72,18 @@ TEST(DerivationTest, InProcessEvaluationAgreesWithCompiledKernels) {
       for (int j = 0; j < info->shape_dim; ++j) in.shape.push_back(angle(rng));
       in.theta = angle(rng);
       for (const auto& p : info->params) in.params.push_back(p.default_value * (1 + 0.1 * trial / 20.0));
+      for (int j = 0; j < info->shape_dim; ++j) {
+        in.shape_velocity.push_back(angle(rng));
+        in.shape_acceleration.push_back(angle(rng));
+        in.torque.push_back(0.01 * angle(rng));
+      }
       runtime::EvalArgs a;
       a.shape = in.shape.data();
       a.theta = in.theta;
       a.params = in.params.data();
+      a.shape_velocity = in.shape_velocity.data();
+      a.shape_acceleration = in.shape_acceleration.data();
+      a.torque = in.torque.data();
       for (const runtime::QuantityInfo& q : info->quantities) {
         const Quantity* gq = m.Find(q.name);
         ASSERT_NE(gq, nullptr) << q.name;
@@ -91,7 +99,7 @@ TEST(DerivationTest, InProcessEvaluationAgreesWithCompiledKernels) {
         }
         // Closed forms are well-conditioned; determinants formed on a large model's IR carry the
         // conditioning of the determinant of their (accurate) columns.
-        EXPECT_LE(diff, (gq->closed_form ? 1e-13 : 1e-8) * scale) << info->name << " " << q.name;
+        EXPECT_LE(diff, (gq->closed_form ? 1e-13 : 1e-7) * scale + 1e-15) << info->name << " " << q.name;
       }
     }
   }

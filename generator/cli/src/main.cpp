@@ -150,9 +150,35 @@ int CmdModels() {
   return 0;
 }
 
-int CmdEval(const std::string& model, const std::string& spec, const std::string& quantity,
-            const std::string& shape_text, const std::string& theta_text,
-            const std::vector<std::string>& params, const std::string& tolerance_text) {
+struct EvalArgs {
+  std::string model, spec, quantity, shape, theta, tolerance, shape_velocity, shape_acceleration, torque;
+  std::vector<std::string> params;
+};
+
+// A per-shape-variable vector option the quantity needs (or must not be given).
+std::vector<double> ShapeVector(const ModelHandle& m, const std::string& text, const char* option,
+                                bool needed, const std::string& quantity) {
+  if (text.empty()) {
+    if (needed) throw UsageError("quantity " + quantity + " needs " + option + " v1,v2,...");
+    return {};
+  }
+  std::vector<double> v = ParseList(text, option);
+  if (v.size() != m.shape_names().size()) {
+    throw UsageError(std::string(option) + ": model " + m.name() + " has " +
+                     std::to_string(m.shape_names().size()) + " shape variables, got " +
+                     std::to_string(v.size()) + " values");
+  }
+  return v;
+}
+
+int CmdEval(const EvalArgs& a) {
+  const std::string& model = a.model;
+  const std::string& spec = a.spec;
+  const std::string& quantity = a.quantity;
+  const std::string& shape_text = a.shape;
+  const std::string& theta_text = a.theta;
+  const std::vector<std::string>& params = a.params;
+  const std::string& tolerance_text = a.tolerance;
   auto m = Open(model, spec);
   const bool singular_set = quantity == kSingularSet;
   const auto q = singular_set ? std::optional<locogen::cli::QuantityDesc>(locogen::cli::QuantityDesc{})
@@ -177,6 +203,11 @@ int CmdEval(const std::string& model, const std::string& spec, const std::string
     if (!(in.tolerance >= 0)) throw UsageError("--tolerance must be >= 0");
   }
   in.params = Params(*m, params);
+  in.shape_velocity = ShapeVector(*m, a.shape_velocity, "--shape-velocity",
+                                  q->inputs & locogen::runtime::kInputShapeVelocity, quantity);
+  in.shape_acceleration = ShapeVector(*m, a.shape_acceleration, "--shape-acceleration",
+                                      q->inputs & locogen::runtime::kInputShapeAcceleration, quantity);
+  in.torque = ShapeVector(*m, a.torque, "--torque", q->inputs & locogen::runtime::kInputTorque, quantity);
   std::string out = "{\"model\":" + String(m->name()) + ",\"quantity\":" + String(quantity) + ",\"shape\":[";
   for (std::size_t j = 0; j < in.shape.size(); ++j) out += (j ? "," : "") + Number(in.shape[j]);
   out += "],\"theta\":" + Number(in.theta) + ",\"value\":";
@@ -300,16 +331,18 @@ int main(int argc, char** argv) {
   derive->add_option("spec", derive_spec, "model spec (YAML)")->required();
   derive->add_option("--out", derive_out, "output directory")->required();
 
-  std::string model, spec, quantity, shape, theta, tolerance;
-  std::vector<std::string> params;
+  EvalArgs ev;
   CLI::App* eval = app.add_subcommand("eval", "evaluate one quantity at one configuration (JSON)");
-  eval->add_option("--model", model, "built-in model name");
-  eval->add_option("--spec", spec, "derive this spec in-process instead of a built-in model");
-  eval->add_option("--quantity", quantity, "quantity name (see `locogen models`)")->required();
-  eval->add_option("--shape", shape, "shape values, comma separated")->required()->allow_extra_args(false);
-  eval->add_option("--theta", theta, "body heading theta [rad] (default 0)");
-  eval->add_option("--param", params, "NAME=VALUE (repeatable)")->allow_extra_args(false);
-  eval->add_option("--tolerance", tolerance, "relative singularity tolerance (default 1e-12)");
+  eval->add_option("--model", ev.model, "built-in model name");
+  eval->add_option("--spec", ev.spec, "derive this spec in-process instead of a built-in model");
+  eval->add_option("--quantity", ev.quantity, "quantity name (see `locogen models`)")->required();
+  eval->add_option("--shape", ev.shape, "shape values, comma separated")->required()->allow_extra_args(false);
+  eval->add_option("--theta", ev.theta, "body heading theta [rad] (default 0)");
+  eval->add_option("--shape-velocity", ev.shape_velocity, "rdot, comma separated (dynamics quantities)");
+  eval->add_option("--shape-acceleration", ev.shape_acceleration, "rddot, comma separated (inverse dynamics)");
+  eval->add_option("--torque", ev.torque, "joint torques tau, comma separated (forward dynamics)");
+  eval->add_option("--param", ev.params, "NAME=VALUE (repeatable)")->allow_extra_args(false);
+  eval->add_option("--tolerance", ev.tolerance, "relative singularity tolerance (default 1e-12)");
 
   SimulateArgs sim;
   CLI::App* simulate = app.add_subcommand("simulate", "integrate the reconstruction equation along a gait (JSON)");
@@ -350,7 +383,7 @@ int main(int argc, char** argv) {
                 << m.spec->name << ".tex to " << derive_out << "\n";
       return 0;
     }
-    if (app.got_subcommand("eval")) return CmdEval(model, spec, quantity, shape, theta, params, tolerance);
+    if (app.got_subcommand("eval")) return CmdEval(ev);
     if (app.got_subcommand("simulate")) return CmdSimulate(sim);
     if (app.got_subcommand("report")) return CmdReport(rep);
   } catch (const locogen::gen::SpecError& e) {

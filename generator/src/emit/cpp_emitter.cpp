@@ -577,6 +577,14 @@ std::string EmitSource(DerivedModel& m, const EmitOptions& o) {
     }
     os << "\nruntime::Status Eval" << q.function
        << "(const runtime::EvalArgs& a, double* out, double* determinant) noexcept {\n";
+    {
+      std::string missing = "a.shape == nullptr || a.params == nullptr";
+      if (spec.parameters.empty()) missing = "a.shape == nullptr";
+      if (q.inputs & runtime::kInputShapeVelocity) missing += " || a.shape_velocity == nullptr";
+      if (q.inputs & runtime::kInputShapeAcceleration) missing += " || a.shape_acceleration == nullptr";
+      if (q.inputs & runtime::kInputTorque) missing += " || a.torque == nullptr";
+      os << "  if (" << missing << ") return runtime::Status::kMissingInput;\n";
+    }
     std::string args = "Eigen::Map<const K::Shape>(a.shape)";
     if (q.inputs & runtime::kInputTheta) args += ", a.theta";
     if (q.inputs & runtime::kInputShapeVelocity) args += ", Eigen::Map<const K::Shape>(a.shape_velocity)";

@@ -469,6 +469,28 @@ std::string EmitLatex(DerivedModel& m, const EmitOptions& o) {
     os << "Its bracket part:\n";
     print("height-function-bracket-term", "[K_i, K_j]");
   }
+  if (m.Find("mass-matrix")) {
+    os << "\\section{Reduced base dynamics}\n"
+       << "Reduced Lagrangian $l(\\xi, r, \\dot r) = \\tfrac12 v^T M(r) v$, $v = (\\xi, \\dot r)$"
+       << (m.spec->lagrangian ? " (user-supplied)" : " (from the link masses and inertias)") << ":\n";
+    print("lagrangian-matrix", "M");
+    os << "With $\\xi = K \\dot r$ (Lagrange--d'Alembert, $\\delta\\xi = \\dot\\eta + [\\xi, \\eta]$, "
+          "$\\eta = K\\,\\delta r$) the shape dynamics are\n"
+          "\\[ \\tilde M(r)\\,\\ddot r + C(r, \\dot r) + N(r, \\dot r) = \\tau, \\qquad "
+          "\\tilde M = \\begin{bmatrix} K \\\\ I \\end{bmatrix}^T M \\begin{bmatrix} K \\\\ I \\end{bmatrix}, \\]\n"
+          "\\[ C_i = \\sum_{jk} \\tfrac12 (\\partial_k \\tilde M_{ij} + \\partial_j \\tilde M_{ik} - "
+          "\\partial_i \\tilde M_{jk})\\, \\dot r_j \\dot r_k, \\qquad "
+          "N_k = \\sum_j \\dot r_j \\langle \\mu, H_{kj} \\rangle, \\quad \\mu = \\frac{\\partial l}{\\partial \\xi} "
+          "= M_{\\xi\\xi} K \\dot r + M_{\\xi r} \\dot r, \\]\n"
+          "with $H_{kj} = -H_{jk}$ the height functions; $\\dot r \\cdot N = 0$. The kernels below are built "
+          "from these expressions and the ones above.\n";
+    print("mass-matrix", "\\tilde M");
+    print("coriolis", "C");
+    print("nonholonomic-term", "N");
+    os << "For comparison, the paper's eq. (21), $M_{rr} - K^T M_{\\xi\\xi} K$ (not the mass matrix of "
+          "this system):\n";
+    print("paper-eq21-mass-matrix", "M^{(21)}");
+  }
   os << "\\section{Geometry}\n"
      << "Link centres, headings and lengths in the body frame (rows head to tail: $x$, $y$, heading, length):\n";
   print("link-poses", "P");

@@ -5,6 +5,7 @@
 #include <set>
 #include <sstream>
 
+#include "locogen/dynamics/dynamics.h"
 #include "locogen/ir/text.h"
 #include "locogen/runtime/model.h"
 
@@ -172,6 +173,229 @@ std::vector<ir::Expr> RotateToWorld(Context& ctx, const std::vector<ir::Expr>& b
   return out;
 }
 
+
+// ---- dynamics helpers ----------------------------------------------------------------------
+
+using IrMatrix = std::vector<std::vector<ir::Expr>>;
+
+// x = A^{-1} b for a symmetric matrix by an unrolled LDL^T factorisation (no square roots, so
+// an indefinite matrix never produces NaN); the pivots D_j go into the guard.
+std::vector<ir::Expr> SolveSymmetric(ir::Graph& g, const IrMatrix& A, const std::vector<ir::Expr>& b,
+                                     std::vector<Factor>* guard) {
+  const std::size_t n = b.size();
+  IrMatrix L(n, std::vector<ir::Expr>(n, g.Int(0)));
+  std::vector<ir::Expr> D(n), Dinv(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    std::vector<ir::Expr> d{A[j][j]};
+    for (std::size_t k = 0; k < j; ++k) d.push_back(g.Neg(g.Mul({L[j][k], L[j][k], D[k]})));
+    D[j] = g.Add(std::move(d));
+    Dinv[j] = g.Pow(D[j], -1);
+    guard->push_back({D[j], 1, false, false});
+    for (std::size_t i = j + 1; i < n; ++i) {
+      std::vector<ir::Expr> t{A[i][j]};
+      for (std::size_t k = 0; k < j; ++k) t.push_back(g.Neg(g.Mul({L[i][k], L[j][k], D[k]})));
+      L[i][j] = g.Mul(g.Add(std::move(t)), Dinv[j]);
+    }
+  }
+  std::vector<ir::Expr> y(n), x(n);
+  for (std::size_t i = 0; i < n; ++i) {  // L y = b
+    std::vector<ir::Expr> t{b[i]};
+    for (std::size_t k = 0; k < i; ++k) t.push_back(g.Neg(g.Mul(L[i][k], y[k])));
+    y[i] = g.Add(std::move(t));
+  }
+  for (std::size_t ii = n; ii-- > 0;) {  // D L^T x = y
+    std::vector<ir::Expr> t{g.Mul(y[ii], Dinv[ii])};
+    for (std::size_t k = ii + 1; k < n; ++k) t.push_back(g.Neg(g.Mul(L[k][ii], x[k])));
+    x[ii] = g.Add(std::move(t));
+  }
+  return x;
+}
+
+// Mass matrix, Coriolis and nonholonomic terms, forward and inverse dynamics, energy (see
+// dynamics.h for the equations). Built on the IR of K and of the height functions.
+void AddDynamics(DerivedModel& m, HalfAngleCache& cache, const Lagrangian& lag,
+                 const std::vector<ir::Expr>& K, const std::vector<std::vector<ir::Expr>>& height,
+                 const std::vector<Factor>& guard) {
+  Context& ctx = *m.ctx;
+  ir::Graph& g = ctx.graph();
+  const int s = ctx.shape_dim();
+  const std::size_t n = static_cast<std::size_t>(3 + s), us = static_cast<std::size_t>(s);
+  IrMatrix M(n, std::vector<ir::Expr>(n));
+  std::vector<Factor> lagrangian_guard;
+  for (std::size_t a = 0; a < n; ++a) {
+    const RationalMatrix row = ToRational(ctx, cache, lag.M[a]);
+    for (std::size_t b = 0; b < n; ++b) M[a][b] = row.entries[b];
+    for (const Factor& f : row.guard) AddGuard(&lagrangian_guard, f);
+  }
+  std::vector<Factor> all_guard = guard;
+  for (const Factor& f : lagrangian_guard) AddGuard(&all_guard, f);
+  // A = [K; I]: v = A rdot.
+  auto A = [&](std::size_t a, std::size_t j) -> ir::Expr {
+    if (a < 3) return K[a * us + j];
+    return g.Int(a - 3 == j ? 1 : 0);
+  };
+  IrMatrix Mt(us, std::vector<ir::Expr>(us));
+  for (std::size_t i = 0; i < us; ++i) {
+    for (std::size_t j = i; j < us; ++j) {
+      std::vector<ir::Expr> terms;
+      for (std::size_t a = 0; a < n; ++a) {
+        for (std::size_t b = 0; b < n; ++b) terms.push_back(g.Mul({A(a, i), M[a][b], A(b, j)}));
+      }
+      Mt[i][j] = Mt[j][i] = g.Add(std::move(terms));
+    }
+  }
+  std::vector<ir::Expr> rdot(us), rddot(us), tau(us);
+  for (int j = 0; j < s; ++j) {
+    rdot[static_cast<std::size_t>(j)] = g.Var(ctx.ShapeVelocityVar(j));
+    rddot[static_cast<std::size_t>(j)] = g.Var(ctx.ShapeAccelerationVar(j));
+    tau[static_cast<std::size_t>(j)] = g.Var(ctx.TorqueVar(j));
+  }
+  // dMt/dr_k
+  std::vector<IrMatrix> dMt(us, IrMatrix(us, std::vector<ir::Expr>(us)));
+  for (std::size_t k = 0; k < us; ++k) {
+    for (std::size_t i = 0; i < us; ++i) {
+      for (std::size_t j = i; j < us; ++j) {
+        dMt[k][i][j] = dMt[k][j][i] = g.Diff(Mt[i][j], ctx.ShapeVar(static_cast<int>(k)));
+      }
+    }
+  }
+  // C_i = sum_jk d_k Mt_ij rdot_j rdot_k - 1/2 sum_jk d_i Mt_jk rdot_j rdot_k
+  std::vector<ir::Expr> C(us);
+  for (std::size_t i = 0; i < us; ++i) {
+    std::vector<ir::Expr> terms;
+    for (std::size_t j = 0; j < us; ++j) {
+      for (std::size_t k = 0; k < us; ++k) {
+        terms.push_back(g.Mul({dMt[k][i][j], rdot[j], rdot[k]}));
+        terms.push_back(g.Mul({g.Const(GiNaC::numeric(-1, 2)), dMt[i][j][k], rdot[j], rdot[k]}));
+      }
+    }
+    C[i] = g.Add(std::move(terms));
+  }
+  // mu = M_xixi xi + M_xir rdot, xi = K rdot
+  std::vector<ir::Expr> xi(3), mu(3);
+  for (std::size_t a = 0; a < 3; ++a) {
+    std::vector<ir::Expr> t;
+    for (std::size_t j = 0; j < us; ++j) t.push_back(g.Mul(K[a * us + j], rdot[j]));
+    xi[a] = g.Add(std::move(t));
+  }
+  for (std::size_t a = 0; a < 3; ++a) {
+    std::vector<ir::Expr> t;
+    for (std::size_t b = 0; b < 3; ++b) t.push_back(g.Mul(M[a][b], xi[b]));
+    for (std::size_t j = 0; j < us; ++j) t.push_back(g.Mul(M[a][3 + j], rdot[j]));
+    mu[a] = g.Add(std::move(t));
+  }
+  // N_k = sum_j rdot_j <mu, H_kj>, H_kj = height[pair(k, j)] for k < j, -height[pair(j, k)] else
+  auto pair_index = [s](int i, int j) {  // i < j, lexicographic
+    int idx = 0;
+    for (int a = 0; a < i; ++a) idx += s - 1 - a;
+    return idx + (j - i - 1);
+  };
+  std::vector<ir::Expr> N(us);
+  for (int kk = 0; kk < s; ++kk) {
+    std::vector<ir::Expr> terms;
+    for (int j = 0; j < s; ++j) {
+      if (j == kk) continue;
+      const int sign = kk < j ? 1 : -1;
+      const std::vector<ir::Expr>& h = height[static_cast<std::size_t>(pair_index(std::min(kk, j), std::max(kk, j)))];
+      for (std::size_t a = 0; a < 3; ++a) {
+        terms.push_back(g.Mul({g.Int(sign), rdot[static_cast<std::size_t>(j)], mu[a], h[a]}));
+      }
+    }
+    N[static_cast<std::size_t>(kk)] = g.Add(std::move(terms));
+  }
+  auto flat = [&](const IrMatrix& X) {
+    std::vector<ir::Expr> out;
+    for (const auto& row : X) out.insert(out.end(), row.begin(), row.end());
+    return out;
+  };
+  const std::uint32_t v = runtime::kInputShapeVelocity;
+  m.quantities.push_back(Make("lagrangian-matrix", "LagrangianMatrix",
+                              lag.user_supplied ? "user-supplied reduced Lagrangian matrix M(r): l = 1/2 v^T M v, v = (xi, rdot)"
+                                                : "reduced Lagrangian matrix M(r) from the links: l = 1/2 v^T M v, v = (xi, rdot)",
+                              "M(r)", static_cast<int>(n), static_cast<int>(n), 0, {flat(M), lagrangian_guard}));
+  m.quantities.push_back(Make("mass-matrix", "MassMatrix",
+                              "constrained reduced mass matrix Mt(r) = [K; I]^T M [K; I]: l_c = 1/2 rdot^T Mt rdot",
+                              "\\tilde M(r)", s, s, 0, {flat(Mt), all_guard}));
+  m.quantities.back().definition = "[K; I]^T M(r) [K; I]";
+  {
+    IrMatrix P(us, std::vector<ir::Expr>(us));  // the paper's eq. (21): m - A^T I A, A = -K
+    for (std::size_t i = 0; i < us; ++i) {
+      for (std::size_t j = 0; j < us; ++j) {
+        std::vector<ir::Expr> t{M[3 + i][3 + j]};
+        for (std::size_t a = 0; a < 3; ++a) {
+          for (std::size_t b = 0; b < 3; ++b) t.push_back(g.Neg(g.Mul({K[a * us + i], M[a][b], K[b * us + j]})));
+        }
+        P[i][j] = g.Add(std::move(t));
+      }
+    }
+    m.quantities.push_back(Make("paper-eq21-mass-matrix", "PaperEq21MassMatrix",
+                                "the paper's eq. (21) M = m - A^T I A (m shape block, I locked inertia, A = -K): for comparison only, not the mass matrix of this system",
+                                "M_{(21)}(r)", s, s, 0, {flat(P), all_guard}));
+    m.quantities.back().definition = "M_{rr} - K^T M_{\\xi\\xi} K";
+  }
+  m.quantities.push_back(Make("coriolis", "Coriolis",
+                              "Coriolis and centripetal terms C(r, rdot) from the Christoffel symbols of Mt",
+                              "C(r, \\dot r)", s, 1, v, {C, all_guard}));
+  m.quantities.back().definition = "\\sum_{jk} \\tfrac12 (\\partial_k \\tilde M_{ij} + \\partial_j \\tilde M_{ik} - \\partial_i \\tilde M_{jk}) \\dot r_j \\dot r_k";
+  m.quantities.push_back(Make("nonholonomic-term", "NonholonomicTerm",
+                              "nonholonomic term N(r, rdot): the momentum dl/dxi paired with the curvature, N_k = sum_j rdot_j <mu, H_kj>; does no work",
+                              "N(r, \\dot r)", s, 1, v, {N, all_guard}));
+  m.quantities.back().definition = "\\sum_j \\dot r_j \\langle \\partial l / \\partial \\xi, H_{kj} \\rangle";
+  {
+    std::vector<ir::Expr> rhs(us);
+    for (std::size_t i = 0; i < us; ++i) rhs[i] = g.Add({tau[i], g.Neg(C[i]), g.Neg(N[i])});
+    std::vector<Factor> fd_guard = all_guard;
+    const std::vector<ir::Expr> acc = SolveSymmetric(g, Mt, rhs, &fd_guard);
+    m.quantities.push_back(Make("forward-dynamics", "ForwardDynamics",
+                                "shape acceleration rddot = Mt^{-1} (tau - C - N) (LDL^T solve)",
+                                "\\ddot r", s, 1, v | runtime::kInputTorque, {acc, fd_guard}));
+    m.quantities.back().definition = "\\tilde M^{-1} (\\tau - C - N)";
+  }
+  {
+    std::vector<ir::Expr> tq(us);
+    for (std::size_t i = 0; i < us; ++i) {
+      std::vector<ir::Expr> t{C[i], N[i]};
+      for (std::size_t j = 0; j < us; ++j) t.push_back(g.Mul(Mt[i][j], rddot[j]));
+      tq[i] = g.Add(std::move(t));
+    }
+    m.quantities.push_back(Make("inverse-dynamics", "InverseDynamics",
+                                "joint torques tau = Mt rddot + C + N (computed-torque control)",
+                                "\\tau", s, 1, v | runtime::kInputShapeAcceleration, {tq, all_guard}));
+    m.quantities.back().definition = "\\tilde M \\ddot r + C + N";
+  }
+  {
+    std::vector<ir::Expr> t;
+    for (std::size_t i = 0; i < us; ++i) {
+      for (std::size_t j = 0; j < us; ++j) t.push_back(g.Mul({g.Const(GiNaC::numeric(1, 2)), rdot[i], Mt[i][j], rdot[j]}));
+    }
+    m.quantities.push_back(Make("kinetic-energy", "KineticEnergy",
+                                "kinetic energy of the constrained motion l_c = 1/2 rdot^T Mt rdot",
+                                "T(r, \\dot r)", 1, 1, v, {{g.Add(std::move(t))}, all_guard}));
+  }
+  m.quantities.push_back(Make("body-velocity", "BodyVelocity", "body velocity xi = K(r) rdot",
+                              "\\xi", 3, 1, v, {xi, guard}));
+  {
+    std::vector<ir::Expr> acc(3);
+    for (std::size_t a = 0; a < 3; ++a) {
+      std::vector<ir::Expr> t;
+      for (std::size_t j = 0; j < us; ++j) {
+        t.push_back(g.Mul(K[a * us + j], rddot[j]));
+        for (std::size_t k2 = 0; k2 < us; ++k2) {
+          t.push_back(g.Mul({g.Diff(K[a * us + j], ctx.ShapeVar(static_cast<int>(k2))), rdot[k2], rdot[j]}));
+        }
+      }
+      acc[a] = g.Add(std::move(t));
+    }
+    m.quantities.push_back(Make("body-acceleration", "BodyAcceleration",
+                                "body acceleration xidot = K rddot + (dK/dt) rdot",
+                                "\\dot\\xi", 3, 1, v | runtime::kInputShapeAcceleration, {acc, guard}));
+  }
+  for (std::size_t i = 0; i < m.quantities.size(); ++i) {
+    if (m.quantities[i].name == "lagrangian-matrix") {
+      for (std::size_t j = i + 1; j < m.quantities.size(); ++j) m.quantities[j].closed_form = false;
+    }
+  }
+}
 }  // namespace
 
 const Quantity* DerivedModel::Find(const std::string& name) const {
@@ -262,9 +486,9 @@ DerivedModel Derive(ModelSpec spec_in, const DeriveOptions& options) {
   // Closed forms (exact rational functions, factored) when K is small, as for the paper's snake;
   // otherwise brackets are differentiated on K's IR (see BracketsIR): same quantities, compact code.
   const int pairs = s * (s - 1) / 2;
+  std::vector<std::vector<ir::Expr>> height, exterior, bracket_term, second;  // IR 3-vectors
+  std::vector<Factor> guard = k.guard;  // of everything derived from K
   if (pairs > 0) {
-    std::vector<std::vector<ir::Expr>> height, exterior, bracket_term, second;  // IR 3-vectors
-    std::vector<Factor> guard = k.guard;
     auto flatten = [](const std::vector<std::vector<ir::Expr>>& vs) {
       std::vector<ir::Expr> out;
       for (const auto& v : vs) out.insert(out.end(), v.begin(), v.end());
@@ -392,6 +616,10 @@ DerivedModel Derive(ModelSpec spec_in, const DeriveOptions& options) {
     sv.guard = m.Find("larc-matrix")->guard;
     m.quantities.push_back(std::move(sv));
   }
+
+  // ---- reduced base dynamics ----------------------------------------------------------------
+  const Lagrangian lag = ComputeLagrangian(ctx, m.kinematics);
+  if (!lag.empty()) AddDynamics(m, cache, lag, k.entries, height, guard);
 
   // ---- geometry for simulation and drawing -----------------------------------------------
   {

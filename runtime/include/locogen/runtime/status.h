@@ -8,7 +8,11 @@ namespace locogen::runtime {
 /// Result of a kernel that divides. kSingular means the configuration is on (or within the
 /// tolerance of) the singular set of that quantity; the outputs are then set to zero and nothing
 /// was divided by a vanishing denominator.
-enum class Status : std::uint8_t { kOk = 0, kSingular = 1 };
+enum class Status : std::uint8_t {
+  kOk = 0,
+  kSingular = 1,
+  kMissingInput = 2,  ///< a type-erased call lacked an input the quantity needs (null pointer)
+};
 
 /// The default relative tolerance of the singularity guard. A kernel is singular at r when one of
 /// its denominator factors f satisfies |f(r)| <= tolerance * scale(f), where scale(f) is the sum
@@ -24,7 +28,12 @@ constexpr Scalar DefaultTolerance() noexcept {
 }
 
 inline const char* ToString(Status s) noexcept {
-  return s == Status::kOk ? "ok" : "singular configuration";
+  switch (s) {
+    case Status::kOk: return "ok";
+    case Status::kSingular: return "singular configuration";
+    case Status::kMissingInput: return "missing input";
+  }
+  return "unknown status";
 }
 
 }  // namespace locogen::runtime

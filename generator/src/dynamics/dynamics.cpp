@@ -1,0 +1,60 @@
+#include "locogen/dynamics/dynamics.h"
+
+namespace locogen::gen {
+
+using GiNaC::ex;
+
+Lagrangian ComputeLagrangian(Context& ctx, const Kinematics& kin) {
+  const ModelSpec& spec = ctx.spec();
+  const int s = spec.shape_dim();
+  const std::size_t n = static_cast<std::size_t>(3 + s);
+  Lagrangian l;
+  if (spec.lagrangian) {
+    l.user_supplied = true;
+    l.M.assign(n, std::vector<ex>(n));
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t j = 0; j < n; ++j) {
+        const SpecExpr& e = spec.lagrangian->matrix[i][j];
+        l.M[i][j] = GiNaC::normal(ctx.ShapeExprToRing(e.value, e.loc));
+      }
+    }
+    return l;
+  }
+  std::vector<std::vector<ex>> M(n, std::vector<ex>(n, ex(0)));
+  bool any = false;
+  for (std::size_t i = 0; i < kin.links.size(); ++i) {
+    const Link& link = spec.links[i];
+    const LinkPose& pose = kin.links[i];
+    const ex mass = ctx.ToRing(link.mass.value), inertia = ctx.ToRing(link.inertia.value);
+    if (mass.is_zero() && inertia.is_zero()) continue;
+    any = true;
+    const ex com = ctx.ToRing(link.com.value);
+    const ex px = GiNaC::normal(pose.centre.x + com * pose.heading.c);
+    const ex py = GiNaC::normal(pose.centre.y + com * pose.heading.s);
+    // Rows of E_i (velocity of the centre of mass) and e_i (angular velocity) over v.
+    std::vector<ex> ex_row(n, ex(0)), ey_row(n, ex(0)), w_row(n, ex(0));
+    ex_row[0] = 1;
+    ey_row[1] = 1;
+    ex_row[2] = -py;  // J p = (-p_y, p_x)
+    ey_row[2] = px;
+    w_row[2] = 1;
+    for (int j = 0; j < s; ++j) {
+      ex_row[static_cast<std::size_t>(3 + j)] = ctx.DiffShape(px, j);
+      ey_row[static_cast<std::size_t>(3 + j)] = ctx.DiffShape(py, j);
+      w_row[static_cast<std::size_t>(3 + j)] = pose.heading_of[static_cast<std::size_t>(j)];
+    }
+    for (std::size_t a = 0; a < n; ++a) {
+      for (std::size_t b = 0; b < n; ++b) {
+        M[a][b] += mass * (ex_row[a] * ex_row[b] + ey_row[a] * ey_row[b]) + inertia * w_row[a] * w_row[b];
+      }
+    }
+  }
+  if (!any) return l;
+  for (auto& row : M) {
+    for (ex& e : row) e = GiNaC::normal(e);
+  }
+  l.M = std::move(M);
+  return l;
+}
+
+}  // namespace locogen::gen

@@ -1,0 +1,127 @@
+// The reduced base dynamics of every built-in model against the independent full-coordinate
+// Lagrange-multiplier dynamics of the reference (M_full qdd + c = B tau + omega^T lambda,
+// omega qdd + omegadot qdot = 0), at random states; structural properties of M~, C and N.
+#include <cmath>
+#include <random>
+
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
+
+#include "kernel_eval.h"
+#include "locogen/models/builtin.h"
+#include "model_chains.h"
+
+namespace locogen {
+namespace {
+
+using testing::ChainOf;
+using testing::Eval;
+using testing::ParamsOf;
+using testing::RelativeError;
+using testing::SingularityRatio;
+
+// The paper's eq. (20) as a constant body Lagrangian matrix, v = (xi_x, xi_y, xi_theta, a1dot, a2dot).
+Eigen::MatrixXd PaperEq20(double m, double J) {
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(5, 5);
+  M(0, 0) = M(1, 1) = 3 * m;
+  M(2, 2) = 5 * J;
+  M(2, 3) = M(3, 2) = M(2, 4) = M(4, 2) = J;
+  M(3, 3) = M(4, 4) = J;
+  return M;
+}
+
+class DynamicsTest : public ::testing::TestWithParam<const runtime::ModelInfo*> {};
+
+TEST_P(DynamicsTest, MatchesLagrangeMultiplierDynamics) {
+  const runtime::ModelInfo& m = *GetParam();
+  const bool user_lagrangian = std::string(m.name) == "three_link_snake_paper";
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI), speed(-2.0, 2.0), torque(-0.01, 0.01);
+  const int s = m.shape_dim;
+  int compared = 0;
+  double worst = 0;
+  const bool large = std::string(m.name) == "five_link_snake" || std::string(m.name) == "offset_wheel_snake";
+  for (int trial = 0; trial < (large ? 300 : 2500) && compared < (large ? 200 : 1000); ++trial) {
+    const std::vector<double> params =
+        trial % 5 == 0 ? testing::DefaultParams(m) : testing::RandomParams(m, rng);
+    const auto pm = ParamsOf(m, params);
+    const reference::Chain chain = ChainOf(m.name, pm);
+    Eigen::VectorXd r(s), rdot(s), tau(s), rddot(s);
+    for (int j = 0; j < s; ++j) {
+      r(j) = angle(rng);
+      rdot(j) = speed(rng);
+      tau(j) = torque(rng);
+      rddot(j) = speed(rng);
+    }
+    if (SingularityRatio(chain, r) < 5e-2) continue;
+    const double theta = angle(rng);
+    const Eigen::VectorXd ref_qdd =
+        user_lagrangian ? reference::ForwardDynamicsBodyLagrangian(chain, PaperEq20(pm.at("m"), pm.at("J")), r, rdot, tau, theta)
+                        : reference::ForwardDynamics(chain, r, rdot, tau, theta);
+    const Eigen::VectorXd ref_tau =
+        user_lagrangian ? reference::InverseDynamicsBodyLagrangian(chain, PaperEq20(pm.at("m"), pm.at("J")), r, rdot, rddot, theta)
+                        : reference::InverseDynamics(chain, r, rdot, rddot, theta);
+    const testing::Evaluated fd = Eval(m, "forward-dynamics", r, theta, params, rdot, Eigen::VectorXd(), tau);
+    const testing::Evaluated id = Eval(m, "inverse-dynamics", r, theta, params, rdot, rddot);
+    ASSERT_EQ(fd.status, runtime::Status::kOk);
+    ASSERT_EQ(id.status, runtime::Status::kOk);
+    const double e1 = RelativeError(fd.value, ref_qdd.tail(s)), e2 = RelativeError(id.value, ref_tau);
+    worst = std::max({worst, e1, e2});
+    EXPECT_LT(e1, 1e-10) << m.name << " r=" << r.transpose() << " rdot=" << rdot.transpose();
+    EXPECT_LT(e2, 1e-10) << m.name << " r=" << r.transpose();
+
+    // Kinetic energy of the constrained motion, against the reference's full-coordinate energy.
+    if (!user_lagrangian) {
+      Eigen::VectorXd q(3 + s);
+      q << 0.2, -0.4, theta, r;
+      const double T = reference::KineticEnergy(chain, q, reference::FullVelocity(chain, q, rdot));
+      const testing::Evaluated ke = Eval(m, "kinetic-energy", r, theta, params, rdot);
+      EXPECT_NEAR(ke.value(0, 0) / T, 1.0, 1e-11) << m.name;
+    }
+    // Structure: M~ symmetric positive definite, N does no work, C from the Christoffel symbols
+    // carries the energy balance: rdot . C = 1/2 rdot^T (dM~/dt) rdot.
+    const testing::Evaluated Mt = Eval(m, "mass-matrix", r, theta, params);
+    const testing::Evaluated N = Eval(m, "nonholonomic-term", r, theta, params, rdot);
+    const testing::Evaluated C = Eval(m, "coriolis", r, theta, params, rdot);
+    EXPECT_LT((Mt.value - Mt.value.transpose()).cwiseAbs().maxCoeff(), 1e-14 * Mt.value.cwiseAbs().maxCoeff());
+    EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Mt.value).eigenvalues().minCoeff(), 0.0);
+    EXPECT_LT(std::abs(rdot.dot(N.value.col(0))), 1e-11 * N.value.norm() * rdot.norm() + 1e-300);
+    const double h = 1e-6;
+    const testing::Evaluated Mp = Eval(m, "mass-matrix", r + h * rdot, theta, params);
+    const testing::Evaluated Mm = Eval(m, "mass-matrix", r - h * rdot, theta, params);
+    const double dM = rdot.dot((Mp.value - Mm.value) / (2 * h) * rdot);
+    EXPECT_NEAR(rdot.dot(C.value.col(0)), 0.5 * dM, 1e-6 * (std::abs(dM) + C.value.norm() * rdot.norm()));
+    ++compared;
+  }
+  EXPECT_GE(compared, large ? 100 : 1000);
+  RecordProperty("worst_relative_error", testing::Sci(worst));
+}
+
+INSTANTIATE_TEST_SUITE_P(BuiltinModels, DynamicsTest,
+                         ::testing::ValuesIn(models::BuiltinModels().begin(), models::BuiltinModels().end()),
+                         [](const auto& p) { return std::string(p.param->name); });
+
+// The paper's eq. (21) is not the constrained mass matrix; with the paper's values it is not even
+// positive definite somewhere (NOTES.md), while M~ always is.
+TEST(PaperDynamicsTest, Equation21IsNotTheMassMatrix) {
+  const runtime::ModelInfo& m = *runtime::FindModel(models::BuiltinModels(), "three_link_snake_paper");
+  const std::vector<double> params = testing::DefaultParams(m);
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<double> angle(-3.0, 3.0);
+  int indefinite = 0, differs = 0, n = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    Eigen::VectorXd r(2);
+    r << angle(rng), angle(rng);
+    const testing::Evaluated p21 = Eval(m, "paper-eq21-mass-matrix", r, 0, params);
+    const testing::Evaluated Mt = Eval(m, "mass-matrix", r, 0, params);
+    if (p21.status != runtime::Status::kOk) continue;
+    ++n;
+    if (Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(p21.value).eigenvalues().minCoeff() < 0) ++indefinite;
+    if (RelativeError(p21.value, Mt.value) > 1e-3) ++differs;
+  }
+  EXPECT_GT(indefinite, 0);
+  EXPECT_EQ(differs, n);
+}
+
+}  // namespace
+}  // namespace locogen
