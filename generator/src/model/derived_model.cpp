@@ -614,6 +614,7 @@ DerivedModel Derive(ModelSpec spec_in, const DeriveOptions& options) {
     sv.derived_from = "larc-matrix";
     sv.postprocess = "singular-values";
     sv.guard = m.Find("larc-matrix")->guard;
+    sv.closed_form = false;  // a numeric SVD of the kernel matrix
     m.quantities.push_back(std::move(sv));
   }
 
