@@ -199,3 +199,35 @@ if(TARGET locogen)
   locogen_cli_test(cli.simulate.missing_variable 2 STDERR "alpha2"
                    ARGS simulate --model three_link_snake --gait "alpha1 = sin(t)")
 endif()
+
+# ---- report ------------------------------------------------------------------------------------
+if(LOCOGEN_BUILD_GENERATOR AND TARGET locogen)
+  add_executable(report_test cli/report_test.cpp
+    ${PROJECT_SOURCE_DIR}/generator/cli/src/report.cpp
+    ${PROJECT_SOURCE_DIR}/generator/cli/src/model_handle.cpp
+    ${PROJECT_SOURCE_DIR}/generator/cli/src/gait_file.cpp)
+  target_include_directories(report_test PRIVATE ${PROJECT_SOURCE_DIR}/generator/cli/src)
+  target_link_libraries(report_test PRIVATE locogen_core locogen::builtin_models yaml-cpp
+                        nlohmann_json::nlohmann_json GTest::gtest_main)
+  target_compile_definitions(report_test PRIVATE LOCOGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  locogen_target_warnings(report_test)
+  gtest_discover_tests(report_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  locogen_cli_test(cli.report 0 STDOUT "\"files\":.*index.html"
+                   ARGS report --model three_link_snake --gait "alpha1 = 0.8 + 0.3*cos(t)<SEMI> alpha2 = -0.5 + 0.3*sin(t)"
+                        --out ${CMAKE_CURRENT_BINARY_DIR}/report_cli)
+endif()
+
+# ---- simulate (torque-driven) -----------------------------------------------------------------
+if(TARGET locogen)
+  locogen_cli_test(cli.simulate.torque 0
+                   STDOUT "\"energy_initial\":.*\"energy_final\":.*\"work\":0"
+                   ARGS simulate --model three_link_snake --torque "tau1 = 0<SEMI> tau2 = 0"
+                        --initial-shape=1.0,-1.0 --initial-shape-velocity=0.1,-0.1 --duration 10 --steps 10000)
+  locogen_cli_test(cli.simulate.torque_spec 0 STDOUT "\"work\":"
+                   ARGS simulate --spec models/three_link_snake_paper.yaml --torque "tau1 = 0.0001*sin(t)<SEMI> tau2 = 0"
+                        --initial-shape=1.0,-1.0 --duration 1 --steps 100)
+  locogen_cli_test(cli.simulate.torque_no_dynamics 2 STDERR "has no dynamics"
+                   ARGS simulate --spec tests/specs/good/massless.yaml --torque "tau1 = 0<SEMI> tau2 = 0" --duration 1)
+  locogen_cli_test(cli.simulate.torque_bad 2 STDERR "--duration"
+                   ARGS simulate --model three_link_snake --torque "tau1 = 0<SEMI> tau2 = 0" --duration -1)
+endif()

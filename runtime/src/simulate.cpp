@@ -292,16 +292,28 @@ std::optional<Eigen::Vector3d> StokesPrediction(const KinematicModel& model, con
   }
   std::vector<double> nodes, weights;
   GaussLegendre(16, &nodes, &weights);
+  // The cone must not meet the singular set: the determinant keeps the sign it has at the apex
+  // along every ray (checked at the quadrature nodes and the curve itself).
+  std::vector<double> K(static_cast<std::size_t>(3 * s));
+  double det_apex = 0;
+  if (model.body_velocity_matrix(c.data(), K.data(), &det_apex) != Status::kOk || det_apex == 0) {
+    return std::nullopt;
+  }
+  auto same_side = [&](const double* at) {
+    double det = 0;
+    return model.body_velocity_matrix(at, K.data(), &det) == Status::kOk && (det > 0) == (det_apex > 0);
+  };
   Eigen::Vector3d total = Eigen::Vector3d::Zero();
   for (int k = 0; k < samples; ++k) {
     gait.Evaluate(period * k / samples, r.data(), rdot.data(), nullptr);
+    if (!same_side(r.data())) return std::nullopt;
     for (std::size_t q = 0; q < nodes.size(); ++q) {
       const double lambda = nodes[q];
       for (int j = 0; j < s; ++j) {
         const std::size_t u = static_cast<std::size_t>(j);
         x[u] = c[u] + lambda * (r[u] - c[u]);
       }
-      if (model.height_function(x.data(), H.data()) != Status::kOk) return std::nullopt;
+      if (model.height_function(x.data(), H.data()) != Status::kOk || !same_side(x.data())) return std::nullopt;
       int row = 0;
       for (int i = 0; i < s; ++i) {
         for (int j = i + 1; j < s; ++j, ++row) {
@@ -315,6 +327,196 @@ std::optional<Eigen::Vector3d> StokesPrediction(const KinematicModel& model, con
     }
   }
   return total;
+}
+
+DynamicModel DynamicFromRegistry(const ModelInfo& model, const std::vector<double>& params) {
+  DynamicModel m;
+  m.shape_dim = model.shape_dim;
+  const QuantityFn fd = Find(model, "forward-dynamics");
+  const QuantityFn bv = Find(model, "body-velocity");
+  const QuantityFn ke = Find(model, "kinetic-energy");
+  const QuantityFn c = Find(model, "center-of-mass");
+  if (!fd || !bv || !ke || !c) return m;
+  m.forward_dynamics = [fd, params](const double* r, const double* rdot, const double* tau, double* rddot, double* det) {
+    EvalArgs a;
+    a.shape = r;
+    a.shape_velocity = rdot;
+    a.torque = tau;
+    a.params = params.data();
+    return fd(a, rddot, det);
+  };
+  auto with_rdot = [params](QuantityFn fn) {
+    return [fn, params](const double* r, const double* rdot, double* out) {
+      EvalArgs a;
+      a.shape = r;
+      a.shape_velocity = rdot;
+      a.params = params.data();
+      double det = 0;
+      return fn(a, out, &det);
+    };
+  };
+  m.body_velocity = with_rdot(bv);
+  m.kinetic_energy = with_rdot(ke);
+  m.center_of_mass = [c, params](const double* r, double* out) {
+    EvalArgs a;
+    a.shape = r;
+    a.params = params.data();
+    double det = 0;
+    return c(a, out, &det);
+  };
+  return m;
+}
+
+DynamicResult SimulateDynamic(const DynamicModel& model, const TorqueLaw& torque, const DynamicOptions& options) {
+  const int s = model.shape_dim;
+  const std::size_t us = static_cast<std::size_t>(s);
+  DynamicResult out;
+  out.steps = options.steps;
+  out.periods = 0;
+  const double h = options.duration / options.steps;
+  // State z = (r, rdot, work).
+  using State = std::vector<double>;
+  State z(2 * us + 1, 0.0);
+  for (std::size_t j = 0; j < us; ++j) {
+    z[j] = options.initial_shape[j];
+    z[us + j] = options.initial_shape_velocity[j];
+  }
+  std::vector<double> tau(us), rddot(us), xi(3), c(2);
+  double min_abs_det = std::numeric_limits<double>::infinity();
+  auto fail = [&](double t, const State& at, const std::string& why) {
+    SingularEvent e;
+    e.t = t;
+    e.r.assign(at.begin(), at.begin() + static_cast<std::ptrdiff_t>(us));
+    char buf[64];
+    std::string r_text;
+    for (std::size_t j = 0; j < us; ++j) {
+      std::snprintf(buf, sizeof buf, "%s%.9g", j ? ", " : "", e.r[j]);
+      r_text += buf;
+    }
+    std::snprintf(buf, sizeof buf, "%.9g", t);
+    e.message = why + " at t = " + buf + ", r = (" + r_text + ")";
+    out.singular = e;
+  };
+  // dz/dt and the body velocity at (t, z); false if undefined.
+  auto f = [&](double t, const State& at, State* dz, Vec3* body) {
+    torque(t, at.data(), at.data() + us, tau.data());
+    for (double v : tau) {
+      if (!std::isfinite(v)) {
+        fail(t, at, "the torque law is not finite");
+        return false;
+      }
+    }
+    double det = 0;
+    if (model.forward_dynamics(at.data(), at.data() + us, tau.data(), rddot.data(), &det) != Status::kOk) {
+      fail(t, at, "the state meets the singular set (the mass matrix is unbounded or not invertible)");
+      return false;
+    }
+    min_abs_det = std::min(min_abs_det, std::abs(det));
+    if (model.body_velocity(at.data(), at.data() + us, xi.data()) != Status::kOk) {
+      fail(t, at, "the state meets the singular set");
+      return false;
+    }
+    dz->assign(2 * us + 1, 0.0);
+    double power = 0;
+    for (std::size_t j = 0; j < us; ++j) {
+      (*dz)[j] = at[us + j];
+      (*dz)[us + j] = rddot[j];
+      power += tau[j] * at[us + j];
+    }
+    (*dz)[2 * us] = power;
+    *body = Vec3(xi[0], xi[1], xi[2]);
+    return true;
+  };
+  auto energy = [&](const State& at) {
+    double T = 0;
+    model.kinetic_energy(at.data(), at.data() + us, &T);
+    return T;
+  };
+  model.center_of_mass(z.data(), c.data());
+  const Eigen::Vector2d com0(c[0], c[1]);
+  out.energy_initial = energy(z);
+  Vec3 g = Vec3::Zero();
+  auto record = [&](double t, const Vec3& body) {
+    if (options.record) out.trajectory.push_back({t, g, State(z.begin(), z.begin() + static_cast<std::ptrdiff_t>(us)), body});
+  };
+  // One RK4/RKMK4 step of size dt from (t, z, g); false if a stage is undefined.
+  State k1, k2, k3, k4, tmp(z.size());
+  Vec3 x1, x2, x3, x4;
+  auto step = [&](double t, double dt, State* zz, Vec3* gg, double* length, double* det_min) {
+    auto axpy = [&](const State& k, double a) {
+      for (std::size_t i = 0; i < zz->size(); ++i) tmp[i] = (*zz)[i] + a * k[i];
+      return tmp;
+    };
+    const double before = min_abs_det;
+    min_abs_det = std::numeric_limits<double>::infinity();
+    const bool ok = f(t, *zz, &k1, &x1) && f(t + dt / 2, axpy(k1, dt / 2), &k2, &x2) &&
+                    f(t + dt / 2, axpy(k2, dt / 2), &k3, &x3) && f(t + dt, axpy(k3, dt), &k4, &x4);
+    *det_min = min_abs_det;
+    min_abs_det = std::min(before, min_abs_det);
+    if (!ok) return false;
+    const Vec3 K1 = x1, K2 = DexpInv(0.5 * dt * K1, x2), K3 = DexpInv(0.5 * dt * K2, x3), K4 = DexpInv(dt * K3, x4);
+    const Vec3 next = se2::Compose<double>(*gg, se2::Exp<double>(dt / 6 * (K1 + 2 * K2 + 2 * K3 + K4)));
+    *length += (next.head<2>() - gg->head<2>()).norm();
+    *gg = next;
+    for (std::size_t i = 0; i < zz->size(); ++i) (*zz)[i] += dt / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+    return true;
+  };
+  // Next to the singular set the reduced equations are stiff (the mass matrix grows without
+  // bound in the non-removable direction): there the step is halved recursively until two half
+  // steps agree with one full step (step doubling), up to 2^14 sub-steps.
+  double det_scale = 0;
+  std::function<bool(double, double, int)> advance = [&](double t, double dt, int depth) {
+    State z1 = z;
+    Vec3 g1 = g;
+    double len1 = 0, det_min = 0;
+    if (!step(t, dt, &z1, &g1, &len1, &det_min)) {
+      if (depth >= 14) return false;
+      return advance(t, dt / 2, depth + 1) && advance(t + dt / 2, dt / 2, depth + 1);
+    }
+    det_scale = std::max(det_scale, det_min);
+    if (depth < 14 && det_min < 1e-2 * det_scale) {
+      State z2 = z;
+      Vec3 g2 = g;
+      double len2 = 0, d = 0;
+      const bool ok = step(t, dt / 2, &z2, &g2, &len2, &d) && step(t + dt / 2, dt / 2, &z2, &g2, &len2, &d);
+      double diff = (g2 - g1).norm(), size = g2.norm() + 1e-300;
+      for (std::size_t i = 0; i < z.size(); ++i) {
+        diff += std::abs(z2[i] - z1[i]);
+        size += std::abs(z2[i]);
+      }
+      if (!ok || diff > 1e-13 * size) {
+        return advance(t, dt / 2, depth + 1) && advance(t + dt / 2, dt / 2, depth + 1);
+      }
+      z1 = z2;
+      g1 = g2;
+      len1 = len2;
+    }
+    z = z1;
+    g = g1;
+    out.path_length += len1;
+    return true;
+  };
+  for (int n = 0; n < options.steps; ++n) {
+    const double t = n * h;
+    if (n == 0) {
+      if (!f(0, z, &k1, &x1)) break;
+      record(0, x1);
+    }
+    if (!advance(t, h, 0)) break;
+    out.singular.reset();  // a failed stage that a finer sub-step avoided is not an event
+    if (!f(t + h, z, &k1, &x1)) break;
+    record(t + h, x1);
+  }
+  out.net_displacement_body = g;
+  out.net_displacement_world = g;
+  out.min_abs_determinant = min_abs_det;
+  out.work = z[2 * us];
+  out.energy_final = energy(z);
+  out.final_shape.assign(z.begin(), z.begin() + static_cast<std::ptrdiff_t>(us));
+  out.final_shape_velocity.assign(z.begin() + static_cast<std::ptrdiff_t>(us), z.begin() + static_cast<std::ptrdiff_t>(2 * us));
+  model.center_of_mass(z.data(), c.data());
+  out.com_displacement = se2::Compose<double>(g, Vec3(c[0], c[1], 0)).head<2>() - com0;
+  return out;
 }
 
 std::string TrajectoryCsv(const SimulationResult& result, const std::vector<std::string>& shape_names) {

@@ -19,14 +19,14 @@
 #include <iterator>
 #include <map>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <numbers>
+#include <optional>
 #include <regex>
 #include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "locogen/runtime/gait.h"
 #include "locogen/runtime/simulate.h"
@@ -184,9 +184,15 @@ std::vector<std::string>* ReportTest::files_ = nullptr;
 std::string* ReportTest::error_ = nullptr;
 
 TEST_F(ReportTest, WritesEveryFile) {
-  std::vector<std::string> expected = {std::string(kModel) + ".tex", "summary.json", "index.html",
-                                       "height.dat", "height_zoom.dat", "singular_set.dat",
-                                       "singular_set_zoom.dat", "det.dat", "gait.dat",
+  std::vector<std::string> expected = {std::string(kModel) + ".tex",
+                                       "summary.json",
+                                       "index.html",
+                                       "height.dat",
+                                       "height_zoom.dat",
+                                       "singular_set.dat",
+                                       "singular_set_zoom.dat",
+                                       "det.dat",
+                                       "gait.dat",
                                        "trajectory.dat"};
   if (OnPath("pdflatex")) expected.push_back(std::string(kModel) + ".pdf");
   std::vector<std::string> plots = {"trajectory", "gait"};
@@ -228,8 +234,8 @@ TEST_F(ReportTest, WritesEveryFile) {
   // Self-contained: no external resources.
   EXPECT_EQ(html.find("http://"), std::string::npos);
   EXPECT_EQ(html.find("https://"), std::string::npos);
-  for (const char* convention : {"A = &minus;K", "[X, Y] = (DY)&nbsp;X &minus; (DX)&nbsp;Y",
-                                 "counter-clockwise"}) {
+  for (const char* convention :
+       {"A = &minus;K", "[X, Y] = (DY)&nbsp;X &minus; (DX)&nbsp;Y", "counter-clockwise"}) {
     EXPECT_NE(html.find(convention), std::string::npos) << convention;
   }
 }
@@ -265,8 +271,8 @@ TEST_F(ReportTest, ConnectionArrowsPointWhereTheKernelSays) {
         const auto it = by_node.find({i, j});
         if (a.status != runtime::Status::kOk) {
           ++singular;
-          EXPECT_EQ(it, by_node.end()) << name << ": singular grid point " << i << "," << j
-                                       << " has an arrow";
+          EXPECT_EQ(it, by_node.end())
+              << name << ": singular grid point " << i << "," << j << " has an arrow";
           continue;
         }
         const double a0 = a.values[static_cast<std::size_t>(row * s)];
@@ -275,8 +281,8 @@ TEST_F(ReportTest, ConnectionArrowsPointWhereTheKernelSays) {
           EXPECT_EQ(it, by_node.end()) << name << ": zero vector drawn";
           continue;
         }
-        ASSERT_NE(it, by_node.end()) << name << ": regular grid point " << i << "," << j
-                                     << " has no arrow";
+        ASSERT_NE(it, by_node.end())
+            << name << ": regular grid point " << i << "," << j << " has no arrow";
         const std::vector<double>& r = it->second;
         EXPECT_TRUE(Near(r[2], a0, 1e-15) && Near(r[3], a1, 1e-15)) << name;
         EXPECT_LT(AngleBetween(a0, a1, r[8], r[9]), 1e-9) << name << " at " << i << "," << j;
@@ -323,8 +329,8 @@ TEST_F(ReportTest, HeightMapIsTheKernelsUnclippedHeightFunction) {
       const Result h = Eval(*model_, "height-function", {r[0], r[1]});
       ASSERT_EQ(h.status, runtime::Status::kOk) << name << " has a singular point";
       for (int c = 0; c < 3; ++c) {
-        EXPECT_TRUE(Near(r[static_cast<std::size_t>(2 + c)], h.values[static_cast<std::size_t>(c)],
-                         1e-12))
+        EXPECT_TRUE(
+            Near(r[static_cast<std::size_t>(2 + c)], h.values[static_cast<std::size_t>(c)], 1e-12))
             << name << " at " << r[0] << "," << r[1];
       }
       max_abs = std::max(max_abs, std::abs(r[2]));
@@ -435,8 +441,7 @@ TEST_F(ReportTest, SummaryJsonHasTheSimulationResults) {
   EXPECT_EQ(j.at("periods").get<int>(), 1);
   EXPECT_EQ(j.at("steps").get<int>(), kSteps);
   EXPECT_FALSE(j.contains("singular"));
-  const auto stokes =
-      runtime::StokesPrediction(model_->Kinematic(DefaultParams(*model_)), *gait_);
+  const auto stokes = runtime::StokesPrediction(model_->Kinematic(DefaultParams(*model_)), *gait_);
   ASSERT_EQ(j.contains("stokes_prediction_body"), stokes.has_value());
   if (stokes) {
     const auto predicted = j["stokes_prediction_body"].get<std::vector<double>>();
@@ -487,8 +492,8 @@ TEST(ReportSingular, StopAtTheSingularSetIsReportedAndThePlotsStillMade) {
   EXPECT_EQ(rep.summary["singular"].at("t").get<double>(), sim.singular->t);
   EXPECT_EQ(rep.summary["singular"].at("r").get<std::vector<double>>(), sim.singular->r);
   EXPECT_EQ(rep.summary["singular"].at("message").get<std::string>(), sim.singular->message);
-  for (const char* plot : {"connection_x", "height_theta", "connection_x_zoom", "trajectory",
-                           "gait"}) {
+  for (const char* plot :
+       {"connection_x", "height_theta", "connection_x_zoom", "trajectory", "gait"}) {
     EXPECT_TRUE(rep.Has(std::string(plot) + ".png")) << plot;
     EXPECT_TRUE(rep.Has(std::string(plot) + ".svg")) << plot;
   }
@@ -538,6 +543,51 @@ TEST(ReportSlice, MoreThanTwoShapeVariablesUseTheGaitsMeanShape) {
     EXPECT_LT(AngleBetween(a.values[8], a.values[9], r[8], r[9]), 1e-9);
   }
   EXPECT_NE(ReadFile(rep.dir / "index.html").find("gait's mean shape"), std::string::npos);
+}
+
+/// A built-in model whose LaTeX document does not compile.
+class BrokenLatex : public ModelHandle {
+ public:
+  explicit BrokenLatex(std::unique_ptr<ModelHandle> m) : m_(std::move(m)) {}
+  std::string name() const override { return m_->name(); }
+  std::vector<std::string> shape_names() const override { return m_->shape_names(); }
+  std::vector<ParamDesc> params() const override { return m_->params(); }
+  std::vector<QuantityDesc> quantities() const override { return m_->quantities(); }
+  std::vector<std::string> singular_set() const override { return m_->singular_set(); }
+  std::optional<std::string> CheckParams(const std::vector<double>& p) const override {
+    return m_->CheckParams(p);
+  }
+  Result Evaluate(const std::string& q, const Inputs& in) override { return m_->Evaluate(q, in); }
+  std::string Latex() override {
+    return "\\documentclass{article}\n\\begin{document}\n$M_{1}_{2}$\n\\end{document}\n";
+  }
+  runtime::KinematicModel Kinematic(const std::vector<double>& p) override {
+    return m_->Kinematic(p);
+  }
+  runtime::DynamicModel Dynamic(const std::vector<double>& p) override { return m_->Dynamic(p); }
+
+ private:
+  std::unique_ptr<ModelHandle> m_;
+};
+
+TEST(ReportLatex, PdflatexErrorsAreReportedWithTheirFirstLines) {
+  if (!OnPath("pdflatex")) GTEST_SKIP() << "pdflatex is not installed";
+  BrokenLatex model(OpenBuiltin(kModel));
+  const fs::path dir =
+      fs::temp_directory_path() / ("locogen_report_test_latex_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  ReportOptions o;
+  o.out_dir = dir.string();
+  o.grid = 5;
+  try {
+    WriteReport(model, o);
+    ADD_FAILURE() << "WriteReport did not throw";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("pdflatex failed on"), std::string::npos) << what;
+    EXPECT_NE(what.find("! Double subscript"), std::string::npos) << what;
+  }
+  fs::remove_all(dir);
 }
 
 }  // namespace

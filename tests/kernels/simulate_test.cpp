@@ -167,3 +167,75 @@ TEST(SimulateTest, TrajectoryCsvHasOneRowPerStep) {
 
 }  // namespace
 }  // namespace locogen
+
+namespace locogen {
+namespace {
+
+runtime::DynamicResult SimulateTorque(const runtime::ModelInfo& m, double tau1, double tau2,
+                                      std::vector<double> r0, std::vector<double> v0, double duration, int steps) {
+  runtime::DynamicOptions o;
+  o.duration = duration;
+  o.steps = steps;
+  o.initial_shape = std::move(r0);
+  o.initial_shape_velocity = std::move(v0);
+  const auto law = [tau1, tau2](double, const double*, const double*, double* tau) {
+    tau[0] = tau1;
+    tau[1] = tau2;
+  };
+  return runtime::SimulateDynamic(runtime::DynamicFromRegistry(m, testing::DefaultParams(m)), law, o);
+}
+
+TEST(DynamicSimulateTest, EnergyIsConservedWithoutTorque) {
+  for (const char* name : {"three_link_snake", "three_link_snake_paper"}) {
+    const runtime::ModelInfo& m = Model(name);
+    // initial states whose free motion stays away from the singular set
+    for (const auto& [r0, v0] : {std::pair{std::vector<double>{1.0, -1.0}, std::vector<double>{0.1, -0.1}},
+                                 std::pair{std::vector<double>{1.2, -1.2}, std::vector<double>{0.05, -0.05}}}) {
+      const runtime::DynamicResult r = SimulateTorque(m, 0, 0, r0, v0, 100, 100000);
+      ASSERT_FALSE(r.singular) << name << ": " << r.singular->message;
+      EXPECT_GT(r.energy_initial, 0);
+      EXPECT_LT(std::abs(r.energy_final - r.energy_initial), 1e-10 * r.energy_initial) << name;
+      EXPECT_EQ(r.work, 0.0);
+      RecordProperty(std::string(name) + "_drift", testing::Sci((r.energy_final - r.energy_initial) / r.energy_initial));
+    }
+  }
+}
+
+TEST(DynamicSimulateTest, EnergyChangeEqualsWorkWithConstantTorque) {
+  const runtime::ModelInfo& m = Model("three_link_snake");
+  const runtime::DynamicResult r = SimulateTorque(m, 2e-4, -1e-4, {1.0, -1.0}, {0.1, -0.1}, 20, 20000);
+  ASSERT_FALSE(r.singular) << r.singular->message;
+  EXPECT_GT(std::abs(r.work), 1e-5);
+  EXPECT_NEAR(r.energy_final - r.energy_initial, r.work, 1e-10 * std::abs(r.work));
+}
+
+// The torque-driven run against the reference's full-coordinate multiplier dynamics, integrated
+// independently (RK4 on (r, rdot) with the reference's forward dynamics).
+TEST(DynamicSimulateTest, ShapeMotionMatchesReferenceDynamics) {
+  const runtime::ModelInfo& m = Model("three_link_snake");
+  const reference::Chain chain = testing::ChainOf(m.name, testing::ParamsOf(m, testing::DefaultParams(m)));
+  const Eigen::Vector2d tau(3e-4, -2e-4);
+  Eigen::Vector4d z(0.9, -0.8, 0.2, -0.1);
+  const double T = 2.0;
+  const int n = 4000;
+  const double h = T / n;
+  auto f = [&](const Eigen::Vector4d& x) {
+    const Eigen::VectorXd qdd = reference::ForwardDynamics(chain, x.head<2>(), x.tail<2>(), tau);
+    Eigen::Vector4d d;
+    d << x.tail<2>(), qdd.tail<2>();
+    return d;
+  };
+  for (int k = 0; k < n; ++k) {
+    const Eigen::Vector4d k1 = f(z), k2 = f(z + h / 2 * k1), k3 = f(z + h / 2 * k2), k4 = f(z + h * k3);
+    z += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+  }
+  const runtime::DynamicResult r = SimulateTorque(m, tau(0), tau(1), {0.9, -0.8}, {0.2, -0.1}, T, n);
+  ASSERT_FALSE(r.singular);
+  for (int j = 0; j < 2; ++j) {
+    EXPECT_NEAR(r.final_shape[static_cast<std::size_t>(j)], z(j), 1e-10);
+    EXPECT_NEAR(r.final_shape_velocity[static_cast<std::size_t>(j)], z(2 + j), 1e-10);
+  }
+}
+
+}  // namespace
+}  // namespace locogen

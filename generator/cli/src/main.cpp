@@ -7,6 +7,7 @@
 // 3 singular configuration for a quantity that divides; 1 internal error.
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -36,6 +37,9 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 struct SingularError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+struct ToolError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
@@ -251,12 +255,75 @@ std::unique_ptr<locogen::runtime::Gait> OpenGait(const ModelHandle& m, const std
 
 struct SimulateArgs {
   std::string model, spec, gait, gait_file, out;
+  std::string torque, initial_shape, initial_shape_velocity;
+  double duration = 0;
   std::vector<std::string> params;
   int periods = 1, steps = 1000;
 };
 
+std::vector<std::string> TorqueNames(int s) {
+  std::vector<std::string> names;
+  for (int j = 1; j <= s; ++j) names.push_back("tau" + std::to_string(j));
+  return names;
+}
+
+int CmdSimulateTorque(const SimulateArgs& a, ModelHandle& m) {
+  const int s = static_cast<int>(m.shape_names().size());
+  if (!a.gait.empty() || !a.gait_file.empty()) throw UsageError("give either --gait/--gait-file or --torque, not both");
+  if (!(a.duration > 0) || !std::isfinite(a.duration) || a.duration > 1e6) {
+    throw UsageError("--duration must be a positive number of seconds (at most 1e6)");
+  }
+  const std::vector<double> params = Params(m, a.params);
+  const locogen::runtime::DynamicModel dm = m.Dynamic(params);
+  if (!dm.forward_dynamics) {
+    throw UsageError("model " + m.name() + " has no dynamics (no link masses or Lagrangian in its spec)");
+  }
+  std::vector<locogen::runtime::Expression> tau_expr;
+  try {
+    tau_expr = locogen::runtime::ParseAssignments(a.torque, TorqueNames(s));
+  } catch (const locogen::runtime::ExpressionError& e) {
+    throw UsageError("--torque: " + locogen::runtime::FormatExpressionError(a.torque, e));
+  }
+  locogen::runtime::DynamicOptions opt;
+  opt.duration = a.duration;
+  opt.steps = a.steps;
+  opt.record = !a.out.empty();
+  opt.initial_shape = a.initial_shape.empty() ? std::vector<double>(static_cast<std::size_t>(s), 0.0)
+                                              : ParseList(a.initial_shape, "--initial-shape");
+  opt.initial_shape_velocity = a.initial_shape_velocity.empty()
+                                   ? std::vector<double>(static_cast<std::size_t>(s), 0.0)
+                                   : ParseList(a.initial_shape_velocity, "--initial-shape-velocity");
+  if (static_cast<int>(opt.initial_shape.size()) != s || static_cast<int>(opt.initial_shape_velocity.size()) != s) {
+    throw UsageError("--initial-shape and --initial-shape-velocity need " + std::to_string(s) + " values");
+  }
+  const auto law = [&tau_expr](double t, const double*, const double*, double* tau) {
+    for (std::size_t j = 0; j < tau_expr.size(); ++j) tau[j] = tau_expr[j].Eval(&t);
+  };
+  const locogen::runtime::DynamicResult r = locogen::runtime::SimulateDynamic(dm, law, opt);
+  if (!a.out.empty()) {
+    std::ofstream f(a.out);
+    f << locogen::runtime::TrajectoryCsv(r, m.shape_names());
+    if (!f) throw UsageError("cannot write " + a.out);
+  }
+  if (r.singular) throw SingularError(r.singular->message);
+  std::cout << "{\"model\":" << String(m.name()) << ",\"torque\":" << String(a.torque)
+            << ",\"duration\":" << Number(a.duration) << ",\"periods\":" << Number(a.duration / (2 * std::numbers::pi))
+            << ",\"steps\":" << r.steps
+            << ",\"net_displacement_body\":" << Array(r.net_displacement_body.data(), 3)
+            << ",\"net_displacement_world\":" << Array(r.net_displacement_world.data(), 3)
+            << ",\"com_displacement\":" << Array(r.com_displacement.data(), 2)
+            << ",\"path_length\":" << Number(r.path_length)
+            << ",\"min_abs_determinant\":" << Number(r.min_abs_determinant)
+            << ",\"final_shape\":" << Array(r.final_shape.data(), s)
+            << ",\"final_shape_velocity\":" << Array(r.final_shape_velocity.data(), s)
+            << ",\"energy_initial\":" << Number(r.energy_initial) << ",\"energy_final\":" << Number(r.energy_final)
+            << ",\"work\":" << Number(r.work) << "}\n";
+  return 0;
+}
+
 int CmdSimulate(const SimulateArgs& a) {
   auto m = Open(a.model, a.spec);
+  if (!a.torque.empty()) return CmdSimulateTorque(a, *m);
   if (a.periods < 1 || a.periods > 100000) throw UsageError("--periods must be in 1..100000");
   if (a.steps < 1 || a.steps > 10000000) throw UsageError("--steps must be in 1..10000000");
   const std::unique_ptr<locogen::runtime::Gait> gait = OpenGait(*m, a.gait, a.gait_file);
@@ -310,7 +377,12 @@ int CmdReport(const ReportArgs& a) {
   o.periods = a.periods;
   o.steps = a.steps;
   o.grid = a.grid;
-  const std::vector<std::string> files = locogen::cli::WriteReport(*m, o);
+  std::vector<std::string> files;
+  try {
+    files = locogen::cli::WriteReport(*m, o);
+  } catch (const std::runtime_error& e) {  // a tool (gnuplot, pdflatex) missing or failing
+    throw ToolError(e.what());
+  }
   std::cout << "{\"model\":" << String(m->name()) << ",\"out\":" << String(a.out) << ",\"files\":[";
   for (std::size_t i = 0; i < files.size(); ++i) std::cout << (i ? "," : "") << String(files[i]);
   std::cout << "]}\n";
@@ -354,6 +426,11 @@ int main(int argc, char** argv) {
   simulate->add_option("--steps", sim.steps, "RKMK4 steps per period (default 1000)");
   simulate->add_option("--param", sim.params, "NAME=VALUE (repeatable)")->allow_extra_args(false);
   simulate->add_option("--out", sim.out, "write the trajectory as CSV (t, x, y, theta, r..., xi...)");
+  simulate->add_option("--torque", sim.torque, "torque-driven: 'tau1 = EXPR; tau2 = EXPR' in t (seconds)");
+  simulate->add_option("--initial-shape", sim.initial_shape, "torque-driven: r(0), comma separated (default 0)");
+  simulate->add_option("--initial-shape-velocity", sim.initial_shape_velocity,
+                       "torque-driven: rdot(0), comma separated (default 0)");
+  simulate->add_option("--duration", sim.duration, "torque-driven: simulated time [s]");
 
   ReportArgs rep;
   CLI::App* report = app.add_subcommand("report", "LaTeX/PDF of every formula, plots and index.html in DIR");
@@ -395,6 +472,9 @@ int main(int argc, char** argv) {
   } catch (const SingularError& e) {
     std::cerr << "locogen: " << e.what() << "\n";
     return kExitSingular;
+  } catch (const ToolError& e) {
+    std::cerr << "locogen: error: " << e.what() << "\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "locogen: internal error: " << e.what() << "\n";
     return 1;

@@ -50,6 +50,10 @@ class BuiltinModel : public ModelHandle {
     return runtime::FromRegistry(info_, params);
   }
 
+  runtime::DynamicModel Dynamic(const std::vector<double>& params) override {
+    return runtime::DynamicFromRegistry(info_, params);
+  }
+
   std::string Latex() override {
     const std::string path = std::string("models/") + info_.name + ".yaml";
     gen::DerivedModel m = gen::Derive(gen::ParseSpecText(info_.spec_text, path));
@@ -146,6 +150,38 @@ class SpecModel : public ModelHandle {
   }
 
   std::string Latex() override { return gen::LatexDocument(m_, m_.spec->path); }
+
+  runtime::DynamicModel Dynamic(const std::vector<double>& params) override {
+    runtime::DynamicModel d;
+    d.shape_dim = m_.spec->shape_dim();
+    if (!m_.Find("forward-dynamics")) return d;
+    const int s = d.shape_dim;
+    auto eval = [this, params, s](const char* quantity, const double* r, const double* rdot, const double* tau,
+                                  double* out, double* det) {
+      Inputs in;
+      in.shape.assign(r, r + s);
+      if (rdot) in.shape_velocity.assign(rdot, rdot + s);
+      if (tau) in.torque.assign(tau, tau + s);
+      in.params = params;
+      const Result v = Evaluate(quantity, in);
+      std::copy(v.values.begin(), v.values.end(), out);
+      if (det) *det = v.determinant;
+      return v.status;
+    };
+    d.forward_dynamics = [eval](const double* r, const double* rdot, const double* tau, double* rddot, double* det) {
+      return eval("forward-dynamics", r, rdot, tau, rddot, det);
+    };
+    d.body_velocity = [eval](const double* r, const double* rdot, double* xi) {
+      return eval("body-velocity", r, rdot, nullptr, xi, nullptr);
+    };
+    d.kinetic_energy = [eval](const double* r, const double* rdot, double* T) {
+      return eval("kinetic-energy", r, rdot, nullptr, T, nullptr);
+    };
+    d.center_of_mass = [eval](const double* r, double* c) {
+      return eval("center-of-mass", r, nullptr, nullptr, c, nullptr);
+    };
+    return d;
+  }
 
   runtime::KinematicModel Kinematic(const std::vector<double>& params) override {
     runtime::KinematicModel k;

@@ -57,6 +57,8 @@ class ModelHandle {
   virtual std::string Latex() = 0;
   /// The callbacks the simulators need, at fixed parameters.
   virtual runtime::KinematicModel Kinematic(const std::vector<double>& params) = 0;
+  /// The callbacks of the torque-driven simulator; forward_dynamics empty without dynamics.
+  virtual runtime::DynamicModel Dynamic(const std::vector<double>& params) = 0;
 
   std::optional<QuantityDesc> FindQuantity(const std::string& name) const;
 };

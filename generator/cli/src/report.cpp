@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <optional>
 #include <sstream>
@@ -25,8 +26,6 @@
 #include <system_error>
 #include <thread>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "locogen/runtime/simulate.h"
 
@@ -93,11 +92,20 @@ std::string Html(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -159,8 +167,11 @@ class OutDir {
     fs::create_directories(dir_, ec);
     if (ec || !fs::is_directory(dir_)) {
       throw std::runtime_error("report: cannot create output directory " + dir + ": " +
-                               ec.message());
+                               (ec ? ec.message() : std::string("not a directory")));
     }
+    // Absolute, so that paths stay valid in the tools' working directory (the output directory).
+    dir_ = fs::absolute(dir_, ec);
+    if (ec) throw std::runtime_error("report: cannot resolve " + dir + ": " + ec.message());
   }
 
   fs::path Path(const std::string& name) const { return dir_ / name; }
@@ -348,7 +359,7 @@ struct Segment {
 struct PlaneData {
   std::string suffix;  ///< "" (full plane) or "_zoom"
   Grid grid;
-  int singular_points = 0;        ///< grid nodes without a local connection
+  int singular_points = 0;                           ///< grid nodes without a local connection
   std::vector<std::array<double, 4>> connection[3];  ///< r1, r2, A(row,0), A(row,1); |A| > 0
   bool has_connection = false;
   std::vector<std::array<double, 5>> height;  ///< r1, r2, H of the first pair
@@ -406,9 +417,9 @@ std::vector<Segment> ZeroContour(const std::vector<double>& xs, const std::vecto
   auto crossing = [&](int i0, int j0, int i1, int j1) {
     auto& cache = (j0 == j1 ? horizontal : vertical)[static_cast<std::size_t>(j0 * nx + i0)];
     if (!cache) {
-      cache = EdgeZero(f, {xs[static_cast<std::size_t>(i0)], ys[static_cast<std::size_t>(j0)]},
-                       at(i0, j0), {xs[static_cast<std::size_t>(i1)], ys[static_cast<std::size_t>(j1)]},
-                       at(i1, j1), scale);
+      cache = EdgeZero(
+          f, {xs[static_cast<std::size_t>(i0)], ys[static_cast<std::size_t>(j0)]}, at(i0, j0),
+          {xs[static_cast<std::size_t>(i1)], ys[static_cast<std::size_t>(j1)]}, at(i1, j1), scale);
     }
     return *cache;
   };
@@ -438,8 +449,10 @@ std::vector<Segment> ZeroContour(const std::vector<double>& xs, const std::vecto
         }
         add(a, b);
       } else if (count == 4) {  // saddle: decide by the value at the centre
-        const double cx = 0.5 * (xs[static_cast<std::size_t>(i)] + xs[static_cast<std::size_t>(i + 1)]);
-        const double cy = 0.5 * (ys[static_cast<std::size_t>(j)] + ys[static_cast<std::size_t>(j + 1)]);
+        const double cx =
+            0.5 * (xs[static_cast<std::size_t>(i)] + xs[static_cast<std::size_t>(i + 1)]);
+        const double cy =
+            0.5 * (ys[static_cast<std::size_t>(j)] + ys[static_cast<std::size_t>(j + 1)]);
         const auto fc = f(cx, cy);
         const double centre = fc ? *fc : 0.25 * (v00 + v10 + v11 + v01);
         if ((centre > 0) == p00) {
@@ -533,7 +546,8 @@ GaitData SampleGait(const runtime::Gait& gait, int periods) {
   for (int k = 0; k < kMeanSamples; ++k) {
     gait.Evaluate(runtime::kGaitPeriod * k / kMeanSamples, r.data(), nullptr, nullptr);
     if (!AllFinite(r)) continue;
-    for (int j = 0; j < s; ++j) g.mean[static_cast<std::size_t>(j)] += r[static_cast<std::size_t>(j)];
+    for (int j = 0; j < s; ++j)
+      g.mean[static_cast<std::size_t>(j)] += r[static_cast<std::size_t>(j)];
     ++count;
   }
   for (double& v : g.mean) v = count ? v / count : 0.0;
@@ -580,16 +594,18 @@ std::array<double, 3> Compose(const Eigen::Vector3d& g, double px, double py, do
 // ---- gnuplot scripts ----------------------------------------------------------------------------
 
 std::string ScriptHead(const std::string& what) {
-  return "# locogen report: " + what +
-         "\n# Run from this directory: gnuplot " + "<this file>" +
+  return "# locogen report: " + what + "\n# Run from this directory: gnuplot " + "<this file>" +
          " (writes the .png and the .svg next to it).\nset encoding utf8\n";
 }
 
 std::string ScriptOutputs(const std::string& body, const std::string& stem) {
   return "set terminal pngcairo size 900,800 enhanced font \"Sans,12\" background rgb \"white\"\n"
-         "set output " + GpString(stem + ".png") + "\n" + body +
-         "set terminal svg size 900,800 dynamic enhanced font \"Sans,12\" background rgb \"white\"\n"
-         "set output " + GpString(stem + ".svg") + "\nreplot\nunset output\n";
+         "set output " +
+         GpString(stem + ".png") + "\n" + body +
+         "set terminal svg size 900,800 dynamic enhanced font \"Sans,12\" background rgb "
+         "\"white\"\n"
+         "set output " +
+         GpString(stem + ".svg") + "\nreplot\nunset output\n";
 }
 
 /// x/y ranges, equal scaling, axis labels, pi tics on the full plane.
@@ -604,8 +620,7 @@ std::string PlaneAxes(const PlaneData& d, const std::vector<std::string>& names)
   s += "set xlabel " + GpString("r1 = " + names[0]) + " noenhanced\n";
   s += "set ylabel " + GpString("r2 = " + names[1]) + " noenhanced\n";
   if (d.suffix.empty()) {
-    const std::string tics =
-        "(\"-π\" -pi, \"-π/2\" -pi/2, \"0\" 0, \"π/2\" pi/2, \"π\" pi)";
+    const std::string tics = "(\"-π\" -pi, \"-π/2\" -pi/2, \"0\" 0, \"π/2\" pi/2, \"π\" pi)";
     s += "set xtics " + tics + "\nset ytics " + tics + "\n";
   }
   s += kKeyBelow;
@@ -643,8 +658,8 @@ ColourScale SignedLogScale(double s, double clip) {
   cs.tics = "\"0\" 0";
   for (double v : chosen) {
     const double u = std::asinh(v / s);
-    cs.tics += ", " + GpString(Short(v, 2)) + " " + Num(u) + ", " + GpString(Short(-v, 2)) + " " +
-               Num(-u);
+    cs.tics +=
+        ", " + GpString(Short(v, 2)) + " " + Num(u) + ", " + GpString(Short(-v, 2)) + " " + Num(-u);
   }
   return cs;
 }
@@ -690,7 +705,8 @@ GaitOverlay MakeGaitOverlay(const runtime::Gait* gait, const Rect& rect, const s
   }
   if (stop && stop->r.size() >= 2 && std::isfinite(stop->r[0]) && std::isfinite(stop->r[1])) {
     o.arrows += "set label 2 \"simulation stopped (singular)\" at " + Num(stop->r[0]) + "," +
-                Num(stop->r[1]) + " point pt 2 ps 2.5 lw 3 lc rgb \"#000000\" offset 1,1 front boxed\n";
+                Num(stop->r[1]) +
+                " point pt 2 ps 2.5 lw 3 lc rgb \"#000000\" offset 1,1 front boxed\n";
   }
   return o;
 }
@@ -698,8 +714,9 @@ GaitOverlay MakeGaitOverlay(const runtime::Gait* gait, const Rect& rect, const s
 std::string PlaneLayers(const PlaneData& d, const GaitOverlay& gait, const std::string& colour) {
   std::string layers;
   if (d.has_det) {
-    layers += ", \\\n     \"singular_set" + d.suffix +
-              ".dat\" using 1:2 with lines lw 2.5 lc rgb \"black\" title \"singular set (det = 0)\"";
+    layers +=
+        ", \\\n     \"singular_set" + d.suffix +
+        ".dat\" using 1:2 with lines lw 2.5 lc rgb \"black\" title \"singular set (det = 0)\"";
   }
   if (gait.present) {
     layers += ", \\\n     \"gait.dat\" using 2:3 with lines lw 3 lc rgb " + GpString(colour) +
@@ -711,9 +728,9 @@ std::string PlaneLayers(const PlaneData& d, const GaitOverlay& gait, const std::
 // ---- the report ---------------------------------------------------------------------------------
 
 struct Plot {
-  std::string stem;     ///< file stem (stem.gp, stem.png, stem.svg)
-  std::string title;    ///< for index.html
-  std::string caption;  ///< HTML
+  std::string stem;               ///< file stem (stem.gp, stem.png, stem.svg)
+  std::string title;              ///< for index.html
+  std::string caption;            ///< HTML
   std::vector<std::string> data;  ///< data files behind it
 };
 
@@ -853,14 +870,16 @@ void Report::Latex() {
   out_.Write(tex, model_.Latex());
   const auto pdflatex = FindProgram("pdflatex");
   if (!pdflatex) {
-    pdf_note_ = "pdflatex was not found on PATH: the PDF was not built (install texlive-latex-base "
-                "and run pdflatex " + tex + " here).";
+    pdf_note_ =
+        "pdflatex was not found on PATH: the PDF was not built (install texlive-latex-base "
+        "and run pdflatex " +
+        tex + " here).";
     return;
   }
   const fs::path log = out_.Path(stem_ + ".pdflatex.out");
-  const std::vector<int> rc = RunAll(
-      {Job{{*pdflatex, "-interaction=nonstopmode", "-halt-on-error", tex}, log.string()}},
-      out_.dir().string(), 1);
+  const std::vector<int> rc =
+      RunAll({Job{{*pdflatex, "-interaction=nonstopmode", "-halt-on-error", tex}, log.string()}},
+             out_.dir().string(), 1);
   std::error_code ec;
   if (rc[0] != 0) {
     // pdflatex reports errors as lines starting with "!" in its log.
@@ -916,8 +935,8 @@ void Report::WritePlane(const PlaneData& d) {
   const Grid& g = d.grid;
   const std::string range = "[" + Short(g.rect.x0) + ", " + Short(g.rect.x1) + "] x [" +
                             Short(g.rect.y0) + ", " + Short(g.rect.y1) + "]";
-  const std::string grid_text = std::to_string(g.n) + " x " + std::to_string(g.n) +
-                                " grid over " + range;
+  const std::string grid_text =
+      std::to_string(g.n) + " x " + std::to_string(g.n) + " grid over " + range;
   const bool zoom = !d.suffix.empty();
   const std::string where = zoom ? " (zoom on the gait's bounding box, padded 30%)" : "";
   const std::string slice = SliceNote();
@@ -939,7 +958,8 @@ void Report::WritePlane(const PlaneData& d) {
     out_.Write("det" + d.suffix + ".dat", t);
     std::string c = "# locogen report: the singular set of " + model_.name() +
                     " = zero contour of the constraint determinant, by marching squares on det" +
-                    d.suffix + ".dat with every edge crossing refined on det itself (Illinois)\n"
+                    d.suffix +
+                    ".dat with every edge crossing refined on det itself (Illinois)\n"
                     "# one line segment per block: r1 r2 of its two ends, blocks separated by a "
                     "blank line\n";
     for (const Segment& sgm : d.contour) {
@@ -961,10 +981,11 @@ void Report::WritePlane(const PlaneData& d) {
       const std::string comp = std::string("(A_") + sym + "1, A_" + sym + "2)";
       std::string t = "# locogen report: row " + std::string(kRowNames[row]) +
                       " of the local connection A = -K of " + model_.name() + " on the " +
-                      grid_text + "\n# columns: r1 r2 A(row,0) A(row,1) |A_row| log10|A_row| "
+                      grid_text +
+                      "\n# columns: r1 r2 A(row,0) A(row,1) |A_row| log10|A_row| "
                       "tail_r1 tail_r2 arrow_dr1 arrow_dr2\n"
-                      "# arrow: direction (A(row,0), A(row,1)), display length " + Num(len) +
-                      " (normalised), centred on the grid point\n# omitted: " +
+                      "# arrow: direction (A(row,0), A(row,1)), display length " +
+                      Num(len) + " (normalised), centred on the grid point\n# omitted: " +
                       std::to_string(d.singular_points) +
                       " grid points where the kernel reports a singular configuration, and "
                       "points where the vector is exactly 0\n";
@@ -991,15 +1012,18 @@ void Report::WritePlane(const PlaneData& d) {
       body += "set title " +
               GpString(model_.name() + ": local connection A = -K, row " + sym + where +
                        "\narrows: direction of " + comp + " (length normalised); colour: log10 |" +
-                       comp + "|") + " noenhanced\n";
+                       comp + "|") +
+              " noenhanced\n";
       body += "set cblabel " + GpString("log10 |" + comp + "|") + " noenhanced\n";
       body += "set cbrange [" + Num(lo) + ":" + Num(hi) + "]\n";
-      body += "set palette defined (0 '#440154', 1 '#3b528b', 2 '#21918c', 3 '#5ec962', "
-              "4 '#fde725')\n";
+      body +=
+          "set palette defined (0 '#440154', 1 '#3b528b', 2 '#21918c', 3 '#5ec962', "
+          "4 '#fde725')\n";
       body += gait_red.arrows;
       std::string plot = "plot ";
       if (!d.connection[row].empty()) {
-        plot += "\"" + stem + ".dat\" using 7:8:9:10:6 with vectors head filled size screen "
+        plot += "\"" + stem +
+                ".dat\" using 7:8:9:10:6 with vectors head filled size screen "
                 "0.008,25 lw 1.3 lc palette notitle";
       } else {
         body += "set label 10 " + GpString("A_" + sym + " = 0 on this grid: no arrows") +
@@ -1014,16 +1038,19 @@ void Report::WritePlane(const PlaneData& d) {
       pl.title = std::string("Local connection, row ") + sym + (zoom ? " (zoom)" : "");
       pl.caption =
           "The vector field " + Html(comp) + " = (A(" + kRowNames[row] + ",0), A(" +
-          kRowNames[row] + ",1)) of row " + sym + " of the local connection A = &minus;K over the (r1, r2) = (" +
-          Html(names_[0]) + ", " + Html(names_[1]) + ") plane" + Html(where) + ", " +
-          Html(grid_text) + ". Each arrow points exactly along the kernel's vector at its grid "
+          kRowNames[row] + ",1)) of row " + sym +
+          " of the local connection A = &minus;K over the (r1, r2) = (" + Html(names_[0]) + ", " +
+          Html(names_[1]) + ") plane" + Html(where) + ", " + Html(grid_text) +
+          ". Each arrow points exactly along the kernel's vector at its grid "
           "point (it is centred there); arrow lengths are normalised for display and the colour "
           "gives log<sub>10</sub> of the magnitude (colour range: Tukey's fences of the values, "
           "within their 2nd to 98th percentile; larger values show in the top colour). The "
-          "body velocity is &xi; = &minus;A(r)&nbsp;ṙ, so &xi;<sub>" + sym +
-          "</sub> = &minus;(A<sub>" + sym + "1</sub>&nbsp;ṙ<sub>1</sub> + A<sub>" + sym +
+          "body velocity is &xi; = &minus;A(r)&nbsp;ṙ, so &xi;<sub>" +
+          sym + "</sub> = &minus;(A<sub>" + sym + "1</sub>&nbsp;ṙ<sub>1</sub> + A<sub>" + sym +
           "2</sub>&nbsp;ṙ<sub>2</sub>): moving the shape along the arrows drives the body "
-          "in the negative " + sym + " direction, fastest where the colour is bright. "
+          "in the negative " +
+          sym +
+          " direction, fastest where the colour is bright. "
           "Grid points on or next to the singular set have no arrow (" +
           std::to_string(d.singular_points) + " of " + std::to_string(g.n * g.n) +
           "). Black: the singular set (zero contour of the constraint determinant)." +
@@ -1040,11 +1067,13 @@ void Report::WritePlane(const PlaneData& d) {
 
   // Height functions of the first pair.
   if (d.has_height) {
-    std::string t = "# locogen report: height functions H = (H_x, H_y, H_theta) of the first pair "
-                    "(r1, r2) = (" + names_[0] + ", " + names_[1] + ") of " + model_.name() +
-                    " on the " + grid_text + " (unclipped values)\n# columns: r1 r2 H_x H_y "
-                    "H_theta\n# omitted: grid points where the kernel reports a singular "
-                    "configuration\n";
+    std::string t =
+        "# locogen report: height functions H = (H_x, H_y, H_theta) of the first pair "
+        "(r1, r2) = (" +
+        names_[0] + ", " + names_[1] + ") of " + model_.name() + " on the " + grid_text +
+        " (unclipped values)\n# columns: r1 r2 H_x H_y "
+        "H_theta\n# omitted: grid points where the kernel reports a singular "
+        "configuration\n";
     for (const auto& p : d.height) {
       t += Num(p[0]) + " " + Num(p[1]) + " " + Num(p[2]) + " " + Num(p[3]) + " " + Num(p[4]) + "\n";
     }
@@ -1065,25 +1094,28 @@ void Report::WritePlane(const PlaneData& d) {
       std::string body = PlaneAxes(d, names_);
       body += "set title " +
               GpString(model_.name() + ": height function H_" + sym + " of (" + names_[0] + ", " +
-                       names_[1] + ")" + where + "\ncolour: signed log scale, clipped at +-" + Short(clip, 3) +
-                       " (95th percentile of |H_" + sym + "|); grey: no value") +
+                       names_[1] + ")" + where + "\ncolour: signed log scale, clipped at +-" +
+                       Short(clip, 3) + " (95th percentile of |H_" + sym + "|); grey: no value") +
               " noenhanced\n";
       body += "set cblabel " + GpString("H_" + sym + " (clipped)") + " noenhanced\n";
-      body += "# colour = asinh(H / s), s = median |H| (linear for |H| < s, logarithmic beyond);\n"
-              "# symmetric, clipped at the 95th percentile of |H| (the data file is unclipped)\n";
+      body +=
+          "# colour = asinh(H / s), s = median |H| (linear for |H| < s, logarithmic beyond);\n"
+          "# symmetric, clipped at the 95th percentile of |H| (the data file is unclipped)\n";
       body += "s = " + Num(scale) + "\n";
       body += "set cbrange [" + Num(-cs.limit) + ":" + Num(cs.limit) + "]\n";
       body += "set cbtics (" + cs.tics + ")\n";
-      body += "set palette defined (-1 '#2166ac', -0.5 '#92c5de', 0 '#f7f7f7', 0.5 '#f4a582', "
-              "1 '#b2182b')\n";
-      body += "set object 1 rectangle from graph 0,0 to graph 1,1 behind fillcolor rgb '#c8c8c8' "
-              "fillstyle solid 1.0 noborder\n";
+      body +=
+          "set palette defined (-1 '#2166ac', -0.5 '#92c5de', 0 '#f7f7f7', 0.5 '#f4a582', "
+          "1 '#b2182b')\n";
+      body +=
+          "set object 1 rectangle from graph 0,0 to graph 1,1 behind fillcolor rgb '#c8c8c8' "
+          "fillstyle solid 1.0 noborder\n";
       body += gait_green.arrows;
       const double hx = 0.51 * g.Hx(), hy = 0.51 * g.Hy();
       std::string plot = "plot ";
       if (!d.height.empty()) {
-        plot += "\"height" + d.suffix + ".dat\" using 1:2:(" + Num(hx) + "):(" + Num(hy) + "):(asinh($" +
-                std::to_string(3 + c) + " / s))" +
+        plot += "\"height" + d.suffix + ".dat\" using 1:2:(" + Num(hx) + "):(" + Num(hy) +
+                "):(asinh($" + std::to_string(3 + c) + " / s))" +
                 " with boxxyerror fillstyle solid 1.0 noborder lc palette notitle";
       } else {
         plot += "NaN notitle";
@@ -1100,17 +1132,26 @@ void Report::WritePlane(const PlaneData& d) {
           ": H<sub>12</sub> = dK(1,2) + [K<sub>1</sub>, K<sub>2</sub>] = &minus;(dA &minus; "
           "[A<sub>1</sub>, A<sub>2</sub>]). A small counter-clockwise loop of area S in this "
           "plane displaces the body by H&nbsp;S to first order (body frame at the start of the "
-          "loop); a clockwise loop by &minus;H&nbsp;S. So the " + sym + "-displacement of a gait "
-          "is about the integral of H<sub>" + sym + "</sub> over the region it encloses "
+          "loop); a clockwise loop by &minus;H&nbsp;S. So the " +
+          sym +
+          "-displacement of a gait "
+          "is about the integral of H<sub>" +
+          sym +
+          "</sub> over the region it encloses "
           "(counter-clockwise positive). Diverging colour scale, symmetric about 0 and clipped at "
-          "&plusmn;" + Html(Short(clip, 3)) + " (the 95th percentile of |H<sub>" + sym +
+          "&plusmn;" +
+          Html(Short(clip, 3)) + " (the 95th percentile of |H<sub>" + sym +
           "</sub>|; the data file holds the unclipped values); the colour is asinh(H/s) with s = " +
-          Html(Short(scale, 3)) + " the median of |H<sub>" + sym + "</sub>|, i.e. linear for "
+          Html(Short(scale, 3)) + " the median of |H<sub>" + sym +
+          "</sub>|, i.e. linear for "
           "|H| &lt; s and logarithmic beyond, so that the large values next to the singular set "
-          "do not wash out the rest (the colour bar is labelled in units of H). Grey cells have no value "
-          "(singular, " + std::to_string(missing) + " of " + std::to_string(g.n * g.n) +
+          "do not wash out the rest (the colour bar is labelled in units of H). Grey cells have no "
+          "value "
+          "(singular, " +
+          std::to_string(missing) + " of " + std::to_string(g.n * g.n) +
           " grid points). Black: the singular set (zero contour of the constraint determinant)." +
-          (o_.gait ? " Green: the gait r(t), arrows at t = 0 and t = &pi; show its direction." : "") +
+          (o_.gait ? " Green: the gait r(t), arrows at t = 0 and t = &pi; show its direction."
+                   : "") +
           Html(slice);
       pl.data = {"height" + d.suffix + ".dat"};
       if (d.has_det) pl.data.push_back("singular_set" + d.suffix + ".dat");
@@ -1124,17 +1165,16 @@ void Report::WritePlane(const PlaneData& d) {
 void Report::WriteTrajectory() {
   const runtime::SimulationResult& sim = *sim_;
   const std::vector<runtime::TrajectorySample>& tr = sim.trajectory;
-  const std::size_t every =
-      tr.size() > static_cast<std::size_t>(kMaxTrajectoryRows)
-          ? (tr.size() + kMaxTrajectoryRows - 2) / (kMaxTrajectoryRows - 1)
-          : 1;
+  const std::size_t every = tr.size() > static_cast<std::size_t>(kMaxTrajectoryRows)
+                                ? (tr.size() + kMaxTrajectoryRows - 2) / (kMaxTrajectoryRows - 1)
+                                : 1;
   if (every > 1) {
     notes_.push_back("trajectory.dat holds every " + std::to_string(every) +
                      "th sample of the simulated trajectory (and the last).");
   }
-  std::string t = "# locogen report: the simulated trajectory of " + model_.name() +
-                  " (RKMK4, " + std::to_string(sim.steps) + " steps per period, " +
-                  std::to_string(sim.periods) + " period(s)); world = initial body frame\n"
+  std::string t = "# locogen report: the simulated trajectory of " + model_.name() + " (RKMK4, " +
+                  std::to_string(sim.steps) + " steps per period, " + std::to_string(sim.periods) +
+                  " period(s)); world = initial body frame\n"
                   "# columns: t x y theta";
   for (const std::string& n : names_) t += " " + n;
   t += " xi_x xi_y xi_theta\n";
@@ -1148,8 +1188,9 @@ void Report::WriteTrajectory() {
     if (finite) t += line;
   }
   out_.Write("trajectory.dat", t);
-  std::string c = "# locogen report: the centre of mass in the world (= initial body frame) along "
-                  "the trajectory: g * c(r)\n# columns: t x y\n";
+  std::string c =
+      "# locogen report: the centre of mass in the world (= initial body frame) along "
+      "the trajectory: g * c(r)\n# columns: t x y\n";
   for (std::size_t k = 0; k < com_path_.size(); ++k) {
     if (k % every != 0 && k + 1 != com_path_.size()) continue;
     c += Num(com_path_[k][0]) + " " + Num(com_path_[k][1]) + " " + Num(com_path_[k][2]) + "\n";
@@ -1159,12 +1200,14 @@ void Report::WriteTrajectory() {
   // Snapshots of the snake: t = k T / 8 (k = 0..7) and the final pose.
   Sampler sampler(model_, params_, base_);
   const bool has_links = sampler.Has(kLinkPoses);
-  std::string snake = "# locogen report: the snake at 8 instants of the run: one line segment per "
-                      "link (world pose = g * link pose, centred, length of the link)\n"
-                      "# columns: x y t; blocks of two rows per link\n";
+  std::string snake =
+      "# locogen report: the snake at 8 instants of the run: one line segment per "
+      "link (world pose = g * link pose, centred, length of the link)\n"
+      "# columns: x y t; blocks of two rows per link\n";
   std::string final_snake = "# locogen report: the snake's final pose (same format as snake.dat)\n";
-  std::string wheels = "# locogen report: wheel markers (at the link centres), all snapshots\n"
-                       "# columns: x y t\n";
+  std::string wheels =
+      "# locogen report: wheel markers (at the link centres), all snapshots\n"
+      "# columns: x y t\n";
   struct Pose {
     double t;
     Eigen::Vector3d g;
@@ -1173,7 +1216,8 @@ void Report::WriteTrajectory() {
   std::vector<Pose> poses;
   if (!tr.empty()) {
     const double t_end = tr.back().t;
-    const double t_run = sim.singular ? t_end : static_cast<double>(sim.periods) * runtime::kGaitPeriod;
+    const double t_run =
+        sim.singular ? t_end : static_cast<double>(sim.periods) * runtime::kGaitPeriod;
     for (int k = 0; k < 8; ++k) {
       const double want = t_run * k / 8;
       if (want > t_end + 1e-12) break;
@@ -1244,30 +1288,36 @@ void Report::WriteTrajectory() {
   body += "set palette defined (0 '#c6dbef', 1 '#6baed6', 2 '#2171b5', 3 '#08306b')\n";
   std::vector<std::string> layers;
   if (drawn > 1) {
-    layers.push_back("\"snake.dat\" using 1:2:3 with lines lw 2 lc palette "
-                     "title \"snake at t = kT/8\"");
+    layers.push_back(
+        "\"snake.dat\" using 1:2:3 with lines lw 2 lc palette "
+        "title \"snake at t = kT/8\"");
   }
   if (drawn > 0) {
     layers.push_back(std::string("\"snake_final.dat\" using 1:2 with lines lw 4 lc rgb 'black' "
-                     "title ") + (sim.singular ? "\"pose at the stop\"" : "\"final pose\""));
-    layers.push_back("\"wheels.dat\" using 1:2 with points pt 7 ps 0.9 lc rgb '#2ca02c' "
-                     "title \"wheels (link centres)\"");
+                                 "title ") +
+                     (sim.singular ? "\"pose at the stop\"" : "\"final pose\""));
+    layers.push_back(
+        "\"wheels.dat\" using 1:2 with points pt 7 ps 0.9 lc rgb '#2ca02c' "
+        "title \"wheels (link centres)\"");
   }
   if (!com_path_.empty()) {
-    layers.push_back("\"com_path.dat\" using 2:3 with lines lw 2.5 dt 2 lc rgb '#ff7f0e' "
-                     "title \"centre of mass\"");
+    layers.push_back(
+        "\"com_path.dat\" using 2:3 with lines lw 2.5 dt 2 lc rgb '#ff7f0e' "
+        "title \"centre of mass\"");
   }
-  layers.push_back("\"trajectory.dat\" using 2:3 with lines lw 3 lc rgb '#d62728' "
-                   "title \"body-frame origin\"");
+  layers.push_back(
+      "\"trajectory.dat\" using 2:3 with lines lw 3 lc rgb '#d62728' "
+      "title \"body-frame origin\"");
   if (!tr.empty()) {
-    layers.push_back("\"trajectory.dat\" every ::0::0 using 2:3 with points pt 6 ps 2 lw 2 "
-                     "lc rgb '#d62728' title \"start\"");
+    layers.push_back(
+        "\"trajectory.dat\" every ::0::0 using 2:3 with points pt 6 ps 2 lw 2 "
+        "lc rgb '#d62728' title \"start\"");
   }
   std::string plot = "plot ";
   for (std::size_t k = 0; k < layers.size(); ++k) plot += (k ? ", \\\n     " : "") + layers[k];
   plot += "\n";
-  out_.Write("trajectory.gp", ScriptHead("trajectory in the plane") +
-                                  ScriptOutputs(body + plot, "trajectory"));
+  out_.Write("trajectory.gp",
+             ScriptHead("trajectory in the plane") + ScriptOutputs(body + plot, "trajectory"));
   Plot pl;
   pl.stem = "trajectory";
   pl.title = "Trajectory";
@@ -1280,8 +1330,9 @@ void Report::WriteTrajectory() {
       "&middot; link pose, with the link's heading and length) at t = kT/8, k = 0..7 (blue, "
       "darker = later) and in its final pose (black); dots mark the wheels, at the link centres.";
   if (sim.singular) {
-    pl.caption += " The simulation stopped at the singular set at t = " + Html(Short(sim.singular->t)) +
-                  ": nothing is drawn beyond that instant.";
+    pl.caption +=
+        " The simulation stopped at the singular set at t = " + Html(Short(sim.singular->t)) +
+        ": nothing is drawn beyond that instant.";
   }
   pl.data = {"trajectory.dat", "com_path.dat", "snake.dat", "snake_final.dat", "wheels.dat"};
   plots_.push_back(pl);
@@ -1289,11 +1340,11 @@ void Report::WriteTrajectory() {
 
 void Report::WriteGaitPlot() {
   const double t_run = static_cast<double>(o_.periods) * runtime::kGaitPeriod;
-  std::string body = "set title " +
-                     GpString(model_.name() + ": gait r(t) over the run\n" +
-                              (o_.gait_description.empty() ? o_.gait->Describe()
-                                                           : o_.gait_description)) +
-                     " noenhanced\n";
+  std::string body =
+      "set title " +
+      GpString(model_.name() + ": gait r(t) over the run\n" +
+               (o_.gait_description.empty() ? o_.gait->Describe() : o_.gait_description)) +
+      " noenhanced\n";
   body += "set xlabel \"t (one period = 2π)\"\nset ylabel \"r_j(t)\"\nset grid\n";
   body += "set xrange [0:" + Num(t_run) + "]\n";
   body += kKeyBelow;
@@ -1324,8 +1375,8 @@ void Report::WriteGaitPlot() {
   pl.stem = "gait";
   pl.title = "Gait";
   pl.caption = "The shape variables r<sub>j</sub>(t) of the gait over the simulated run (" +
-               std::to_string(o_.periods) + " period(s) of length 2&pi;): " +
-               Html(o_.gait->Describe()) + ".";
+               std::to_string(o_.periods) +
+               " period(s) of length 2&pi;): " + Html(o_.gait->Describe()) + ".";
   if (sim_ && sim_->singular) {
     pl.caption += " The dashed line marks where the simulation stopped at the singular set.";
   }
@@ -1339,7 +1390,8 @@ void Report::RunGnuplot() {
     jobs.push_back(Job{{gnuplot_, p.stem + ".gp"}, out_.Path(p.stem + ".gnuplot.log").string()});
   }
   const unsigned hw = std::thread::hardware_concurrency();
-  const std::vector<int> rc = RunAll(jobs, out_.dir().string(), std::clamp(hw ? static_cast<int>(hw) : 2, 1, 4));
+  const std::vector<int> rc =
+      RunAll(jobs, out_.dir().string(), std::clamp(hw ? static_cast<int>(hw) : 2, 1, 4));
   std::error_code ec;
   for (std::size_t k = 0; k < plots_.size(); ++k) {
     const fs::path log = jobs[k].log;
@@ -1374,7 +1426,8 @@ void Report::WriteSummary() {
   nlohmann::ordered_json params = nlohmann::ordered_json::array();
   const std::vector<ParamDesc> pd = model_.params();
   for (std::size_t k = 0; k < pd.size(); ++k) {
-    params.push_back({{"name", pd[k].name}, {"value", JsonNumber(params_[k])}, {"unit", pd[k].unit}});
+    params.push_back(
+        {{"name", pd[k].name}, {"value", JsonNumber(params_[k])}, {"unit", pd[k].unit}});
   }
   j["parameters"] = params;
   j["singular_set"] = model_.singular_set();
@@ -1407,7 +1460,9 @@ void Report::WriteIndex() {
   const std::string name = Html(model_.name());
   std::string h =
       "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
-      "<title>locogen report: " + name + "</title>\n<style>\n"
+      "<title>locogen report: " +
+      name +
+      "</title>\n<style>\n"
       "body { font-family: sans-serif; max-width: 1000px; margin: 2em auto; padding: 0 1em; "
       "line-height: 1.45; color: #222; }\n"
       "table { border-collapse: collapse; margin: 0.5em 0; }\n"
@@ -1471,7 +1526,9 @@ void Report::WriteIndex() {
          "</td></tr>\n";
     if (stokes_) {
       h += "<tr><th>Stokes (first-order) prediction, body frame</th><td>" +
-           vec(stokes_->data(), 3) + "</td></tr>\n";
+           vec(stokes_->data(), 3) +
+           " (first order in the enclosed area, for the whole run; not meaningful when the loop "
+           "encloses part of the singular set)</td></tr>\n";
     }
     if (r.singular) {
       h += "<tr><th>stopped</th><td class=\"note\">" + Html(r.singular->message) + "</td></tr>\n";
@@ -1488,12 +1545,14 @@ void Report::WriteIndex() {
        "<li>Height functions H<sub>ij</sub> = dK(i,j) + [K<sub>i</sub>, K<sub>j</sub>]: a small "
        "counter-clockwise loop of area S in the (r<sub>i</sub>, r<sub>j</sub>) plane displaces "
        "the body by H<sub>ij</sub>&nbsp;S to first order (body frame at the start).</li>\n"
-       "<li>Shape plane: r1 = " + Html(names_.empty() ? "" : names_[0]) + " (horizontal), r2 = " +
-       Html(names_.size() > 1 ? names_[1] : "") +
+       "<li>Shape plane: r1 = " +
+       Html(names_.empty() ? "" : names_[0]) +
+       " (horizontal), r2 = " + Html(names_.size() > 1 ? names_[1] : "") +
        " (vertical), equal scaling; the full plots cover [&minus;&pi;, &pi;]<sup>2</sup> with " +
        std::to_string(o_.grid) + " samples per axis" +
        (o_.gait ? "; the zoomed ones the gait's bounding box padded by 30%" : "") + "." +
-       Html(SliceNote()) + "</li>\n"
+       Html(SliceNote()) +
+       "</li>\n"
        "<li>Grid points where a kernel reports a singular configuration have no value: no arrow, "
        "grey cell. The singular set is drawn as the zero contour of the constraint determinant "
        "(marching squares, crossings refined on the determinant itself).</li>\n</ul>\n";
@@ -1502,8 +1561,10 @@ void Report::WriteIndex() {
   for (const Plot& p : plots_) {
     h += "<figure id=\"" + Html(p.stem) + "\">\n<h3>" + p.title + "</h3>\n<img src=\"" +
          Html(p.stem) + ".png\" width=\"900\" height=\"800\" alt=\"" + Html(p.stem) + "\">\n" +
-         "<figcaption>" + p.caption + "<br>Files: <a href=\"" + Html(p.stem) + ".svg\">SVG</a>"
-         " &middot; <a href=\"" + Html(p.stem) + ".gp\">gnuplot script</a>";
+         "<figcaption>" + p.caption + "<br>Files: <a href=\"" + Html(p.stem) +
+         ".svg\">SVG</a>"
+         " &middot; <a href=\"" +
+         Html(p.stem) + ".gp\">gnuplot script</a>";
     for (const std::string& d : p.data) {
       h += " &middot; <a href=\"" + Html(d) + "\">" + Html(d) + "</a>";
     }

@@ -91,9 +91,51 @@ SimulationResult SimulateKinematic(const KinematicModel& model, const Gait& gait
 ///   sum_{i<j} integral of H_ij over the cone spanned from the gait's mean shape to the curve,
 /// with `radial` Gauss-Legendre points and `samples` points in t. Exact to first order in the
 /// enclosed area (agrees with the simulation up to higher-order terms for small gaits).
-/// Returns nullopt if the cone meets a singular configuration.
+/// Returns nullopt if the cone meets the singular set (the constraint determinant changes sign
+/// between the apex and a quadrature node or the curve): the prediction does not apply there.
 std::optional<Eigen::Vector3d> StokesPrediction(const KinematicModel& model, const Gait& gait,
                                                 int samples = 512, double period = kGaitPeriod);
+
+// ---- torque-driven simulation ---------------------------------------------------------------
+
+/// What the dynamic simulator needs (double precision).
+struct DynamicModel {
+  int shape_dim = 0;
+  /// rddot = forward dynamics(r, rdot, tau); det = the constraint determinant.
+  std::function<Status(const double* r, const double* rdot, const double* tau, double* rddot, double* det)>
+      forward_dynamics;
+  /// xi = K(r) rdot.
+  std::function<Status(const double* r, const double* rdot, double* xi)> body_velocity;
+  /// T = 1/2 rdot^T Mt(r) rdot.
+  std::function<Status(const double* r, const double* rdot, double* T)> kinetic_energy;
+  std::function<Status(const double* r, double* c)> center_of_mass;
+};
+
+/// The callbacks of a registry entry; forward_dynamics is empty if the model has no dynamics.
+DynamicModel DynamicFromRegistry(const ModelInfo& model, const std::vector<double>& params);
+
+/// Joint torques as functions of time (e.g. an ExpressionGait over the names tau1, tau2, ...),
+/// or as a feedback law of the state.
+using TorqueLaw = std::function<void(double t, const double* r, const double* rdot, double* tau)>;
+
+struct DynamicOptions {
+  double duration = 1;
+  int steps = 1000;  ///< classical RK4 on (r, rdot, work) with RKMK4 for g, fixed step
+  std::vector<double> initial_shape, initial_shape_velocity;
+  bool record = false;
+};
+
+struct DynamicResult : SimulationResult {
+  double energy_initial = 0;
+  double energy_final = 0;
+  double work = 0;  ///< integral of tau . rdot dt
+  std::vector<double> final_shape, final_shape_velocity;
+};
+
+/// Integrates the reduced base dynamics and the reconstruction equation together from g =
+/// identity. Stops with a SingularEvent if a state meets the singular set (or the torque law
+/// returns non-finite values).
+DynamicResult SimulateDynamic(const DynamicModel& model, const TorqueLaw& torque, const DynamicOptions& options);
 
 /// One row "t,x,y,theta,r...,xi_x,xi_y,xi_theta" per sample, with a header line.
 std::string TrajectoryCsv(const SimulationResult& result, const std::vector<std::string>& shape_names);
