@@ -231,3 +231,9 @@ if(TARGET locogen)
   locogen_cli_test(cli.simulate.torque_bad 2 STDERR "--duration"
                    ARGS simulate --model three_link_snake --torque "tau1 = 0<SEMI> tau2 = 0" --duration -1)
 endif()
+
+# ---- accuracy against CLN and fuzzing (their own CMakeLists) -------------------------------------
+if(LOCOGEN_BUILD_GENERATOR)
+  add_subdirectory(accuracy)
+endif()
+add_subdirectory(fuzz)

@@ -1,0 +1,1 @@
+# Benchmarks (Google Benchmark): build/bin/locogen_bench. See bench/README.md.

@@ -1,0 +1,1 @@
+# Accuracy tests: see tests/accuracy/*.cpp (wired by this file).

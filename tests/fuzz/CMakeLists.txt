@@ -1,0 +1,1 @@
+# Fuzz targets (libFuzzer, clang): wired by this file.
