@@ -201,8 +201,7 @@ class LineEmitter {
         bool first = true;
         for (Expr a : n.args) {
           const bool named = names_.count(a) || NeedsTemp(a);
-          auto [c, rest] = g_.SplitCoefficient(a);
-          const bool negative = !named && c < 0;
+          const bool negative = !named && g_.LeadSign(a) < 0 && g_.node(a).op != Op::kAdd;
           const Printed p = negative ? Inline(a, true) : Get(a);
           const std::string text = Paren(p, 1);
           if (first) {

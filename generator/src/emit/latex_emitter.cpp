@@ -2,6 +2,7 @@
 
 #include <map>
 #include <sstream>
+#include <unordered_map>
 
 #include "locogen/runtime/version.h"
 
@@ -280,8 +281,20 @@ std::string Escape(const std::string& s) {
   return out;
 }
 
-// Quantities whose entries would print to more TeX than this are shown by their definition.
+// Quantities whose entries would print to more TeX than this (or whose expanded trees have more
+// nodes) are shown by their definition.
 constexpr std::size_t kMaxPrintedQuantity = 40000;
+constexpr double kMaxPrintedNodes = 20000;
+constexpr std::size_t kMaxUnbreakable = 2500;
+
+double TreeSize(const ir::Graph& g, Expr e, std::unordered_map<Expr, double>* memo) {
+  auto it = memo->find(e);
+  if (it != memo->end()) return it->second;
+  double n = 1;
+  for (Expr c : g.node(e).args) n += TreeSize(g, c, memo);
+  (*memo)[e] = n;
+  return n;
+}
 
 }  // namespace
 
@@ -353,12 +366,28 @@ std::string EmitLatex(DerivedModel& m, const EmitOptions& o) {
         if (g.node(a).op == Op::kPow && g.node(a).value == -1) delta = g.node(a).args[0];
       }
     }
+    // The printed size is the size of the expanded tree: bound it on the DAG first (printing a
+    // large DAG as a tree would take exponential time).
     std::size_t total = 0;
-    for (Expr e : q.entries) total += printer.Print(e).size();
-    if (total > kMaxPrintedQuantity) {
+    std::unordered_map<Expr, double> tree_size;
+    double nodes = 0;
+    for (Expr e : q.entries) nodes += TreeSize(g, e, &tree_size);
+    std::size_t longest_chunk = 0;  // an unbreakable piece wider than a page breaks TeX
+    if (nodes <= kMaxPrintedNodes) {
+      for (Expr e : q.entries) {
+        total += printer.Print(e).size();
+        const LatexPrinter::Broken b = printer.Break(e);
+        longest_chunk = std::max(longest_chunk, b.prefix.size());
+        for (const std::string& t : b.terms) longest_chunk = std::max(longest_chunk, t.size());
+      }
+    }
+    if (longest_chunk > kMaxUnbreakable) total = std::max(total, kMaxPrintedQuantity + 1);
+    if (nodes > kMaxPrintedNodes || total > kMaxPrintedQuantity) {
       os << "\\[ " << name << " = " << (q.definition.empty() ? q.symbol : q.definition) << " \\]\n"
-         << "(" << q.rows << " $\\times$ " << q.cols << "; " << total
-         << " characters of \\TeX{} when expanded: the straight-line program is the kernel \\texttt{"
+         << "(" << q.rows << " $\\times$ " << q.cols << "; too large to print expanded ("
+         << (nodes > kMaxPrintedNodes ? "more than " + std::to_string(static_cast<long>(kMaxPrintedNodes)) + " operations"
+                                      : std::to_string(total) + " characters")
+         << "): the straight-line program is the kernel \\texttt{"
          << Escape(q.function) << "} in \\texttt{" << Escape(m.spec->name) << "\\_kernels-inl.h}.)\n\n";
       return;
     }
@@ -434,8 +463,11 @@ std::string EmitLatex(DerivedModel& m, const EmitOptions& o) {
   for (const SingularCondition& c : m.singular_set) {
     if (!c.latex.empty()) {
       os << "  \\item $" << c.latex << "$\n";
+    } else if (const std::string f = printer.Print(c.factor); f.size() <= kMaxUnbreakable) {
+      os << "  \\item $" << f << " = 0$\n";
     } else {
-      os << "  \\item $" << printer.Print(c.factor) << " = 0$\n";
+      os << "  \\item the determinant above vanishes (a polynomial condition in the half-angle "
+            "sines and cosines, too long to print here)\n";
     }
   }
   os << "\\end{itemize}\n";

@@ -105,8 +105,12 @@ std::pair<GiNaC::numeric, Expr> Graph::SplitCoefficient(Expr e) {
   if (n.op == Op::kConst) return {n.value, Int(1)};
   if (n.op == Op::kMul && node(n.args[0]).op == Op::kConst) {
     GiNaC::numeric c = node(n.args[0]).value;
-    std::vector<Expr> rest(n.args.begin() + 1, n.args.end());
-    return {c, Mul(std::move(rest))};
+    if (n.args.size() == 2) return {c, n.args[1]};
+    // The remaining factors are already canonical: intern them directly.
+    Node rest;
+    rest.op = Op::kMul;
+    rest.args.assign(n.args.begin() + 1, n.args.end());
+    return {c, Intern(std::move(rest))};
   }
   return {1, e};
 }
@@ -374,7 +378,9 @@ Expr Graph::Substitute(Expr e, int var, Expr by) {
 }
 
 Expr Graph::Diff(Expr root, int var) {
-  std::map<Expr, Expr> memo;
+  // Memoised across calls: derivatives of shared subexpressions (e.g. the entries of K inside
+  // every entry of the mass matrix) are formed once per variable.
+  std::unordered_map<Expr, Expr>& memo = diff_cache_[var];
   auto rec = [&](auto&& self, Expr x) -> Expr {
     auto it = memo.find(x);
     if (it != memo.end()) return it->second;

@@ -128,6 +128,18 @@ constexpr double kSymbolicDeterminantBudget = 20000;
 // Brackets are derived in closed form (GiNaC, exact and factored) when every numerator of K has
 // at most this many terms; beyond it, on K's IR.
 constexpr std::size_t kClosedFormBracketTerms = 6;
+constexpr int kClosedFormMaxShape = 3;
+constexpr std::size_t kClosedFormKTerms = 12;
+constexpr std::size_t kClosedFormDetTerms = 24;
+
+std::size_t LargestPolynomialFactor(const ir::Graph& g, const Factored& f) {
+  std::size_t most = 0;
+  for (const Factor& x : f.factors) {
+    const ir::Node& n = g.node(x.expr);
+    if (!x.trig_atom && n.op == ir::Op::kAdd) most = std::max(most, n.args.size());
+  }
+  return most;
+}
 
 std::size_t Terms(const GiNaC::ex& e) {
   const GiNaC::ex n = GiNaC::numer(e);
@@ -173,6 +185,38 @@ std::vector<ir::Expr> RotateToWorld(Context& ctx, const std::vector<ir::Expr>& b
   return out;
 }
 
+
+// K = -adj(Og) Or / det(Og) built on the IR of the constraint entries and the factored
+// determinant; the guard is the determinant's configuration-dependent factors.
+RationalMatrix StructuredK(DerivedModel& m, HalfAngleCache& cache) {
+  Context& ctx = *m.ctx;
+  ir::Graph& g = ctx.graph();
+  const int s = ctx.shape_dim();
+  const auto& rows = m.constraints.body_rows;
+  std::vector<std::vector<ir::Expr>> w(3);
+  for (std::size_t i = 0; i < 3; ++i) {
+    w[i] = ToRational(ctx, cache, rows[i]).entries;  // polynomial entries: no denominators
+  }
+  auto og = [&](int i, int j) { return w[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)]; };
+  const ir::Expr inv_det = g.Pow(m.determinant_expr, -1);
+  RationalMatrix k;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < s; ++j) {
+      std::vector<ir::Expr> sum;
+      for (int mm = 0; mm < 3; ++mm) {
+        // adj(Og)(i, mm) = cofactor(mm, i)
+        const int r0 = (mm + 1) % 3, r1 = (mm + 2) % 3, c0 = (i + 1) % 3, c1 = (i + 2) % 3;
+        const ir::Expr cof = g.Sub(g.Mul(og(r0, c0), og(r1, c1)), g.Mul(og(r0, c1), og(r1, c0)));
+        sum.push_back(g.Mul(cof, og(mm, 3 + j)));
+      }
+      k.entries.push_back(g.Mul({g.Int(-1), g.Add(std::move(sum)), inv_det}));
+    }
+  }
+  for (const Factor& f : m.determinant.factors) {
+    if (!f.positive) k.guard.push_back(f);
+  }
+  return k;
+}
 
 // ---- dynamics helpers ----------------------------------------------------------------------
 
@@ -424,7 +468,21 @@ DerivedModel Derive(ModelSpec spec_in, const DeriveOptions& options) {
   if (pairs_count > 0 && pairs_count < 3) depth = std::max(depth, 2);
 
   m.determinant = ToHalfAngle(ctx, m.constraints.determinant, /*normalized=*/true);
-  m.determinant_expr = ToIR(g, m.determinant);
+  // A determinant with a large irreducible factor (long chains, symbolic offsets) is evaluated as
+  // the cofactor expansion of its small entries instead: the expanded factor would dominate
+  // every kernel that divides by it.
+  const bool det_closed_form = LargestPolynomialFactor(g, m.determinant) <= kClosedFormDetTerms;
+  if (det_closed_form) {
+    m.determinant_expr = ToIR(g, m.determinant);
+  } else {
+    std::vector<std::vector<ir::Expr>> w;
+    for (std::size_t i = 0; i < 3; ++i) w.push_back(ToRational(ctx, cache, m.constraints.body_rows[i]).entries);
+    m.determinant_expr = Det3IR(g, {w[0][0], w[1][0], w[2][0]}, {w[0][1], w[1][1], w[2][1]}, {w[0][2], w[1][2], w[2][2]});
+    Factored structured;
+    structured.coefficient = 1;
+    structured.factors.push_back({m.determinant_expr, 1, false, false});
+    m.determinant = structured;
+  }
   for (const Factor& f : m.determinant.factors) {
     if (!f.positive) m.singular_set.push_back(DescribeFactor(m, f));
   }
@@ -457,20 +515,28 @@ DerivedModel Derive(ModelSpec spec_in, const DeriveOptions& options) {
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < s; ++j) k_ring.push_back(m.connection.K[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)]);
   }
-  const RationalMatrix k = ToRational(ctx, cache, k_ring);
+  // K in closed form (exact, factored, accurate next to the singular set) when its numerators
+  // are small; otherwise as -adj(Og) Or / det on the IR of the (small) constraint entries, whose
+  // size grows polynomially with the chain instead of exponentially.
+  const bool k_closed_form = det_closed_form && MaxNumeratorTerms(k_ring) <= kClosedFormKTerms;
+  const RationalMatrix k = k_closed_form ? ToRational(ctx, cache, k_ring) : StructuredK(m, cache);
   m.quantities.push_back(Make("body-velocity-matrix", "BodyVelocityMatrix",
                               "K(r) of the reconstruction equation in the body frame: xi = K(r) rdot",
                               "K(r)", 3, s, 0, k));
+  m.quantities.back().closed_form = k_closed_form;
+  m.quantities.back().definition = "-\\mathrm{adj}(\\omega_g)\\, \\omega_r / \\det \\omega_g";
   m.quantities.push_back(Make(
       "world-velocity-matrix", "WorldVelocityMatrix",
       "reconstruction equation in the world frame: gdot = blkdiag(R(theta), 1) K(r) rdot",
       "W(\\theta, r)", 3, s, runtime::kInputTheta, {RotateToWorld(ctx, k.entries, s), k.guard}));
+  m.quantities.back().closed_form = k_closed_form;
   {
     RationalMatrix a{{}, k.guard};
     for (ir::Expr e : k.entries) a.entries.push_back(g.Neg(e));
     m.quantities.push_back(Make("local-connection", "LocalConnection",
                                 "local connection A(r) = -K(r): xi = -A(r) rdot (Ostrowski, Hatton-Choset sign)",
                                 "\\mathbb{A}(r)", 3, s, 0, a));
+    m.quantities.back().closed_form = k_closed_form;
   }
   {
     Quantity q;
@@ -498,7 +564,8 @@ DerivedModel Derive(ModelSpec spec_in, const DeriveOptions& options) {
       return std::vector<ir::Expr>{k.entries[static_cast<std::size_t>(j)], k.entries[static_cast<std::size_t>(s + j)],
                                    k.entries[static_cast<std::size_t>(2 * s + j)]};
     };
-    const bool closed_form = MaxNumeratorTerms(k_ring) <= kClosedFormBracketTerms;
+    const bool closed_form =
+        k_closed_form && s <= kClosedFormMaxShape && MaxNumeratorTerms(k_ring) <= kClosedFormBracketTerms;
     const std::size_t first_bracket_quantity = m.quantities.size();
     std::set<std::string> formed_on_ir;  // determinants formed on the IR despite closed forms
     if (closed_form) {

@@ -113,6 +113,7 @@ class Graph {
   };
 
   std::deque<Node> nodes_;  // stable addresses: table_ keys point into it
+  std::unordered_map<int, std::unordered_map<Expr, Expr>> diff_cache_;  // var -> (e -> de/dvar)
   std::unordered_map<const Node*, Expr, KeyHash, KeyEq> table_;
 };
 
