@@ -392,7 +392,7 @@ std::string EmitLatex(DerivedModel& m, const EmitOptions& o) {
       return;
     }
     const std::string delta_name = "\\Delta_{" + name + "}";
-    if (delta >= 0 && printer.Print(delta).size() < 90) delta = -1;
+    if (delta >= 0 && printer.Print(delta).size() < 200) delta = -1;
     os << "\\begin{align*}\n";
     if (delta >= 0) {
       os << "  " << delta_name << " &= ";
