@@ -237,3 +237,6 @@ if(LOCOGEN_BUILD_GENERATOR)
   add_subdirectory(accuracy)
 endif()
 add_subdirectory(fuzz)
+
+# ---- in-tree examples -------------------------------------------------------------------------
+add_subdirectory(${PROJECT_SOURCE_DIR}/examples/computed_torque ${CMAKE_CURRENT_BINARY_DIR}/computed_torque)
