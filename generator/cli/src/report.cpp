@@ -747,6 +747,7 @@ class Report {
   void WritePlane(const PlaneData& d);
   void WriteTrajectory();
   void WriteGaitPlot();
+  void WriteDynamicsPlots();
   void RunGnuplot();
   void WriteSummary();
   void WriteIndex();
@@ -858,6 +859,7 @@ std::vector<std::string> Report::Run() {
   if (o_.gait) {
     WriteTrajectory();
     WriteGaitPlot();
+    if (model_.FindQuantity("inverse-dynamics")) WriteDynamicsPlots();
   }
   RunGnuplot();
   WriteSummary();
@@ -1382,6 +1384,113 @@ void Report::WriteGaitPlot() {
   }
   pl.data = {"gait.dat"};
   plots_.push_back(pl);
+}
+
+// Along the gait r_d(t) (the kinematic stand-in for the paper's Fig. 8 and 9):
+//  - the kinetic energy l_c(r_d, rdot_d) of the model and, for three_link_snake, that of the
+//    paper's simplified Lagrangian (20) (model three_link_snake_paper, its default m and J);
+//  - the joint torques tau = inverse-dynamics(r_d, rdot_d, rddot_d) that realise the gait, and the
+//    shape accelerations they would produce with the mass matrix alone, Mt^{-1} tau
+//    (forward-dynamics at rdot = 0, where C and N vanish), next to the true rddot_d.
+void Report::WriteDynamicsPlots() {
+  const bool paper = model_.name() == "three_link_snake";
+  std::unique_ptr<ModelHandle> simplified = paper ? OpenBuiltin("three_link_snake_paper") : nullptr;
+  std::vector<double> simplified_params;
+  if (simplified) {
+    for (const ParamDesc& p : simplified->params()) simplified_params.push_back(p.default_value);
+  }
+  const int samples = 400;
+  const double t_run = static_cast<double>(o_.periods) * runtime::kGaitPeriod;
+  std::string text = "# locogen report: dynamics along the gait; columns: t T";
+  if (simplified) text += " T_paper20";
+  for (const std::string& n : names_) text += " " + n + "_ddot " + n + "_ddot_M_only tau_" + n;
+  text += "\n";
+  const std::size_t us = static_cast<std::size_t>(s_);
+  std::vector<double> r(us), v(us), a(us);
+  int rows = 0;
+  for (int k = 0; k <= samples; ++k) {
+    const double t = t_run * k / samples;
+    o_.gait->Evaluate(t, r.data(), v.data(), a.data());
+    Inputs in;
+    in.shape = r;
+    in.params = params_;
+    in.shape_velocity = v;
+    in.shape_acceleration = a;
+    const Result T = model_.Evaluate("kinetic-energy", in);
+    const Result tau = model_.Evaluate("inverse-dynamics", in);
+    if (T.status != runtime::Status::kOk || tau.status != runtime::Status::kOk) continue;
+    Inputs at_rest = in;
+    at_rest.shape_velocity.assign(us, 0.0);
+    at_rest.torque = tau.values;
+    const Result aM = model_.Evaluate("forward-dynamics", at_rest);
+    if (aM.status != runtime::Status::kOk) continue;
+    std::vector<double> row{t, T.values[0]};
+    if (simplified) {
+      Inputs ps = in;
+      ps.params = simplified_params;
+      const Result Tp = simplified->Evaluate("kinetic-energy", ps);
+      if (Tp.status != runtime::Status::kOk) continue;
+      row.push_back(Tp.values[0]);
+    }
+    for (std::size_t j = 0; j < us; ++j) {
+      row.push_back(a[j]);
+      row.push_back(aM.values[j]);
+      row.push_back(tau.values[j]);
+    }
+    if (!AllFinite(row)) continue;
+    for (std::size_t c = 0; c < row.size(); ++c) text += (c ? " " : "") + Num(row[c]);
+    text += "\n";
+    ++rows;
+  }
+  out_.Write("dynamics.dat", text);
+  const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"};
+  const int base = simplified ? 4 : 3;  // first acceleration column
+  {
+    std::string body = "set title " + GpString(model_.name() + ": kinetic energy along the gait") + " noenhanced\n";
+    body += "set xlabel \"t\"\nset ylabel \"kinetic energy [J]\"\nset grid\nset xrange [0:" + Num(t_run) + "]\n";
+    body += kKeyBelow;
+    std::string plot = rows ? "plot \"dynamics.dat\" using 1:2 with lines lw 2.5 lc rgb '#1f77b4' title "
+                              "\"exact: links' masses and inertias\"" : "plot NaN notitle";
+    if (rows && simplified) {
+      plot += ", \\\n     \"dynamics.dat\" using 1:3 with lines lw 2 dt 2 lc rgb '#d62728' title "
+              "\"paper's simplified Lagrangian (20), as printed\"";
+    }
+    out_.Write("lagrangian.gp", ScriptHead("kinetic energy along the gait") + ScriptOutputs(body + plot + "\n", "lagrangian"));
+    Plot pl;
+    pl.stem = "lagrangian";
+    pl.title = "Lagrangian along the gait (cf. the paper's Fig. 8)";
+    pl.caption = "The kinetic energy of the constrained motion, l<sub>c</sub> = &frac12; &rdot;<sup>T</sup> M&#771;(r) &rdot;, "
+                 "along the gait" + std::string(simplified ? ", for the exact Lagrangian (link masses and inertias) and "
+                 "for the paper's simplified Lagrangian (20) as printed (model three_link_snake_paper, m and J at their "
+                 "defaults). The paper compares them along its gait (16), which its text does not give." : ".");
+    pl.data = {"dynamics.dat"};
+    plots_.push_back(pl);
+  }
+  {
+    std::string body = "set title " + GpString(model_.name() + ": shape accelerations along the gait") + " noenhanced\n";
+    body += "set xlabel \"t\"\nset ylabel \"shape acceleration [rad/s^2]\"\nset grid\nset xrange [0:" + Num(t_run) + "]\n";
+    body += kKeyBelow;
+    std::string plot = rows ? "plot " : "plot NaN notitle";
+    for (int j = 0; rows && j < s_; ++j) {
+      const std::string c = colours[j % 6];
+      const int col = base + 3 * j;
+      plot += std::string(j ? ", \\\n     " : "") + "\"dynamics.dat\" using 1:" + std::to_string(col) +
+              " with lines lw 2.5 lc rgb '" + c + "' title " + GpString(names_[static_cast<std::size_t>(j)] + ": all terms M, C, N") +
+              ", \\\n     \"dynamics.dat\" using 1:" + std::to_string(col + 1) + " with lines lw 2 dt 2 lc rgb '" + c +
+              "' title " + GpString(names_[static_cast<std::size_t>(j)] + ": M only");
+    }
+    out_.Write("accelerations.gp", ScriptHead("shape accelerations along the gait") +
+                                       ScriptOutputs(body + plot + "\n", "accelerations"));
+    Plot pl;
+    pl.stem = "accelerations";
+    pl.title = "Accelerations with all terms and with M only (cf. the paper's Fig. 9)";
+    pl.caption = "Along the gait, the torques that realise it are &tau; = M&#771; r&#776; + C + N (inverse-dynamics). "
+                 "Solid: the gait's own shape accelerations (all terms). Dashed: the accelerations the same torques would "
+                 "give with the mass matrix alone, M&#771;<sup>-1</sup>&tau; (forward-dynamics at zero shape velocity, "
+                 "where C and N vanish). The difference is the effect of the Coriolis and nonholonomic terms.";
+    pl.data = {"dynamics.dat"};
+    plots_.push_back(pl);
+  }
 }
 
 void Report::RunGnuplot() {
