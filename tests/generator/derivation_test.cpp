@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "locogen/dynamics/dynamics.h"
 #include "locogen/eval/evaluator.h"
 #include "locogen/model/pipeline.h"
 #include "locogen/models/builtin.h"
@@ -103,6 +104,50 @@ TEST(DerivationTest, InProcessEvaluationAgreesWithCompiledKernels) {
       }
     }
   }
+}
+
+}  // namespace
+}  // namespace locogen::gen
+
+namespace locogen::gen {
+namespace {
+
+// SE(2) invariance of the reduced Lagrangian, symbolically: the world-frame kinetic energy of the
+// links, with theta symbolic (half-angle tangent u) and (xdot, ydot) = R(theta) xi_v, equals
+// l(xi, r, rdot) = 1/2 v^T M(r) v identically - theta drops out.
+TEST(DerivationTest, ReducedLagrangianIsSe2InvariantSymbolically) {
+  DerivedModel m = DeriveSpecFile(ModelPath("three_link_snake"));
+  Context& ctx = *m.ctx;
+  const Lagrangian lag = ComputeLagrangian(ctx, m.kinematics);
+  ASSERT_FALSE(lag.empty());
+  const int s = ctx.shape_dim();
+  GiNaC::symbol u("u"), xi_x("xi_x"), xi_y("xi_y"), xi_t("xi_t");
+  std::vector<GiNaC::symbol> rdot;
+  for (int j = 0; j < s; ++j) rdot.emplace_back("rdot" + std::to_string(j));
+  const ex c = (1 - u * u) / (1 + u * u), sn = 2 * u / (1 + u * u);  // cos, sin theta
+  const ex xdot = c * xi_x - sn * xi_y, ydot = sn * xi_x + c * xi_y;
+  ex T = 0;
+  for (std::size_t i = 0; i < m.kinematics.links.size(); ++i) {
+    const LinkPose& l = m.kinematics.links[i];
+    const ex mass = ctx.ToRing(m.spec->links[i].mass.value), inertia = ctx.ToRing(m.spec->links[i].inertia.value);
+    // world centre: (x, y) + R(theta) p; velocity: (xdot, ydot) + thetadot R J p + R dp/dr rdot
+    ex px_dot = -xi_t * l.centre.y, py_dot = xi_t * l.centre.x, omega = xi_t;
+    for (int j = 0; j < s; ++j) {
+      px_dot += ctx.DiffShape(l.centre.x, j) * rdot[static_cast<std::size_t>(j)];
+      py_dot += ctx.DiffShape(l.centre.y, j) * rdot[static_cast<std::size_t>(j)];
+      omega += l.heading_of[static_cast<std::size_t>(j)] * rdot[static_cast<std::size_t>(j)];
+    }
+    const ex vx = xdot + c * px_dot - sn * py_dot, vy = ydot + sn * px_dot + c * py_dot;
+    T += mass / 2 * (vx * vx + vy * vy) + inertia / 2 * omega * omega;
+  }
+  std::vector<ex> v{xi_x, xi_y, xi_t};
+  for (const auto& r : rdot) v.push_back(r);
+  ex l = 0;
+  for (std::size_t a = 0; a < v.size(); ++a) {
+    for (std::size_t b = 0; b < v.size(); ++b) l += v[a] * lag.M[a][b] * v[b] / 2;
+  }
+  const ex difference = GiNaC::normal(T - l);
+  EXPECT_TRUE(difference.is_zero()) << difference;
 }
 
 }  // namespace

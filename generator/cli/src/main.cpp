@@ -399,9 +399,13 @@ int main(int argc, char** argv) {
   app.add_subcommand("models", "list the built-in models as JSON");
 
   std::string derive_spec, derive_out;
+  int bracket_depth = 0;
   CLI::App* derive = app.add_subcommand("derive", "derive SPEC into C++ kernels and LaTeX in DIR");
   derive->add_option("spec", derive_spec, "model spec (YAML)")->required();
   derive->add_option("--out", derive_out, "output directory")->required();
+  derive->add_option("--bracket-depth", bracket_depth,
+                     "Lie bracket depth of the rank test, 1 or 2 (default 0: 2 for two shape variables, else 1)")
+      ->check(CLI::Range(0, 2));
 
   EvalArgs ev;
   CLI::App* eval = app.add_subcommand("eval", "evaluate one quantity at one configuration (JSON)");
@@ -453,7 +457,9 @@ int main(int argc, char** argv) {
   try {
     if (app.got_subcommand("models")) return CmdModels();
     if (app.got_subcommand("derive")) {
-      locogen::gen::DerivedModel m = locogen::gen::DeriveSpecFile(derive_spec);
+      locogen::gen::DeriveOptions options;
+      options.bracket_depth = bracket_depth;
+      locogen::gen::DerivedModel m = locogen::gen::DeriveSpecFile(derive_spec, options);
       locogen::gen::DiskSink sink(derive_out);
       locogen::gen::EmitModel(m, derive_spec, sink);
       std::cout << locogen::gen::Summary(m) << "  wrote " << m.spec->name << "_kernels.{h,-inl.h,cpp} and "

@@ -10,8 +10,8 @@
 
 namespace locogen::gen {
 
-DerivedModel DeriveSpecFile(const std::string& spec_path) {
-  return Derive(ParseSpecFile(spec_path));
+DerivedModel DeriveSpecFile(const std::string& spec_path, const DeriveOptions& options) {
+  return Derive(ParseSpecFile(spec_path), options);
 }
 
 namespace {
