@@ -126,47 +126,47 @@ struct Kernels {
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// lagrangian-matrix: reduced Lagrangian matrix M(r) from the links: l = 1/2 v^T M v, v = (xi, rdot).
-  /// 7 x 7. Ops after CSE: 378 add, 1848 mul, 0 div, 12 trig.
+  /// 7 x 7. Ops after CSE: 68 add, 135 mul, 0 div, 8 trig.
   static void LagrangianMatrix(const Shape& r, const Params<Scalar>& p, Eigen::Ref<LagrangianMatrixType> out) noexcept;
 
   /// mass-matrix: constrained reduced mass matrix Mt(r) = [K; I]^T M [K; I]: l_c = 1/2 rdot^T Mt rdot.
-  /// 4 x 4. Ops after CSE: 393 add, 1954 mul, 2 div, 12 trig, 2 other.
+  /// 4 x 4. Ops after CSE: 145 add, 518 mul, 2 div, 20 trig, 2 other.
   /// Singular where the constraint determinant vanishes: 2*sin((q1 + q2)/2)*cos((q1 + q2)/2)*(2*L*sin(q3/2)*sin(q4/2)*cos(q3/2)*cos(q4/2) - L*sin(q3/2)^2*sin(q4/2)^2 - L*cos(q3/2)^2*cos(q4/2)^2 + l*sin(q3/2)^2*sin(q4/2)^2 - l*sin(q3/2)^2*cos(q4/2)^2 + l*sin(q4/2)^2*cos(q3/2)^2 - l*cos(q3/2)^2*cos(q4/2)^2) - 2*sin((q3 + q4)/2)*cos((q3 + q4)/2)*(2*L*sin(q1/2)*sin(q2/2)*cos(q1/2)*cos(q2/2) - L*sin(q1/2)^2*sin(q2/2)^2 - L*cos(q1/2)^2*cos(q2/2)^2 + l*sin(q1/2)^2*sin(q2/2)^2 + l*sin(q1/2)^2*cos(q2/2)^2 - l*sin(q2/2)^2*cos(q1/2)^2 - l*cos(q1/2)^2*cos(q2/2)^2) = 0;
   static runtime::Status MassMatrix(const Shape& r, const Params<Scalar>& p, Eigen::Ref<MassMatrixType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// paper-eq21-mass-matrix: the paper's eq. (21) M = m - A^T I A (m shape block, I locked inertia, A = -K): for comparison only, not the mass matrix of this system.
-  /// 4 x 4. Ops after CSE: 270 add, 1444 mul, 1 div, 12 trig, 2 other.
+  /// 4 x 4. Ops after CSE: 101 add, 356 mul, 1 div, 20 trig, 2 other.
   /// Singular where the constraint determinant vanishes: 2*sin((q1 + q2)/2)*cos((q1 + q2)/2)*(2*L*sin(q3/2)*sin(q4/2)*cos(q3/2)*cos(q4/2) - L*sin(q3/2)^2*sin(q4/2)^2 - L*cos(q3/2)^2*cos(q4/2)^2 + l*sin(q3/2)^2*sin(q4/2)^2 - l*sin(q3/2)^2*cos(q4/2)^2 + l*sin(q4/2)^2*cos(q3/2)^2 - l*cos(q3/2)^2*cos(q4/2)^2) - 2*sin((q3 + q4)/2)*cos((q3 + q4)/2)*(2*L*sin(q1/2)*sin(q2/2)*cos(q1/2)*cos(q2/2) - L*sin(q1/2)^2*sin(q2/2)^2 - L*cos(q1/2)^2*cos(q2/2)^2 + l*sin(q1/2)^2*sin(q2/2)^2 + l*sin(q1/2)^2*cos(q2/2)^2 - l*sin(q2/2)^2*cos(q1/2)^2 - l*cos(q1/2)^2*cos(q2/2)^2) = 0;
   static runtime::Status PaperEq21MassMatrix(const Shape& r, const Params<Scalar>& p, Eigen::Ref<PaperEq21MassMatrixType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// coriolis: Coriolis and centripetal terms C(r, rdot) from the Christoffel symbols of Mt.
-  /// 4 x 1. Ops after CSE: 1430 add, 7115 mul, 3 div, 12 trig, 2 other.
+  /// 4 x 1. Ops after CSE: 897 add, 4438 mul, 3 div, 20 trig, 2 other.
   /// Singular where the constraint determinant vanishes: 2*sin((q1 + q2)/2)*cos((q1 + q2)/2)*(2*L*sin(q3/2)*sin(q4/2)*cos(q3/2)*cos(q4/2) - L*sin(q3/2)^2*sin(q4/2)^2 - L*cos(q3/2)^2*cos(q4/2)^2 + l*sin(q3/2)^2*sin(q4/2)^2 - l*sin(q3/2)^2*cos(q4/2)^2 + l*sin(q4/2)^2*cos(q3/2)^2 - l*cos(q3/2)^2*cos(q4/2)^2) - 2*sin((q3 + q4)/2)*cos((q3 + q4)/2)*(2*L*sin(q1/2)*sin(q2/2)*cos(q1/2)*cos(q2/2) - L*sin(q1/2)^2*sin(q2/2)^2 - L*cos(q1/2)^2*cos(q2/2)^2 + l*sin(q1/2)^2*sin(q2/2)^2 + l*sin(q1/2)^2*cos(q2/2)^2 - l*sin(q2/2)^2*cos(q1/2)^2 - l*cos(q1/2)^2*cos(q2/2)^2) = 0;
   static runtime::Status Coriolis(const Shape& r, const Shape& rdot, const Params<Scalar>& p, Eigen::Ref<CoriolisType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// nonholonomic-term: nonholonomic term N(r, rdot): the momentum dl/dxi paired with the curvature, N_k = sum_j rdot_j <mu, H_kj>; does no work.
-  /// 4 x 1. Ops after CSE: 481 add, 2221 mul, 2 div, 12 trig, 2 other.
+  /// 4 x 1. Ops after CSE: 189 add, 567 mul, 2 div, 20 trig, 2 other.
   /// Singular where the constraint determinant vanishes: 2*sin((q1 + q2)/2)*cos((q1 + q2)/2)*(2*L*sin(q3/2)*sin(q4/2)*cos(q3/2)*cos(q4/2) - L*sin(q3/2)^2*sin(q4/2)^2 - L*cos(q3/2)^2*cos(q4/2)^2 + l*sin(q3/2)^2*sin(q4/2)^2 - l*sin(q3/2)^2*cos(q4/2)^2 + l*sin(q4/2)^2*cos(q3/2)^2 - l*cos(q3/2)^2*cos(q4/2)^2) - 2*sin((q3 + q4)/2)*cos((q3 + q4)/2)*(2*L*sin(q1/2)*sin(q2/2)*cos(q1/2)*cos(q2/2) - L*sin(q1/2)^2*sin(q2/2)^2 - L*cos(q1/2)^2*cos(q2/2)^2 + l*sin(q1/2)^2*sin(q2/2)^2 + l*sin(q1/2)^2*cos(q2/2)^2 - l*sin(q2/2)^2*cos(q1/2)^2 - l*cos(q1/2)^2*cos(q2/2)^2) = 0;
   static runtime::Status NonholonomicTerm(const Shape& r, const Shape& rdot, const Params<Scalar>& p, Eigen::Ref<NonholonomicTermType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// forward-dynamics: shape acceleration rddot = Mt^{-1} (tau - C - N) (LDL^T solve).
-  /// 4 x 1. Ops after CSE: 1764 add, 8348 mul, 7 div, 12 trig, 31 other.
+  /// 4 x 1. Ops after CSE: 1148 add, 5292 mul, 7 div, 20 trig, 36 other.
   /// Singular where the constraint determinant vanishes: 2*sin((q1 + q2)/2)*cos((q1 + q2)/2)*(2*L*sin(q3/2)*sin(q4/2)*cos(q3/2)*cos(q4/2) - L*sin(q3/2)^2*sin(q4/2)^2 - L*cos(q3/2)^2*cos(q4/2)^2 + l*sin(q3/2)^2*sin(q4/2)^2 - l*sin(q3/2)^2*cos(q4/2)^2 + l*sin(q4/2)^2*cos(q3/2)^2 - l*cos(q3/2)^2*cos(q4/2)^2) - 2*sin((q3 + q4)/2)*cos((q3 + q4)/2)*(2*L*sin(q1/2)*sin(q2/2)*cos(q1/2)*cos(q2/2) - L*sin(q1/2)^2*sin(q2/2)^2 - L*cos(q1/2)^2*cos(q2/2)^2 + l*sin(q1/2)^2*sin(q2/2)^2 + l*sin(q1/2)^2*cos(q2/2)^2 - l*sin(q2/2)^2*cos(q1/2)^2 - l*cos(q1/2)^2*cos(q2/2)^2) = 0;
   static runtime::Status ForwardDynamics(const Shape& r, const Shape& rdot, const Shape& tau, const Params<Scalar>& p, Eigen::Ref<ForwardDynamicsType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// inverse-dynamics: joint torques tau = Mt rddot + C + N (computed-torque control).
-  /// 4 x 1. Ops after CSE: 1710 add, 8193 mul, 3 div, 12 trig, 2 other.
+  /// 4 x 1. Ops after CSE: 1093 add, 5171 mul, 3 div, 20 trig, 2 other.
   /// Singular where the constraint determinant vanishes: 2*sin((q1 + q2)/2)*cos((q1 + q2)/2)*(2*L*sin(q3/2)*sin(q4/2)*cos(q3/2)*cos(q4/2) - L*sin(q3/2)^2*sin(q4/2)^2 - L*cos(q3/2)^2*cos(q4/2)^2 + l*sin(q3/2)^2*sin(q4/2)^2 - l*sin(q3/2)^2*cos(q4/2)^2 + l*sin(q4/2)^2*cos(q3/2)^2 - l*cos(q3/2)^2*cos(q4/2)^2) - 2*sin((q3 + q4)/2)*cos((q3 + q4)/2)*(2*L*sin(q1/2)*sin(q2/2)*cos(q1/2)*cos(q2/2) - L*sin(q1/2)^2*sin(q2/2)^2 - L*cos(q1/2)^2*cos(q2/2)^2 + l*sin(q1/2)^2*sin(q2/2)^2 + l*sin(q1/2)^2*cos(q2/2)^2 - l*sin(q2/2)^2*cos(q1/2)^2 - l*cos(q1/2)^2*cos(q2/2)^2) = 0;
   static runtime::Status InverseDynamics(const Shape& r, const Shape& rdot, const Shape& rddot, const Params<Scalar>& p, Eigen::Ref<InverseDynamicsType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// kinetic-energy: kinetic energy of the constrained motion l_c = 1/2 rdot^T Mt rdot.
-  /// 1 x 1. Ops after CSE: 398 add, 1979 mul, 2 div, 12 trig, 2 other.
+  /// 1 x 1. Ops after CSE: 152 add, 542 mul, 2 div, 20 trig, 2 other.
   /// Singular where the constraint determinant vanishes: 2*sin((q1 + q2)/2)*cos((q1 + q2)/2)*(2*L*sin(q3/2)*sin(q4/2)*cos(q3/2)*cos(q4/2) - L*sin(q3/2)^2*sin(q4/2)^2 - L*cos(q3/2)^2*cos(q4/2)^2 + l*sin(q3/2)^2*sin(q4/2)^2 - l*sin(q3/2)^2*cos(q4/2)^2 + l*sin(q4/2)^2*cos(q3/2)^2 - l*cos(q3/2)^2*cos(q4/2)^2) - 2*sin((q3 + q4)/2)*cos((q3 + q4)/2)*(2*L*sin(q1/2)*sin(q2/2)*cos(q1/2)*cos(q2/2) - L*sin(q1/2)^2*sin(q2/2)^2 - L*cos(q1/2)^2*cos(q2/2)^2 + l*sin(q1/2)^2*sin(q2/2)^2 + l*sin(q1/2)^2*cos(q2/2)^2 - l*sin(q2/2)^2*cos(q1/2)^2 - l*cos(q1/2)^2*cos(q2/2)^2) = 0;
   static runtime::Status KineticEnergy(const Shape& r, const Shape& rdot, const Params<Scalar>& p, Scalar& out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
@@ -184,12 +184,14 @@ struct Kernels {
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// link-poses: pose (x, y, heading) and length of every link, centre in the body frame, head to tail.
-  /// 5 x 4. Ops after CSE: 34 add, 100 mul, 0 div, 8 trig.
+  /// 5 x 4. Ops after CSE: 13 add, 20 mul, 0 div, 8 trig.
   static void LinkPoses(const Shape& r, const Params<Scalar>& p, Eigen::Ref<LinkPosesType> out) noexcept;
 
   /// center-of-mass: centre of mass of the links (link centres if no masses are given), body frame.
-  /// 2 x 1. Ops after CSE: 97 add, 608 mul, 1 div, 8 trig.
-  static void CenterOfMass(const Shape& r, const Params<Scalar>& p, Eigen::Ref<CenterOfMassType> out) noexcept;
+  /// 2 x 1. Ops after CSE: 31 add, 89 mul, 1 div, 20 trig, 2 other.
+  /// Singular where the constraint determinant vanishes: 2*sin((q1 + q2)/2)*cos((q1 + q2)/2)*(2*L*sin(q3/2)*sin(q4/2)*cos(q3/2)*cos(q4/2) - L*sin(q3/2)^2*sin(q4/2)^2 - L*cos(q3/2)^2*cos(q4/2)^2 + l*sin(q3/2)^2*sin(q4/2)^2 - l*sin(q3/2)^2*cos(q4/2)^2 + l*sin(q4/2)^2*cos(q3/2)^2 - l*cos(q3/2)^2*cos(q4/2)^2) - 2*sin((q3 + q4)/2)*cos((q3 + q4)/2)*(2*L*sin(q1/2)*sin(q2/2)*cos(q1/2)*cos(q2/2) - L*sin(q1/2)^2*sin(q2/2)^2 - L*cos(q1/2)^2*cos(q2/2)^2 + l*sin(q1/2)^2*sin(q2/2)^2 + l*sin(q1/2)^2*cos(q2/2)^2 - l*sin(q2/2)^2*cos(q1/2)^2 - l*cos(q1/2)^2*cos(q2/2)^2) = 0;
+  static runtime::Status CenterOfMass(const Shape& r, const Params<Scalar>& p, Eigen::Ref<CenterOfMassType> out,
+      Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 };
 
 extern template struct Kernels<double>;

@@ -246,11 +246,10 @@ runtime::Status EvalLinkPoses(const runtime::EvalArgs& a, double* out, double* d
 runtime::Status EvalCenterOfMass(const runtime::EvalArgs& a, double* out, double* determinant) noexcept {
   if (a.shape == nullptr || a.params == nullptr) return runtime::Status::kMissingInput;
   K::CenterOfMassType m;
-  static_cast<void>(determinant);
-  K::CenterOfMass(Eigen::Map<const K::Shape>(a.shape), ToParams(a.params), m);
+  const runtime::Status status = K::CenterOfMass(Eigen::Map<const K::Shape>(a.shape), ToParams(a.params), m, determinant, a.tolerance);
   Eigen::Map<Eigen::Matrix<double, 2, 1>> dst(out);
   dst = m;
-  return runtime::Status::kOk;
+  return status;
 }
 
 const char* CheckParams(const double* v) noexcept {
@@ -338,7 +337,7 @@ constexpr runtime::QuantityInfo kQuantities[] = {
     {"body-velocity", "body velocity xi = K(r) rdot", 3, 1, runtime::kInputShapeVelocity, true, &EvalBodyVelocity},
     {"body-acceleration", "body acceleration xidot = K rddot + (dK/dt) rdot", 3, 1, runtime::kInputShapeVelocity | runtime::kInputShapeAcceleration, true, &EvalBodyAcceleration},
     {"link-poses", "pose (x, y, heading) and length of every link, centre in the body frame, head to tail", 3, 4, 0u, false, &EvalLinkPoses},
-    {"center-of-mass", "centre of mass of the links (link centres if no masses are given), body frame", 2, 1, 0u, false, &EvalCenterOfMass},
+    {"center-of-mass", "centre of mass of the links (link centres if no masses are given), body frame", 2, 1, 0u, true, &EvalCenterOfMass},
 };
 
 }  // namespace

@@ -257,20 +257,88 @@ std::vector<ir::Expr> SolveSymmetric(ir::Graph& g, const IrMatrix& A, const std:
 
 // Mass matrix, Coriolis and nonholonomic terms, forward and inverse dynamics, energy (see
 // dynamics.h for the equations). Built on the IR of K and of the height functions.
-void AddDynamics(DerivedModel& m, HalfAngleCache& cache, const Lagrangian& lag,
-                 const std::vector<ir::Expr>& K, const std::vector<std::vector<ir::Expr>>& height,
-                 const std::vector<Factor>& guard) {
+// Link poses on the IR for large models: headings as sums of angles (one sine/cosine call per
+// link), centres by the chain recursion, so sizes grow linearly with the chain.
+struct IrPose {
+  ir::Expr x, y, heading, c, s;
+};
+
+std::vector<IrPose> StructuredPoses(DerivedModel& m) {
+  Context& ctx = *m.ctx;
+  ir::Graph& g = ctx.graph();
+  const ModelSpec& spec = *m.spec;
+  const int n = static_cast<int>(spec.links.size()), b = spec.body.link_index;
+  std::vector<IrPose> p(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    IrPose& q = p[static_cast<std::size_t>(i)];
+    q.heading = HeadingIR(ctx, m.kinematics.links[static_cast<std::size_t>(i)].heading_of, 0, false);
+    q.c = g.Cos(q.heading);
+    q.s = g.Sin(q.heading);
+  }
+  auto len = [&](int i) { return ctx.ParamExprToIR(spec.links[static_cast<std::size_t>(i)].length.value); };
+  auto half = [&](ir::Expr e) { return g.Mul(g.Const(GiNaC::numeric(1, 2)), e); };
+  p[static_cast<std::size_t>(b)].x = g.Neg(ctx.ParamExprToIR(spec.body.position.value));
+  p[static_cast<std::size_t>(b)].y = g.Int(0);
+  for (int i = b - 1; i >= 0; --i) {  // towards the head: c_i = c_{i+1} + l_{i+1}/2 u_{i+1} + l_i/2 u_i
+    const IrPose& q = p[static_cast<std::size_t>(i + 1)];
+    IrPose& r = p[static_cast<std::size_t>(i)];
+    r.x = g.Add({q.x, g.Mul(half(len(i + 1)), q.c), g.Mul(half(len(i)), r.c)});
+    r.y = g.Add({q.y, g.Mul(half(len(i + 1)), q.s), g.Mul(half(len(i)), r.s)});
+  }
+  for (int i = b + 1; i < n; ++i) {  // towards the tail
+    const IrPose& q = p[static_cast<std::size_t>(i - 1)];
+    IrPose& r = p[static_cast<std::size_t>(i)];
+    r.x = g.Sub(q.x, g.Add(g.Mul(half(len(i - 1)), q.c), g.Mul(half(len(i)), r.c)));
+    r.y = g.Sub(q.y, g.Add(g.Mul(half(len(i - 1)), q.s), g.Mul(half(len(i)), r.s)));
+  }
+  return p;
+}
+
+// M = sum_i m_i E_i^T E_i + J_i e_i e_i^T (see dynamics.h) on the IR of the structured poses.
+IrMatrix StructuredLagrangian(DerivedModel& m, const std::vector<IrPose>& poses) {
+  Context& ctx = *m.ctx;
+  ir::Graph& g = ctx.graph();
+  const int s = ctx.shape_dim();
+  const std::size_t n = static_cast<std::size_t>(3 + s);
+  IrMatrix M(n, std::vector<ir::Expr>(n, g.Int(0)));
+  std::vector<std::vector<std::vector<ir::Expr>>> terms(n, std::vector<std::vector<ir::Expr>>(n));
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    const Link& link = m.spec->links[i];
+    const ir::Expr mass = ctx.ParamExprToIR(link.mass.value), inertia = ctx.ParamExprToIR(link.inertia.value);
+    if (g.IsZero(mass) && g.IsZero(inertia)) continue;
+    const ir::Expr com = ctx.ParamExprToIR(link.com.value);
+    const ir::Expr px = g.Add(poses[i].x, g.Mul(com, poses[i].c)), py = g.Add(poses[i].y, g.Mul(com, poses[i].s));
+    std::vector<ir::Expr> ex_row(n, g.Int(0)), ey_row(n, g.Int(0)), w_row(n, g.Int(0));
+    ex_row[0] = g.Int(1);
+    ey_row[1] = g.Int(1);
+    ex_row[2] = g.Neg(py);
+    ey_row[2] = px;
+    w_row[2] = g.Int(1);
+    for (int j = 0; j < s; ++j) {
+      ex_row[static_cast<std::size_t>(3 + j)] = g.Diff(px, ctx.ShapeVar(j));
+      ey_row[static_cast<std::size_t>(3 + j)] = g.Diff(py, ctx.ShapeVar(j));
+      w_row[static_cast<std::size_t>(3 + j)] = g.Int(m.kinematics.links[i].heading_of[static_cast<std::size_t>(j)]);
+    }
+    for (std::size_t a = 0; a < n; ++a) {
+      for (std::size_t c = a; c < n; ++c) {
+        terms[a][c].push_back(g.Mul(mass, g.Add(g.Mul(ex_row[a], ex_row[c]), g.Mul(ey_row[a], ey_row[c]))));
+        terms[a][c].push_back(g.Mul({inertia, w_row[a], w_row[c]}));
+      }
+    }
+  }
+  for (std::size_t a = 0; a < n; ++a) {
+    for (std::size_t c = a; c < n; ++c) M[a][c] = M[c][a] = g.Add(std::move(terms[a][c]));
+  }
+  return M;
+}
+
+void AddDynamics(DerivedModel& m, const IrMatrix& M, const std::vector<Factor>& lagrangian_guard,
+                 bool user_supplied, const std::vector<ir::Expr>& K,
+                 const std::vector<std::vector<ir::Expr>>& height, const std::vector<Factor>& guard) {
   Context& ctx = *m.ctx;
   ir::Graph& g = ctx.graph();
   const int s = ctx.shape_dim();
   const std::size_t n = static_cast<std::size_t>(3 + s), us = static_cast<std::size_t>(s);
-  IrMatrix M(n, std::vector<ir::Expr>(n));
-  std::vector<Factor> lagrangian_guard;
-  for (std::size_t a = 0; a < n; ++a) {
-    const RationalMatrix row = ToRational(ctx, cache, lag.M[a]);
-    for (std::size_t b = 0; b < n; ++b) M[a][b] = row.entries[b];
-    for (const Factor& f : row.guard) AddGuard(&lagrangian_guard, f);
-  }
   std::vector<Factor> all_guard = guard;
   for (const Factor& f : lagrangian_guard) AddGuard(&all_guard, f);
   // A = [K; I]: v = A rdot.
@@ -354,7 +422,7 @@ void AddDynamics(DerivedModel& m, HalfAngleCache& cache, const Lagrangian& lag,
   };
   const std::uint32_t v = runtime::kInputShapeVelocity;
   m.quantities.push_back(Make("lagrangian-matrix", "LagrangianMatrix",
-                              lag.user_supplied ? "user-supplied reduced Lagrangian matrix M(r): l = 1/2 v^T M v, v = (xi, rdot)"
+                              user_supplied ? "user-supplied reduced Lagrangian matrix M(r): l = 1/2 v^T M v, v = (xi, rdot)"
                                                 : "reduced Lagrangian matrix M(r) from the links: l = 1/2 v^T M v, v = (xi, rdot)",
                               "M(r)", static_cast<int>(n), static_cast<int>(n), 0, {flat(M), lagrangian_guard}));
   m.quantities.push_back(Make("mass-matrix", "MassMatrix",
@@ -687,51 +755,107 @@ DerivedModel Derive(ModelSpec spec_in, const DeriveOptions& options) {
 
   // ---- reduced base dynamics ----------------------------------------------------------------
   const Lagrangian lag = ComputeLagrangian(ctx, m.kinematics);
-  if (!lag.empty()) AddDynamics(m, cache, lag, k.entries, height, guard);
+  const bool structured = !k_closed_form;  // large model: kinematics and M on the IR
+  const std::vector<IrPose> poses = structured ? StructuredPoses(m) : std::vector<IrPose>{};
+  if (!lag.empty()) {
+    const std::size_t n = static_cast<std::size_t>(3 + s);
+    IrMatrix M(n, std::vector<ir::Expr>(n));
+    std::vector<Factor> lagrangian_guard;
+    if (structured && !lag.user_supplied) {
+      M = StructuredLagrangian(m, poses);
+    } else {
+      for (std::size_t a = 0; a < n; ++a) {
+        const RationalMatrix row = ToRational(ctx, cache, lag.M[a]);
+        for (std::size_t b = 0; b < n; ++b) M[a][b] = row.entries[b];
+        for (const Factor& f : row.guard) AddGuard(&lagrangian_guard, f);
+      }
+    }
+    AddDynamics(m, M, lagrangian_guard, lag.user_supplied, k.entries, height, guard);
+  }
 
   // ---- geometry for simulation and drawing -----------------------------------------------
   {
     const int n = static_cast<int>(m.kinematics.links.size());
-    std::vector<ex> poses;
-    std::vector<ir::Expr> headings;
-    for (const LinkPose& l : m.kinematics.links) {
-      poses.push_back(l.centre.x);
-      poses.push_back(l.centre.y);
-    }
-    RationalMatrix xy = ToRational(ctx, cache, poses);
     std::vector<ir::Expr> entries;
+    std::vector<Factor> pose_guard;
+    std::vector<ir::Expr> cx(static_cast<std::size_t>(n)), cy(static_cast<std::size_t>(n));
+    if (structured) {
+      for (int i = 0; i < n; ++i) {
+        cx[static_cast<std::size_t>(i)] = poses[static_cast<std::size_t>(i)].x;
+        cy[static_cast<std::size_t>(i)] = poses[static_cast<std::size_t>(i)].y;
+      }
+    } else {
+      std::vector<ex> ring;
+      for (const LinkPose& l : m.kinematics.links) {
+        ring.push_back(l.centre.x);
+        ring.push_back(l.centre.y);
+      }
+      const RationalMatrix xy = ToRational(ctx, cache, ring);
+      for (int i = 0; i < n; ++i) {
+        cx[static_cast<std::size_t>(i)] = xy.entries[static_cast<std::size_t>(2 * i)];
+        cy[static_cast<std::size_t>(i)] = xy.entries[static_cast<std::size_t>(2 * i + 1)];
+      }
+      pose_guard = xy.guard;
+    }
     for (int i = 0; i < n; ++i) {
-      entries.push_back(xy.entries[static_cast<std::size_t>(2 * i)]);
-      entries.push_back(xy.entries[static_cast<std::size_t>(2 * i + 1)]);
+      entries.push_back(cx[static_cast<std::size_t>(i)]);
+      entries.push_back(cy[static_cast<std::size_t>(i)]);
       entries.push_back(HeadingIR(ctx, m.kinematics.links[static_cast<std::size_t>(i)].heading_of, 0, false));
       entries.push_back(ctx.ParamExprToIR(m.spec->links[static_cast<std::size_t>(i)].length.value));
     }
     m.quantities.push_back(Make("link-poses", "LinkPoses",
                                 "pose (x, y, heading) and length of every link, centre in the body frame, head to tail",
-                                "P(r)", n, 4, 0, {entries, xy.guard}));
+                                "P(r)", n, 4, 0, {entries, pose_guard}));
+    m.quantities.back().closed_form = !structured;
     // Centre of mass; equal weights on the link centres when the spec gives no masses.
-    ex total = 0, cx = 0, cy = 0;
-    for (int i = 0; i < n; ++i) {
-      const LinkPose& l = m.kinematics.links[static_cast<std::size_t>(i)];
-      const Link& spec_link = m.spec->links[static_cast<std::size_t>(i)];
-      const ex mass = ctx.ToRing(spec_link.mass.value);
-      const ex com = ctx.ToRing(spec_link.com.value);
-      total += mass;
-      cx += mass * (l.centre.x + com * l.heading.c);
-      cy += mass * (l.centre.y + com * l.heading.s);
-    }
-    if (GiNaC::normal(total).is_zero()) {
-      total = 0;
-      cx = cy = 0;
-      for (const LinkPose& l : m.kinematics.links) {
-        total += 1;
-        cx += l.centre.x;
-        cy += l.centre.y;
+    if (!structured) {
+      ex total = 0, comx = 0, comy = 0;
+      for (int i = 0; i < n; ++i) {
+        const LinkPose& l = m.kinematics.links[static_cast<std::size_t>(i)];
+        const Link& spec_link = m.spec->links[static_cast<std::size_t>(i)];
+        const ex mass = ctx.ToRing(spec_link.mass.value);
+        const ex com = ctx.ToRing(spec_link.com.value);
+        total += mass;
+        comx += mass * (l.centre.x + com * l.heading.c);
+        comy += mass * (l.centre.y + com * l.heading.s);
       }
+      if (GiNaC::normal(total).is_zero()) {
+        total = 0;
+        comx = comy = 0;
+        for (const LinkPose& l : m.kinematics.links) {
+          total += 1;
+          comx += l.centre.x;
+          comy += l.centre.y;
+        }
+      }
+      m.quantities.push_back(Make("center-of-mass", "CenterOfMass",
+                                  "centre of mass of the links (link centres if no masses are given), body frame",
+                                  "c(r)", 2, 1, 0,
+                                  ToRational(ctx, cache, {GiNaC::normal(comx / total), GiNaC::normal(comy / total)})));
+    } else {
+      std::vector<ir::Expr> total, sx, sy;
+      for (int i = 0; i < n; ++i) {
+        const Link& link = m.spec->links[static_cast<std::size_t>(i)];
+        const IrPose& q = poses[static_cast<std::size_t>(i)];
+        const ir::Expr mass = ctx.ParamExprToIR(link.mass.value), com = ctx.ParamExprToIR(link.com.value);
+        total.push_back(mass);
+        sx.push_back(g.Mul(mass, g.Add(q.x, g.Mul(com, q.c))));
+        sy.push_back(g.Mul(mass, g.Add(q.y, g.Mul(com, q.s))));
+      }
+      ir::Expr mass_sum = g.Add(total);
+      if (g.IsZero(mass_sum)) {  // no masses: the centroid of the link centres
+        mass_sum = g.Int(n);
+        sx.assign(cx.begin(), cx.end());
+        sy.assign(cy.begin(), cy.end());
+      }
+      const ir::Expr inv = g.Pow(mass_sum, -1);
+      RationalMatrix c{{g.Mul(g.Add(sx), inv), g.Mul(g.Add(sy), inv)}, {}};
+      if (!g.IsConst(mass_sum)) c.guard.push_back({mass_sum, 1, false, false});
+      m.quantities.push_back(Make("center-of-mass", "CenterOfMass",
+                                  "centre of mass of the links (link centres if no masses are given), body frame",
+                                  "c(r)", 2, 1, 0, c));
+      m.quantities.back().closed_form = false;
     }
-    m.quantities.push_back(Make("center-of-mass", "CenterOfMass",
-                                "centre of mass of the links (link centres if no masses are given), body frame",
-                                "c(r)", 2, 1, 0, ToRational(ctx, cache, {GiNaC::normal(cx / total), GiNaC::normal(cy / total)})));
   }
   return m;
 }
