@@ -1,1 +1,35 @@
 # Benchmarks (Google Benchmark): build/bin/locogen_bench. See bench/README.md.
+# The Naive and Evalf baselines need the generator (GiNaC): the suite is built only with it.
+if(NOT TARGET locogen_gen OR NOT TARGET locogen_core)
+  message(STATUS "locogen_bench: needs the generator (LOCOGEN_BUILD_GENERATOR=ON); not built")
+  return()
+endif()
+find_package(OpenMP COMPONENTS CXX)
+
+# The naive baseline: the unsimplified expressions printed by GiNaC's C printer.
+set(naive_header ${CMAKE_CURRENT_BINARY_DIR}/naive_three_link_snake.h)
+add_custom_command(OUTPUT ${naive_header}
+  COMMAND $<TARGET_FILE:locogen_gen> naive ${PROJECT_SOURCE_DIR}/models/three_link_snake.yaml
+          --out ${naive_header} --display-path models/three_link_snake.yaml
+  DEPENDS locogen_gen ${PROJECT_SOURCE_DIR}/models/three_link_snake.yaml
+  COMMENT "locogen: naive (GiNaC-printed, unsimplified) expressions of three_link_snake"
+  VERBATIM)
+
+add_executable(locogen_bench
+  bench_main.cpp numeric_baselines.cpp floor.cpp naive_kernels.cpp evalf_baseline.cpp ${naive_header})
+target_include_directories(locogen_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(locogen_bench PRIVATE locogen::three_link_snake locogen_core benchmark::benchmark)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(locogen_bench PRIVATE OpenMP::OpenMP_CXX)
+endif()
+locogen_target_warnings(locogen_bench)
+# The printed GiNaC expressions are not ours to keep warning-free.
+set_source_files_properties(naive_kernels.cpp PROPERTIES COMPILE_OPTIONS "-w")
+
+# Recorded in the benchmark context (and bench/README.md): the flags every variant is compiled
+# with. The generated kernels (model library) get the same build-type flags.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" bench_config)
+string(STRIP "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${bench_config}}" bench_flags)
+target_compile_definitions(locogen_bench PRIVATE
+  "LOCOGEN_BENCH_COMPILER=\"${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}\""
+  "LOCOGEN_BENCH_FLAGS=\"${bench_flags} (build type ${CMAKE_BUILD_TYPE})\"")

@@ -23,6 +23,7 @@ add_library(locogen_core STATIC
   src/model/derived_model.cpp
   src/emit/cpp_emitter.cpp
   src/emit/latex_emitter.cpp
+  src/emit/naive_emitter.cpp
   src/eval/evaluator.cpp
   src/model/pipeline.cpp)
 target_include_directories(locogen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

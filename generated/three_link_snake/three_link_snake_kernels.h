@@ -133,53 +133,53 @@ struct Kernels {
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// larc-matrix: body-frame group parts of the Lie brackets up to the bracket depth (columns: [X_i,X_j], then [X_k,[X_i,X_j]]); the fields span TQ iff it has rank 3.
-  /// 3 x 3. Ops after CSE: 18 add, 114 mul, 1 div, 7 trig.
+  /// 3 x 3. Ops after CSE: 14 add, 98 mul, 1 div, 7 trig.
   /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
   static runtime::Status LarcMatrix(const Shape& r, const Params<Scalar>& p, Eigen::Ref<LarcMatrixType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// lagrangian-matrix: reduced Lagrangian matrix M(r) from the links: l = 1/2 v^T M v, v = (xi, rdot).
-  /// 5 x 5. Ops after CSE: 35 add, 99 mul, 0 div, 4 trig.
+  /// 5 x 5. Ops after CSE: 18 add, 41 mul, 0 div, 4 trig.
   static void LagrangianMatrix(const Shape& r, const Params<Scalar>& p, Eigen::Ref<LagrangianMatrixType> out) noexcept;
 
   /// mass-matrix: constrained reduced mass matrix Mt(r) = [K; I]^T M [K; I]: l_c = 1/2 rdot^T Mt rdot.
-  /// 2 x 2. Ops after CSE: 46 add, 174 mul, 2 div, 5 trig.
+  /// 2 x 2. Ops after CSE: 31 add, 124 mul, 2 div, 5 trig.
   /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
   static runtime::Status MassMatrix(const Shape& r, const Params<Scalar>& p, Eigen::Ref<MassMatrixType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// paper-eq21-mass-matrix: the paper's eq. (21) M = m - A^T I A (m shape block, I locked inertia, A = -K): for comparison only, not the mass matrix of this system.
-  /// 2 x 2. Ops after CSE: 32 add, 124 mul, 1 div, 5 trig.
+  /// 2 x 2. Ops after CSE: 19 add, 84 mul, 1 div, 5 trig.
   /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
   static runtime::Status PaperEq21MassMatrix(const Shape& r, const Params<Scalar>& p, Eigen::Ref<PaperEq21MassMatrixType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// coriolis: Coriolis and centripetal terms C(r, rdot) from the Christoffel symbols of Mt.
-  /// 2 x 1. Ops after CSE: 128 add, 611 mul, 3 div, 6 trig.
+  /// 2 x 1. Ops after CSE: 105 add, 367 mul, 2 div, 6 trig.
   /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
   static runtime::Status Coriolis(const Shape& r, const Shape& rdot, const Params<Scalar>& p, Eigen::Ref<CoriolisType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// nonholonomic-term: nonholonomic term N(r, rdot): the momentum dl/dxi paired with the curvature, N_k = sum_j rdot_j <mu, H_kj>; does no work.
-  /// 2 x 1. Ops after CSE: 48 add, 162 mul, 2 div, 6 trig.
+  /// 2 x 1. Ops after CSE: 31 add, 104 mul, 2 div, 6 trig.
   /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
   static runtime::Status NonholonomicTerm(const Shape& r, const Shape& rdot, const Params<Scalar>& p, Eigen::Ref<NonholonomicTermType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
-  /// forward-dynamics: shape acceleration rddot = Mt^{-1} (tau - C - N) (LDL^T solve).
-  /// 2 x 1. Ops after CSE: 193 add, 873 mul, 6 div, 7 trig, 13 other.
+  /// forward-dynamics: shape acceleration rddot = Mt^{-1} (tau - C - N), evaluated by the range-space solve of the body-frame multiplier equations.
+  /// 2 x 1. Ops after CSE: 225 add, 692 mul, 8 div, 9 trig, 31 other.
   /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
   static runtime::Status ForwardDynamics(const Shape& r, const Shape& rdot, const Shape& tau, const Params<Scalar>& p, Eigen::Ref<ForwardDynamicsType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// inverse-dynamics: joint torques tau = Mt rddot + C + N (computed-torque control).
-  /// 2 x 1. Ops after CSE: 175 add, 796 mul, 4 div, 7 trig.
+  /// 2 x 1. Ops after CSE: 138 add, 485 mul, 3 div, 7 trig.
   /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
   static runtime::Status InverseDynamics(const Shape& r, const Shape& rdot, const Shape& rddot, const Params<Scalar>& p, Eigen::Ref<InverseDynamicsType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
-  /// kinetic-energy: kinetic energy of the constrained motion l_c = 1/2 rdot^T Mt rdot.
-  /// 1 x 1. Ops after CSE: 47 add, 182 mul, 2 div, 5 trig.
+  /// kinetic-energy: kinetic energy of the constrained motion l_c = 1/2 rdot^T Mt rdot (evaluated as 1/2 v^T M v, v = (K rdot, rdot)).
+  /// 1 x 1. Ops after CSE: 28 add, 84 mul, 1 div, 5 trig.
   /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
   static runtime::Status KineticEnergy(const Shape& r, const Shape& rdot, const Params<Scalar>& p, Scalar& out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
@@ -201,7 +201,7 @@ struct Kernels {
   static void LinkPoses(const Shape& r, const Params<Scalar>& p, Eigen::Ref<LinkPosesType> out) noexcept;
 
   /// center-of-mass: centre of mass of the links (link centres if no masses are given), body frame.
-  /// 2 x 1. Ops after CSE: 8 add, 30 mul, 1 div, 4 trig.
+  /// 2 x 1. Ops after CSE: 4 add, 14 mul, 1 div, 4 trig.
   static void CenterOfMass(const Shape& r, const Params<Scalar>& p, Eigen::Ref<CenterOfMassType> out) noexcept;
 };
 

@@ -129,7 +129,7 @@ struct Kernels {
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// larc-matrix: body-frame group parts of the Lie brackets up to the bracket depth (columns: [X_i,X_j], then [X_k,[X_i,X_j]]); the fields span TQ iff it has rank 3.
-  /// 3 x 3. Ops after CSE: 18 add, 114 mul, 1 div, 7 trig.
+  /// 3 x 3. Ops after CSE: 14 add, 98 mul, 1 div, 7 trig.
   /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
   static runtime::Status LarcMatrix(const Shape& r, const Params<Scalar>& p, Eigen::Ref<LarcMatrixType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
@@ -151,7 +151,7 @@ struct Kernels {
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// coriolis: Coriolis and centripetal terms C(r, rdot) from the Christoffel symbols of Mt.
-  /// 2 x 1. Ops after CSE: 45 add, 239 mul, 3 div, 6 trig.
+  /// 2 x 1. Ops after CSE: 51 add, 252 mul, 2 div, 6 trig.
   /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
   static runtime::Status Coriolis(const Shape& r, const Shape& rdot, const Params<Scalar>& p, Eigen::Ref<CoriolisType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
@@ -162,20 +162,20 @@ struct Kernels {
   static runtime::Status NonholonomicTerm(const Shape& r, const Shape& rdot, const Params<Scalar>& p, Eigen::Ref<NonholonomicTermType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
-  /// forward-dynamics: shape acceleration rddot = Mt^{-1} (tau - C - N) (LDL^T solve).
-  /// 2 x 1. Ops after CSE: 73 add, 352 mul, 6 div, 7 trig, 8 other.
+  /// forward-dynamics: shape acceleration rddot = Mt^{-1} (tau - C - N), evaluated by the range-space solve of the body-frame multiplier equations.
+  /// 2 x 1. Ops after CSE: 66 add, 218 mul, 12 div, 9 trig, 17 other.
   /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
   static runtime::Status ForwardDynamics(const Shape& r, const Shape& rdot, const Shape& tau, const Params<Scalar>& p, Eigen::Ref<ForwardDynamicsType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// inverse-dynamics: joint torques tau = Mt rddot + C + N (computed-torque control).
-  /// 2 x 1. Ops after CSE: 66 add, 330 mul, 4 div, 7 trig.
+  /// 2 x 1. Ops after CSE: 69 add, 317 mul, 3 div, 7 trig.
   /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
   static runtime::Status InverseDynamics(const Shape& r, const Shape& rdot, const Shape& rddot, const Params<Scalar>& p, Eigen::Ref<InverseDynamicsType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
-  /// kinetic-energy: kinetic energy of the constrained motion l_c = 1/2 rdot^T Mt rdot.
-  /// 1 x 1. Ops after CSE: 12 add, 66 mul, 2 div, 5 trig.
+  /// kinetic-energy: kinetic energy of the constrained motion l_c = 1/2 rdot^T Mt rdot (evaluated as 1/2 v^T M v, v = (K rdot, rdot)).
+  /// 1 x 1. Ops after CSE: 10 add, 41 mul, 1 div, 5 trig.
   /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
   static runtime::Status KineticEnergy(const Shape& r, const Shape& rdot, const Params<Scalar>& p, Scalar& out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;

@@ -1,11 +1,14 @@
 // locogen_gen: the build-time generator behind locogen_add_model().
 //   locogen_gen derive SPEC --out DIR [--display-path PATH]
+//   locogen_gen naive SPEC --out FILE.h [--display-path PATH]   (benchmark baseline, see naive_emitter.h)
 // Exit codes: 0 ok, 2 bad spec (SPEC:LINE:COL: error: ...), 1 internal error.
+#include <fstream>
 #include <iostream>
 
 #include <CLI/CLI.hpp>
 
 #include "locogen/core/diagnostics.h"
+#include "locogen/emit/naive_emitter.h"
 #include "locogen/model/pipeline.h"
 
 int main(int argc, char** argv) {
@@ -16,6 +19,11 @@ int main(int argc, char** argv) {
   derive->add_option("spec", spec, "model spec (YAML)")->required();
   derive->add_option("--out", out, "output directory")->required();
   derive->add_option("--display-path", display, "spec path printed in the generated headers");
+  std::string naive_out;
+  CLI::App* naive = app.add_subcommand("naive", "write the unsimplified GiNaC-printed expressions of SPEC (benchmark baseline)");
+  naive->add_option("spec", spec, "model spec (YAML)")->required();
+  naive->add_option("--out", naive_out, "output header")->required();
+  naive->add_option("--display-path", display, "spec path printed in the header");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -23,6 +31,17 @@ int main(int argc, char** argv) {
   }
   try {
     locogen::gen::DerivedModel model = locogen::gen::DeriveSpecFile(spec);
+    if (naive->parsed()) {
+      const std::string text = locogen::gen::EmitNaiveHeader(locogen::gen::BuildNaiveModel(model), display.empty() ? spec : display);
+      std::ofstream file(naive_out, std::ios::binary);
+      file << text;
+      file.close();
+      if (!file) {
+        std::cerr << "locogen_gen: cannot write " << naive_out << "\n";
+        return 1;
+      }
+      return 0;
+    }
     locogen::gen::DiskSink sink(out);
     locogen::gen::EmitModel(model, display.empty() ? spec : display, sink);
   } catch (const locogen::gen::SpecError& e) {

@@ -333,7 +333,7 @@ IrMatrix StructuredLagrangian(DerivedModel& m, const std::vector<IrPose>& poses)
 }
 
 void AddDynamics(DerivedModel& m, const IrMatrix& M, const std::vector<Factor>& lagrangian_guard,
-                 bool user_supplied, const std::vector<ir::Expr>& K,
+                 bool user_supplied, const IrMatrix& W, const std::vector<ir::Expr>& K,
                  const std::vector<std::vector<ir::Expr>>& height, const std::vector<Factor>& guard) {
   Context& ctx = *m.ctx;
   ir::Graph& g = ctx.graph();
@@ -362,39 +362,53 @@ void AddDynamics(DerivedModel& m, const IrMatrix& M, const std::vector<Factor>& 
     rddot[static_cast<std::size_t>(j)] = g.Var(ctx.ShapeAccelerationVar(j));
     tau[static_cast<std::size_t>(j)] = g.Var(ctx.TorqueVar(j));
   }
-  // dMt/dr_k
-  std::vector<IrMatrix> dMt(us, IrMatrix(us, std::vector<ir::Expr>(us)));
-  for (std::size_t k = 0; k < us; ++k) {
-    for (std::size_t i = 0; i < us; ++i) {
-      for (std::size_t j = i; j < us; ++j) {
-        dMt[k][i][j] = dMt[k][j][i] = g.Diff(Mt[i][j], ctx.ShapeVar(static_cast<int>(k)));
-      }
-    }
-  }
-  // C_i = sum_jk d_k Mt_ij rdot_j rdot_k - 1/2 sum_jk d_i Mt_jk rdot_j rdot_k
-  std::vector<ir::Expr> C(us);
-  for (std::size_t i = 0; i < us; ++i) {
-    std::vector<ir::Expr> terms;
-    for (std::size_t j = 0; j < us; ++j) {
-      for (std::size_t k = 0; k < us; ++k) {
-        terms.push_back(g.Mul({dMt[k][i][j], rdot[j], rdot[k]}));
-        terms.push_back(g.Mul({g.Const(GiNaC::numeric(-1, 2)), dMt[i][j][k], rdot[j], rdot[k]}));
-      }
-    }
-    C[i] = g.Add(std::move(terms));
-  }
-  // mu = M_xixi xi + M_xir rdot, xi = K rdot
-  std::vector<ir::Expr> xi(3), mu(3);
+  // Body velocity xi = K rdot and momentum mu = M_xixi xi + M_xir rdot.
+  std::vector<ir::Expr> xi(3);
   for (std::size_t a = 0; a < 3; ++a) {
     std::vector<ir::Expr> t;
     for (std::size_t j = 0; j < us; ++j) t.push_back(g.Mul(K[a * us + j], rdot[j]));
     xi[a] = g.Add(std::move(t));
   }
-  for (std::size_t a = 0; a < 3; ++a) {
+  // M (A x) for a shape-space vector x, and A^T y: products with the factors of Mt = A^T M A, so
+  // that the kinetic energy, the momentum and the torques never form Mt (whose entries grow like
+  // 1/det^2 next to the singular set and lose digits in cancellation there).
+  auto M_times = [&](const std::vector<ir::Expr>& w) {
+    std::vector<ir::Expr> out(n);
+    for (std::size_t a = 0; a < n; ++a) {
+      std::vector<ir::Expr> t;
+      for (std::size_t b = 0; b < n; ++b) t.push_back(g.Mul(M[a][b], w[b]));
+      out[a] = g.Add(std::move(t));
+    }
+    return out;
+  };
+  auto A_transpose_times = [&](const std::vector<ir::Expr>& y) {
+    std::vector<ir::Expr> out(us);
+    for (std::size_t i = 0; i < us; ++i) {
+      std::vector<ir::Expr> t;
+      for (std::size_t a = 0; a < n; ++a) t.push_back(g.Mul(A(a, i), y[a]));
+      out[i] = g.Add(std::move(t));
+    }
+    return out;
+  };
+  std::vector<ir::Expr> w = xi;  // v = (xi, rdot)
+  w.insert(w.end(), rdot.begin(), rdot.end());
+  const std::vector<ir::Expr> Mw = M_times(w);
+  const std::vector<ir::Expr> mu(Mw.begin(), Mw.begin() + 3);
+  const std::vector<ir::Expr> momentum = A_transpose_times(Mw);  // p = Mt rdot
+  ir::Expr energy;                                                // T = 1/2 v^T M v
+  {
     std::vector<ir::Expr> t;
-    for (std::size_t b = 0; b < 3; ++b) t.push_back(g.Mul(M[a][b], xi[b]));
-    for (std::size_t j = 0; j < us; ++j) t.push_back(g.Mul(M[a][3 + j], rdot[j]));
-    mu[a] = g.Add(std::move(t));
+    for (std::size_t a = 0; a < n; ++a) t.push_back(g.Mul({g.Const(GiNaC::numeric(1, 2)), w[a], Mw[a]}));
+    energy = g.Add(std::move(t));
+  }
+  // C_i = sum_k d_k p_i rdot_k - d_i T  (= sum_jk (d_k Mt_ij - 1/2 d_i Mt_jk) rdot_j rdot_k)
+  std::vector<ir::Expr> C(us);
+  for (std::size_t i = 0; i < us; ++i) {
+    std::vector<ir::Expr> terms{g.Neg(g.Diff(energy, ctx.ShapeVar(static_cast<int>(i))))};
+    for (std::size_t k = 0; k < us; ++k) {
+      terms.push_back(g.Mul(g.Diff(momentum[i], ctx.ShapeVar(static_cast<int>(k))), rdot[k]));
+    }
+    C[i] = g.Add(std::move(terms));
   }
   // N_k = sum_j rdot_j <mu, H_kj>, H_kj = height[pair(k, j)] for k < j, -height[pair(j, k)] else
   auto pair_index = [s](int i, int j) {  // i < j, lexicographic
@@ -454,35 +468,93 @@ void AddDynamics(DerivedModel& m, const IrMatrix& M, const std::vector<Factor>& 
                               "N(r, \\dot r)", s, 1, v, {N, all_guard}));
   m.quantities.back().definition = "\\sum_j \\dot r_j \\langle \\partial l / \\partial \\xi, H_{kj} \\rangle";
   {
-    std::vector<ir::Expr> rhs(us);
-    for (std::size_t i = 0; i < us; ++i) rhs[i] = g.Add({tau[i], g.Neg(C[i]), g.Neg(N[i])});
-    std::vector<Factor> fd_guard = all_guard;
-    const std::vector<ir::Expr> acc = SolveSymmetric(g, Mt, rhs, &fd_guard);
+    // Range-space solve of the unreduced body-frame equations (dynamics.h):
+    //   M vdot = f + W^T lambda,  W vdot = -Wdot v,  f = -Mdot v + [ad*_xi mu; dl/dr + tau],
+    // with M and S = W M^{-1} W^T, which stay well conditioned at the singular set (Mt does not:
+    // its entries grow like 1/det^2 there and its small eigenvalue loses digits in cancellation).
+    std::vector<IrMatrix> dM(us), dW(us);
+    for (std::size_t k = 0; k < us; ++k) {
+      const auto rk = ctx.ShapeVar(static_cast<int>(k));
+      dM[k].assign(n, std::vector<ir::Expr>(n));
+      for (std::size_t a = 0; a < n; ++a) {
+        for (std::size_t b = a; b < n; ++b) dM[k][a][b] = dM[k][b][a] = g.Diff(M[a][b], rk);
+      }
+      for (const auto& row : W) {
+        std::vector<ir::Expr> d;
+        for (const ir::Expr& e : row) d.push_back(g.Diff(e, rk));
+        dW[k].push_back(std::move(d));
+      }
+    }
+    std::vector<ir::Expr> f(n);
+    for (std::size_t a = 0; a < n; ++a) {
+      std::vector<ir::Expr> t;
+      for (std::size_t k = 0; k < us; ++k) {
+        for (std::size_t b = 0; b < n; ++b) t.push_back(g.Neg(g.Mul({dM[k][a][b], rdot[k], w[b]})));
+      }
+      if (a == 0) t.push_back(g.Mul(xi[2], mu[1]));  // ad*_xi mu = (omega mu_y, -omega mu_x, mu_x v_y - mu_y v_x)
+      if (a == 1) t.push_back(g.Neg(g.Mul(xi[2], mu[0])));
+      if (a == 2) t.push_back(g.Sub(g.Mul(mu[0], xi[1]), g.Mul(mu[1], xi[0])));
+      if (a >= 3) {
+        t.push_back(tau[a - 3]);
+        for (std::size_t b = 0; b < n; ++b) {
+          for (std::size_t c = 0; c < n; ++c) {
+            t.push_back(g.Mul({g.Const(GiNaC::numeric(1, 2)), w[b], dM[a - 3][b][c], w[c]}));
+          }
+        }
+      }
+      f[a] = g.Add(std::move(t));
+    }
+    std::vector<Factor> fd_guard = all_guard, repeated;
+    const std::vector<ir::Expr> y = SolveSymmetric(g, M, f, &fd_guard);  // M^{-1} f
+    const std::size_t k_rows = W.size();
+    IrMatrix Z(k_rows);  // Z[i] = M^{-1} W_i^T
+    for (std::size_t i = 0; i < k_rows; ++i) Z[i] = SolveSymmetric(g, M, W[i], &repeated);
+    IrMatrix S(k_rows, std::vector<ir::Expr>(k_rows));
+    std::vector<ir::Expr> rhs(k_rows);
+    for (std::size_t i = 0; i < k_rows; ++i) {
+      for (std::size_t j = i; j < k_rows; ++j) {
+        std::vector<ir::Expr> t;
+        for (std::size_t a = 0; a < n; ++a) t.push_back(g.Mul(W[i][a], Z[j][a]));
+        S[i][j] = S[j][i] = g.Add(std::move(t));
+      }
+      std::vector<ir::Expr> t;
+      for (std::size_t a = 0; a < n; ++a) {
+        t.push_back(g.Neg(g.Mul(W[i][a], y[a])));
+        for (std::size_t k = 0; k < us; ++k) t.push_back(g.Neg(g.Mul({dW[k][i][a], rdot[k], w[a]})));
+      }
+      rhs[i] = g.Add(std::move(t));
+    }
+    const std::vector<ir::Expr> lambda = SolveSymmetric(g, S, rhs, &fd_guard);
+    std::vector<ir::Expr> acc(us);
+    for (std::size_t j = 0; j < us; ++j) {
+      std::vector<ir::Expr> t{y[3 + j]};
+      for (std::size_t i = 0; i < k_rows; ++i) t.push_back(g.Mul(Z[i][3 + j], lambda[i]));
+      acc[j] = g.Add(std::move(t));
+    }
     m.quantities.push_back(Make("forward-dynamics", "ForwardDynamics",
-                                "shape acceleration rddot = Mt^{-1} (tau - C - N) (LDL^T solve)",
+                                "shape acceleration rddot = Mt^{-1} (tau - C - N), evaluated by the range-space solve of the body-frame multiplier equations",
                                 "\\ddot r", s, 1, v | runtime::kInputTorque, {acc, fd_guard}));
     m.quantities.back().definition = "\\tilde M^{-1} (\\tau - C - N)";
   }
   {
-    std::vector<ir::Expr> tq(us);
-    for (std::size_t i = 0; i < us; ++i) {
-      std::vector<ir::Expr> t{C[i], N[i]};
-      for (std::size_t j = 0; j < us; ++j) t.push_back(g.Mul(Mt[i][j], rddot[j]));
-      tq[i] = g.Add(std::move(t));
+    std::vector<ir::Expr> acc_v(n);                    // A rddot
+    for (std::size_t b = 0; b < n; ++b) {
+      std::vector<ir::Expr> t;
+      for (std::size_t j = 0; j < us; ++j) t.push_back(g.Mul(A(b, j), rddot[j]));
+      acc_v[b] = g.Add(std::move(t));
     }
+    const std::vector<ir::Expr> inertial = A_transpose_times(M_times(acc_v));  // Mt rddot
+    std::vector<ir::Expr> tq(us);
+    for (std::size_t i = 0; i < us; ++i) tq[i] = g.Add({inertial[i], C[i], N[i]});
     m.quantities.push_back(Make("inverse-dynamics", "InverseDynamics",
                                 "joint torques tau = Mt rddot + C + N (computed-torque control)",
                                 "\\tau", s, 1, v | runtime::kInputShapeAcceleration, {tq, all_guard}));
     m.quantities.back().definition = "\\tilde M \\ddot r + C + N";
   }
   {
-    std::vector<ir::Expr> t;
-    for (std::size_t i = 0; i < us; ++i) {
-      for (std::size_t j = 0; j < us; ++j) t.push_back(g.Mul({g.Const(GiNaC::numeric(1, 2)), rdot[i], Mt[i][j], rdot[j]}));
-    }
     m.quantities.push_back(Make("kinetic-energy", "KineticEnergy",
-                                "kinetic energy of the constrained motion l_c = 1/2 rdot^T Mt rdot",
-                                "T(r, \\dot r)", 1, 1, v, {{g.Add(std::move(t))}, all_guard}));
+                                "kinetic energy of the constrained motion l_c = 1/2 rdot^T Mt rdot (evaluated as 1/2 v^T M v, v = (K rdot, rdot))",
+                                "T(r, \\dot r)", 1, 1, v, {{energy}, all_guard}));
   }
   m.quantities.push_back(Make("body-velocity", "BodyVelocity", "body velocity xi = K(r) rdot",
                               "\\xi", 3, 1, v, {xi, guard}));
@@ -770,7 +842,15 @@ DerivedModel Derive(ModelSpec spec_in, const DeriveOptions& options) {
         for (const Factor& f : row.guard) AddGuard(&lagrangian_guard, f);
       }
     }
-    AddDynamics(m, M, lagrangian_guard, lag.user_supplied, k.entries, height, guard);
+    // Body-frame Pfaffian matrix (theta = 0): x/y columns from the wheel headings directly.
+    IrMatrix W;
+    for (std::size_t i = 0; i < m.constraints.body_rows.size(); ++i) {
+      const ir::Expr heading = HeadingIR(ctx, m.constraints.heading_of[i], m.constraints.axle_angle[i], false);
+      std::vector<ir::Expr> row{g.Sin(heading), g.Neg(g.Cos(heading))};
+      for (std::size_t j = 2; j < n; ++j) row.push_back(ToIR(g, ToHalfAngle(ctx, m.constraints.body_rows[i][j])));
+      W.push_back(std::move(row));
+    }
+    AddDynamics(m, M, lagrangian_guard, lag.user_supplied, W, k.entries, height, guard);
   }
 
   // ---- geometry for simulation and drawing -----------------------------------------------

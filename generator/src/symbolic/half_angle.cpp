@@ -231,6 +231,40 @@ ir::Expr PolyToIR(Context& ctx, const Poly& h) {
   return g.Add(std::move(terms));
 }
 
+// Removes the padding that homogenisation leaves: k m S^2 + k' m C^2 with k, k' of one sign
+// becomes k m + (k' - k) m C^2 (|k| <= |k'|; symmetrically), repeated to a fixed point. Sound
+// (S^2 + C^2 = 1), never adds a term, and never increases the sum of the magnitudes of the terms,
+// so the rounding-error bound of the evaluated sum cannot grow.
+void CollapsePythagorean(const Context& ctx, Poly* h) {
+  const std::size_t n = ctx.ring().size();
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!IsAngleSlot(ctx, i)) continue;
+      std::vector<Monomial> keys;
+      for (const auto& [m, c] : *h) {
+        if (m[2 * i] >= 2) keys.push_back(m);
+      }
+      for (const Monomial& m : keys) {
+        const auto it = h->find(m);
+        if (it == h->end()) continue;
+        Monomial partner = m;
+        partner[2 * i] -= 2;
+        partner[2 * i + 1] += 2;
+        const auto jt = h->find(partner);
+        if (jt == h->end() || (it->second < 0) != (jt->second < 0)) continue;
+        const numeric k = GiNaC::abs(it->second) < GiNaC::abs(jt->second) ? it->second : jt->second;
+        Monomial base = m;
+        base[2 * i] -= 2;
+        AddTerm(h, m, -k);
+        AddTerm(h, partner, -k);
+        AddTerm(h, base, k);
+        changed = true;
+      }
+    }
+  }
+}
+
 // Content (positive rational) of a polynomial: gcd of numerators over lcm of denominators.
 numeric Content(const Poly& h) {
   numeric num = 0, den = 1;
@@ -343,6 +377,7 @@ Factored ToHalfAngle(Context& ctx, const ex& rational, bool normalized) {
       collect({atom->expr, k, true, false});
       continue;
     }
+    CollapsePythagorean(ctx, &h);
     // Primitive, with a positive leading term in the IR's canonical order.
     const numeric content = Content(h);
     for (auto& [m, c] : h) c /= content;

@@ -1,0 +1,579 @@
+// locogen_bench: the generated kernels of the paper's 3-link snake against what a user would
+// write without locogen, side by side (see bench/README.md):
+//   BM_<Kernel>/Generated     the generated kernel (Kernels<double>, compiled into the model library)
+//   BM_<Kernel>/EigenInverse  numeric: constraint matrix + Eigen fixed-size inverse() (AD for brackets,
+//                             range-space Lagrange-multiplier solve for the dynamics)
+//   BM_<Kernel>/EigenLU       numeric: the same with partialPivLu() (8x8 KKT solve for the dynamics)
+//   BM_<Kernel>/Naive         GiNaC's C printer on the unsimplified expressions (locogen_gen naive)
+//   BM_<Kernel>/Evalf         GiNaC subs() + evalf() of the same expressions (interpretive)
+//   BM_Floor/<n>              only the n sin/cos calls of a kernel with n trig calls, plus a sink
+//   BM_SimulateKinematic/...  RKMK4 steps per second (runtime::SimulateKinematic via the registry)
+//   BM_HeightFunctionGrid/... 512 x 512 height-function grid, single thread and OpenMP
+// Inputs cycle through a pool of 1024 random shapes, rates and parameters. Every variant is
+// checked against the generated kernel on the pool before anything is timed (abort on mismatch).
+// After the run a table of ns/eval and ratios to the generated kernel is printed to stderr, so
+// stdout stays valid JSON with --benchmark_format=json.
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <map>
+#include <memory>
+#include <numbers>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "bench_variants.h"
+#include "locogen/runtime/gait.h"
+#include "locogen/runtime/simulate.h"
+
+namespace locogen::bench {
+
+// ---- the input pool ------------------------------------------------------------------------------
+
+const std::vector<Sample>& Pool() {
+  static const std::vector<Sample> pool = [] {
+    std::vector<Sample> out;
+    std::mt19937_64 rng(20160711);
+    std::uniform_real_distribution<double> angle(-std::numbers::pi, std::numbers::pi), unit(-1.0, 1.0), scale(0.7, 1.3);
+    const Params d = Params::Defaults();
+    while (out.size() < kPoolSize) {
+      const double a1 = angle(rng), a2 = angle(rng);
+      if (std::abs(std::sin(0.5 * (a1 - a2))) <= 0.05 || std::abs(std::cos(0.5 * a1)) <= 0.05 ||
+          std::abs(std::cos(0.5 * a2)) <= 0.05) {
+        continue;
+      }
+      Sample s;
+      s.r << a1, a2;
+      s.theta = angle(rng);
+      s.rdot << unit(rng), unit(rng);
+      s.rddot << unit(rng), unit(rng);
+      s.tau << 1e-3 * unit(rng), 1e-3 * unit(rng);
+      s.params = Params{d.L * scale(rng), d.m1 * scale(rng), d.m2 * scale(rng), d.m3 * scale(rng),
+                        d.J1 * scale(rng), d.J2 * scale(rng), d.J3 * scale(rng)};
+      s.p = {s.params.L, s.params.m1, s.params.m2, s.params.m3, s.params.J1, s.params.J2, s.params.J3};
+      out.push_back(s);
+    }
+    return out;
+  }();
+  return pool;
+}
+
+namespace {
+
+// ---- the kernels and their variants ---------------------------------------------------------------
+
+template <typename M>
+std::vector<double> RowMajor(const M& m) {
+  std::vector<double> v;
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    for (Eigen::Index j = 0; j < m.cols(); ++j) v.push_back(m(i, j));
+  }
+  return v;
+}
+
+using Eval = std::function<std::vector<double>(const Sample&)>;
+
+struct KernelInfo {
+  const char* name;   // BM_<name>/...
+  int floor;          // trig calls of the generated kernel ("Ops after CSE" in the header)
+  Eval generated, inverse, lu, naive;
+};
+
+template <int N>
+Eval NaiveEval(void (*f)(const double*, const double*, double*)) {
+  return [f](const Sample& s) {
+    std::vector<double> v(N);
+    f(s.r.data(), s.p.data(), v.data());
+    return v;
+  };
+}
+
+const std::vector<KernelInfo>& KernelTable() {
+  static const std::vector<KernelInfo> table = {
+      {"ConstraintDeterminant", 3,
+       [](const Sample& s) { return std::vector<double>{Kernels::ConstraintDeterminant(s.r, s.params)}; },
+       [](const Sample& s) { return std::vector<double>{NumConstraintDeterminant<Solve::kInverse>(s.r, s.params)}; },
+       [](const Sample& s) { return std::vector<double>{NumConstraintDeterminant<Solve::kLU>(s.r, s.params)}; },
+       NaiveEval<1>(NaiveConstraintDeterminant)},
+      {"LocalConnection", 5,
+       [](const Sample& s) { Mat32 m; Kernels::LocalConnection(s.r, s.params, m); return RowMajor(m); },
+       [](const Sample& s) { Mat32 m; NumLocalConnection<Solve::kInverse>(s.r, s.params, m); return RowMajor(m); },
+       [](const Sample& s) { Mat32 m; NumLocalConnection<Solve::kLU>(s.r, s.params, m); return RowMajor(m); },
+       NaiveEval<6>(NaiveLocalConnection)},
+      {"HeightFunction", 4,
+       [](const Sample& s) { Row3 m; Kernels::HeightFunction(s.r, s.params, m); return RowMajor(m); },
+       [](const Sample& s) { Row3 m; NumHeightFunction<Solve::kInverse>(s.r, s.params, m); return RowMajor(m); },
+       [](const Sample& s) { Row3 m; NumHeightFunction<Solve::kLU>(s.r, s.params, m); return RowMajor(m); },
+       NaiveEval<3>(NaiveHeightFunction)},
+      {"LieBracket", 6,
+       [](const Sample& s) { Vec5 m; Kernels::LieBracket(s.r, s.theta, s.params, m); return RowMajor(m); },
+       [](const Sample& s) { Vec5 m; NumLieBracket<Solve::kInverse>(s.r, s.theta, s.params, m); return RowMajor(m); },
+       [](const Sample& s) { Vec5 m; NumLieBracket<Solve::kLU>(s.r, s.theta, s.params, m); return RowMajor(m); },
+       [](const Sample& s) { std::vector<double> v(5); NaiveLieBracket(s.r.data(), s.theta, s.p.data(), v.data()); return v; }},
+      {"LarcDeterminant", 3,
+       [](const Sample& s) { double d = 0; Kernels::LarcDeterminant(s.r, s.params, d); return std::vector<double>{d}; },
+       [](const Sample& s) { return std::vector<double>{NumLarcDeterminant<Solve::kInverse>(s.r, s.params)}; },
+       [](const Sample& s) { return std::vector<double>{NumLarcDeterminant<Solve::kLU>(s.r, s.params)}; },
+       NaiveEval<1>(NaiveLarcDeterminant)},
+      {"MassMatrix", 5,
+       [](const Sample& s) { Mat22 m; Kernels::MassMatrix(s.r, s.params, m); return RowMajor(m); },
+       [](const Sample& s) { Mat22 m; NumMassMatrix<Solve::kInverse>(s.r, s.params, m); return RowMajor(m); },
+       [](const Sample& s) { Mat22 m; NumMassMatrix<Solve::kLU>(s.r, s.params, m); return RowMajor(m); },
+       NaiveEval<4>(NaiveMassMatrix)},
+      {"ForwardDynamics", 7,
+       [](const Sample& s) { Vec2 m; Kernels::ForwardDynamics(s.r, s.rdot, s.tau, s.params, m); return RowMajor(m); },
+       [](const Sample& s) { Vec2 m; NumForwardDynamics<Solve::kInverse>(s.r, s.rdot, s.tau, s.params, m); return RowMajor(m); },
+       [](const Sample& s) { Vec2 m; NumForwardDynamics<Solve::kLU>(s.r, s.rdot, s.tau, s.params, m); return RowMajor(m); },
+       [](const Sample& s) { std::vector<double> v(2); NaiveForwardDynamics(s.r.data(), s.rdot.data(), s.tau.data(), s.p.data(), v.data()); return v; }},
+      {"InverseDynamics", 7,
+       [](const Sample& s) { Vec2 m; Kernels::InverseDynamics(s.r, s.rdot, s.rddot, s.params, m); return RowMajor(m); },
+       [](const Sample& s) { Vec2 m; NumInverseDynamics<Solve::kInverse>(s.r, s.rdot, s.rddot, s.params, m); return RowMajor(m); },
+       [](const Sample& s) { Vec2 m; NumInverseDynamics<Solve::kLU>(s.r, s.rdot, s.rddot, s.params, m); return RowMajor(m); },
+       [](const Sample& s) { std::vector<double> v(2); NaiveInverseDynamics(s.r.data(), s.rdot.data(), s.rddot.data(), s.p.data(), v.data()); return v; }},
+  };
+  return table;
+}
+
+// ---- verification --------------------------------------------------------------------------------
+
+// max_i |a_i - b_i| / max_i |b_i| (b: the generated kernel).
+double RelativeError(const std::vector<double>& a, const std::vector<double>& b) {
+  double scale = 0, err = 0;
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    scale = std::max(scale, std::abs(b[i]));
+    err = std::max(err, std::abs(a[i] - b[i]));
+  }
+  if (a.size() != b.size() || !std::isfinite(err)) return INFINITY;
+  return scale > 0 ? err / scale : err;
+}
+
+std::map<std::string, double>& Errors() {
+  static std::map<std::string, double> errors;
+  return errors;
+}
+
+// Worst relative error of `variant` against the generated kernel over the first `count` samples;
+// aborts above `tolerance`, so a wrong baseline is never timed.
+double Verify(const std::string& name, const Eval& generated, const Eval& variant, std::size_t count, double tolerance) {
+  double worst = 0;
+  const std::vector<Sample>& pool = Pool();
+  for (std::size_t i = 0; i < std::min(count, pool.size()); ++i) {
+    const double e = RelativeError(variant(pool[i]), generated(pool[i]));
+    if (!(e <= tolerance)) {
+      std::fprintf(stderr, "locogen_bench: %s disagrees with the generated kernel at alpha = (%.17g, %.17g): relative error %.3g > %.1g\n",
+                   name.c_str(), pool[i].r(0), pool[i].r(1), e, tolerance);
+      std::abort();
+    }
+    worst = std::max(worst, e);
+  }
+  Errors()[name] = worst;
+  return worst;
+}
+
+constexpr double kNumericTolerance = 1e-8;
+constexpr double kNaiveTolerance = 1e-6;  // the tan(r/2) forms lose digits next to the singular set
+
+void VerifyAll() {
+  for (const KernelInfo& k : KernelTable()) {
+    const std::string base = std::string("BM_") + k.name + "/";
+    Verify(base + "EigenInverse", k.generated, k.inverse, kPoolSize, kNumericTolerance);
+    Verify(base + "EigenLU", k.generated, k.lu, kPoolSize, kNumericTolerance);
+    Verify(base + "Naive", k.generated, k.naive, kPoolSize, kNaiveTolerance);
+  }
+}
+
+// ---- registration --------------------------------------------------------------------------------
+
+// One call of `body(sample, out)` per iteration on the next pool sample; DoNotOptimize on the output.
+template <typename Out, typename F>
+benchmark::internal::Benchmark* Register(const std::string& name, F body) {
+  auto* b = benchmark::RegisterBenchmark(name.c_str(), [body, name](benchmark::State& state) {
+    const std::vector<Sample>& pool = Pool();
+    Out out{};
+    std::size_t i = 0;
+    for (auto _ : state) {
+      body(pool[i], out);
+      benchmark::DoNotOptimize(out);
+      i = (i + 1) & (kPoolSize - 1);
+    }
+    state.SetItemsProcessed(state.iterations());
+    auto it = Errors().find(name);
+    if (it != Errors().end()) state.counters["max_rel_err"] = it->second;
+  });
+  b->Unit(benchmark::kNanosecond);
+  return b;
+}
+
+template <typename Out>
+void RegisterEvalf(const std::string& kernel, benchmark::IterationCount iterations) {
+  const std::string name = "BM_" + kernel + "/Evalf";
+  benchmark::RegisterBenchmark(name.c_str(), [kernel, name](benchmark::State& state) {
+    const int q = EvalfQuantity(kernel);
+    for (const KernelInfo& k : KernelTable()) {
+      if (kernel == k.name && !Errors().count(name)) {
+        Verify(name, k.generated, [q](const Sample& s) { std::vector<double> v(static_cast<std::size_t>(EvalfSize(q))); Evalf(q, s, v.data()); return v; },
+               8, kNaiveTolerance);
+      }
+    }
+    const std::vector<Sample>& pool = Pool();
+    Out out{};
+    std::size_t i = 0;
+    for (auto _ : state) {
+      Evalf(q, pool[i], out.data());
+      benchmark::DoNotOptimize(out);
+      i = (i + 1) & (kPoolSize - 1);
+    }
+    state.SetItemsProcessed(state.iterations());
+    state.counters["max_rel_err"] = Errors()[name];
+  })->Unit(benchmark::kNanosecond)->Iterations(iterations);
+}
+
+using A1 = std::array<double, 1>;
+using A2 = std::array<double, 2>;
+using A3 = std::array<double, 3>;
+using A4 = std::array<double, 4>;
+using A5 = std::array<double, 5>;
+using A6 = std::array<double, 6>;
+using A8 = std::array<double, 8>;
+
+void RegisterKernels() {
+  using benchmark::DoNotOptimize;
+  constexpr auto kInv = Solve::kInverse;
+  constexpr auto kLU = Solve::kLU;
+  // Evalf takes microseconds to tens of milliseconds: fixed iteration counts of roughly 0.3 s each.
+
+  Register<double>("BM_ConstraintDeterminant/Generated", [](const Sample& s, double& o) { o = Kernels::ConstraintDeterminant(s.r, s.params); });
+  Register<double>("BM_ConstraintDeterminant/EigenInverse", [](const Sample& s, double& o) { o = NumConstraintDeterminant<kInv>(s.r, s.params); });
+  Register<double>("BM_ConstraintDeterminant/EigenLU", [](const Sample& s, double& o) { o = NumConstraintDeterminant<kLU>(s.r, s.params); });
+  Register<A1>("BM_ConstraintDeterminant/Naive", [](const Sample& s, A1& o) { NaiveConstraintDeterminant(s.r.data(), s.p.data(), o.data()); });
+  RegisterEvalf<A1>("ConstraintDeterminant", 10000);
+
+  Register<Mat32>("BM_LocalConnection/Generated", [](const Sample& s, Mat32& o) { DoNotOptimize(Kernels::LocalConnection(s.r, s.params, o)); });
+  Register<Mat32>("BM_LocalConnection/EigenInverse", [](const Sample& s, Mat32& o) { NumLocalConnection<kInv>(s.r, s.params, o); });
+  Register<Mat32>("BM_LocalConnection/EigenLU", [](const Sample& s, Mat32& o) { NumLocalConnection<kLU>(s.r, s.params, o); });
+  Register<A6>("BM_LocalConnection/Naive", [](const Sample& s, A6& o) { NaiveLocalConnection(s.r.data(), s.p.data(), o.data()); });
+  RegisterEvalf<A6>("LocalConnection", 4000);
+
+  Register<Row3>("BM_HeightFunction/Generated", [](const Sample& s, Row3& o) { DoNotOptimize(Kernels::HeightFunction(s.r, s.params, o)); });
+  Register<Row3>("BM_HeightFunction/EigenInverse", [](const Sample& s, Row3& o) { NumHeightFunction<kInv>(s.r, s.params, o); });
+  Register<Row3>("BM_HeightFunction/EigenLU", [](const Sample& s, Row3& o) { NumHeightFunction<kLU>(s.r, s.params, o); });
+  Register<A3>("BM_HeightFunction/Naive", [](const Sample& s, A3& o) { NaiveHeightFunction(s.r.data(), s.p.data(), o.data()); });
+  RegisterEvalf<A3>("HeightFunction", 2000);
+
+  Register<Vec5>("BM_LieBracket/Generated", [](const Sample& s, Vec5& o) { DoNotOptimize(Kernels::LieBracket(s.r, s.theta, s.params, o)); });
+  Register<Vec5>("BM_LieBracket/EigenInverse", [](const Sample& s, Vec5& o) { NumLieBracket<kInv>(s.r, s.theta, s.params, o); });
+  Register<Vec5>("BM_LieBracket/EigenLU", [](const Sample& s, Vec5& o) { NumLieBracket<kLU>(s.r, s.theta, s.params, o); });
+  Register<A5>("BM_LieBracket/Naive", [](const Sample& s, A5& o) { NaiveLieBracket(s.r.data(), s.theta, s.p.data(), o.data()); });
+  RegisterEvalf<A5>("LieBracket", 1000);
+
+  Register<double>("BM_LarcDeterminant/Generated", [](const Sample& s, double& o) { DoNotOptimize(Kernels::LarcDeterminant(s.r, s.params, o)); });
+  Register<double>("BM_LarcDeterminant/EigenInverse", [](const Sample& s, double& o) { o = NumLarcDeterminant<kInv>(s.r, s.params); });
+  Register<double>("BM_LarcDeterminant/EigenLU", [](const Sample& s, double& o) { o = NumLarcDeterminant<kLU>(s.r, s.params); });
+  Register<A1>("BM_LarcDeterminant/Naive", [](const Sample& s, A1& o) { NaiveLarcDeterminant(s.r.data(), s.p.data(), o.data()); });
+  RegisterEvalf<A1>("LarcDeterminant", 300);
+
+  Register<Mat22>("BM_MassMatrix/Generated", [](const Sample& s, Mat22& o) { DoNotOptimize(Kernels::MassMatrix(s.r, s.params, o)); });
+  Register<Mat22>("BM_MassMatrix/EigenInverse", [](const Sample& s, Mat22& o) { NumMassMatrix<kInv>(s.r, s.params, o); });
+  Register<Mat22>("BM_MassMatrix/EigenLU", [](const Sample& s, Mat22& o) { NumMassMatrix<kLU>(s.r, s.params, o); });
+  Register<A4>("BM_MassMatrix/Naive", [](const Sample& s, A4& o) { NaiveMassMatrix(s.r.data(), s.p.data(), o.data()); });
+  RegisterEvalf<A4>("MassMatrix", 300);
+
+  Register<Vec2>("BM_ForwardDynamics/Generated", [](const Sample& s, Vec2& o) { DoNotOptimize(Kernels::ForwardDynamics(s.r, s.rdot, s.tau, s.params, o)); });
+  Register<Vec2>("BM_ForwardDynamics/EigenInverse", [](const Sample& s, Vec2& o) { NumForwardDynamics<kInv>(s.r, s.rdot, s.tau, s.params, o); });
+  Register<Vec2>("BM_ForwardDynamics/EigenLU", [](const Sample& s, Vec2& o) { NumForwardDynamics<kLU>(s.r, s.rdot, s.tau, s.params, o); });
+  Register<A2>("BM_ForwardDynamics/Naive", [](const Sample& s, A2& o) { NaiveForwardDynamics(s.r.data(), s.rdot.data(), s.tau.data(), s.p.data(), o.data()); });
+  RegisterEvalf<A2>("ForwardDynamics", 10);
+
+  Register<Vec2>("BM_InverseDynamics/Generated", [](const Sample& s, Vec2& o) { DoNotOptimize(Kernels::InverseDynamics(s.r, s.rdot, s.rddot, s.params, o)); });
+  Register<Vec2>("BM_InverseDynamics/EigenInverse", [](const Sample& s, Vec2& o) { NumInverseDynamics<kInv>(s.r, s.rdot, s.rddot, s.params, o); });
+  Register<Vec2>("BM_InverseDynamics/EigenLU", [](const Sample& s, Vec2& o) { NumInverseDynamics<kLU>(s.r, s.rdot, s.rddot, s.params, o); });
+  Register<A2>("BM_InverseDynamics/Naive", [](const Sample& s, A2& o) { NaiveInverseDynamics(s.r.data(), s.rdot.data(), s.rddot.data(), s.p.data(), o.data()); });
+  RegisterEvalf<A2>("InverseDynamics", 20);
+
+  Register<A8>("BM_Floor/2", [](const Sample& s, A8& o) { FloorN<2>(s.r, s.theta, o.data()); });
+  Register<A8>("BM_Floor/3", [](const Sample& s, A8& o) { FloorN<3>(s.r, s.theta, o.data()); });
+  Register<A8>("BM_Floor/4", [](const Sample& s, A8& o) { FloorN<4>(s.r, s.theta, o.data()); });
+  Register<A8>("BM_Floor/5", [](const Sample& s, A8& o) { FloorN<5>(s.r, s.theta, o.data()); });
+  Register<A8>("BM_Floor/6", [](const Sample& s, A8& o) { FloorN<6>(s.r, s.theta, o.data()); });
+  Register<A8>("BM_Floor/7", [](const Sample& s, A8& o) { FloorN<7>(s.r, s.theta, o.data()); });
+  Register<A8>("BM_Floor/8", [](const Sample& s, A8& o) { FloorN<8>(s.r, s.theta, o.data()); });
+}
+
+// ---- simulation and grid throughput ------------------------------------------------------------------
+
+std::vector<double> DefaultParams() {
+  std::vector<double> p;
+  for (const runtime::ParameterInfo& info : snake::Info().params) p.push_back(info.default_value);
+  return p;
+}
+
+void RegisterSimulation(const char* name, runtime::FourierGait gait) {
+  benchmark::RegisterBenchmark(name, [gait](benchmark::State& state) {
+    const runtime::KinematicModel model = runtime::FromRegistry(snake::Info(), DefaultParams());
+    runtime::SimulationOptions options;
+    options.steps_per_period = 1000;
+    for (auto _ : state) {
+      runtime::SimulationResult result = runtime::SimulateKinematic(model, gait, options);
+      if (result.singular) {
+        state.SkipWithError(("stopped at the singular set: " + result.singular->message).c_str());
+        break;
+      }
+      benchmark::DoNotOptimize(result.net_displacement_body);
+    }
+    state.SetItemsProcessed(state.iterations() * options.steps_per_period * options.periods);
+  })->Unit(benchmark::kMillisecond);
+}
+
+constexpr int kGrid = 512;
+
+// Row i of the grid alpha in [-pi, pi)^2 (alpha2 offset by a quarter cell: no exact alpha1 = alpha2).
+void GridRow(int i, const Params& p, double* H) {
+  const double step = 2 * std::numbers::pi / kGrid, a1 = -std::numbers::pi + (i + 0.5) * step;
+  for (int j = 0; j < kGrid; ++j) {
+    const Vec2 r(a1, -std::numbers::pi + (j + 0.25) * step);
+    Kernels::HeightFunction(r, p, Eigen::Map<Row3>(H + 3 * (static_cast<std::ptrdiff_t>(i) * kGrid + j)));
+  }
+}
+
+void RegisterGrid() {
+  benchmark::RegisterBenchmark("BM_HeightFunctionGrid/Serial", [](benchmark::State& state) {
+    std::vector<double> H(3 * kGrid * kGrid);
+    const Params p = Params::Defaults();
+    for (auto _ : state) {
+      for (int i = 0; i < kGrid; ++i) GridRow(i, p, H.data());
+      benchmark::DoNotOptimize(H.data());
+      benchmark::ClobberMemory();
+    }
+    state.SetItemsProcessed(state.iterations() * kGrid * kGrid);
+    state.counters["threads"] = 1;
+  })->Unit(benchmark::kMillisecond)->UseRealTime();
+#ifdef _OPENMP
+  benchmark::RegisterBenchmark("BM_HeightFunctionGrid/OpenMP", [](benchmark::State& state) {
+    std::vector<double> H(3 * kGrid * kGrid);
+    const Params p = Params::Defaults();
+    for (auto _ : state) {
+#pragma omp parallel for schedule(dynamic, 16)  // dynamic: robust against a busy core
+      for (int i = 0; i < kGrid; ++i) GridRow(i, p, H.data());
+      benchmark::DoNotOptimize(H.data());
+      benchmark::ClobberMemory();
+    }
+    state.SetItemsProcessed(state.iterations() * kGrid * kGrid);
+    state.counters["threads"] = omp_get_max_threads();
+  })->Unit(benchmark::kMillisecond)->UseRealTime();
+#endif
+}
+
+// ---- the ratio table ----------------------------------------------------------------------------------
+
+double ToNanoseconds(benchmark::TimeUnit unit) {
+  switch (unit) {
+    case benchmark::kSecond: return 1e9;
+    case benchmark::kMillisecond: return 1e6;
+    case benchmark::kMicrosecond: return 1e3;
+    default: return 1;
+  }
+}
+
+// Forwards everything to the display reporter and keeps the times: the median over repetitions
+// if there are several, else the mean of the runs. CPU time for the kernels (robust against
+// other processes on the machine); real time for the UseRealTime (OpenMP) benchmarks.
+class RatioReporter : public benchmark::BenchmarkReporter {
+ public:
+  explicit RatioReporter(benchmark::BenchmarkReporter* inner) : inner_(inner) {}
+
+  bool ReportContext(const Context& context) override { return inner_->ReportContext(context); }
+
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& run : runs) {
+      if (run.error_occurred) continue;
+      const std::string& name = run.run_name.function_name;
+      const bool real = run.run_name.time_type == "real_time";
+      const double ns = (real ? run.GetAdjustedRealTime() : run.GetAdjustedCPUTime()) * ToNanoseconds(run.time_unit);
+      double items = 0;
+      if (auto it = run.counters.find("items_per_second"); it != run.counters.end()) items = it->second.value;
+      if (run.run_type == Run::RT_Aggregate) {
+        if (run.aggregate_name == "median") median_[name] = {ns, items};
+      } else {
+        auto& [sum_ns, sum_items, count] = runs_[name];
+        sum_ns += ns;
+        sum_items += items;
+        ++count;
+      }
+    }
+    inner_->ReportRuns(runs);
+  }
+
+  void Finalize() override {
+    inner_->Finalize();
+    std::fputs(Table().c_str(), stderr);
+  }
+
+ private:
+  struct Value {
+    double ns = 0, items = 0;
+  };
+
+  bool Get(const std::string& name, Value* v) const {
+    if (auto it = median_.find(name); it != median_.end()) {
+      *v = it->second;
+      return true;
+    }
+    if (auto it = runs_.find(name); it != runs_.end() && std::get<2>(it->second) > 0) {
+      const double n = std::get<2>(it->second);
+      *v = {std::get<0>(it->second) / n, std::get<1>(it->second) / n};
+      return true;
+    }
+    return false;
+  }
+
+  std::string Table() const {
+    std::ostringstream os;
+    char line[512];
+    const char* variants[] = {"EigenInverse", "EigenLU", "Naive", "Evalf"};
+    os << "\nlocogen_bench: ns per evaluation (" << (median_.empty() ? "mean of runs" : "median of repetitions")
+       << ", CPU time) and ratio variant / Generated\n";
+    std::snprintf(line, sizeof line, "%-22s %9s %9s %8s %22s %22s %22s %22s\n", "kernel", "Generated", "Floor(n)", "Gen/Flr",
+                  "EigenInverse", "EigenLU", "Naive", "Evalf");
+    os << line;
+    std::vector<std::string> verdicts;
+    for (const KernelInfo& k : KernelTable()) {
+      const std::string base = std::string("BM_") + k.name + "/";
+      Value gen, floor;
+      if (!Get(base + "Generated", &gen)) continue;
+      const bool has_floor = Get("BM_Floor/" + std::to_string(k.floor), &floor);
+      char gen_floor[32] = "-", floor_text[32] = "-";
+      if (has_floor) {
+        std::snprintf(floor_text, sizeof floor_text, "%.1f(%d)", floor.ns, k.floor);
+        std::snprintf(gen_floor, sizeof gen_floor, "%.2f", gen.ns / floor.ns);
+      }
+      std::snprintf(line, sizeof line, "%-22s %9.1f %9s %8s", k.name, gen.ns, floor_text, gen_floor);
+      os << line;
+      double best_numeric = INFINITY;
+      for (const char* v : variants) {
+        Value x;
+        if (Get(base + v, &x)) {
+          char t[32], q[32];
+          if (x.ns < 1e4) {
+            std::snprintf(t, sizeof t, "%.1f", x.ns);
+          } else {
+            std::snprintf(t, sizeof t, "%.1f %s", x.ns < 1e6 ? x.ns * 1e-3 : x.ns * 1e-6, x.ns < 1e6 ? "us" : "ms");
+          }
+          std::snprintf(q, sizeof q, x.ns / gen.ns < 100 ? "%.1fx" : "%.3gx", x.ns / gen.ns);
+          std::snprintf(line, sizeof line, " %11s (%8s)", t, q);
+          if (std::string(v).rfind("Eigen", 0) == 0) best_numeric = std::min(best_numeric, x.ns);
+        } else {
+          std::snprintf(line, sizeof line, " %22s", "-");
+        }
+        os << line;
+      }
+      os << "\n";
+      auto verdict = [&](const std::string& what, double ratio, double target, bool at_most) {
+        const bool met = at_most ? ratio <= target : ratio >= target;
+        std::snprintf(line, sizeof line, "  %-60s %6.2f  (target %s %.3g: %s)\n", what.c_str(), ratio, at_most ? "<=" : ">=", target,
+                      met ? "met" : "MISSED");
+        verdicts.push_back(line);
+      };
+      if (has_floor) verdict(std::string(k.name) + ": Generated / Floor", gen.ns / floor.ns, 1.25, true);
+      const std::string name = k.name;
+      Value x;
+      if (name == "LocalConnection") {
+        if (Get(base + "EigenInverse", &x)) verdict("LocalConnection: EigenInverse / Generated", x.ns / gen.ns, 2, false);
+        if (Get(base + "EigenLU", &x)) verdict("LocalConnection: EigenLU / Generated", x.ns / gen.ns, 4, false);
+      }
+      if ((name == "LieBracket" || name == "HeightFunction" || name == "LarcDeterminant" || name == "ConstraintDeterminant") &&
+          std::isfinite(best_numeric)) {
+        verdict(name + ": best numeric (Eigen*) / Generated", best_numeric / gen.ns, 10, false);
+      }
+    }
+    os << "\nFloors: ";
+    for (int n = 2; n <= 8; ++n) {
+      Value f;
+      if (Get("BM_Floor/" + std::to_string(n), &f)) {
+        std::snprintf(line, sizeof line, "%s%d: %.1f ns", n > 2 ? ", " : "", n, f.ns);
+        os << line;
+      }
+    }
+    os << "\n\nTargets:\n";
+    for (const std::string& v : verdicts) os << v;
+    bool throughput_header = false;
+    for (const char* name : {"BM_SimulateKinematic/Circle", "BM_SimulateKinematic/CircleThroughSingular", "BM_HeightFunctionGrid/Serial",
+                             "BM_HeightFunctionGrid/OpenMP"}) {
+      Value x;
+      if (Get(name, &x)) {
+        const bool grid = std::string(name).find("Grid") != std::string::npos;
+        std::snprintf(line, sizeof line, "%-44s %12.4g %s/s  (%.3f ms per %s)\n", name, x.items, grid ? "points" : "steps", x.ns * 1e-6,
+                      grid ? "512x512 grid" : "period of 1000 steps");
+        if (x.items > 0) {
+          if (!throughput_header) os << "\nThroughput:\n";
+          throughput_header = true;
+          os << line;
+        }
+      }
+    }
+    return os.str();
+  }
+
+  benchmark::BenchmarkReporter* inner_;
+  std::map<std::string, Value> median_;
+  std::map<std::string, std::tuple<double, double, int>> runs_;
+};
+
+}  // namespace
+}  // namespace locogen::bench
+
+int main(int argc, char** argv) {
+  using namespace locogen::bench;
+  std::string format = "console";
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a.rfind("--benchmark_format=", 0) == 0) format = a.substr(19);
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+
+  benchmark::AddCustomContext("locogen_compiler", LOCOGEN_BENCH_COMPILER);
+  benchmark::AddCustomContext("locogen_flags", LOCOGEN_BENCH_FLAGS);
+  benchmark::AddCustomContext("locogen_pool", "1024 random shapes (|sin d|, |cos h1|, |cos h2| > 0.05), parameters x U(0.7, 1.3)");
+
+  VerifyAll();
+  RegisterKernels();
+  {
+    using S = locogen::runtime::FourierGait::Series;
+    // A circle of radius 0.3 about (0.8, -0.8): away from the singular set.
+    RegisterSimulation("BM_SimulateKinematic/Circle",
+                       locogen::runtime::FourierGait({S{0.8, {0.3}, {}}, S{-0.8, {}, {0.3}}}, {"alpha1", "alpha2"}));
+    // The paper's circle of radius 0.5 about the straight shape: crosses alpha1 = alpha2 twice per
+    // period (removable; the simulator regularises next to it).
+    RegisterSimulation("BM_SimulateKinematic/CircleThroughSingular",
+                       locogen::runtime::FourierGait({S{0.0, {0.5}, {}}, S{0.0, {}, {0.5}}}, {"alpha1", "alpha2"}));
+  }
+  RegisterGrid();
+
+  std::unique_ptr<benchmark::BenchmarkReporter> display;
+  if (format == "json") {
+    display = std::make_unique<benchmark::JSONReporter>();
+  } else if (format == "csv") {
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wdeprecated-declarations"
+    display = std::make_unique<benchmark::CSVReporter>();
+#pragma GCC diagnostic pop
+  } else {
+    display = std::make_unique<benchmark::ConsoleReporter>(isatty(fileno(stdout)) ? benchmark::ConsoleReporter::OO_Color
+                                                                                 : benchmark::ConsoleReporter::OO_None);
+  }
+  RatioReporter reporter(display.get());
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  benchmark::Shutdown();
+  return 0;
+}
