@@ -6,7 +6,7 @@
 //   BM_<Kernel>/EigenLU       numeric: the same with partialPivLu() (8x8 KKT solve for the dynamics)
 //   BM_<Kernel>/Naive         GiNaC's C printer on the unsimplified expressions (locogen_gen naive)
 //   BM_<Kernel>/Evalf         GiNaC subs() + evalf() of the same expressions (interpretive)
-//   BM_Floor/<n>              only the n sin/cos calls of a kernel with n trig calls, plus a sink
+//   BM_Floor/<n>              only the n sin/cos values a kernel with n trig cannot avoid, plus a sink
 //   BM_SimulateKinematic/...  RKMK4 steps per second (runtime::SimulateKinematic via the registry)
 //   BM_HeightFunctionGrid/... 512 x 512 height-function grid, single thread and OpenMP
 // Inputs cycle through a pool of 1024 random shapes, rates and parameters. Every variant is
@@ -101,12 +101,12 @@ Eval NaiveEval(void (*f)(const double*, const double*, double*)) {
 
 const std::vector<KernelInfo>& KernelTable() {
   static const std::vector<KernelInfo> table = {
-      {"ConstraintDeterminant", 3,
+      {"ConstraintDeterminant", 4,
        [](const Sample& s) { return std::vector<double>{Kernels::ConstraintDeterminant(s.r, s.params)}; },
        [](const Sample& s) { return std::vector<double>{NumConstraintDeterminant<Solve::kInverse>(s.r, s.params)}; },
        [](const Sample& s) { return std::vector<double>{NumConstraintDeterminant<Solve::kLU>(s.r, s.params)}; },
        NaiveEval<1>(NaiveConstraintDeterminant)},
-      {"LocalConnection", 5,
+      {"LocalConnection", 4,
        [](const Sample& s) { Mat32 m; Kernels::LocalConnection(s.r, s.params, m); return RowMajor(m); },
        [](const Sample& s) { Mat32 m; NumLocalConnection<Solve::kInverse>(s.r, s.params, m); return RowMajor(m); },
        [](const Sample& s) { Mat32 m; NumLocalConnection<Solve::kLU>(s.r, s.params, m); return RowMajor(m); },
@@ -121,22 +121,22 @@ const std::vector<KernelInfo>& KernelTable() {
        [](const Sample& s) { Vec5 m; NumLieBracket<Solve::kInverse>(s.r, s.theta, s.params, m); return RowMajor(m); },
        [](const Sample& s) { Vec5 m; NumLieBracket<Solve::kLU>(s.r, s.theta, s.params, m); return RowMajor(m); },
        [](const Sample& s) { std::vector<double> v(5); NaiveLieBracket(s.r.data(), s.theta, s.p.data(), v.data()); return v; }},
-      {"LarcDeterminant", 3,
+      {"LarcDeterminant", 4,
        [](const Sample& s) { double d = 0; Kernels::LarcDeterminant(s.r, s.params, d); return std::vector<double>{d}; },
        [](const Sample& s) { return std::vector<double>{NumLarcDeterminant<Solve::kInverse>(s.r, s.params)}; },
        [](const Sample& s) { return std::vector<double>{NumLarcDeterminant<Solve::kLU>(s.r, s.params)}; },
        NaiveEval<1>(NaiveLarcDeterminant)},
-      {"MassMatrix", 5,
+      {"MassMatrix", 4,
        [](const Sample& s) { Mat22 m; Kernels::MassMatrix(s.r, s.params, m); return RowMajor(m); },
        [](const Sample& s) { Mat22 m; NumMassMatrix<Solve::kInverse>(s.r, s.params, m); return RowMajor(m); },
        [](const Sample& s) { Mat22 m; NumMassMatrix<Solve::kLU>(s.r, s.params, m); return RowMajor(m); },
        NaiveEval<4>(NaiveMassMatrix)},
-      {"ForwardDynamics", 7,
+      {"ForwardDynamics", 4,
        [](const Sample& s) { Vec2 m; Kernels::ForwardDynamics(s.r, s.rdot, s.tau, s.params, m); return RowMajor(m); },
        [](const Sample& s) { Vec2 m; NumForwardDynamics<Solve::kInverse>(s.r, s.rdot, s.tau, s.params, m); return RowMajor(m); },
        [](const Sample& s) { Vec2 m; NumForwardDynamics<Solve::kLU>(s.r, s.rdot, s.tau, s.params, m); return RowMajor(m); },
        [](const Sample& s) { std::vector<double> v(2); NaiveForwardDynamics(s.r.data(), s.rdot.data(), s.tau.data(), s.p.data(), v.data()); return v; }},
-      {"InverseDynamics", 7,
+      {"InverseDynamics", 4,
        [](const Sample& s) { Vec2 m; Kernels::InverseDynamics(s.r, s.rdot, s.rddot, s.params, m); return RowMajor(m); },
        [](const Sample& s) { Vec2 m; NumInverseDynamics<Solve::kInverse>(s.r, s.rdot, s.rddot, s.params, m); return RowMajor(m); },
        [](const Sample& s) { Vec2 m; NumInverseDynamics<Solve::kLU>(s.r, s.rdot, s.rddot, s.params, m); return RowMajor(m); },
@@ -301,13 +301,8 @@ void RegisterKernels() {
   Register<A2>("BM_InverseDynamics/Naive", [](const Sample& s, A2& o) { NaiveInverseDynamics(s.r.data(), s.rdot.data(), s.rddot.data(), s.p.data(), o.data()); });
   RegisterEvalf<A2>("InverseDynamics", 20);
 
-  Register<A8>("BM_Floor/2", [](const Sample& s, A8& o) { FloorN<2>(s.r, s.theta, o.data()); });
-  Register<A8>("BM_Floor/3", [](const Sample& s, A8& o) { FloorN<3>(s.r, s.theta, o.data()); });
   Register<A8>("BM_Floor/4", [](const Sample& s, A8& o) { FloorN<4>(s.r, s.theta, o.data()); });
-  Register<A8>("BM_Floor/5", [](const Sample& s, A8& o) { FloorN<5>(s.r, s.theta, o.data()); });
   Register<A8>("BM_Floor/6", [](const Sample& s, A8& o) { FloorN<6>(s.r, s.theta, o.data()); });
-  Register<A8>("BM_Floor/7", [](const Sample& s, A8& o) { FloorN<7>(s.r, s.theta, o.data()); });
-  Register<A8>("BM_Floor/8", [](const Sample& s, A8& o) { FloorN<8>(s.r, s.theta, o.data()); });
 }
 
 // ---- simulation and grid throughput ------------------------------------------------------------------
@@ -497,10 +492,10 @@ class RatioReporter : public benchmark::BenchmarkReporter {
       }
     }
     os << "\nFloors: ";
-    for (int n = 2; n <= 8; ++n) {
+    for (int n = 4; n <= 6; n += 2) {
       Value f;
       if (Get("BM_Floor/" + std::to_string(n), &f)) {
-        std::snprintf(line, sizeof line, "%s%d: %.1f ns", n > 2 ? ", " : "", n, f.ns);
+        std::snprintf(line, sizeof line, "%s%d: %.1f ns", n > 4 ? ", " : "", n, f.ns);
         os << line;
       }
     }

@@ -13,14 +13,14 @@ import sys
 from collections import defaultdict
 
 KERNELS = [  # (kernel, trig calls of the generated kernel = its floor n)
-    ("ConstraintDeterminant", 3),
-    ("LocalConnection", 5),
+    ("ConstraintDeterminant", 4),
+    ("LocalConnection", 4),
     ("HeightFunction", 4),
     ("LieBracket", 6),
-    ("LarcDeterminant", 3),
-    ("MassMatrix", 5),
-    ("ForwardDynamics", 7),
-    ("InverseDynamics", 7),
+    ("LarcDeterminant", 4),
+    ("MassMatrix", 4),
+    ("ForwardDynamics", 4),
+    ("InverseDynamics", 4),
 ]
 VARIANTS = ["EigenInverse", "EigenLU", "Naive", "Evalf"]
 UNIT_NS = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}
@@ -111,7 +111,7 @@ def main(argv):
         widths = [max(len(str(x[i])) for x in [header] + rows) for i in range(len(header))]
         for r in [header] + rows:
             print("  ".join(str(c).rjust(w) if i else str(c).ljust(w) for i, (c, w) in enumerate(zip(r, widths))))
-    floors = ", ".join(f"{k}: {ns(f'BM_Floor/{k}'):.1f} ns" for k in range(2, 9) if ns(f"BM_Floor/{k}"))
+    floors = ", ".join(f"{k}: {ns(f'BM_Floor/{k}'):.1f} ns" for k in (4, 6) if ns(f"BM_Floor/{k}"))
     if floors:
         print(f"\nFloors (BM_Floor/<n>): {floors}")
     if verdicts:

@@ -56,29 +56,29 @@ runtime::Status Kernels<Scalar>::BodyVelocityMatrix(const Shape& r, const Params
   using std::abs;
   using std::cos;
   using std::sin;
-  const Scalar t0 = sin(Scalar(0.5) * (r(0) - r(1)));
-  const Scalar t1 = Scalar(0.5) * r(0);
-  const Scalar t2 = cos(t1);
+  const Scalar t0 = Scalar(0.5) * r(0);
+  const Scalar t1 = sin(t0);
+  const Scalar t2 = cos(t0);
   const Scalar t3 = Scalar(0.5) * r(1);
-  const Scalar t4 = cos(t3);
-  const Scalar t5 = Scalar(-2) * p.L * t0 * t2 * t4;
-  if (!(abs(t0) > tolerance) ||
+  const Scalar t4 = sin(t3);
+  const Scalar t5 = cos(t3);
+  const Scalar t6 = runtime::SinOfSum(Scalar(0.5) * (r(0) - r(1)), t1 * t5, -t2 * t4);
+  const Scalar t7 = Scalar(-2) * p.L * t6 * t2 * t5;
+  if (!(abs(t6) > tolerance) ||
       !(abs(t2) > tolerance) ||
-      !(abs(t4) > tolerance)) {
-    if (determinant != nullptr) *determinant = t5;
+      !(abs(t5) > tolerance)) {
+    if (determinant != nullptr) *determinant = t7;
     out.setZero();
     return runtime::Status::kSingular;
   }
-  const Scalar t6 = Scalar(1) / (t0 * t2 * t4);
-  const Scalar t7 = sin(t3);
-  const Scalar t8 = sin(t1);
-  out(0, 0) = Scalar(0.25) * p.L * t4 * t4 * t6;
-  out(0, 1) = Scalar(0.25) * p.L * t2 * t2 * t6;
+  const Scalar t8 = Scalar(1) / (t6 * t2 * t5);
+  out(0, 0) = Scalar(0.25) * p.L * t5 * t5 * t8;
+  out(0, 1) = Scalar(0.25) * p.L * t2 * t2 * t8;
   out(1, 0) = Scalar(0);
   out(1, 1) = Scalar(0);
-  out(2, 0) = Scalar(0.5) * t7 * t4 * t6;
-  out(2, 1) = Scalar(0.5) * t8 * t2 * t6;
-  if (determinant != nullptr) *determinant = t5;
+  out(2, 0) = Scalar(0.5) * t4 * t5 * t8;
+  out(2, 1) = Scalar(0.5) * t1 * t2 * t8;
+  if (determinant != nullptr) *determinant = t7;
   return runtime::Status::kOk;
 }
 
@@ -89,33 +89,33 @@ runtime::Status Kernels<Scalar>::WorldVelocityMatrix(const Shape& r, Scalar thet
   using std::abs;
   using std::cos;
   using std::sin;
-  const Scalar t0 = sin(Scalar(0.5) * (r(0) - r(1)));
-  const Scalar t1 = Scalar(0.5) * r(0);
-  const Scalar t2 = cos(t1);
+  const Scalar t0 = Scalar(0.5) * r(0);
+  const Scalar t1 = sin(t0);
+  const Scalar t2 = cos(t0);
   const Scalar t3 = Scalar(0.5) * r(1);
-  const Scalar t4 = cos(t3);
-  const Scalar t5 = Scalar(-2) * p.L * t0 * t2 * t4;
-  if (!(abs(t0) > tolerance) ||
+  const Scalar t4 = sin(t3);
+  const Scalar t5 = cos(t3);
+  const Scalar t6 = runtime::SinOfSum(Scalar(0.5) * (r(0) - r(1)), t1 * t5, -t2 * t4);
+  const Scalar t7 = Scalar(-2) * p.L * t6 * t2 * t5;
+  if (!(abs(t6) > tolerance) ||
       !(abs(t2) > tolerance) ||
-      !(abs(t4) > tolerance)) {
-    if (determinant != nullptr) *determinant = t5;
+      !(abs(t5) > tolerance)) {
+    if (determinant != nullptr) *determinant = t7;
     out.setZero();
     return runtime::Status::kSingular;
   }
-  const Scalar t6 = cos(theta);
-  const Scalar t7 = t4 * t4;
-  const Scalar t8 = Scalar(1) / (t0 * t2 * t4);
-  const Scalar t9 = t2 * t2;
-  const Scalar t10 = sin(theta);
-  const Scalar t11 = sin(t3);
-  const Scalar t12 = sin(t1);
-  out(0, 0) = Scalar(0.25) * p.L * t6 * t7 * t8;
-  out(0, 1) = Scalar(0.25) * p.L * t6 * t9 * t8;
-  out(1, 0) = Scalar(0.25) * p.L * t10 * t7 * t8;
-  out(1, 1) = Scalar(0.25) * p.L * t10 * t9 * t8;
-  out(2, 0) = Scalar(0.5) * t11 * t4 * t8;
-  out(2, 1) = Scalar(0.5) * t12 * t2 * t8;
-  if (determinant != nullptr) *determinant = t5;
+  const Scalar t8 = cos(theta);
+  const Scalar t9 = t5 * t5;
+  const Scalar t10 = Scalar(1) / (t6 * t2 * t5);
+  const Scalar t11 = t2 * t2;
+  const Scalar t12 = sin(theta);
+  out(0, 0) = Scalar(0.25) * p.L * t8 * t9 * t10;
+  out(0, 1) = Scalar(0.25) * p.L * t8 * t11 * t10;
+  out(1, 0) = Scalar(0.25) * p.L * t12 * t9 * t10;
+  out(1, 1) = Scalar(0.25) * p.L * t12 * t11 * t10;
+  out(2, 0) = Scalar(0.5) * t4 * t5 * t10;
+  out(2, 1) = Scalar(0.5) * t1 * t2 * t10;
+  if (determinant != nullptr) *determinant = t7;
   return runtime::Status::kOk;
 }
 
@@ -126,29 +126,29 @@ runtime::Status Kernels<Scalar>::LocalConnection(const Shape& r, const Params<Sc
   using std::abs;
   using std::cos;
   using std::sin;
-  const Scalar t0 = sin(Scalar(0.5) * (r(0) - r(1)));
-  const Scalar t1 = Scalar(0.5) * r(0);
-  const Scalar t2 = cos(t1);
+  const Scalar t0 = Scalar(0.5) * r(0);
+  const Scalar t1 = sin(t0);
+  const Scalar t2 = cos(t0);
   const Scalar t3 = Scalar(0.5) * r(1);
-  const Scalar t4 = cos(t3);
-  const Scalar t5 = Scalar(-2) * p.L * t0 * t2 * t4;
-  if (!(abs(t0) > tolerance) ||
+  const Scalar t4 = sin(t3);
+  const Scalar t5 = cos(t3);
+  const Scalar t6 = runtime::SinOfSum(Scalar(0.5) * (r(0) - r(1)), t1 * t5, -t2 * t4);
+  const Scalar t7 = Scalar(-2) * p.L * t6 * t2 * t5;
+  if (!(abs(t6) > tolerance) ||
       !(abs(t2) > tolerance) ||
-      !(abs(t4) > tolerance)) {
-    if (determinant != nullptr) *determinant = t5;
+      !(abs(t5) > tolerance)) {
+    if (determinant != nullptr) *determinant = t7;
     out.setZero();
     return runtime::Status::kSingular;
   }
-  const Scalar t6 = Scalar(1) / (t0 * t2 * t4);
-  const Scalar t7 = sin(t3);
-  const Scalar t8 = sin(t1);
-  out(0, 0) = Scalar(-0.25) * p.L * t4 * t4 * t6;
-  out(0, 1) = Scalar(-0.25) * p.L * t2 * t2 * t6;
+  const Scalar t8 = Scalar(1) / (t6 * t2 * t5);
+  out(0, 0) = Scalar(-0.25) * p.L * t5 * t5 * t8;
+  out(0, 1) = Scalar(-0.25) * p.L * t2 * t2 * t8;
   out(1, 0) = Scalar(0);
   out(1, 1) = Scalar(0);
-  out(2, 0) = Scalar(-0.5) * t7 * t4 * t6;
-  out(2, 1) = Scalar(-0.5) * t8 * t2 * t6;
-  if (determinant != nullptr) *determinant = t5;
+  out(2, 0) = Scalar(-0.5) * t4 * t5 * t8;
+  out(2, 1) = Scalar(-0.5) * t1 * t2 * t8;
+  if (determinant != nullptr) *determinant = t7;
   return runtime::Status::kOk;
 }
 
@@ -158,10 +158,12 @@ Scalar Kernels<Scalar>::ConstraintDeterminant(const Shape& r, const Params<Scala
   using std::abs;
   using std::cos;
   using std::sin;
-  const Scalar t0 = sin(Scalar(0.5) * (r(0) - r(1)));
+  const Scalar t0 = sin(Scalar(0.5) * r(0));
   const Scalar t1 = cos(Scalar(0.5) * r(0));
-  const Scalar t2 = cos(Scalar(0.5) * r(1));
-  return Scalar(-2) * p.L * t0 * t1 * t2;
+  const Scalar t2 = sin(Scalar(0.5) * r(1));
+  const Scalar t3 = cos(Scalar(0.5) * r(1));
+  const Scalar t4 = runtime::SinOfSum(Scalar(0.5) * (r(0) - r(1)), t0 * t3, -t1 * t2);
+  return Scalar(-2) * p.L * t4 * t1 * t3;
 }
 
 // lie-bracket
@@ -171,27 +173,29 @@ runtime::Status Kernels<Scalar>::LieBracket(const Shape& r, Scalar theta, const 
   using std::abs;
   using std::cos;
   using std::sin;
-  const Scalar t0 = sin(Scalar(0.5) * (r(0) - r(1)));
+  const Scalar t0 = sin(Scalar(0.5) * r(0));
   const Scalar t1 = cos(Scalar(0.5) * r(0));
-  const Scalar t2 = cos(Scalar(0.5) * r(1));
-  const Scalar t3 = Scalar(-2) * p.L * t0 * t1 * t2;
-  if (!(abs(t0) > tolerance) ||
+  const Scalar t2 = sin(Scalar(0.5) * r(1));
+  const Scalar t3 = cos(Scalar(0.5) * r(1));
+  const Scalar t4 = runtime::SinOfSum(Scalar(0.5) * (r(0) - r(1)), t0 * t3, -t1 * t2);
+  const Scalar t5 = Scalar(-2) * p.L * t4 * t1 * t3;
+  if (!(abs(t4) > tolerance) ||
       !(abs(t1) > tolerance) ||
-      !(abs(t2) > tolerance)) {
-    if (determinant != nullptr) *determinant = t3;
+      !(abs(t3) > tolerance)) {
+    if (determinant != nullptr) *determinant = t5;
     out.setZero();
     return runtime::Status::kSingular;
   }
-  const Scalar t4 = sin(theta);
-  const Scalar t5 = Scalar(1) / (t0 * t0 * t1 * t2);
-  const Scalar t6 = cos(theta);
-  const Scalar t7 = sin(Scalar(0.5) * (r(0) + r(1)));
-  out(0) = Scalar(0.125) * p.L * t4 * t0 * t5 - Scalar(0.25) * p.L * t6 * t1 * t2 * t5;
-  out(1) = -Scalar(0.25) * p.L * t4 * t1 * t2 * t5 - Scalar(0.125) * p.L * t0 * t6 * t5;
-  out(2) = Scalar(-0.25) * t7 * t5;
+  const Scalar t6 = sin(theta);
+  const Scalar t7 = Scalar(1) / (t4 * t4 * t1 * t3);
+  const Scalar t8 = cos(theta);
+  const Scalar t9 = runtime::SinOfSum(Scalar(0.5) * (r(0) + r(1)), t0 * t3, t1 * t2);
+  out(0) = Scalar(0.125) * p.L * t6 * t4 * t7 - Scalar(0.25) * p.L * t8 * t1 * t3 * t7;
+  out(1) = -Scalar(0.25) * p.L * t6 * t1 * t3 * t7 - Scalar(0.125) * p.L * t4 * t8 * t7;
+  out(2) = Scalar(-0.25) * t9 * t7;
   out(3) = Scalar(0);
   out(4) = Scalar(0);
-  if (determinant != nullptr) *determinant = t3;
+  if (determinant != nullptr) *determinant = t5;
   return runtime::Status::kOk;
 }
 
@@ -202,23 +206,25 @@ runtime::Status Kernels<Scalar>::HeightFunction(const Shape& r, const Params<Sca
   using std::abs;
   using std::cos;
   using std::sin;
-  const Scalar t0 = sin(Scalar(0.5) * (r(0) - r(1)));
+  const Scalar t0 = sin(Scalar(0.5) * r(0));
   const Scalar t1 = cos(Scalar(0.5) * r(0));
-  const Scalar t2 = cos(Scalar(0.5) * r(1));
-  const Scalar t3 = Scalar(-2) * p.L * t0 * t1 * t2;
-  if (!(abs(t0) > tolerance) ||
+  const Scalar t2 = sin(Scalar(0.5) * r(1));
+  const Scalar t3 = cos(Scalar(0.5) * r(1));
+  const Scalar t4 = runtime::SinOfSum(Scalar(0.5) * (r(0) - r(1)), t0 * t3, -t1 * t2);
+  const Scalar t5 = Scalar(-2) * p.L * t4 * t1 * t3;
+  if (!(abs(t4) > tolerance) ||
       !(abs(t1) > tolerance) ||
-      !(abs(t2) > tolerance)) {
-    if (determinant != nullptr) *determinant = t3;
+      !(abs(t3) > tolerance)) {
+    if (determinant != nullptr) *determinant = t5;
     out.setZero();
     return runtime::Status::kSingular;
   }
-  const Scalar t4 = Scalar(1) / (t0 * t0 * t1 * t2);
-  const Scalar t5 = sin(Scalar(0.5) * (r(0) + r(1)));
-  out(0) = Scalar(-0.25) * p.L * t1 * t2 * t4;
-  out(1) = Scalar(-0.125) * p.L * t0 * t4;
-  out(2) = Scalar(-0.25) * t5 * t4;
-  if (determinant != nullptr) *determinant = t3;
+  const Scalar t6 = Scalar(1) / (t4 * t4 * t1 * t3);
+  const Scalar t7 = runtime::SinOfSum(Scalar(0.5) * (r(0) + r(1)), t0 * t3, t1 * t2);
+  out(0) = Scalar(-0.25) * p.L * t1 * t3 * t6;
+  out(1) = Scalar(-0.125) * p.L * t4 * t6;
+  out(2) = Scalar(-0.25) * t7 * t6;
+  if (determinant != nullptr) *determinant = t5;
   return runtime::Status::kOk;
 }
 
@@ -229,23 +235,25 @@ runtime::Status Kernels<Scalar>::HeightFunctionExteriorDerivative(const Shape& r
   using std::abs;
   using std::cos;
   using std::sin;
-  const Scalar t0 = sin(Scalar(0.5) * (r(0) - r(1)));
+  const Scalar t0 = sin(Scalar(0.5) * r(0));
   const Scalar t1 = cos(Scalar(0.5) * r(0));
-  const Scalar t2 = cos(Scalar(0.5) * r(1));
-  const Scalar t3 = Scalar(-2) * p.L * t0 * t1 * t2;
-  if (!(abs(t0) > tolerance) ||
+  const Scalar t2 = sin(Scalar(0.5) * r(1));
+  const Scalar t3 = cos(Scalar(0.5) * r(1));
+  const Scalar t4 = runtime::SinOfSum(Scalar(0.5) * (r(0) - r(1)), t0 * t3, -t1 * t2);
+  const Scalar t5 = Scalar(-2) * p.L * t4 * t1 * t3;
+  if (!(abs(t4) > tolerance) ||
       !(abs(t1) > tolerance) ||
-      !(abs(t2) > tolerance)) {
-    if (determinant != nullptr) *determinant = t3;
+      !(abs(t3) > tolerance)) {
+    if (determinant != nullptr) *determinant = t5;
     out.setZero();
     return runtime::Status::kSingular;
   }
-  const Scalar t4 = Scalar(1) / (t0 * t0 * t1 * t2);
-  const Scalar t5 = sin(Scalar(0.5) * (r(0) + r(1)));
-  out(0) = Scalar(-0.25) * p.L * t1 * t2 * t4;
+  const Scalar t6 = Scalar(1) / (t4 * t4 * t1 * t3);
+  const Scalar t7 = runtime::SinOfSum(Scalar(0.5) * (r(0) + r(1)), t0 * t3, t1 * t2);
+  out(0) = Scalar(-0.25) * p.L * t1 * t3 * t6;
   out(1) = Scalar(0);
-  out(2) = Scalar(-0.25) * t5 * t4;
-  if (determinant != nullptr) *determinant = t3;
+  out(2) = Scalar(-0.25) * t7 * t6;
+  if (determinant != nullptr) *determinant = t5;
   return runtime::Status::kOk;
 }
 
@@ -256,22 +264,24 @@ runtime::Status Kernels<Scalar>::HeightFunctionBracketTerm(const Shape& r, const
   using std::abs;
   using std::cos;
   using std::sin;
-  const Scalar t0 = sin(Scalar(0.5) * (r(0) - r(1)));
+  const Scalar t0 = sin(Scalar(0.5) * r(0));
   const Scalar t1 = cos(Scalar(0.5) * r(0));
-  const Scalar t2 = cos(Scalar(0.5) * r(1));
-  const Scalar t3 = Scalar(-2) * p.L * t0 * t1 * t2;
-  if (!(abs(t0) > tolerance) ||
+  const Scalar t2 = sin(Scalar(0.5) * r(1));
+  const Scalar t3 = cos(Scalar(0.5) * r(1));
+  const Scalar t4 = runtime::SinOfSum(Scalar(0.5) * (r(0) - r(1)), t0 * t3, -t1 * t2);
+  const Scalar t5 = Scalar(-2) * p.L * t4 * t1 * t3;
+  if (!(abs(t4) > tolerance) ||
       !(abs(t1) > tolerance) ||
-      !(abs(t2) > tolerance)) {
-    if (determinant != nullptr) *determinant = t3;
+      !(abs(t3) > tolerance)) {
+    if (determinant != nullptr) *determinant = t5;
     out.setZero();
     return runtime::Status::kSingular;
   }
-  const Scalar t4 = Scalar(1) / (t0 * t1 * t2);
+  const Scalar t6 = Scalar(1) / (t4 * t1 * t3);
   out(0) = Scalar(0);
-  out(1) = Scalar(-0.125) * p.L * t4;
+  out(1) = Scalar(-0.125) * p.L * t6;
   out(2) = Scalar(0);
-  if (determinant != nullptr) *determinant = t3;
+  if (determinant != nullptr) *determinant = t5;
   return runtime::Status::kOk;
 }
 
@@ -282,23 +292,25 @@ runtime::Status Kernels<Scalar>::LarcDeterminant(const Shape& r, const Params<Sc
   using std::abs;
   using std::cos;
   using std::sin;
-  const Scalar t0 = sin(Scalar(0.5) * (r(0) - r(1)));
+  const Scalar t0 = sin(Scalar(0.5) * r(0));
   const Scalar t1 = cos(Scalar(0.5) * r(0));
-  const Scalar t2 = cos(Scalar(0.5) * r(1));
-  const Scalar t3 = Scalar(-2) * p.L * t0 * t1 * t2;
-  if (!(abs(t0) > tolerance) ||
+  const Scalar t2 = sin(Scalar(0.5) * r(1));
+  const Scalar t3 = cos(Scalar(0.5) * r(1));
+  const Scalar t4 = runtime::SinOfSum(Scalar(0.5) * (r(0) - r(1)), t0 * t3, -t1 * t2);
+  const Scalar t5 = Scalar(-2) * p.L * t4 * t1 * t3;
+  if (!(abs(t4) > tolerance) ||
       !(abs(t1) > tolerance) ||
-      !(abs(t2) > tolerance)) {
-    if (determinant != nullptr) *determinant = t3;
+      !(abs(t3) > tolerance)) {
+    if (determinant != nullptr) *determinant = t5;
     out = Scalar(0);
     return runtime::Status::kSingular;
   }
-  const Scalar t4 = t0 * t0;
-  const Scalar t5 = t1 * t1;
-  const Scalar t6 = t2 * t2;
-  const Scalar t7 = Scalar(1) / (t4 * t4 * t5 * t5 * t6 * t6);
-  out = Scalar(0.0009765625) * p.L * p.L * t7;
-  if (determinant != nullptr) *determinant = t3;
+  const Scalar t6 = t4 * t4;
+  const Scalar t7 = t1 * t1;
+  const Scalar t8 = t3 * t3;
+  const Scalar t9 = Scalar(1) / (t6 * t6 * t7 * t7 * t8 * t8);
+  out = Scalar(0.0009765625) * p.L * p.L * t9;
+  if (determinant != nullptr) *determinant = t5;
   return runtime::Status::kOk;
 }
 
@@ -309,20 +321,22 @@ runtime::Status Kernels<Scalar>::FiberControllabilityDeterminant(const Shape& r,
   using std::abs;
   using std::cos;
   using std::sin;
-  const Scalar t0 = sin(Scalar(0.5) * (r(0) - r(1)));
+  const Scalar t0 = sin(Scalar(0.5) * r(0));
   const Scalar t1 = cos(Scalar(0.5) * r(0));
-  const Scalar t2 = cos(Scalar(0.5) * r(1));
-  const Scalar t3 = Scalar(-2) * p.L * t0 * t1 * t2;
-  if (!(abs(t0) > tolerance) ||
+  const Scalar t2 = sin(Scalar(0.5) * r(1));
+  const Scalar t3 = cos(Scalar(0.5) * r(1));
+  const Scalar t4 = runtime::SinOfSum(Scalar(0.5) * (r(0) - r(1)), t0 * t3, -t1 * t2);
+  const Scalar t5 = Scalar(-2) * p.L * t4 * t1 * t3;
+  if (!(abs(t4) > tolerance) ||
       !(abs(t1) > tolerance) ||
-      !(abs(t2) > tolerance)) {
-    if (determinant != nullptr) *determinant = t3;
+      !(abs(t3) > tolerance)) {
+    if (determinant != nullptr) *determinant = t5;
     out = Scalar(0);
     return runtime::Status::kSingular;
   }
-  const Scalar t4 = Scalar(1) / (t0 * t0 * t1 * t1 * t2 * t2);
-  out = Scalar(0.015625) * p.L * p.L * t4;
-  if (determinant != nullptr) *determinant = t3;
+  const Scalar t6 = Scalar(1) / (t4 * t4 * t1 * t1 * t3 * t3);
+  out = Scalar(0.015625) * p.L * p.L * t6;
+  if (determinant != nullptr) *determinant = t5;
   return runtime::Status::kOk;
 }
 
@@ -333,39 +347,39 @@ runtime::Status Kernels<Scalar>::LarcMatrix(const Shape& r, const Params<Scalar>
   using std::abs;
   using std::cos;
   using std::sin;
-  const Scalar t0 = Scalar(0.5) * (r(0) - r(1));
+  const Scalar t0 = Scalar(0.5) * r(0);
   const Scalar t1 = sin(t0);
-  const Scalar t2 = Scalar(0.5) * r(0);
-  const Scalar t3 = cos(t2);
-  const Scalar t4 = Scalar(0.5) * r(1);
-  const Scalar t5 = cos(t4);
-  const Scalar t6 = Scalar(-2) * p.L * t1 * t3 * t5;
-  if (!(abs(t1) > tolerance) ||
-      !(abs(t3) > tolerance) ||
+  const Scalar t2 = cos(t0);
+  const Scalar t3 = Scalar(0.5) * r(1);
+  const Scalar t4 = sin(t3);
+  const Scalar t5 = cos(t3);
+  const Scalar t6 = Scalar(0.5) * (r(0) - r(1));
+  const Scalar t7 = runtime::SinOfSum(t6, t1 * t5, -t2 * t4);
+  const Scalar t8 = Scalar(-2) * p.L * t7 * t2 * t5;
+  if (!(abs(t7) > tolerance) ||
+      !(abs(t2) > tolerance) ||
       !(abs(t5) > tolerance)) {
-    if (determinant != nullptr) *determinant = t6;
+    if (determinant != nullptr) *determinant = t8;
     out.setZero();
     return runtime::Status::kSingular;
   }
-  const Scalar t7 = t3 * t3;
-  const Scalar t8 = t5 * t5;
-  const Scalar t9 = Scalar(1) / (t1 * t1 * t1 * t7 * t8);
-  const Scalar t10 = sin(t2);
-  const Scalar t11 = sin(t4);
-  const Scalar t12 = t11 * t11;
-  const Scalar t13 = t10 * t10;
-  const Scalar t14 = cos(t0);
-  const Scalar t15 = sin(Scalar(0.5) * (r(0) + r(1)));
-  out(0, 0) = Scalar(-0.25) * p.L * t1 * t7 * t8 * t9;
-  out(0, 1) = Scalar(0.0625) * p.L * t5 * t9 * (Scalar(4) * t10 * t11 * t7 * t5 + t10 * t11 * t5 - t12 * t3 + Scalar(4) * t3 * t3 * t3 * t8);
-  out(0, 2) = Scalar(-0.0625) * p.L * t3 * t9 * (t10 * t11 * t3 + Scalar(4) * t10 * t11 * t3 * t8 - t13 * t5 + Scalar(4) * t7 * t5 * t5 * t5);
-  out(1, 0) = Scalar(-0.125) * p.L * t1 * t1 * t3 * t5 * t9;
-  out(1, 1) = Scalar(0.125) * p.L * t1 * t3 * t5 * t14 * t9;
-  out(1, 2) = Scalar(-0.125) * p.L * t1 * t3 * t5 * t14 * t9;
-  out(2, 0) = Scalar(-0.25) * t1 * t15 * t3 * t5 * t9;
-  out(2, 1) = Scalar(0.125) * t5 * t9 * (t10 * t12 * t7 + t10 * t7 - t10 * t10 * t10 * t8 + Scalar(3) * t11 * t3 * t5);
-  out(2, 2) = Scalar(-0.125) * t3 * t9 * (Scalar(3) * t10 * t3 * t5 + t13 * t11 * t8 + t11 * t8 - t11 * t11 * t11 * t7);
-  if (determinant != nullptr) *determinant = t6;
+  const Scalar t9 = t2 * t2;
+  const Scalar t10 = t5 * t5;
+  const Scalar t11 = Scalar(1) / (t7 * t7 * t7 * t9 * t10);
+  const Scalar t12 = t4 * t4;
+  const Scalar t13 = t1 * t1;
+  const Scalar t14 = runtime::CosOfSum(t6, t2 * t5, t1 * t4);
+  const Scalar t15 = runtime::SinOfSum(Scalar(0.5) * (r(0) + r(1)), t1 * t5, t2 * t4);
+  out(0, 0) = Scalar(-0.25) * p.L * t7 * t9 * t10 * t11;
+  out(0, 1) = Scalar(0.0625) * p.L * t5 * t11 * (Scalar(4) * t1 * t4 * t9 * t5 + t1 * t4 * t5 - t12 * t2 + Scalar(4) * t2 * t2 * t2 * t10);
+  out(0, 2) = Scalar(-0.0625) * p.L * t2 * t11 * (t1 * t4 * t2 + Scalar(4) * t1 * t4 * t2 * t10 - t13 * t5 + Scalar(4) * t9 * t5 * t5 * t5);
+  out(1, 0) = Scalar(-0.125) * p.L * t7 * t7 * t2 * t5 * t11;
+  out(1, 1) = Scalar(0.125) * p.L * t7 * t2 * t5 * t14 * t11;
+  out(1, 2) = Scalar(-0.125) * p.L * t7 * t2 * t5 * t14 * t11;
+  out(2, 0) = Scalar(-0.25) * t7 * t15 * t2 * t5 * t11;
+  out(2, 1) = Scalar(0.125) * t5 * t11 * (t1 * t12 * t9 + t1 * t9 - t1 * t1 * t1 * t10 + Scalar(3) * t4 * t2 * t5);
+  out(2, 2) = Scalar(-0.125) * t2 * t11 * (Scalar(3) * t1 * t2 * t5 + t13 * t4 * t10 + t4 * t10 - t4 * t4 * t4 * t9);
+  if (determinant != nullptr) *determinant = t8;
   return runtime::Status::kOk;
 }
 
@@ -429,42 +443,42 @@ runtime::Status Kernels<Scalar>::MassMatrix(const Shape& r, const Params<Scalar>
   using std::abs;
   using std::cos;
   using std::sin;
-  const Scalar t0 = sin(Scalar(0.5) * (r(0) - r(1)));
-  const Scalar t1 = Scalar(0.5) * r(0);
-  const Scalar t2 = cos(t1);
+  const Scalar t0 = Scalar(0.5) * r(0);
+  const Scalar t1 = sin(t0);
+  const Scalar t2 = cos(t0);
   const Scalar t3 = Scalar(0.5) * r(1);
-  const Scalar t4 = cos(t3);
-  const Scalar t5 = Scalar(-2) * p.L * t0 * t2 * t4;
-  if (!(abs(t0) > tolerance) ||
+  const Scalar t4 = sin(t3);
+  const Scalar t5 = cos(t3);
+  const Scalar t6 = runtime::SinOfSum(Scalar(0.5) * (r(0) - r(1)), t1 * t5, -t2 * t4);
+  const Scalar t7 = Scalar(-2) * p.L * t6 * t2 * t5;
+  if (!(abs(t6) > tolerance) ||
       !(abs(t2) > tolerance) ||
-      !(abs(t4) > tolerance)) {
-    if (determinant != nullptr) *determinant = t5;
+      !(abs(t5) > tolerance)) {
+    if (determinant != nullptr) *determinant = t7;
     out.setZero();
     return runtime::Status::kSingular;
   }
-  const Scalar t6 = p.L * p.L;
-  const Scalar t7 = sin(t1);
-  const Scalar t8 = t4 * t4;
-  const Scalar t9 = t0 * t2 * t4;
-  const Scalar t10 = Scalar(1) / t9;
-  const Scalar t11 = sin(t3);
-  const Scalar t12 = t4 * t4 * t4;
-  const Scalar t13 = Scalar(1) / (t9 * t9);
-  const Scalar t14 = p.m1 * t7 * t2 + p.m3 * t11 * t4;
+  const Scalar t8 = p.L * p.L;
+  const Scalar t9 = t5 * t5;
+  const Scalar t10 = t6 * t2 * t5;
+  const Scalar t11 = Scalar(1) / t10;
+  const Scalar t12 = t5 * t5 * t5;
+  const Scalar t13 = Scalar(1) / (t10 * t10);
+  const Scalar t14 = p.m1 * t1 * t2 + p.m3 * t4 * t5;
   const Scalar t15 = p.m1 + p.m2 + p.m3;
   const Scalar t16 = t2 * t2;
-  const Scalar t17 = t6 * p.m1 * t16;
+  const Scalar t17 = t8 * p.m1 * t16;
   const Scalar t18 = t17 + Scalar(2) * p.J1;
-  const Scalar t19 = t6 * p.m3 * t8;
+  const Scalar t19 = t8 * p.m3 * t9;
   const Scalar t20 = t17 + t19 + p.J1 + p.J2 + p.J3;
   const Scalar t21 = t2 * t2 * t2;
   const Scalar t22 = t19 + Scalar(2) * p.J3;
-  const Scalar t23 = -Scalar(0.25) * t6 * p.m1 * t7 * t21 * t10 + Scalar(0.25) * t6 * p.m3 * t11 * t12 * t10 - Scalar(0.125) * t6 * t7 * t2 * t8 * t13 * t14 - Scalar(0.125) * t6 * t11 * t16 * t4 * t13 * t14 + Scalar(0.0625) * t6 * t16 * t8 * t13 * t15 + Scalar(0.25) * t7 * t11 * t2 * t4 * t13 * t20 + Scalar(0.25) * t7 * t2 * t10 * t18 - Scalar(0.25) * t11 * t4 * t10 * t22;
-  out(0, 0) = -Scalar(0.5) * t6 * p.m1 * t7 * t2 * t8 * t10 - Scalar(0.25) * t6 * t11 * t12 * t13 * t14 + Scalar(0.0625) * t6 * t8 * t8 * t13 * t15 + Scalar(0.5) * t11 * t4 * t10 * t18 + Scalar(0.25) * t11 * t11 * t8 * t13 * t20 + Scalar(0.25) * (t6 * p.m1 + Scalar(4) * p.J1);
+  const Scalar t23 = -Scalar(0.25) * t8 * p.m1 * t1 * t21 * t11 + Scalar(0.25) * t8 * p.m3 * t4 * t12 * t11 - Scalar(0.125) * t8 * t1 * t2 * t9 * t13 * t14 - Scalar(0.125) * t8 * t4 * t16 * t5 * t13 * t14 + Scalar(0.0625) * t8 * t16 * t9 * t13 * t15 + Scalar(0.25) * t1 * t4 * t2 * t5 * t13 * t20 + Scalar(0.25) * t1 * t2 * t11 * t18 - Scalar(0.25) * t4 * t5 * t11 * t22;
+  out(0, 0) = -Scalar(0.5) * t8 * p.m1 * t1 * t2 * t9 * t11 - Scalar(0.25) * t8 * t4 * t12 * t13 * t14 + Scalar(0.0625) * t8 * t9 * t9 * t13 * t15 + Scalar(0.5) * t4 * t5 * t11 * t18 + Scalar(0.25) * t4 * t4 * t9 * t13 * t20 + Scalar(0.25) * (t8 * p.m1 + Scalar(4) * p.J1);
   out(0, 1) = t23;
   out(1, 0) = t23;
-  out(1, 1) = Scalar(0.5) * t6 * p.m3 * t11 * t16 * t4 * t10 - Scalar(0.25) * t6 * t7 * t21 * t13 * t14 + Scalar(0.0625) * t6 * t16 * t16 * t13 * t15 - Scalar(0.5) * t7 * t2 * t10 * t22 + Scalar(0.25) * t7 * t7 * t16 * t13 * t20 + Scalar(0.25) * (t6 * p.m3 + Scalar(4) * p.J3);
-  if (determinant != nullptr) *determinant = t5;
+  out(1, 1) = Scalar(0.5) * t8 * p.m3 * t4 * t16 * t5 * t11 - Scalar(0.25) * t8 * t1 * t21 * t13 * t14 + Scalar(0.0625) * t8 * t16 * t16 * t13 * t15 - Scalar(0.5) * t1 * t2 * t11 * t22 + Scalar(0.25) * t1 * t1 * t16 * t13 * t20 + Scalar(0.25) * (t8 * p.m3 + Scalar(4) * p.J3);
+  if (determinant != nullptr) *determinant = t7;
   return runtime::Status::kOk;
 }
 
@@ -475,35 +489,35 @@ runtime::Status Kernels<Scalar>::PaperEq21MassMatrix(const Shape& r, const Param
   using std::abs;
   using std::cos;
   using std::sin;
-  const Scalar t0 = sin(Scalar(0.5) * (r(0) - r(1)));
-  const Scalar t1 = Scalar(0.5) * r(0);
-  const Scalar t2 = cos(t1);
+  const Scalar t0 = Scalar(0.5) * r(0);
+  const Scalar t1 = sin(t0);
+  const Scalar t2 = cos(t0);
   const Scalar t3 = Scalar(0.5) * r(1);
-  const Scalar t4 = cos(t3);
-  const Scalar t5 = Scalar(-2) * p.L * t0 * t2 * t4;
-  if (!(abs(t0) > tolerance) ||
+  const Scalar t4 = sin(t3);
+  const Scalar t5 = cos(t3);
+  const Scalar t6 = runtime::SinOfSum(Scalar(0.5) * (r(0) - r(1)), t1 * t5, -t2 * t4);
+  const Scalar t7 = Scalar(-2) * p.L * t6 * t2 * t5;
+  if (!(abs(t6) > tolerance) ||
       !(abs(t2) > tolerance) ||
-      !(abs(t4) > tolerance)) {
-    if (determinant != nullptr) *determinant = t5;
+      !(abs(t5) > tolerance)) {
+    if (determinant != nullptr) *determinant = t7;
     out.setZero();
     return runtime::Status::kSingular;
   }
-  const Scalar t6 = p.L * p.L;
-  const Scalar t7 = sin(t3);
-  const Scalar t8 = t0 * t2 * t4;
-  const Scalar t9 = Scalar(1) / (t8 * t8);
-  const Scalar t10 = sin(t1);
-  const Scalar t11 = p.m1 * t10 * t2 + p.m3 * t7 * t4;
-  const Scalar t12 = t4 * t4;
+  const Scalar t8 = p.L * p.L;
+  const Scalar t9 = t6 * t2 * t5;
+  const Scalar t10 = Scalar(1) / (t9 * t9);
+  const Scalar t11 = p.m1 * t1 * t2 + p.m3 * t4 * t5;
+  const Scalar t12 = t5 * t5;
   const Scalar t13 = p.m1 + p.m2 + p.m3;
   const Scalar t14 = t2 * t2;
-  const Scalar t15 = t6 * p.m1 * t14 + t6 * p.m3 * t12 + p.J1 + p.J2 + p.J3;
-  const Scalar t16 = Scalar(0.125) * t6 * t10 * t2 * t12 * t9 * t11 + Scalar(0.125) * t6 * t7 * t14 * t4 * t9 * t11 - Scalar(0.0625) * t6 * t14 * t12 * t9 * t13 - Scalar(0.25) * t10 * t7 * t2 * t4 * t9 * t15;
-  out(0, 0) = Scalar(0.25) * t6 * t7 * t4 * t4 * t4 * t9 * t11 - Scalar(0.0625) * t6 * t12 * t12 * t9 * t13 - Scalar(0.25) * t7 * t7 * t12 * t9 * t15 + Scalar(0.25) * (t6 * p.m1 + Scalar(4) * p.J1);
+  const Scalar t15 = t8 * p.m1 * t14 + t8 * p.m3 * t12 + p.J1 + p.J2 + p.J3;
+  const Scalar t16 = Scalar(0.125) * t8 * t1 * t2 * t12 * t10 * t11 + Scalar(0.125) * t8 * t4 * t14 * t5 * t10 * t11 - Scalar(0.0625) * t8 * t14 * t12 * t10 * t13 - Scalar(0.25) * t1 * t4 * t2 * t5 * t10 * t15;
+  out(0, 0) = Scalar(0.25) * t8 * t4 * t5 * t5 * t5 * t10 * t11 - Scalar(0.0625) * t8 * t12 * t12 * t10 * t13 - Scalar(0.25) * t4 * t4 * t12 * t10 * t15 + Scalar(0.25) * (t8 * p.m1 + Scalar(4) * p.J1);
   out(0, 1) = t16;
   out(1, 0) = t16;
-  out(1, 1) = Scalar(0.25) * t6 * t10 * t2 * t2 * t2 * t9 * t11 - Scalar(0.0625) * t6 * t14 * t14 * t9 * t13 - Scalar(0.25) * t10 * t10 * t14 * t9 * t15 + Scalar(0.25) * (t6 * p.m3 + Scalar(4) * p.J3);
-  if (determinant != nullptr) *determinant = t5;
+  out(1, 1) = Scalar(0.25) * t8 * t1 * t2 * t2 * t2 * t10 * t11 - Scalar(0.0625) * t8 * t14 * t14 * t10 * t13 - Scalar(0.25) * t1 * t1 * t14 * t10 * t15 + Scalar(0.25) * (t8 * p.m3 + Scalar(4) * p.J3);
+  if (determinant != nullptr) *determinant = t7;
   return runtime::Status::kOk;
 }
 
@@ -514,71 +528,71 @@ runtime::Status Kernels<Scalar>::Coriolis(const Shape& r, const Shape& rdot, con
   using std::abs;
   using std::cos;
   using std::sin;
-  const Scalar t0 = Scalar(0.5) * (r(0) - r(1));
+  const Scalar t0 = Scalar(0.5) * r(0);
   const Scalar t1 = sin(t0);
-  const Scalar t2 = Scalar(0.5) * r(0);
-  const Scalar t3 = cos(t2);
-  const Scalar t4 = Scalar(0.5) * r(1);
-  const Scalar t5 = cos(t4);
-  const Scalar t6 = Scalar(-2) * p.L * t1 * t3 * t5;
-  if (!(abs(t1) > tolerance) ||
-      !(abs(t3) > tolerance) ||
+  const Scalar t2 = cos(t0);
+  const Scalar t3 = Scalar(0.5) * r(1);
+  const Scalar t4 = sin(t3);
+  const Scalar t5 = cos(t3);
+  const Scalar t6 = Scalar(0.5) * (r(0) - r(1));
+  const Scalar t7 = runtime::SinOfSum(t6, t1 * t5, -t2 * t4);
+  const Scalar t8 = Scalar(-2) * p.L * t7 * t2 * t5;
+  if (!(abs(t7) > tolerance) ||
+      !(abs(t2) > tolerance) ||
       !(abs(t5) > tolerance)) {
-    if (determinant != nullptr) *determinant = t6;
+    if (determinant != nullptr) *determinant = t8;
     out.setZero();
     return runtime::Status::kSingular;
   }
-  const Scalar t7 = sin(t2);
-  const Scalar t8 = t5 * t5;
-  const Scalar t9 = t1 * t3 * t5;
-  const Scalar t10 = Scalar(1) / (t9 * t9);
-  const Scalar t11 = cos(t0);
-  const Scalar t12 = Scalar(0.5) * t7 * t1 * t5 - Scalar(0.5) * t3 * t5 * t11;
-  const Scalar t13 = Scalar(1) / t9;
-  const Scalar t14 = t3 * t3;
-  const Scalar t15 = Scalar(0.25) * p.L * rdot(0) * t8 * t10 * t12 - Scalar(0.25) * p.L * rdot(1) * t7 * t3 * t13 + Scalar(0.25) * p.L * rdot(1) * t14 * t10 * t12;
-  const Scalar t16 = p.L * p.m1 * t7 * t3 * t15;
-  const Scalar t17 = t7 * t7;
-  const Scalar t18 = Scalar(0.25) * p.L * rdot(0) * t8 * t13 + Scalar(0.25) * p.L * rdot(1) * t14 * t13;
-  const Scalar t19 = Scalar(-0.5) * p.L * p.m1 * t17 * t18;
-  const Scalar t20 = Scalar(0.5) * p.L * p.m1 * t14 * t18;
-  const Scalar t21 = sin(t4);
-  const Scalar t22 = p.m1 * t7 * t3 + p.m3 * t21 * t5;
-  const Scalar t23 = Scalar(0.5) * rdot(0) * t21 * t5 * t13 + Scalar(0.5) * rdot(1) * t7 * t3 * t13;
+  const Scalar t9 = t5 * t5;
+  const Scalar t10 = t7 * t2 * t5;
+  const Scalar t11 = Scalar(1) / (t10 * t10);
+  const Scalar t12 = runtime::CosOfSum(t6, t2 * t5, t1 * t4);
+  const Scalar t13 = Scalar(0.5) * t1 * t7 * t5 - Scalar(0.5) * t2 * t5 * t12;
+  const Scalar t14 = Scalar(1) / t10;
+  const Scalar t15 = t2 * t2;
+  const Scalar t16 = Scalar(0.25) * p.L * rdot(0) * t9 * t11 * t13 - Scalar(0.25) * p.L * rdot(1) * t1 * t2 * t14 + Scalar(0.25) * p.L * rdot(1) * t15 * t11 * t13;
+  const Scalar t17 = p.L * p.m1 * t1 * t2 * t16;
+  const Scalar t18 = t1 * t1;
+  const Scalar t19 = Scalar(0.25) * p.L * rdot(0) * t9 * t14 + Scalar(0.25) * p.L * rdot(1) * t15 * t14;
+  const Scalar t20 = Scalar(-0.5) * p.L * p.m1 * t18 * t19;
+  const Scalar t21 = Scalar(0.5) * p.L * p.m1 * t15 * t19;
+  const Scalar t22 = p.m1 * t1 * t2 + p.m3 * t4 * t5;
+  const Scalar t23 = Scalar(0.5) * rdot(0) * t4 * t5 * t14 + Scalar(0.5) * rdot(1) * t1 * t2 * t14;
   const Scalar t24 = p.m1 + p.m2 + p.m3;
-  const Scalar t25 = p.L * p.m1 * rdot(0) * t7 * t3 - p.L * p.m3 * rdot(1) * t21 * t5 + p.L * t22 * t23 - t18 * t24;
-  const Scalar t26 = Scalar(0.5) * rdot(0) * t21 * t5 * t10 * t12 + Scalar(0.5) * rdot(1) * t7 * t3 * t10 * t12 - Scalar(0.25) * rdot(1) * t17 * t13 + Scalar(0.25) * rdot(1) * t14 * t13;
-  const Scalar t27 = Scalar(0.5) * p.m1 * t17 - Scalar(0.5) * p.m1 * t14;
-  const Scalar t28 = Scalar(0.5) * p.L * p.m1 * rdot(0) * t17 - Scalar(0.5) * p.L * p.m1 * rdot(0) * t14 - p.L * t22 * t26 + p.L * t27 * t23 + t15 * t24;
+  const Scalar t25 = p.L * p.m1 * rdot(0) * t1 * t2 - p.L * p.m3 * rdot(1) * t4 * t5 + p.L * t22 * t23 - t19 * t24;
+  const Scalar t26 = Scalar(0.5) * rdot(0) * t4 * t5 * t11 * t13 + Scalar(0.5) * rdot(1) * t1 * t2 * t11 * t13 - Scalar(0.25) * rdot(1) * t18 * t14 + Scalar(0.25) * rdot(1) * t15 * t14;
+  const Scalar t27 = Scalar(0.5) * p.m1 * t18 - Scalar(0.5) * p.m1 * t15;
+  const Scalar t28 = Scalar(0.5) * p.L * p.m1 * rdot(0) * t18 - Scalar(0.5) * p.L * p.m1 * rdot(0) * t15 - p.L * t22 * t26 + p.L * t27 * t23 + t16 * t24;
   const Scalar t29 = p.L * p.L;
-  const Scalar t30 = Scalar(0.5) * t29 * p.m1 * t7 * t3 * t23;
-  const Scalar t31 = t29 * p.m1 * t14;
+  const Scalar t30 = Scalar(0.5) * t29 * p.m1 * t1 * t2 * t23;
+  const Scalar t31 = t29 * p.m1 * t15;
   const Scalar t32 = t31 + Scalar(2) * p.J1;
-  const Scalar t33 = t29 * p.m3 * t8;
+  const Scalar t33 = t29 * p.m3 * t9;
   const Scalar t34 = t33 + Scalar(2) * p.J3;
   const Scalar t35 = t31 + t33 + p.J1 + p.J2 + p.J3;
-  const Scalar t36 = p.L * t18 * t22 - Scalar(0.5) * rdot(0) * t32 + Scalar(0.5) * rdot(1) * t34 - t35 * t23;
-  const Scalar t37 = p.L * t15 * t22 - p.L * t18 * t27 + Scalar(0.5) * t29 * p.m1 * rdot(0) * t7 * t3 + t29 * p.m1 * t7 * t3 * t23 - t35 * t26;
+  const Scalar t36 = p.L * t19 * t22 - Scalar(0.5) * rdot(0) * t32 + Scalar(0.5) * rdot(1) * t34 - t35 * t23;
+  const Scalar t37 = p.L * t16 * t22 - p.L * t19 * t27 + Scalar(0.5) * t29 * p.m1 * rdot(0) * t1 * t2 + t29 * p.m1 * t1 * t2 * t23 - t35 * t26;
   const Scalar t38 = Scalar(-0.5) * t32 * t26;
-  const Scalar t39 = Scalar(0.5) * t21 * t1 * t3 + Scalar(0.5) * t3 * t5 * t11;
-  const Scalar t40 = Scalar(0.25) * p.L * rdot(0) * t21 * t5 * t13 - Scalar(0.25) * p.L * rdot(0) * t8 * t10 * t39 - Scalar(0.25) * p.L * rdot(1) * t14 * t10 * t39;
-  const Scalar t41 = p.L * p.m1 * t7 * t3 * t40;
-  const Scalar t42 = t21 * t21;
-  const Scalar t43 = Scalar(0.5) * rdot(0) * t21 * t5 * t10 * t39 - Scalar(0.25) * rdot(0) * t42 * t13 + Scalar(0.25) * rdot(0) * t8 * t13 + Scalar(0.5) * rdot(1) * t7 * t3 * t10 * t39;
-  const Scalar t44 = Scalar(0.5) * p.m3 * t42 - Scalar(0.5) * p.m3 * t8;
-  const Scalar t45 = Scalar(0.5) * p.L * p.m3 * rdot(1) * t42 - Scalar(0.5) * p.L * p.m3 * rdot(1) * t8 + p.L * t22 * t43 - p.L * t44 * t23 + t40 * t24;
-  const Scalar t46 = p.L * t40 * t22 + p.L * t18 * t44 + Scalar(0.5) * t29 * p.m3 * rdot(1) * t21 * t5 - t29 * p.m3 * t21 * t5 * t23 + t35 * t43;
+  const Scalar t39 = Scalar(0.5) * t4 * t7 * t2 + Scalar(0.5) * t2 * t5 * t12;
+  const Scalar t40 = Scalar(0.25) * p.L * rdot(0) * t4 * t5 * t14 - Scalar(0.25) * p.L * rdot(0) * t9 * t11 * t39 - Scalar(0.25) * p.L * rdot(1) * t15 * t11 * t39;
+  const Scalar t41 = p.L * p.m1 * t1 * t2 * t40;
+  const Scalar t42 = t4 * t4;
+  const Scalar t43 = Scalar(0.5) * rdot(0) * t4 * t5 * t11 * t39 - Scalar(0.25) * rdot(0) * t42 * t14 + Scalar(0.25) * rdot(0) * t9 * t14 + Scalar(0.5) * rdot(1) * t1 * t2 * t11 * t39;
+  const Scalar t44 = Scalar(0.5) * p.m3 * t42 - Scalar(0.5) * p.m3 * t9;
+  const Scalar t45 = Scalar(0.5) * p.L * p.m3 * rdot(1) * t42 - Scalar(0.5) * p.L * p.m3 * rdot(1) * t9 + p.L * t22 * t43 - p.L * t44 * t23 + t40 * t24;
+  const Scalar t46 = p.L * t40 * t22 + p.L * t19 * t44 + Scalar(0.5) * t29 * p.m3 * rdot(1) * t4 * t5 - t29 * p.m3 * t4 * t5 * t23 + t35 * t43;
   const Scalar t47 = Scalar(0.5) * t32 * t43;
-  const Scalar t48 = p.L * p.m3 * t21 * t5 * t15;
+  const Scalar t48 = p.L * p.m3 * t4 * t5 * t16;
   const Scalar t49 = Scalar(-0.5) * t34 * t26;
-  const Scalar t50 = p.L * p.m3 * t21 * t5 * t40;
-  const Scalar t51 = Scalar(0.5) * p.L * p.m3 * t42 * t18;
-  const Scalar t52 = Scalar(-0.5) * p.L * p.m3 * t8 * t18;
-  const Scalar t53 = Scalar(-0.5) * t29 * p.m3 * t21 * t5 * t23;
+  const Scalar t50 = p.L * p.m3 * t4 * t5 * t40;
+  const Scalar t51 = Scalar(0.5) * p.L * p.m3 * t42 * t19;
+  const Scalar t52 = Scalar(-0.5) * p.L * p.m3 * t9 * t19;
+  const Scalar t53 = Scalar(-0.5) * t29 * p.m3 * t4 * t5 * t23;
   const Scalar t54 = Scalar(0.5) * t34 * t43;
-  out(0) = -rdot(0) * (t16 + t19 + t20 + Scalar(0.25) * p.L * t8 * t10 * t25 * t12 - Scalar(0.25) * p.L * t8 * t13 * t28 + t30 + Scalar(0.5) * t21 * t5 * t10 * t36 * t12 + Scalar(0.5) * t21 * t5 * t13 * t37 + t38) + Scalar(0.5) * rdot(0) * (t16 + t19 + t20 + t30 + t38) + rdot(1) * (t41 + Scalar(0.25) * p.L * t21 * t5 * t13 * t25 - Scalar(0.25) * p.L * t8 * t10 * t25 * t39 - Scalar(0.25) * p.L * t8 * t13 * t45 - Scalar(0.5) * t21 * t5 * t10 * t36 * t39 + Scalar(0.5) * t21 * t5 * t13 * t46 + Scalar(0.25) * t42 * t13 * t36 - Scalar(0.25) * t8 * t13 * t36 + t47) - Scalar(0.5) * rdot(1) * (t48 + t49) + Scalar(0.5) * t25 * t15 - Scalar(0.5) * t28 * t18 + Scalar(0.5) * t37 * t23 + Scalar(0.5) * t36 * t26;
-  out(1) = rdot(0) * (t48 + Scalar(0.25) * p.L * t7 * t3 * t13 * t25 - Scalar(0.25) * p.L * t14 * t10 * t25 * t12 + Scalar(0.25) * p.L * t14 * t13 * t28 - Scalar(0.5) * t7 * t3 * t10 * t36 * t12 - Scalar(0.5) * t7 * t3 * t13 * t37 + Scalar(0.25) * t17 * t13 * t36 - Scalar(0.25) * t14 * t13 * t36 + t49) - rdot(1) * (t50 + t51 + t52 + Scalar(0.25) * p.L * t14 * t10 * t25 * t39 + Scalar(0.25) * p.L * t14 * t13 * t45 + t53 + Scalar(0.5) * t7 * t3 * t10 * t36 * t39 - Scalar(0.5) * t7 * t3 * t13 * t46 + t54) - (Scalar(0.5) * rdot(0) * (t41 + t47) - Scalar(0.5) * rdot(1) * (t50 + t51 + t52 + t53 + t54) + Scalar(0.5) * t25 * t40 - Scalar(0.5) * t45 * t18 + Scalar(0.5) * t46 * t23 - Scalar(0.5) * t36 * t43);
-  if (determinant != nullptr) *determinant = t6;
+  out(0) = -rdot(0) * (t17 + t20 + t21 + Scalar(0.25) * p.L * t9 * t11 * t25 * t13 - Scalar(0.25) * p.L * t9 * t14 * t28 + t30 + Scalar(0.5) * t4 * t5 * t11 * t36 * t13 + Scalar(0.5) * t4 * t5 * t14 * t37 + t38) + Scalar(0.5) * rdot(0) * (t17 + t20 + t21 + t30 + t38) + rdot(1) * (t41 + Scalar(0.25) * p.L * t4 * t5 * t14 * t25 - Scalar(0.25) * p.L * t9 * t11 * t25 * t39 - Scalar(0.25) * p.L * t9 * t14 * t45 - Scalar(0.5) * t4 * t5 * t11 * t36 * t39 + Scalar(0.5) * t4 * t5 * t14 * t46 + Scalar(0.25) * t42 * t14 * t36 - Scalar(0.25) * t9 * t14 * t36 + t47) - Scalar(0.5) * rdot(1) * (t48 + t49) + Scalar(0.5) * t25 * t16 - Scalar(0.5) * t28 * t19 + Scalar(0.5) * t37 * t23 + Scalar(0.5) * t36 * t26;
+  out(1) = rdot(0) * (t48 + Scalar(0.25) * p.L * t1 * t2 * t14 * t25 - Scalar(0.25) * p.L * t15 * t11 * t25 * t13 + Scalar(0.25) * p.L * t15 * t14 * t28 - Scalar(0.5) * t1 * t2 * t11 * t36 * t13 - Scalar(0.5) * t1 * t2 * t14 * t37 + Scalar(0.25) * t18 * t14 * t36 - Scalar(0.25) * t15 * t14 * t36 + t49) - rdot(1) * (t50 + t51 + t52 + Scalar(0.25) * p.L * t15 * t11 * t25 * t39 + Scalar(0.25) * p.L * t15 * t14 * t45 + t53 + Scalar(0.5) * t1 * t2 * t11 * t36 * t39 - Scalar(0.5) * t1 * t2 * t14 * t46 + t54) - (Scalar(0.5) * rdot(0) * (t41 + t47) - Scalar(0.5) * rdot(1) * (t50 + t51 + t52 + t53 + t54) + Scalar(0.5) * t25 * t40 - Scalar(0.5) * t45 * t19 + Scalar(0.5) * t46 * t23 - Scalar(0.5) * t36 * t43);
+  if (determinant != nullptr) *determinant = t8;
   return runtime::Status::kOk;
 }
 
@@ -589,38 +603,38 @@ runtime::Status Kernels<Scalar>::NonholonomicTerm(const Shape& r, const Shape& r
   using std::abs;
   using std::cos;
   using std::sin;
-  const Scalar t0 = sin(Scalar(0.5) * (r(0) - r(1)));
-  const Scalar t1 = Scalar(0.5) * r(0);
-  const Scalar t2 = cos(t1);
+  const Scalar t0 = Scalar(0.5) * r(0);
+  const Scalar t1 = sin(t0);
+  const Scalar t2 = cos(t0);
   const Scalar t3 = Scalar(0.5) * r(1);
-  const Scalar t4 = cos(t3);
-  const Scalar t5 = Scalar(-2) * p.L * t0 * t2 * t4;
-  if (!(abs(t0) > tolerance) ||
+  const Scalar t4 = sin(t3);
+  const Scalar t5 = cos(t3);
+  const Scalar t6 = runtime::SinOfSum(Scalar(0.5) * (r(0) - r(1)), t1 * t5, -t2 * t4);
+  const Scalar t7 = Scalar(-2) * p.L * t6 * t2 * t5;
+  if (!(abs(t6) > tolerance) ||
       !(abs(t2) > tolerance) ||
-      !(abs(t4) > tolerance)) {
-    if (determinant != nullptr) *determinant = t5;
+      !(abs(t5) > tolerance)) {
+    if (determinant != nullptr) *determinant = t7;
     out.setZero();
     return runtime::Status::kSingular;
   }
-  const Scalar t6 = Scalar(1) / (t0 * t0 * t2 * t4);
-  const Scalar t7 = sin(t1);
-  const Scalar t8 = sin(t3);
+  const Scalar t8 = Scalar(1) / (t6 * t6 * t2 * t5);
   const Scalar t9 = t2 * t2;
-  const Scalar t10 = t4 * t4;
-  const Scalar t11 = Scalar(1) / (t0 * t2 * t4);
-  const Scalar t12 = Scalar(0.5) * rdot(0) * t8 * t4 * t11 + Scalar(0.5) * rdot(1) * t7 * t2 * t11;
-  const Scalar t13 = Scalar(0.5) * p.L * p.m1 * rdot(0) * (t7 - t2) * (t7 + t2) + Scalar(0.5) * p.L * p.m3 * rdot(1) * (t8 - t4) * (t8 + t4) - p.L * (p.m1 * t9 - p.m3 * t10) * t12;
-  const Scalar t14 = p.m1 * t7 * t2 + p.m3 * t8 * t4;
+  const Scalar t10 = t5 * t5;
+  const Scalar t11 = Scalar(1) / (t6 * t2 * t5);
+  const Scalar t12 = Scalar(0.5) * rdot(0) * t4 * t5 * t11 + Scalar(0.5) * rdot(1) * t1 * t2 * t11;
+  const Scalar t13 = Scalar(0.5) * p.L * p.m1 * rdot(0) * (t1 - t2) * (t1 + t2) + Scalar(0.5) * p.L * p.m3 * rdot(1) * (t4 - t5) * (t4 + t5) - p.L * (p.m1 * t9 - p.m3 * t10) * t12;
+  const Scalar t14 = p.m1 * t1 * t2 + p.m3 * t4 * t5;
   const Scalar t15 = Scalar(0.25) * p.L * rdot(0) * t10 * t11 + Scalar(0.25) * p.L * rdot(1) * t9 * t11;
-  const Scalar t16 = p.L * p.m1 * rdot(0) * t7 * t2 - p.L * p.m3 * rdot(1) * t8 * t4 + p.L * t14 * t12 - t15 * (p.m1 + p.m2 + p.m3);
-  const Scalar t17 = sin(Scalar(0.5) * (r(0) + r(1)));
+  const Scalar t16 = p.L * p.m1 * rdot(0) * t1 * t2 - p.L * p.m3 * rdot(1) * t4 * t5 + p.L * t14 * t12 - t15 * (p.m1 + p.m2 + p.m3);
+  const Scalar t17 = runtime::SinOfSum(Scalar(0.5) * (r(0) + r(1)), t1 * t5, t2 * t4);
   const Scalar t18 = p.L * p.L;
   const Scalar t19 = t18 * p.m1 * t9;
   const Scalar t20 = t18 * p.m3 * t10;
   const Scalar t21 = p.L * t15 * t14 - Scalar(0.5) * rdot(0) * (t19 + Scalar(2) * p.J1) + Scalar(0.5) * rdot(1) * (t20 + Scalar(2) * p.J3) - (t19 + t20 + p.J1 + p.J2 + p.J3) * t12;
-  out(0) = Scalar(0.125) * p.L * rdot(1) * t0 * t6 * t13 + Scalar(0.25) * p.L * rdot(1) * t2 * t4 * t6 * t16 + Scalar(0.25) * rdot(1) * t17 * t6 * t21;
-  out(1) = -Scalar(0.125) * p.L * rdot(0) * t0 * t6 * t13 - Scalar(0.25) * p.L * rdot(0) * t2 * t4 * t6 * t16 - Scalar(0.25) * rdot(0) * t17 * t6 * t21;
-  if (determinant != nullptr) *determinant = t5;
+  out(0) = Scalar(0.125) * p.L * rdot(1) * t6 * t8 * t13 + Scalar(0.25) * p.L * rdot(1) * t2 * t5 * t8 * t16 + Scalar(0.25) * rdot(1) * t17 * t8 * t21;
+  out(1) = -Scalar(0.125) * p.L * rdot(0) * t6 * t8 * t13 - Scalar(0.25) * p.L * rdot(0) * t2 * t5 * t8 * t16 - Scalar(0.25) * rdot(0) * t17 * t8 * t21;
+  if (determinant != nullptr) *determinant = t7;
   return runtime::Status::kOk;
 }
 
@@ -631,115 +645,115 @@ runtime::Status Kernels<Scalar>::ForwardDynamics(const Shape& r, const Shape& rd
   using std::abs;
   using std::cos;
   using std::sin;
-  const Scalar t0 = sin(Scalar(0.5) * (r(0) - r(1)));
-  const Scalar t1 = Scalar(0.5) * r(0);
-  const Scalar t2 = cos(t1);
+  const Scalar t0 = Scalar(0.5) * r(0);
+  const Scalar t1 = sin(t0);
+  const Scalar t2 = cos(t0);
   const Scalar t3 = Scalar(0.5) * r(1);
-  const Scalar t4 = cos(t3);
-  const Scalar t5 = p.m1 + p.m2 + p.m3;
-  const Scalar t6 = abs(p.m1) + abs(p.m2) + abs(p.m3);
-  const Scalar t7 = p.L * p.L;
-  const Scalar t8 = t2 * t2;
-  const Scalar t9 = t7 * p.m1 * t8;
-  const Scalar t10 = t4 * t4;
-  const Scalar t11 = t7 * p.m3 * t10;
-  const Scalar t12 = Scalar(1) / t5;
-  const Scalar t13 = sin(t1);
-  const Scalar t14 = sin(t3);
-  const Scalar t15 = p.m1 * t13 * t2 + p.m3 * t14 * t4;
+  const Scalar t4 = sin(t3);
+  const Scalar t5 = cos(t3);
+  const Scalar t6 = runtime::SinOfSum(Scalar(0.5) * (r(0) - r(1)), t1 * t5, -t2 * t4);
+  const Scalar t7 = p.m1 + p.m2 + p.m3;
+  const Scalar t8 = abs(p.m1) + abs(p.m2) + abs(p.m3);
+  const Scalar t9 = p.L * p.L;
+  const Scalar t10 = t2 * t2;
+  const Scalar t11 = t9 * p.m1 * t10;
+  const Scalar t12 = t5 * t5;
+  const Scalar t13 = t9 * p.m3 * t12;
+  const Scalar t14 = Scalar(1) / t7;
+  const Scalar t15 = p.m1 * t1 * t2 + p.m3 * t4 * t5;
   const Scalar t16 = t15 * t15;
-  const Scalar t17 = p.m1 * t8 - p.m3 * t10;
+  const Scalar t17 = p.m1 * t10 - p.m3 * t12;
   const Scalar t18 = t17 * t17;
-  const Scalar t19 = t9 + t11 - t7 * t12 * t16 - t7 * t12 * t18 + p.J1 + p.J2 + p.J3;
+  const Scalar t19 = t11 + t13 - t9 * t14 * t16 - t9 * t14 * t18 + p.J1 + p.J2 + p.J3;
   const Scalar t20 = p.m1 * p.m1;
-  const Scalar t21 = t13 * t13;
-  const Scalar t22 = t13 - t2;
+  const Scalar t21 = t1 * t1;
+  const Scalar t22 = t1 - t2;
   const Scalar t23 = t22 * t22;
-  const Scalar t24 = t13 + t2;
+  const Scalar t24 = t1 + t2;
   const Scalar t25 = t24 * t24;
-  const Scalar t26 = t7 * p.m1 + Scalar(4) * p.J1;
-  const Scalar t27 = t7 * p.m1 * t13 * t2 * t12 * t15 - Scalar(0.5) * t7 * p.m1 * t12 * t17 * t22 * t24 - Scalar(0.5) * (t9 + Scalar(2) * p.J1);
+  const Scalar t26 = t9 * p.m1 + Scalar(4) * p.J1;
+  const Scalar t27 = t9 * p.m1 * t1 * t2 * t14 * t15 - Scalar(0.5) * t9 * p.m1 * t14 * t17 * t22 * t24 - Scalar(0.5) * (t11 + Scalar(2) * p.J1);
   const Scalar t28 = t27 * t27;
   const Scalar t29 = Scalar(1) / t19;
-  const Scalar t30 = -t7 * t20 * t21 * t8 * t12 - Scalar(0.25) * t7 * t20 * t12 * t23 * t25 + Scalar(0.25) * t26 - t28 * t29;
-  const Scalar t31 = t7 * t20 * t21 * t8 * t12;
+  const Scalar t30 = -t9 * t20 * t21 * t10 * t14 - Scalar(0.25) * t9 * t20 * t14 * t23 * t25 + Scalar(0.25) * t26 - t28 * t29;
+  const Scalar t31 = t9 * t20 * t21 * t10 * t14;
   const Scalar t32 = t28 * t29;
   const Scalar t33 = p.m3 * p.m3;
-  const Scalar t34 = t14 * t14;
-  const Scalar t35 = t14 - t4;
+  const Scalar t34 = t4 * t4;
+  const Scalar t35 = t4 - t5;
   const Scalar t36 = t35 * t35;
-  const Scalar t37 = t14 + t4;
+  const Scalar t37 = t4 + t5;
   const Scalar t38 = t37 * t37;
-  const Scalar t39 = t7 * p.m3 * t14 * t4 * t12 * t15 + Scalar(0.5) * t7 * p.m3 * t12 * t17 * t35 * t37 - Scalar(0.5) * (t11 + Scalar(2) * p.J3);
-  const Scalar t40 = t7 * p.m1 * p.m3 * t13 * t14 * t2 * t4 * t12 - Scalar(0.25) * t7 * p.m1 * p.m3 * t12 * t22 * t24 * t35 * t37 + t27 * t29 * t39;
+  const Scalar t39 = t9 * p.m3 * t4 * t5 * t14 * t15 + Scalar(0.5) * t9 * p.m3 * t14 * t17 * t35 * t37 - Scalar(0.5) * (t13 + Scalar(2) * p.J3);
+  const Scalar t40 = t9 * p.m1 * p.m3 * t1 * t4 * t2 * t5 * t14 - Scalar(0.25) * t9 * p.m1 * p.m3 * t14 * t22 * t24 * t35 * t37 + t27 * t29 * t39;
   const Scalar t41 = t40 * t40;
-  const Scalar t42 = Scalar(1) / (t31 + Scalar(0.25) * t7 * t20 * t12 * t23 * t25 - Scalar(0.25) * t26 + t32);
+  const Scalar t42 = Scalar(1) / (t31 + Scalar(0.25) * t9 * t20 * t14 * t23 * t25 - Scalar(0.25) * t26 + t32);
   const Scalar t43 = t41 * t42;
   const Scalar t44 = t39 * t39;
-  const Scalar t45 = t7 * p.m3 + Scalar(4) * p.J3;
-  const Scalar t46 = -t7 * t33 * t34 * t10 * t12 - Scalar(0.25) * t7 * t33 * t12 * t36 * t38 + t43 - t29 * t44 + Scalar(0.25) * t45;
-  const Scalar t47 = t7 * t33 * t34 * t10 * t12;
+  const Scalar t45 = t9 * p.m3 + Scalar(4) * p.J3;
+  const Scalar t46 = -t9 * t33 * t34 * t12 * t14 - Scalar(0.25) * t9 * t33 * t14 * t36 * t38 + t43 - t29 * t44 + Scalar(0.25) * t45;
+  const Scalar t47 = t9 * t33 * t34 * t12 * t14;
   const Scalar t48 = t29 * t44;
-  const Scalar t49 = sin(r(0));
-  const Scalar t50 = cos(r(0));
+  const Scalar t49 = runtime::SinOfSum(r(0), t1 * t2, t2 * t1);
+  const Scalar t50 = runtime::CosOfSum(r(0), t2 * t2, -t1 * t1);
   const Scalar t51 = Scalar(0.5) * p.L;
-  const Scalar t52 = p.L * t49 * t12 * t15 + p.L * t50 * t12 * t17 - p.L * t8;
-  const Scalar t53 = t51 - p.L * p.m1 * t49 * t13 * t2 * t12 + Scalar(0.5) * p.L * p.m1 * t50 * t12 * t22 * t24 - t52 * t27 * t29;
-  const Scalar t54 = p.L * p.m3 * t49 * t14 * t4 * t12 + Scalar(0.5) * p.L * p.m3 * t50 * t12 * t35 * t37 + t53 * t40 * t42 + t52 * t29 * t39;
-  const Scalar t55 = Scalar(1) / (t47 + Scalar(0.25) * t7 * t33 * t12 * t36 * t38 - t41 * t42 + t48 - Scalar(0.25) * t45);
+  const Scalar t52 = p.L * t49 * t14 * t15 + p.L * t50 * t14 * t17 - p.L * t10;
+  const Scalar t53 = t51 - p.L * p.m1 * t49 * t1 * t2 * t14 + Scalar(0.5) * p.L * p.m1 * t50 * t14 * t22 * t24 - t52 * t27 * t29;
+  const Scalar t54 = p.L * p.m3 * t49 * t4 * t5 * t14 + Scalar(0.5) * p.L * p.m3 * t50 * t14 * t35 * t37 + t53 * t40 * t42 + t52 * t29 * t39;
+  const Scalar t55 = Scalar(1) / (t47 + Scalar(0.25) * t9 * t33 * t14 * t36 * t38 - t41 * t42 + t48 - Scalar(0.25) * t45);
   const Scalar t56 = t53 * t42 + t54 * t40 * t42 * t55;
   const Scalar t57 = t54 * t29 * t39 * t55 - t52 * t29 - t27 * t29 * t56;
-  const Scalar t58 = p.L * t8 * t57;
-  const Scalar t59 = t49 * (p.L * p.m1 * t13 * t2 * t12 * t56 - p.L * p.m3 * t14 * t4 * t54 * t55 * t12 - p.L * t12 * t15 * t57 + t49 * t12);
-  const Scalar t60 = Scalar(0.5) * p.L * p.m1 * t12 * t22 * t24 * t56 + Scalar(0.5) * p.L * p.m3 * t54 * t55 * t12 * t35 * t37 + p.L * t12 * t17 * t57 - t50 * t12;
+  const Scalar t58 = p.L * t10 * t57;
+  const Scalar t59 = t49 * (p.L * p.m1 * t1 * t2 * t14 * t56 - p.L * p.m3 * t4 * t5 * t54 * t55 * t14 - p.L * t14 * t15 * t57 + t49 * t14);
+  const Scalar t60 = Scalar(0.5) * p.L * p.m1 * t14 * t22 * t24 * t56 + Scalar(0.5) * p.L * p.m3 * t54 * t55 * t14 * t35 * t37 + p.L * t14 * t17 * t57 - t50 * t14;
   const Scalar t61 = t58 - Scalar(0.5) * p.L * t56 + t59 - t50 * t60;
-  const Scalar t62 = Scalar(0.5) * p.L * p.m1 * t12 * t22 * t24 - p.L * t27 * t29 * t12 * t17;
-  const Scalar t63 = Scalar(0.5) * p.L * p.m3 * t12 * t35 * t37 + p.L * t29 * t39 * t12 * t17 + t62 * t40 * t42;
+  const Scalar t62 = Scalar(0.5) * p.L * p.m1 * t14 * t22 * t24 - p.L * t27 * t29 * t14 * t17;
+  const Scalar t63 = Scalar(0.5) * p.L * p.m3 * t14 * t35 * t37 + p.L * t29 * t39 * t14 * t17 + t62 * t40 * t42;
   const Scalar t64 = t62 * t42 + t63 * t40 * t42 * t55;
-  const Scalar t65 = Scalar(0.5) * p.L * p.m1 * t12 * t22 * t24 * t64;
-  const Scalar t66 = Scalar(0.5) * p.L * p.m3 * t63 * t55 * t12 * t35 * t37;
-  const Scalar t67 = p.L * t29 * t12 * t17 - t63 * t29 * t39 * t55 + t27 * t29 * t64;
-  const Scalar t68 = -p.L * t67 * t12 * t17;
-  const Scalar t69 = -t12;
+  const Scalar t65 = Scalar(0.5) * p.L * p.m1 * t14 * t22 * t24 * t64;
+  const Scalar t66 = Scalar(0.5) * p.L * p.m3 * t63 * t55 * t14 * t35 * t37;
+  const Scalar t67 = p.L * t29 * t14 * t17 - t63 * t29 * t39 * t55 + t27 * t29 * t64;
+  const Scalar t68 = -p.L * t67 * t14 * t17;
+  const Scalar t69 = -t14;
   const Scalar t70 = t65 + t66 + t68 + t69;
-  const Scalar t71 = p.L * t8 * t67 + Scalar(0.5) * p.L * t64 - t49 * (p.L * p.m1 * t13 * t2 * t12 * t64 - p.L * p.m3 * t14 * t4 * t63 * t55 * t12 + p.L * t67 * t12 * t15) + t50 * t70;
+  const Scalar t71 = p.L * t10 * t67 + Scalar(0.5) * p.L * t64 - t49 * (p.L * p.m1 * t1 * t2 * t14 * t64 - p.L * p.m3 * t4 * t5 * t63 * t55 * t14 + p.L * t67 * t14 * t15) + t50 * t70;
   const Scalar t72 = t71 * t71;
   const Scalar t73 = Scalar(1) / t61;
   const Scalar t74 = -t70 - t72 * t73;
   const Scalar t75 = t72 * t73;
-  const Scalar t76 = sin(r(1));
-  const Scalar t77 = cos(r(1));
-  const Scalar t78 = p.L * t76 * t12 * t15 - p.L * t77 * t12 * t17 - p.L * t10;
-  const Scalar t79 = p.L * p.m1 * t76 * t13 * t2 * t12 + Scalar(0.5) * p.L * p.m1 * t77 * t12 * t22 * t24 + t78 * t27 * t29;
-  const Scalar t80 = t51 - p.L * p.m3 * t76 * t14 * t4 * t12 + Scalar(0.5) * p.L * p.m3 * t77 * t12 * t35 * t37 + t79 * t40 * t42 - t78 * t29 * t39;
+  const Scalar t76 = runtime::SinOfSum(r(1), t4 * t5, t5 * t4);
+  const Scalar t77 = runtime::CosOfSum(r(1), t5 * t5, -t4 * t4);
+  const Scalar t78 = p.L * t76 * t14 * t15 - p.L * t77 * t14 * t17 - p.L * t12;
+  const Scalar t79 = p.L * p.m1 * t76 * t1 * t2 * t14 + Scalar(0.5) * p.L * p.m1 * t77 * t14 * t22 * t24 + t78 * t27 * t29;
+  const Scalar t80 = t51 - p.L * p.m3 * t76 * t4 * t5 * t14 + Scalar(0.5) * p.L * p.m3 * t77 * t14 * t35 * t37 + t79 * t40 * t42 - t78 * t29 * t39;
   const Scalar t81 = t80 * t40 * t42 * t55 + t79 * t42;
   const Scalar t82 = t80 * t29 * t39 * t55 + t78 * t29 - t27 * t29 * t81;
-  const Scalar t83 = p.L * p.m1 * t13 * t2 * t12 * t81 - p.L * p.m3 * t14 * t4 * t80 * t55 * t12 - p.L * t12 * t15 * t82 - t76 * t12;
-  const Scalar t84 = Scalar(0.5) * p.L * p.m1 * t12 * t22 * t24 * t81;
-  const Scalar t85 = Scalar(0.5) * p.L * p.m3 * t80 * t55 * t12 * t35 * t37;
-  const Scalar t86 = p.L * t12 * t17 * t82;
-  const Scalar t87 = -t77 * t12;
+  const Scalar t83 = p.L * p.m1 * t1 * t2 * t14 * t81 - p.L * p.m3 * t4 * t5 * t80 * t55 * t14 - p.L * t14 * t15 * t82 - t76 * t14;
+  const Scalar t84 = Scalar(0.5) * p.L * p.m1 * t14 * t22 * t24 * t81;
+  const Scalar t85 = Scalar(0.5) * p.L * p.m3 * t80 * t55 * t14 * t35 * t37;
+  const Scalar t86 = p.L * t14 * t17 * t82;
+  const Scalar t87 = -t77 * t14;
   const Scalar t88 = t84 + t85 + t86 + t87;
-  const Scalar t89 = p.L * t8 * t82 - Scalar(0.5) * p.L * t81 + t49 * t83 - t50 * t88;
+  const Scalar t89 = p.L * t10 * t82 - Scalar(0.5) * p.L * t81 + t49 * t83 - t50 * t88;
   const Scalar t90 = t84 + t85 + t86 + t87 - t71 * t89 * t73;
   const Scalar t91 = t90 * t90;
   const Scalar t92 = Scalar(1) / (t65 + t66 + t68 + t75 + t69);
   const Scalar t93 = t91 * t92;
   const Scalar t94 = t89 * t89;
-  const Scalar t95 = -p.L * t10 * t82 - Scalar(0.5) * p.L * t80 * t55 - t76 * t83 - t77 * t88 + t93 - t94 * t73;
-  const Scalar t96 = p.L * t10 * t82;
+  const Scalar t95 = -p.L * t12 * t82 - Scalar(0.5) * p.L * t80 * t55 - t76 * t83 - t77 * t88 + t93 - t94 * t73;
+  const Scalar t96 = p.L * t12 * t82;
   const Scalar t97 = t76 * t83;
   const Scalar t98 = t77 * t88;
   const Scalar t99 = t94 * t73;
-  const Scalar t100 = Scalar(-2) * p.L * t0 * t2 * t4;
-  if (!(abs(t0) > tolerance) ||
+  const Scalar t100 = Scalar(-2) * p.L * t6 * t2 * t5;
+  if (!(abs(t6) > tolerance) ||
       !(abs(t2) > tolerance) ||
-      !(abs(t4) > tolerance) ||
-      !(abs(t5) > tolerance * (t6)) ||
-      !(abs(t5) > tolerance * (t6)) ||
-      !(abs(t19) > tolerance * (abs(p.J1) + abs(p.J2) + abs(p.J3) + abs(t9) + abs(t11) + abs(t7 * t12 * t16) + abs(t7 * t12 * t18))) ||
-      !(abs(t30) > tolerance * (abs(t31) + Scalar(0.25) * abs(t7 * t20 * t12 * t23 * t25) + abs(t32) + Scalar(0.25) * abs(t26))) ||
-      !(abs(t46) > tolerance * (abs(t47) + Scalar(0.25) * abs(t7 * t33 * t12 * t36 * t38) + abs(t43) + abs(t48) + Scalar(0.25) * abs(t45))) ||
+      !(abs(t5) > tolerance) ||
+      !(abs(t7) > tolerance * (t8)) ||
+      !(abs(t7) > tolerance * (t8)) ||
+      !(abs(t19) > tolerance * (abs(p.J1) + abs(p.J2) + abs(p.J3) + abs(t11) + abs(t13) + abs(t9 * t14 * t16) + abs(t9 * t14 * t18))) ||
+      !(abs(t30) > tolerance * (abs(t31) + Scalar(0.25) * abs(t9 * t20 * t14 * t23 * t25) + abs(t32) + Scalar(0.25) * abs(t26))) ||
+      !(abs(t46) > tolerance * (abs(t47) + Scalar(0.25) * abs(t9 * t33 * t14 * t36 * t38) + abs(t43) + abs(t48) + Scalar(0.25) * abs(t45))) ||
       !(abs(t61) > tolerance * (abs(t58) + Scalar(0.5) * abs(p.L * t56) + abs(t59) + abs(t50 * t60))) ||
       !(abs(t74) > tolerance * (abs(t75) + abs(t70))) ||
       !(abs(t95) > tolerance * (abs(t96) + Scalar(0.5) * abs(p.L * t80 * t55) + abs(t97) + abs(t98) + abs(t93) + abs(t99)))) {
@@ -747,35 +761,35 @@ runtime::Status Kernels<Scalar>::ForwardDynamics(const Shape& r, const Shape& rd
     out.setZero();
     return runtime::Status::kSingular;
   }
-  const Scalar t101 = Scalar(0.5) * p.m1 * t21 - Scalar(0.5) * p.m1 * t8;
-  const Scalar t102 = Scalar(1) / (t0 * t2 * t4);
-  const Scalar t103 = Scalar(0.5) * rdot(0) * t14 * t4 * t102 + Scalar(0.5) * rdot(1) * t13 * t2 * t102;
-  const Scalar t104 = Scalar(0.5) * p.m3 * t34 - Scalar(0.5) * p.m3 * t10;
+  const Scalar t101 = Scalar(0.5) * p.m1 * t21 - Scalar(0.5) * p.m1 * t10;
+  const Scalar t102 = Scalar(1) / (t6 * t2 * t5);
+  const Scalar t103 = Scalar(0.5) * rdot(0) * t4 * t5 * t102 + Scalar(0.5) * rdot(1) * t1 * t2 * t102;
+  const Scalar t104 = Scalar(0.5) * p.m3 * t34 - Scalar(0.5) * p.m3 * t12;
   const Scalar t105 = rdot(0) * rdot(0);
   const Scalar t106 = rdot(1) * rdot(1);
   const Scalar t107 = Scalar(0.5) * p.L * p.m1 * rdot(0) * t22 * t24 + Scalar(0.5) * p.L * p.m3 * rdot(1) * t35 * t37 - p.L * t17 * t103;
-  const Scalar t108 = p.L * rdot(0) * t101 * t103 + p.L * rdot(1) * t104 * t103 + t105 * (Scalar(0.5) * p.L * p.m1 * t21 - Scalar(0.5) * p.L * p.m1 * t8) - t106 * (Scalar(0.5) * p.L * p.m3 * t34 - Scalar(0.5) * p.L * p.m3 * t10) + t107 * t103;
-  const Scalar t109 = Scalar(0.5) * t13;
-  const Scalar t110 = Scalar(0.5) * t14;
-  const Scalar t111 = Scalar(0.25) * p.L * rdot(0) * t10 * t102 + Scalar(0.25) * p.L * rdot(1) * t8 * t102;
-  const Scalar t112 = p.L * p.m1 * rdot(0) * t13 * t2 * t103 - p.L * p.m3 * rdot(1) * t14 * t4 * t103 - t105 * (Scalar(0.5) * p.L * p.m1 * (t109 - Scalar(0.5) * t2) * t22 - Scalar(0.5) * p.L * p.m1 * (t109 + Scalar(0.5) * t2) * t24) - t106 * (Scalar(0.5) * p.L * p.m3 * (t110 - Scalar(0.5) * t4) * t35 - Scalar(0.5) * p.L * p.m3 * (t110 + Scalar(0.5) * t4) * t37) + (p.L * p.m1 * rdot(0) * t13 * t2 - p.L * p.m3 * rdot(1) * t14 * t4 + p.L * t15 * t103 - t111 * t5) * t103;
+  const Scalar t108 = p.L * rdot(0) * t101 * t103 + p.L * rdot(1) * t104 * t103 + t105 * (Scalar(0.5) * p.L * p.m1 * t21 - Scalar(0.5) * p.L * p.m1 * t10) - t106 * (Scalar(0.5) * p.L * p.m3 * t34 - Scalar(0.5) * p.L * p.m3 * t12) + t107 * t103;
+  const Scalar t109 = Scalar(0.5) * t1;
+  const Scalar t110 = Scalar(0.5) * t4;
+  const Scalar t111 = Scalar(0.25) * p.L * rdot(0) * t12 * t102 + Scalar(0.25) * p.L * rdot(1) * t10 * t102;
+  const Scalar t112 = p.L * p.m1 * rdot(0) * t1 * t2 * t103 - p.L * p.m3 * rdot(1) * t4 * t5 * t103 - t105 * (Scalar(0.5) * p.L * p.m1 * (t109 - Scalar(0.5) * t2) * t22 - Scalar(0.5) * p.L * p.m1 * (t109 + Scalar(0.5) * t2) * t24) - t106 * (Scalar(0.5) * p.L * p.m3 * (t110 - Scalar(0.5) * t5) * t35 - Scalar(0.5) * p.L * p.m3 * (t110 + Scalar(0.5) * t5) * t37) + (p.L * p.m1 * rdot(0) * t1 * t2 - p.L * p.m3 * rdot(1) * t4 * t5 + p.L * t15 * t103 - t111 * t7) * t103;
   const Scalar t113 = t103 * t103;
-  const Scalar t114 = p.L * rdot(0) * t111 * t101 + p.L * rdot(1) * t111 * t104 + p.L * t112 * t12 * t17 + p.L * t108 * t12 * t15 - t7 * p.m1 * rdot(0) * t13 * t2 * t103 - Scalar(0.5) * t7 * p.m1 * t105 * t13 * t2 - t7 * p.m3 * rdot(1) * t14 * t4 * t103 + Scalar(0.5) * t7 * p.m3 * t106 * t14 * t4 - t107 * t111;
-  const Scalar t115 = p.L * p.m1 * t13 * t2 * t108 * t12 - Scalar(0.5) * p.L * p.m1 * t112 * t12 * t22 * t24 - p.L * t111 * t101 * t103 + Scalar(0.5) * t7 * p.m1 * t13 * t2 * t113 - tau(0) + t114 * t27 * t29;
+  const Scalar t114 = p.L * rdot(0) * t111 * t101 + p.L * rdot(1) * t111 * t104 + p.L * t112 * t14 * t17 + p.L * t108 * t14 * t15 - t9 * p.m1 * rdot(0) * t1 * t2 * t103 - Scalar(0.5) * t9 * p.m1 * t105 * t1 * t2 - t9 * p.m3 * rdot(1) * t4 * t5 * t103 + Scalar(0.5) * t9 * p.m3 * t106 * t4 * t5 - t107 * t111;
+  const Scalar t115 = p.L * p.m1 * t1 * t2 * t108 * t14 - Scalar(0.5) * p.L * p.m1 * t112 * t14 * t22 * t24 - p.L * t111 * t101 * t103 + Scalar(0.5) * t9 * p.m1 * t1 * t2 * t113 - tau(0) + t114 * t27 * t29;
   const Scalar t116 = t115 * t42;
-  const Scalar t117 = p.L * p.m3 * t14 * t4 * t108 * t12 + Scalar(0.5) * p.L * p.m3 * t112 * t12 * t35 * t37 + p.L * t111 * t104 * t103 - Scalar(0.5) * t7 * p.m3 * t14 * t4 * t113 + tau(1) - t115 * t40 * t42 + t114 * t29 * t39;
+  const Scalar t117 = p.L * p.m3 * t4 * t5 * t108 * t14 + Scalar(0.5) * p.L * p.m3 * t112 * t14 * t35 * t37 + p.L * t111 * t104 * t103 - Scalar(0.5) * t9 * p.m3 * t4 * t5 * t113 + tau(1) - t115 * t40 * t42 + t114 * t29 * t39;
   const Scalar t118 = -t117 * t40 * t42 * t55;
   const Scalar t119 = t116 + t118;
   const Scalar t120 = t117 * t29 * t39 * t55 - t114 * t29 + t27 * t29 * t119;
-  const Scalar t121 = p.L * p.m1 * t13 * t2 * t12 * t119 + p.L * p.m3 * t14 * t4 * t117 * t55 * t12 + p.L * t12 * t15 * t120 - t108 * t12;
-  const Scalar t122 = Scalar(0.5) * p.L * p.m1 * t12 * t22 * t24 * t119;
-  const Scalar t123 = Scalar(-0.5) * p.L * p.m3 * t117 * t55 * t12 * t35 * t37;
-  const Scalar t124 = -p.L * t12 * t17 * t120;
-  const Scalar t125 = t112 * t12;
+  const Scalar t121 = p.L * p.m1 * t1 * t2 * t14 * t119 + p.L * p.m3 * t4 * t5 * t117 * t55 * t14 + p.L * t14 * t15 * t120 - t108 * t14;
+  const Scalar t122 = Scalar(0.5) * p.L * p.m1 * t14 * t22 * t24 * t119;
+  const Scalar t123 = Scalar(-0.5) * p.L * p.m3 * t117 * t55 * t14 * t35 * t37;
+  const Scalar t124 = -p.L * t14 * t17 * t120;
+  const Scalar t125 = t112 * t14;
   const Scalar t126 = t122 + t123 + t124 + t125;
-  const Scalar t127 = p.L * rdot(0) * t13 * t2 * t103 - p.L * t8 * t120 - Scalar(0.5) * p.L * t119 + rdot(0) * t50 * t111 + t49 * t121 - t50 * t126;
+  const Scalar t127 = p.L * rdot(0) * t1 * t2 * t103 - p.L * t10 * t120 - Scalar(0.5) * p.L * t119 + rdot(0) * t50 * t111 + t49 * t121 - t50 * t126;
   const Scalar t128 = t122 + t123 + t124 + t125 - t127 * t71 * t73;
-  const Scalar t129 = p.L * rdot(1) * t14 * t4 * t103 - p.L * t10 * t120 - Scalar(0.5) * p.L * t117 * t55 + rdot(1) * t77 * t111 + t76 * t121 + t77 * t126 - t90 * t128 * t92 + t127 * t89 * t73;
+  const Scalar t129 = p.L * rdot(1) * t4 * t5 * t103 - p.L * t12 * t120 - Scalar(0.5) * p.L * t117 * t55 + rdot(1) * t77 * t111 + t76 * t121 + t77 * t126 - t90 * t128 * t92 + t127 * t89 * t73;
   const Scalar t130 = Scalar(1) / (t96 + Scalar(0.5) * p.L * t80 * t55 + t97 + t98 - t91 * t92 + t99);
   const Scalar t131 = t90 * t92 * t129 * t130 - t128 * t92;
   const Scalar t132 = t127 * t73 - t129 * t89 * t73 * t130 - t71 * t73 * t131;
@@ -792,78 +806,78 @@ runtime::Status Kernels<Scalar>::InverseDynamics(const Shape& r, const Shape& rd
   using std::abs;
   using std::cos;
   using std::sin;
-  const Scalar t0 = Scalar(0.5) * (r(0) - r(1));
+  const Scalar t0 = Scalar(0.5) * r(0);
   const Scalar t1 = sin(t0);
-  const Scalar t2 = Scalar(0.5) * r(0);
-  const Scalar t3 = cos(t2);
-  const Scalar t4 = Scalar(0.5) * r(1);
-  const Scalar t5 = cos(t4);
-  const Scalar t6 = Scalar(-2) * p.L * t1 * t3 * t5;
-  if (!(abs(t1) > tolerance) ||
-      !(abs(t3) > tolerance) ||
+  const Scalar t2 = cos(t0);
+  const Scalar t3 = Scalar(0.5) * r(1);
+  const Scalar t4 = sin(t3);
+  const Scalar t5 = cos(t3);
+  const Scalar t6 = Scalar(0.5) * (r(0) - r(1));
+  const Scalar t7 = runtime::SinOfSum(t6, t1 * t5, -t2 * t4);
+  const Scalar t8 = Scalar(-2) * p.L * t7 * t2 * t5;
+  if (!(abs(t7) > tolerance) ||
+      !(abs(t2) > tolerance) ||
       !(abs(t5) > tolerance)) {
-    if (determinant != nullptr) *determinant = t6;
+    if (determinant != nullptr) *determinant = t8;
     out.setZero();
     return runtime::Status::kSingular;
   }
-  const Scalar t7 = Scalar(1) / (t1 * t1 * t3 * t5);
-  const Scalar t8 = sin(t2);
-  const Scalar t9 = sin(t4);
-  const Scalar t10 = t3 * t3;
+  const Scalar t9 = Scalar(1) / (t7 * t7 * t2 * t5);
+  const Scalar t10 = t2 * t2;
   const Scalar t11 = t5 * t5;
-  const Scalar t12 = t1 * t3 * t5;
+  const Scalar t12 = t7 * t2 * t5;
   const Scalar t13 = Scalar(1) / t12;
-  const Scalar t14 = Scalar(0.5) * rdot(0) * t9 * t5 * t13 + Scalar(0.5) * rdot(1) * t8 * t3 * t13;
-  const Scalar t15 = Scalar(0.5) * p.L * p.m1 * rdot(0) * (t8 - t3) * (t8 + t3) + Scalar(0.5) * p.L * p.m3 * rdot(1) * (t9 - t5) * (t9 + t5) - p.L * (p.m1 * t10 - p.m3 * t11) * t14;
-  const Scalar t16 = p.m1 * t8 * t3 + p.m3 * t9 * t5;
+  const Scalar t14 = Scalar(0.5) * rdot(0) * t4 * t5 * t13 + Scalar(0.5) * rdot(1) * t1 * t2 * t13;
+  const Scalar t15 = Scalar(0.5) * p.L * p.m1 * rdot(0) * (t1 - t2) * (t1 + t2) + Scalar(0.5) * p.L * p.m3 * rdot(1) * (t4 - t5) * (t4 + t5) - p.L * (p.m1 * t10 - p.m3 * t11) * t14;
+  const Scalar t16 = p.m1 * t1 * t2 + p.m3 * t4 * t5;
   const Scalar t17 = Scalar(0.25) * p.L * rdot(0) * t11 * t13 + Scalar(0.25) * p.L * rdot(1) * t10 * t13;
   const Scalar t18 = p.m1 + p.m2 + p.m3;
-  const Scalar t19 = p.L * p.m1 * rdot(0) * t8 * t3 - p.L * p.m3 * rdot(1) * t9 * t5 + p.L * t16 * t14 - t17 * t18;
-  const Scalar t20 = Scalar(0.5) * rddot(0) * t9 * t5 * t13 + Scalar(0.5) * rddot(1) * t8 * t3 * t13;
+  const Scalar t19 = p.L * p.m1 * rdot(0) * t1 * t2 - p.L * p.m3 * rdot(1) * t4 * t5 + p.L * t16 * t14 - t17 * t18;
+  const Scalar t20 = Scalar(0.5) * rddot(0) * t4 * t5 * t13 + Scalar(0.5) * rddot(1) * t1 * t2 * t13;
   const Scalar t21 = Scalar(0.25) * p.L * rddot(0) * t11 * t13 + Scalar(0.25) * p.L * rddot(1) * t10 * t13;
-  const Scalar t22 = p.L * p.m1 * rddot(0) * t8 * t3 - p.L * p.m3 * rddot(1) * t9 * t5 + p.L * t16 * t20 - t21 * t18;
+  const Scalar t22 = p.L * p.m1 * rddot(0) * t1 * t2 - p.L * p.m3 * rddot(1) * t4 * t5 + p.L * t16 * t20 - t21 * t18;
   const Scalar t23 = Scalar(1) / (t12 * t12);
-  const Scalar t24 = cos(t0);
-  const Scalar t25 = Scalar(0.5) * t8 * t1 * t5 - Scalar(0.5) * t3 * t5 * t24;
-  const Scalar t26 = Scalar(0.25) * p.L * rdot(0) * t11 * t23 * t25 - Scalar(0.25) * p.L * rdot(1) * t8 * t3 * t13 + Scalar(0.25) * p.L * rdot(1) * t10 * t23 * t25;
-  const Scalar t27 = p.L * p.m1 * t8 * t3 * t26;
-  const Scalar t28 = t8 * t8;
+  const Scalar t24 = runtime::CosOfSum(t6, t2 * t5, t1 * t4);
+  const Scalar t25 = Scalar(0.5) * t1 * t7 * t5 - Scalar(0.5) * t2 * t5 * t24;
+  const Scalar t26 = Scalar(0.25) * p.L * rdot(0) * t11 * t23 * t25 - Scalar(0.25) * p.L * rdot(1) * t1 * t2 * t13 + Scalar(0.25) * p.L * rdot(1) * t10 * t23 * t25;
+  const Scalar t27 = p.L * p.m1 * t1 * t2 * t26;
+  const Scalar t28 = t1 * t1;
   const Scalar t29 = Scalar(-0.5) * p.L * p.m1 * t28 * t17;
   const Scalar t30 = Scalar(0.5) * p.L * p.m1 * t10 * t17;
-  const Scalar t31 = Scalar(0.5) * rdot(0) * t9 * t5 * t23 * t25 + Scalar(0.5) * rdot(1) * t8 * t3 * t23 * t25 - Scalar(0.25) * rdot(1) * t28 * t13 + Scalar(0.25) * rdot(1) * t10 * t13;
+  const Scalar t31 = Scalar(0.5) * rdot(0) * t4 * t5 * t23 * t25 + Scalar(0.5) * rdot(1) * t1 * t2 * t23 * t25 - Scalar(0.25) * rdot(1) * t28 * t13 + Scalar(0.25) * rdot(1) * t10 * t13;
   const Scalar t32 = Scalar(0.5) * p.m1 * t28 - Scalar(0.5) * p.m1 * t10;
   const Scalar t33 = Scalar(0.5) * p.L * p.m1 * rdot(0) * t28 - Scalar(0.5) * p.L * p.m1 * rdot(0) * t10 - p.L * t16 * t31 + p.L * t32 * t14 + t26 * t18;
   const Scalar t34 = p.L * p.L;
-  const Scalar t35 = Scalar(0.5) * t34 * p.m1 * t8 * t3 * t14;
+  const Scalar t35 = Scalar(0.5) * t34 * p.m1 * t1 * t2 * t14;
   const Scalar t36 = t34 * p.m1 * t10;
   const Scalar t37 = t36 + Scalar(2) * p.J1;
   const Scalar t38 = t34 * p.m3 * t11;
   const Scalar t39 = t38 + Scalar(2) * p.J3;
   const Scalar t40 = t36 + t38 + p.J1 + p.J2 + p.J3;
   const Scalar t41 = p.L * t17 * t16 - Scalar(0.5) * rdot(0) * t37 + Scalar(0.5) * rdot(1) * t39 - t40 * t14;
-  const Scalar t42 = p.L * t26 * t16 - p.L * t17 * t32 + Scalar(0.5) * t34 * p.m1 * rdot(0) * t8 * t3 + t34 * p.m1 * t8 * t3 * t14 - t40 * t31;
+  const Scalar t42 = p.L * t26 * t16 - p.L * t17 * t32 + Scalar(0.5) * t34 * p.m1 * rdot(0) * t1 * t2 + t34 * p.m1 * t1 * t2 * t14 - t40 * t31;
   const Scalar t43 = Scalar(-0.5) * t37 * t31;
-  const Scalar t44 = sin(Scalar(0.5) * (r(0) + r(1)));
-  const Scalar t45 = Scalar(0.5) * t9 * t1 * t3 + Scalar(0.5) * t3 * t5 * t24;
-  const Scalar t46 = Scalar(0.25) * p.L * rdot(0) * t9 * t5 * t13 - Scalar(0.25) * p.L * rdot(0) * t11 * t23 * t45 - Scalar(0.25) * p.L * rdot(1) * t10 * t23 * t45;
-  const Scalar t47 = p.L * p.m1 * t8 * t3 * t46;
-  const Scalar t48 = t9 * t9;
-  const Scalar t49 = Scalar(0.5) * rdot(0) * t9 * t5 * t23 * t45 - Scalar(0.25) * rdot(0) * t48 * t13 + Scalar(0.25) * rdot(0) * t11 * t13 + Scalar(0.5) * rdot(1) * t8 * t3 * t23 * t45;
+  const Scalar t44 = runtime::SinOfSum(Scalar(0.5) * (r(0) + r(1)), t1 * t5, t2 * t4);
+  const Scalar t45 = Scalar(0.5) * t4 * t7 * t2 + Scalar(0.5) * t2 * t5 * t24;
+  const Scalar t46 = Scalar(0.25) * p.L * rdot(0) * t4 * t5 * t13 - Scalar(0.25) * p.L * rdot(0) * t11 * t23 * t45 - Scalar(0.25) * p.L * rdot(1) * t10 * t23 * t45;
+  const Scalar t47 = p.L * p.m1 * t1 * t2 * t46;
+  const Scalar t48 = t4 * t4;
+  const Scalar t49 = Scalar(0.5) * rdot(0) * t4 * t5 * t23 * t45 - Scalar(0.25) * rdot(0) * t48 * t13 + Scalar(0.25) * rdot(0) * t11 * t13 + Scalar(0.5) * rdot(1) * t1 * t2 * t23 * t45;
   const Scalar t50 = Scalar(0.5) * p.m3 * t48 - Scalar(0.5) * p.m3 * t11;
   const Scalar t51 = Scalar(0.5) * p.L * p.m3 * rdot(1) * t48 - Scalar(0.5) * p.L * p.m3 * rdot(1) * t11 + p.L * t16 * t49 - p.L * t50 * t14 + t46 * t18;
-  const Scalar t52 = p.L * t46 * t16 + p.L * t17 * t50 + Scalar(0.5) * t34 * p.m3 * rdot(1) * t9 * t5 - t34 * p.m3 * t9 * t5 * t14 + t40 * t49;
+  const Scalar t52 = p.L * t46 * t16 + p.L * t17 * t50 + Scalar(0.5) * t34 * p.m3 * rdot(1) * t4 * t5 - t34 * p.m3 * t4 * t5 * t14 + t40 * t49;
   const Scalar t53 = Scalar(0.5) * t37 * t49;
-  const Scalar t54 = p.L * p.m3 * t9 * t5 * t26;
+  const Scalar t54 = p.L * p.m3 * t4 * t5 * t26;
   const Scalar t55 = Scalar(-0.5) * t39 * t31;
   const Scalar t56 = p.L * t21 * t16 - Scalar(0.5) * rddot(0) * t37 + Scalar(0.5) * rddot(1) * t39 - t40 * t20;
-  const Scalar t57 = p.L * p.m3 * t9 * t5 * t46;
+  const Scalar t57 = p.L * p.m3 * t4 * t5 * t46;
   const Scalar t58 = Scalar(0.5) * p.L * p.m3 * t48 * t17;
   const Scalar t59 = Scalar(-0.5) * p.L * p.m3 * t11 * t17;
-  const Scalar t60 = Scalar(-0.5) * t34 * p.m3 * t9 * t5 * t14;
+  const Scalar t60 = Scalar(-0.5) * t34 * p.m3 * t4 * t5 * t14;
   const Scalar t61 = Scalar(0.5) * t39 * t49;
-  out(0) = Scalar(0.125) * p.L * rdot(1) * t1 * t7 * t15 + Scalar(0.25) * p.L * rdot(1) * t3 * t5 * t7 * t19 - Scalar(0.25) * p.L * t11 * t13 * t22 - rdot(0) * (t27 + t29 + t30 + Scalar(0.25) * p.L * t11 * t23 * t19 * t25 - Scalar(0.25) * p.L * t11 * t13 * t33 + t35 + Scalar(0.5) * t9 * t5 * t23 * t41 * t25 + Scalar(0.5) * t9 * t5 * t13 * t42 + t43) + Scalar(0.5) * rdot(0) * (t27 + t29 + t30 + t35 + t43) + Scalar(0.25) * rdot(1) * t44 * t7 * t41 + rdot(1) * (t47 + Scalar(0.25) * p.L * t9 * t5 * t13 * t19 - Scalar(0.25) * p.L * t11 * t23 * t19 * t45 - Scalar(0.25) * p.L * t11 * t13 * t51 - Scalar(0.5) * t9 * t5 * t23 * t41 * t45 + Scalar(0.5) * t9 * t5 * t13 * t52 + Scalar(0.25) * t48 * t13 * t41 - Scalar(0.25) * t11 * t13 * t41 + t53) - Scalar(0.5) * rdot(1) * (t54 + t55) - Scalar(0.5) * t9 * t5 * t13 * t56 + Scalar(0.5) * t19 * t26 - Scalar(0.5) * t33 * t17 - (p.L * p.m1 * t8 * t3 * t21 - Scalar(0.25) * rddot(0) * (t34 * p.m1 + Scalar(4) * p.J1) - Scalar(0.5) * t37 * t20) + Scalar(0.5) * t42 * t14 + Scalar(0.5) * t41 * t31;
-  out(1) = p.L * p.m3 * t9 * t5 * t21 - Scalar(0.125) * p.L * rdot(0) * t1 * t7 * t15 - Scalar(0.25) * p.L * rdot(0) * t3 * t5 * t7 * t19 - Scalar(0.25) * p.L * t10 * t13 * t22 - Scalar(0.25) * rdot(0) * t44 * t7 * t41 + rdot(0) * (t54 + Scalar(0.25) * p.L * t8 * t3 * t13 * t19 - Scalar(0.25) * p.L * t10 * t23 * t19 * t25 + Scalar(0.25) * p.L * t10 * t13 * t33 - Scalar(0.5) * t8 * t3 * t23 * t41 * t25 - Scalar(0.5) * t8 * t3 * t13 * t42 + Scalar(0.25) * t28 * t13 * t41 - Scalar(0.25) * t10 * t13 * t41 + t55) - rdot(1) * (t57 + t58 + t59 + Scalar(0.25) * p.L * t10 * t23 * t19 * t45 + Scalar(0.25) * p.L * t10 * t13 * t51 + t60 + Scalar(0.5) * t8 * t3 * t23 * t41 * t45 - Scalar(0.5) * t8 * t3 * t13 * t52 + t61) + Scalar(0.25) * rddot(1) * (t34 * p.m3 + Scalar(4) * p.J3) - Scalar(0.5) * t8 * t3 * t13 * t56 - Scalar(0.5) * t39 * t20 - (Scalar(0.5) * rdot(0) * (t47 + t53) - Scalar(0.5) * rdot(1) * (t57 + t58 + t59 + t60 + t61) + Scalar(0.5) * t19 * t46 - Scalar(0.5) * t51 * t17 + Scalar(0.5) * t52 * t14 - Scalar(0.5) * t41 * t49);
-  if (determinant != nullptr) *determinant = t6;
+  out(0) = Scalar(0.125) * p.L * rdot(1) * t7 * t9 * t15 + Scalar(0.25) * p.L * rdot(1) * t2 * t5 * t9 * t19 - Scalar(0.25) * p.L * t11 * t13 * t22 - rdot(0) * (t27 + t29 + t30 + Scalar(0.25) * p.L * t11 * t23 * t19 * t25 - Scalar(0.25) * p.L * t11 * t13 * t33 + t35 + Scalar(0.5) * t4 * t5 * t23 * t41 * t25 + Scalar(0.5) * t4 * t5 * t13 * t42 + t43) + Scalar(0.5) * rdot(0) * (t27 + t29 + t30 + t35 + t43) + Scalar(0.25) * rdot(1) * t44 * t9 * t41 + rdot(1) * (t47 + Scalar(0.25) * p.L * t4 * t5 * t13 * t19 - Scalar(0.25) * p.L * t11 * t23 * t19 * t45 - Scalar(0.25) * p.L * t11 * t13 * t51 - Scalar(0.5) * t4 * t5 * t23 * t41 * t45 + Scalar(0.5) * t4 * t5 * t13 * t52 + Scalar(0.25) * t48 * t13 * t41 - Scalar(0.25) * t11 * t13 * t41 + t53) - Scalar(0.5) * rdot(1) * (t54 + t55) - Scalar(0.5) * t4 * t5 * t13 * t56 + Scalar(0.5) * t19 * t26 - Scalar(0.5) * t33 * t17 - (p.L * p.m1 * t1 * t2 * t21 - Scalar(0.25) * rddot(0) * (t34 * p.m1 + Scalar(4) * p.J1) - Scalar(0.5) * t37 * t20) + Scalar(0.5) * t42 * t14 + Scalar(0.5) * t41 * t31;
+  out(1) = p.L * p.m3 * t4 * t5 * t21 - Scalar(0.125) * p.L * rdot(0) * t7 * t9 * t15 - Scalar(0.25) * p.L * rdot(0) * t2 * t5 * t9 * t19 - Scalar(0.25) * p.L * t10 * t13 * t22 - Scalar(0.25) * rdot(0) * t44 * t9 * t41 + rdot(0) * (t54 + Scalar(0.25) * p.L * t1 * t2 * t13 * t19 - Scalar(0.25) * p.L * t10 * t23 * t19 * t25 + Scalar(0.25) * p.L * t10 * t13 * t33 - Scalar(0.5) * t1 * t2 * t23 * t41 * t25 - Scalar(0.5) * t1 * t2 * t13 * t42 + Scalar(0.25) * t28 * t13 * t41 - Scalar(0.25) * t10 * t13 * t41 + t55) - rdot(1) * (t57 + t58 + t59 + Scalar(0.25) * p.L * t10 * t23 * t19 * t45 + Scalar(0.25) * p.L * t10 * t13 * t51 + t60 + Scalar(0.5) * t1 * t2 * t23 * t41 * t45 - Scalar(0.5) * t1 * t2 * t13 * t52 + t61) + Scalar(0.25) * rddot(1) * (t34 * p.m3 + Scalar(4) * p.J3) - Scalar(0.5) * t1 * t2 * t13 * t56 - Scalar(0.5) * t39 * t20 - (Scalar(0.5) * rdot(0) * (t47 + t53) - Scalar(0.5) * rdot(1) * (t57 + t58 + t59 + t60 + t61) + Scalar(0.5) * t19 * t46 - Scalar(0.5) * t51 * t17 + Scalar(0.5) * t52 * t14 - Scalar(0.5) * t41 * t49);
+  if (determinant != nullptr) *determinant = t8;
   return runtime::Status::kOk;
 }
 
@@ -874,34 +888,34 @@ runtime::Status Kernels<Scalar>::KineticEnergy(const Shape& r, const Shape& rdot
   using std::abs;
   using std::cos;
   using std::sin;
-  const Scalar t0 = sin(Scalar(0.5) * (r(0) - r(1)));
-  const Scalar t1 = Scalar(0.5) * r(0);
-  const Scalar t2 = cos(t1);
+  const Scalar t0 = Scalar(0.5) * r(0);
+  const Scalar t1 = sin(t0);
+  const Scalar t2 = cos(t0);
   const Scalar t3 = Scalar(0.5) * r(1);
-  const Scalar t4 = cos(t3);
-  const Scalar t5 = Scalar(-2) * p.L * t0 * t2 * t4;
-  if (!(abs(t0) > tolerance) ||
+  const Scalar t4 = sin(t3);
+  const Scalar t5 = cos(t3);
+  const Scalar t6 = runtime::SinOfSum(Scalar(0.5) * (r(0) - r(1)), t1 * t5, -t2 * t4);
+  const Scalar t7 = Scalar(-2) * p.L * t6 * t2 * t5;
+  if (!(abs(t6) > tolerance) ||
       !(abs(t2) > tolerance) ||
-      !(abs(t4) > tolerance)) {
-    if (determinant != nullptr) *determinant = t5;
+      !(abs(t5) > tolerance)) {
+    if (determinant != nullptr) *determinant = t7;
     out = Scalar(0);
     return runtime::Status::kSingular;
   }
-  const Scalar t6 = sin(t1);
-  const Scalar t7 = t4 * t4;
-  const Scalar t8 = Scalar(1) / (t0 * t2 * t4);
-  const Scalar t9 = t2 * t2;
-  const Scalar t10 = Scalar(0.25) * p.L * rdot(0) * t7 * t8 + Scalar(0.25) * p.L * rdot(1) * t9 * t8;
-  const Scalar t11 = p.L * p.L;
-  const Scalar t12 = t11 * p.m1 * t9;
-  const Scalar t13 = t12 + Scalar(2) * p.J1;
-  const Scalar t14 = sin(t3);
-  const Scalar t15 = Scalar(0.5) * rdot(0) * t14 * t4 * t8 + Scalar(0.5) * rdot(1) * t6 * t2 * t8;
-  const Scalar t16 = t11 * p.m3 * t7;
+  const Scalar t8 = t5 * t5;
+  const Scalar t9 = Scalar(1) / (t6 * t2 * t5);
+  const Scalar t10 = t2 * t2;
+  const Scalar t11 = Scalar(0.25) * p.L * rdot(0) * t8 * t9 + Scalar(0.25) * p.L * rdot(1) * t10 * t9;
+  const Scalar t12 = p.L * p.L;
+  const Scalar t13 = t12 * p.m1 * t10;
+  const Scalar t14 = t13 + Scalar(2) * p.J1;
+  const Scalar t15 = Scalar(0.5) * rdot(0) * t4 * t5 * t9 + Scalar(0.5) * rdot(1) * t1 * t2 * t9;
+  const Scalar t16 = t12 * p.m3 * t8;
   const Scalar t17 = t16 + Scalar(2) * p.J3;
-  const Scalar t18 = p.m1 * t6 * t2 + p.m3 * t14 * t4;
-  out = -Scalar(0.5) * rdot(0) * (p.L * p.m1 * t6 * t2 * t10 - Scalar(0.25) * rdot(0) * (t11 * p.m1 + Scalar(4) * p.J1) - Scalar(0.5) * t13 * t15) + Scalar(0.5) * rdot(1) * (p.L * p.m3 * t14 * t4 * t10 + Scalar(0.25) * rdot(1) * (t11 * p.m3 + Scalar(4) * p.J3) - Scalar(0.5) * t17 * t15) - Scalar(0.5) * (p.L * p.m1 * rdot(0) * t6 * t2 - p.L * p.m3 * rdot(1) * t14 * t4 + p.L * t18 * t15 - t10 * (p.m1 + p.m2 + p.m3)) * t10 - Scalar(0.5) * (p.L * t10 * t18 - Scalar(0.5) * rdot(0) * t13 + Scalar(0.5) * rdot(1) * t17 - (t12 + t16 + p.J1 + p.J2 + p.J3) * t15) * t15;
-  if (determinant != nullptr) *determinant = t5;
+  const Scalar t18 = p.m1 * t1 * t2 + p.m3 * t4 * t5;
+  out = -Scalar(0.5) * rdot(0) * (p.L * p.m1 * t1 * t2 * t11 - Scalar(0.25) * rdot(0) * (t12 * p.m1 + Scalar(4) * p.J1) - Scalar(0.5) * t14 * t15) + Scalar(0.5) * rdot(1) * (p.L * p.m3 * t4 * t5 * t11 + Scalar(0.25) * rdot(1) * (t12 * p.m3 + Scalar(4) * p.J3) - Scalar(0.5) * t17 * t15) - Scalar(0.5) * (p.L * p.m1 * rdot(0) * t1 * t2 - p.L * p.m3 * rdot(1) * t4 * t5 + p.L * t18 * t15 - t11 * (p.m1 + p.m2 + p.m3)) * t11 - Scalar(0.5) * (p.L * t11 * t18 - Scalar(0.5) * rdot(0) * t14 + Scalar(0.5) * rdot(1) * t17 - (t13 + t16 + p.J1 + p.J2 + p.J3) * t15) * t15;
+  if (determinant != nullptr) *determinant = t7;
   return runtime::Status::kOk;
 }
 
@@ -912,26 +926,26 @@ runtime::Status Kernels<Scalar>::BodyVelocity(const Shape& r, const Shape& rdot,
   using std::abs;
   using std::cos;
   using std::sin;
-  const Scalar t0 = sin(Scalar(0.5) * (r(0) - r(1)));
-  const Scalar t1 = Scalar(0.5) * r(0);
-  const Scalar t2 = cos(t1);
+  const Scalar t0 = Scalar(0.5) * r(0);
+  const Scalar t1 = sin(t0);
+  const Scalar t2 = cos(t0);
   const Scalar t3 = Scalar(0.5) * r(1);
-  const Scalar t4 = cos(t3);
-  const Scalar t5 = Scalar(-2) * p.L * t0 * t2 * t4;
-  if (!(abs(t0) > tolerance) ||
+  const Scalar t4 = sin(t3);
+  const Scalar t5 = cos(t3);
+  const Scalar t6 = runtime::SinOfSum(Scalar(0.5) * (r(0) - r(1)), t1 * t5, -t2 * t4);
+  const Scalar t7 = Scalar(-2) * p.L * t6 * t2 * t5;
+  if (!(abs(t6) > tolerance) ||
       !(abs(t2) > tolerance) ||
-      !(abs(t4) > tolerance)) {
-    if (determinant != nullptr) *determinant = t5;
+      !(abs(t5) > tolerance)) {
+    if (determinant != nullptr) *determinant = t7;
     out.setZero();
     return runtime::Status::kSingular;
   }
-  const Scalar t6 = Scalar(1) / (t0 * t2 * t4);
-  const Scalar t7 = sin(t3);
-  const Scalar t8 = sin(t1);
-  out(0) = Scalar(0.25) * p.L * rdot(0) * t4 * t4 * t6 + Scalar(0.25) * p.L * rdot(1) * t2 * t2 * t6;
+  const Scalar t8 = Scalar(1) / (t6 * t2 * t5);
+  out(0) = Scalar(0.25) * p.L * rdot(0) * t5 * t5 * t8 + Scalar(0.25) * p.L * rdot(1) * t2 * t2 * t8;
   out(1) = Scalar(0);
-  out(2) = Scalar(0.5) * rdot(0) * t7 * t4 * t6 + Scalar(0.5) * rdot(1) * t8 * t2 * t6;
-  if (determinant != nullptr) *determinant = t5;
+  out(2) = Scalar(0.5) * rdot(0) * t4 * t5 * t8 + Scalar(0.5) * rdot(1) * t1 * t2 * t8;
+  if (determinant != nullptr) *determinant = t7;
   return runtime::Status::kOk;
 }
 
@@ -942,36 +956,36 @@ runtime::Status Kernels<Scalar>::BodyAcceleration(const Shape& r, const Shape& r
   using std::abs;
   using std::cos;
   using std::sin;
-  const Scalar t0 = Scalar(0.5) * (r(0) - r(1));
+  const Scalar t0 = Scalar(0.5) * r(0);
   const Scalar t1 = sin(t0);
-  const Scalar t2 = Scalar(0.5) * r(0);
-  const Scalar t3 = cos(t2);
-  const Scalar t4 = Scalar(0.5) * r(1);
-  const Scalar t5 = cos(t4);
-  const Scalar t6 = Scalar(-2) * p.L * t1 * t3 * t5;
-  if (!(abs(t1) > tolerance) ||
-      !(abs(t3) > tolerance) ||
+  const Scalar t2 = cos(t0);
+  const Scalar t3 = Scalar(0.5) * r(1);
+  const Scalar t4 = sin(t3);
+  const Scalar t5 = cos(t3);
+  const Scalar t6 = Scalar(0.5) * (r(0) - r(1));
+  const Scalar t7 = runtime::SinOfSum(t6, t1 * t5, -t2 * t4);
+  const Scalar t8 = Scalar(-2) * p.L * t7 * t2 * t5;
+  if (!(abs(t7) > tolerance) ||
+      !(abs(t2) > tolerance) ||
       !(abs(t5) > tolerance)) {
-    if (determinant != nullptr) *determinant = t6;
+    if (determinant != nullptr) *determinant = t8;
     out.setZero();
     return runtime::Status::kSingular;
   }
-  const Scalar t7 = rdot(0) * rdot(0);
-  const Scalar t8 = t5 * t5;
-  const Scalar t9 = t1 * t3 * t5;
-  const Scalar t10 = Scalar(1) / (t9 * t9);
-  const Scalar t11 = sin(t2);
-  const Scalar t12 = cos(t0);
-  const Scalar t13 = Scalar(0.5) * t11 * t1 * t5 - Scalar(0.5) * t3 * t5 * t12;
-  const Scalar t14 = rdot(1) * rdot(1);
-  const Scalar t15 = t3 * t3;
-  const Scalar t16 = sin(t4);
-  const Scalar t17 = Scalar(0.5) * t16 * t1 * t3 + Scalar(0.5) * t3 * t5 * t12;
-  const Scalar t18 = Scalar(1) / t9;
-  out(0) = Scalar(0.25) * p.L * t7 * t8 * t10 * t13 + Scalar(0.25) * p.L * t14 * t15 * t10 * t17 + Scalar(0.25) * p.L * rddot(0) * t8 * t18 + Scalar(0.25) * p.L * rddot(1) * t15 * t18 - rdot(0) * rdot(1) * (Scalar(0.25) * p.L * t11 * t3 * t18 - Scalar(0.25) * p.L * t15 * t10 * t13) - rdot(0) * rdot(1) * (Scalar(0.25) * p.L * t16 * t5 * t18 - Scalar(0.25) * p.L * t8 * t10 * t17);
+  const Scalar t9 = rdot(0) * rdot(0);
+  const Scalar t10 = t5 * t5;
+  const Scalar t11 = t7 * t2 * t5;
+  const Scalar t12 = Scalar(1) / (t11 * t11);
+  const Scalar t13 = runtime::CosOfSum(t6, t2 * t5, t1 * t4);
+  const Scalar t14 = Scalar(0.5) * t1 * t7 * t5 - Scalar(0.5) * t2 * t5 * t13;
+  const Scalar t15 = rdot(1) * rdot(1);
+  const Scalar t16 = t2 * t2;
+  const Scalar t17 = Scalar(0.5) * t4 * t7 * t2 + Scalar(0.5) * t2 * t5 * t13;
+  const Scalar t18 = Scalar(1) / t11;
+  out(0) = Scalar(0.25) * p.L * t9 * t10 * t12 * t14 + Scalar(0.25) * p.L * t15 * t16 * t12 * t17 + Scalar(0.25) * p.L * rddot(0) * t10 * t18 + Scalar(0.25) * p.L * rddot(1) * t16 * t18 - rdot(0) * rdot(1) * (Scalar(0.25) * p.L * t1 * t2 * t18 - Scalar(0.25) * p.L * t16 * t12 * t14) - rdot(0) * rdot(1) * (Scalar(0.25) * p.L * t4 * t5 * t18 - Scalar(0.25) * p.L * t10 * t12 * t17);
   out(1) = Scalar(0);
-  out(2) = rdot(0) * rdot(1) * (Scalar(0.5) * t11 * t3 * t10 * t13 - Scalar(0.25) * t11 * t11 * t18 + Scalar(0.25) * t15 * t18) + rdot(0) * rdot(1) * (Scalar(0.5) * t16 * t5 * t10 * t17 - Scalar(0.25) * t16 * t16 * t18 + Scalar(0.25) * t8 * t18) + Scalar(0.5) * t7 * t16 * t5 * t10 * t13 + Scalar(0.5) * t14 * t11 * t3 * t10 * t17 + Scalar(0.5) * rddot(0) * t16 * t5 * t18 + Scalar(0.5) * rddot(1) * t11 * t3 * t18;
-  if (determinant != nullptr) *determinant = t6;
+  out(2) = rdot(0) * rdot(1) * (Scalar(0.5) * t1 * t2 * t12 * t14 - Scalar(0.25) * t1 * t1 * t18 + Scalar(0.25) * t16 * t18) + rdot(0) * rdot(1) * (Scalar(0.5) * t4 * t5 * t12 * t17 - Scalar(0.25) * t4 * t4 * t18 + Scalar(0.25) * t10 * t18) + Scalar(0.5) * t9 * t4 * t5 * t12 * t14 + Scalar(0.5) * t15 * t1 * t2 * t12 * t17 + Scalar(0.5) * rddot(0) * t4 * t5 * t18 + Scalar(0.5) * rddot(1) * t1 * t2 * t18;
+  if (determinant != nullptr) *determinant = t8;
   return runtime::Status::kOk;
 }
 

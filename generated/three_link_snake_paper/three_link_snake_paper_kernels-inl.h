@@ -56,29 +56,29 @@ runtime::Status Kernels<Scalar>::BodyVelocityMatrix(const Shape& r, const Params
   using std::abs;
   using std::cos;
   using std::sin;
-  const Scalar t0 = sin(Scalar(0.5) * (r(0) - r(1)));
-  const Scalar t1 = Scalar(0.5) * r(0);
-  const Scalar t2 = cos(t1);
+  const Scalar t0 = Scalar(0.5) * r(0);
+  const Scalar t1 = sin(t0);
+  const Scalar t2 = cos(t0);
   const Scalar t3 = Scalar(0.5) * r(1);
-  const Scalar t4 = cos(t3);
-  const Scalar t5 = Scalar(-2) * p.L * t0 * t2 * t4;
-  if (!(abs(t0) > tolerance) ||
+  const Scalar t4 = sin(t3);
+  const Scalar t5 = cos(t3);
+  const Scalar t6 = runtime::SinOfSum(Scalar(0.5) * (r(0) - r(1)), t1 * t5, -t2 * t4);
+  const Scalar t7 = Scalar(-2) * p.L * t6 * t2 * t5;
+  if (!(abs(t6) > tolerance) ||
       !(abs(t2) > tolerance) ||
-      !(abs(t4) > tolerance)) {
-    if (determinant != nullptr) *determinant = t5;
+      !(abs(t5) > tolerance)) {
+    if (determinant != nullptr) *determinant = t7;
     out.setZero();
     return runtime::Status::kSingular;
   }
-  const Scalar t6 = Scalar(1) / (t0 * t2 * t4);
-  const Scalar t7 = sin(t3);
-  const Scalar t8 = sin(t1);
-  out(0, 0) = Scalar(0.25) * p.L * t4 * t4 * t6;
-  out(0, 1) = Scalar(0.25) * p.L * t2 * t2 * t6;
+  const Scalar t8 = Scalar(1) / (t6 * t2 * t5);
+  out(0, 0) = Scalar(0.25) * p.L * t5 * t5 * t8;
+  out(0, 1) = Scalar(0.25) * p.L * t2 * t2 * t8;
   out(1, 0) = Scalar(0);
   out(1, 1) = Scalar(0);
-  out(2, 0) = Scalar(0.5) * t7 * t4 * t6;
-  out(2, 1) = Scalar(0.5) * t8 * t2 * t6;
-  if (determinant != nullptr) *determinant = t5;
+  out(2, 0) = Scalar(0.5) * t4 * t5 * t8;
+  out(2, 1) = Scalar(0.5) * t1 * t2 * t8;
+  if (determinant != nullptr) *determinant = t7;
   return runtime::Status::kOk;
 }
 
@@ -89,33 +89,33 @@ runtime::Status Kernels<Scalar>::WorldVelocityMatrix(const Shape& r, Scalar thet
   using std::abs;
   using std::cos;
   using std::sin;
-  const Scalar t0 = sin(Scalar(0.5) * (r(0) - r(1)));
-  const Scalar t1 = Scalar(0.5) * r(0);
-  const Scalar t2 = cos(t1);
+  const Scalar t0 = Scalar(0.5) * r(0);
+  const Scalar t1 = sin(t0);
+  const Scalar t2 = cos(t0);
   const Scalar t3 = Scalar(0.5) * r(1);
-  const Scalar t4 = cos(t3);
-  const Scalar t5 = Scalar(-2) * p.L * t0 * t2 * t4;
-  if (!(abs(t0) > tolerance) ||
+  const Scalar t4 = sin(t3);
+  const Scalar t5 = cos(t3);
+  const Scalar t6 = runtime::SinOfSum(Scalar(0.5) * (r(0) - r(1)), t1 * t5, -t2 * t4);
+  const Scalar t7 = Scalar(-2) * p.L * t6 * t2 * t5;
+  if (!(abs(t6) > tolerance) ||
       !(abs(t2) > tolerance) ||
-      !(abs(t4) > tolerance)) {
-    if (determinant != nullptr) *determinant = t5;
+      !(abs(t5) > tolerance)) {
+    if (determinant != nullptr) *determinant = t7;
     out.setZero();
     return runtime::Status::kSingular;
   }
-  const Scalar t6 = cos(theta);
-  const Scalar t7 = t4 * t4;
-  const Scalar t8 = Scalar(1) / (t0 * t2 * t4);
-  const Scalar t9 = t2 * t2;
-  const Scalar t10 = sin(theta);
-  const Scalar t11 = sin(t3);
-  const Scalar t12 = sin(t1);
-  out(0, 0) = Scalar(0.25) * p.L * t6 * t7 * t8;
-  out(0, 1) = Scalar(0.25) * p.L * t6 * t9 * t8;
-  out(1, 0) = Scalar(0.25) * p.L * t10 * t7 * t8;
-  out(1, 1) = Scalar(0.25) * p.L * t10 * t9 * t8;
-  out(2, 0) = Scalar(0.5) * t11 * t4 * t8;
-  out(2, 1) = Scalar(0.5) * t12 * t2 * t8;
-  if (determinant != nullptr) *determinant = t5;
+  const Scalar t8 = cos(theta);
+  const Scalar t9 = t5 * t5;
+  const Scalar t10 = Scalar(1) / (t6 * t2 * t5);
+  const Scalar t11 = t2 * t2;
+  const Scalar t12 = sin(theta);
+  out(0, 0) = Scalar(0.25) * p.L * t8 * t9 * t10;
+  out(0, 1) = Scalar(0.25) * p.L * t8 * t11 * t10;
+  out(1, 0) = Scalar(0.25) * p.L * t12 * t9 * t10;
+  out(1, 1) = Scalar(0.25) * p.L * t12 * t11 * t10;
+  out(2, 0) = Scalar(0.5) * t4 * t5 * t10;
+  out(2, 1) = Scalar(0.5) * t1 * t2 * t10;
+  if (determinant != nullptr) *determinant = t7;
   return runtime::Status::kOk;
 }
 
@@ -126,29 +126,29 @@ runtime::Status Kernels<Scalar>::LocalConnection(const Shape& r, const Params<Sc
   using std::abs;
   using std::cos;
   using std::sin;
-  const Scalar t0 = sin(Scalar(0.5) * (r(0) - r(1)));
-  const Scalar t1 = Scalar(0.5) * r(0);
-  const Scalar t2 = cos(t1);
+  const Scalar t0 = Scalar(0.5) * r(0);
+  const Scalar t1 = sin(t0);
+  const Scalar t2 = cos(t0);
   const Scalar t3 = Scalar(0.5) * r(1);
-  const Scalar t4 = cos(t3);
-  const Scalar t5 = Scalar(-2) * p.L * t0 * t2 * t4;
-  if (!(abs(t0) > tolerance) ||
+  const Scalar t4 = sin(t3);
+  const Scalar t5 = cos(t3);
+  const Scalar t6 = runtime::SinOfSum(Scalar(0.5) * (r(0) - r(1)), t1 * t5, -t2 * t4);
+  const Scalar t7 = Scalar(-2) * p.L * t6 * t2 * t5;
+  if (!(abs(t6) > tolerance) ||
       !(abs(t2) > tolerance) ||
-      !(abs(t4) > tolerance)) {
-    if (determinant != nullptr) *determinant = t5;
+      !(abs(t5) > tolerance)) {
+    if (determinant != nullptr) *determinant = t7;
     out.setZero();
     return runtime::Status::kSingular;
   }
-  const Scalar t6 = Scalar(1) / (t0 * t2 * t4);
-  const Scalar t7 = sin(t3);
-  const Scalar t8 = sin(t1);
-  out(0, 0) = Scalar(-0.25) * p.L * t4 * t4 * t6;
-  out(0, 1) = Scalar(-0.25) * p.L * t2 * t2 * t6;
+  const Scalar t8 = Scalar(1) / (t6 * t2 * t5);
+  out(0, 0) = Scalar(-0.25) * p.L * t5 * t5 * t8;
+  out(0, 1) = Scalar(-0.25) * p.L * t2 * t2 * t8;
   out(1, 0) = Scalar(0);
   out(1, 1) = Scalar(0);
-  out(2, 0) = Scalar(-0.5) * t7 * t4 * t6;
-  out(2, 1) = Scalar(-0.5) * t8 * t2 * t6;
-  if (determinant != nullptr) *determinant = t5;
+  out(2, 0) = Scalar(-0.5) * t4 * t5 * t8;
+  out(2, 1) = Scalar(-0.5) * t1 * t2 * t8;
+  if (determinant != nullptr) *determinant = t7;
   return runtime::Status::kOk;
 }
 
@@ -158,10 +158,12 @@ Scalar Kernels<Scalar>::ConstraintDeterminant(const Shape& r, const Params<Scala
   using std::abs;
   using std::cos;
   using std::sin;
-  const Scalar t0 = sin(Scalar(0.5) * (r(0) - r(1)));
+  const Scalar t0 = sin(Scalar(0.5) * r(0));
   const Scalar t1 = cos(Scalar(0.5) * r(0));
-  const Scalar t2 = cos(Scalar(0.5) * r(1));
-  return Scalar(-2) * p.L * t0 * t1 * t2;
+  const Scalar t2 = sin(Scalar(0.5) * r(1));
+  const Scalar t3 = cos(Scalar(0.5) * r(1));
+  const Scalar t4 = runtime::SinOfSum(Scalar(0.5) * (r(0) - r(1)), t0 * t3, -t1 * t2);
+  return Scalar(-2) * p.L * t4 * t1 * t3;
 }
 
 // lie-bracket
@@ -171,27 +173,29 @@ runtime::Status Kernels<Scalar>::LieBracket(const Shape& r, Scalar theta, const 
   using std::abs;
   using std::cos;
   using std::sin;
-  const Scalar t0 = sin(Scalar(0.5) * (r(0) - r(1)));
+  const Scalar t0 = sin(Scalar(0.5) * r(0));
   const Scalar t1 = cos(Scalar(0.5) * r(0));
-  const Scalar t2 = cos(Scalar(0.5) * r(1));
-  const Scalar t3 = Scalar(-2) * p.L * t0 * t1 * t2;
-  if (!(abs(t0) > tolerance) ||
+  const Scalar t2 = sin(Scalar(0.5) * r(1));
+  const Scalar t3 = cos(Scalar(0.5) * r(1));
+  const Scalar t4 = runtime::SinOfSum(Scalar(0.5) * (r(0) - r(1)), t0 * t3, -t1 * t2);
+  const Scalar t5 = Scalar(-2) * p.L * t4 * t1 * t3;
+  if (!(abs(t4) > tolerance) ||
       !(abs(t1) > tolerance) ||
-      !(abs(t2) > tolerance)) {
-    if (determinant != nullptr) *determinant = t3;
+      !(abs(t3) > tolerance)) {
+    if (determinant != nullptr) *determinant = t5;
     out.setZero();
     return runtime::Status::kSingular;
   }
-  const Scalar t4 = sin(theta);
-  const Scalar t5 = Scalar(1) / (t0 * t0 * t1 * t2);
-  const Scalar t6 = cos(theta);
-  const Scalar t7 = sin(Scalar(0.5) * (r(0) + r(1)));
-  out(0) = Scalar(0.125) * p.L * t4 * t0 * t5 - Scalar(0.25) * p.L * t6 * t1 * t2 * t5;
-  out(1) = -Scalar(0.25) * p.L * t4 * t1 * t2 * t5 - Scalar(0.125) * p.L * t0 * t6 * t5;
-  out(2) = Scalar(-0.25) * t7 * t5;
+  const Scalar t6 = sin(theta);
+  const Scalar t7 = Scalar(1) / (t4 * t4 * t1 * t3);
+  const Scalar t8 = cos(theta);
+  const Scalar t9 = runtime::SinOfSum(Scalar(0.5) * (r(0) + r(1)), t0 * t3, t1 * t2);
+  out(0) = Scalar(0.125) * p.L * t6 * t4 * t7 - Scalar(0.25) * p.L * t8 * t1 * t3 * t7;
+  out(1) = -Scalar(0.25) * p.L * t6 * t1 * t3 * t7 - Scalar(0.125) * p.L * t4 * t8 * t7;
+  out(2) = Scalar(-0.25) * t9 * t7;
   out(3) = Scalar(0);
   out(4) = Scalar(0);
-  if (determinant != nullptr) *determinant = t3;
+  if (determinant != nullptr) *determinant = t5;
   return runtime::Status::kOk;
 }
 
@@ -202,23 +206,25 @@ runtime::Status Kernels<Scalar>::HeightFunction(const Shape& r, const Params<Sca
   using std::abs;
   using std::cos;
   using std::sin;
-  const Scalar t0 = sin(Scalar(0.5) * (r(0) - r(1)));
+  const Scalar t0 = sin(Scalar(0.5) * r(0));
   const Scalar t1 = cos(Scalar(0.5) * r(0));
-  const Scalar t2 = cos(Scalar(0.5) * r(1));
-  const Scalar t3 = Scalar(-2) * p.L * t0 * t1 * t2;
-  if (!(abs(t0) > tolerance) ||
+  const Scalar t2 = sin(Scalar(0.5) * r(1));
+  const Scalar t3 = cos(Scalar(0.5) * r(1));
+  const Scalar t4 = runtime::SinOfSum(Scalar(0.5) * (r(0) - r(1)), t0 * t3, -t1 * t2);
+  const Scalar t5 = Scalar(-2) * p.L * t4 * t1 * t3;
+  if (!(abs(t4) > tolerance) ||
       !(abs(t1) > tolerance) ||
-      !(abs(t2) > tolerance)) {
-    if (determinant != nullptr) *determinant = t3;
+      !(abs(t3) > tolerance)) {
+    if (determinant != nullptr) *determinant = t5;
     out.setZero();
     return runtime::Status::kSingular;
   }
-  const Scalar t4 = Scalar(1) / (t0 * t0 * t1 * t2);
-  const Scalar t5 = sin(Scalar(0.5) * (r(0) + r(1)));
-  out(0) = Scalar(-0.25) * p.L * t1 * t2 * t4;
-  out(1) = Scalar(-0.125) * p.L * t0 * t4;
-  out(2) = Scalar(-0.25) * t5 * t4;
-  if (determinant != nullptr) *determinant = t3;
+  const Scalar t6 = Scalar(1) / (t4 * t4 * t1 * t3);
+  const Scalar t7 = runtime::SinOfSum(Scalar(0.5) * (r(0) + r(1)), t0 * t3, t1 * t2);
+  out(0) = Scalar(-0.25) * p.L * t1 * t3 * t6;
+  out(1) = Scalar(-0.125) * p.L * t4 * t6;
+  out(2) = Scalar(-0.25) * t7 * t6;
+  if (determinant != nullptr) *determinant = t5;
   return runtime::Status::kOk;
 }
 
@@ -229,23 +235,25 @@ runtime::Status Kernels<Scalar>::HeightFunctionExteriorDerivative(const Shape& r
   using std::abs;
   using std::cos;
   using std::sin;
-  const Scalar t0 = sin(Scalar(0.5) * (r(0) - r(1)));
+  const Scalar t0 = sin(Scalar(0.5) * r(0));
   const Scalar t1 = cos(Scalar(0.5) * r(0));
-  const Scalar t2 = cos(Scalar(0.5) * r(1));
-  const Scalar t3 = Scalar(-2) * p.L * t0 * t1 * t2;
-  if (!(abs(t0) > tolerance) ||
+  const Scalar t2 = sin(Scalar(0.5) * r(1));
+  const Scalar t3 = cos(Scalar(0.5) * r(1));
+  const Scalar t4 = runtime::SinOfSum(Scalar(0.5) * (r(0) - r(1)), t0 * t3, -t1 * t2);
+  const Scalar t5 = Scalar(-2) * p.L * t4 * t1 * t3;
+  if (!(abs(t4) > tolerance) ||
       !(abs(t1) > tolerance) ||
-      !(abs(t2) > tolerance)) {
-    if (determinant != nullptr) *determinant = t3;
+      !(abs(t3) > tolerance)) {
+    if (determinant != nullptr) *determinant = t5;
     out.setZero();
     return runtime::Status::kSingular;
   }
-  const Scalar t4 = Scalar(1) / (t0 * t0 * t1 * t2);
-  const Scalar t5 = sin(Scalar(0.5) * (r(0) + r(1)));
-  out(0) = Scalar(-0.25) * p.L * t1 * t2 * t4;
+  const Scalar t6 = Scalar(1) / (t4 * t4 * t1 * t3);
+  const Scalar t7 = runtime::SinOfSum(Scalar(0.5) * (r(0) + r(1)), t0 * t3, t1 * t2);
+  out(0) = Scalar(-0.25) * p.L * t1 * t3 * t6;
   out(1) = Scalar(0);
-  out(2) = Scalar(-0.25) * t5 * t4;
-  if (determinant != nullptr) *determinant = t3;
+  out(2) = Scalar(-0.25) * t7 * t6;
+  if (determinant != nullptr) *determinant = t5;
   return runtime::Status::kOk;
 }
 
@@ -256,22 +264,24 @@ runtime::Status Kernels<Scalar>::HeightFunctionBracketTerm(const Shape& r, const
   using std::abs;
   using std::cos;
   using std::sin;
-  const Scalar t0 = sin(Scalar(0.5) * (r(0) - r(1)));
+  const Scalar t0 = sin(Scalar(0.5) * r(0));
   const Scalar t1 = cos(Scalar(0.5) * r(0));
-  const Scalar t2 = cos(Scalar(0.5) * r(1));
-  const Scalar t3 = Scalar(-2) * p.L * t0 * t1 * t2;
-  if (!(abs(t0) > tolerance) ||
+  const Scalar t2 = sin(Scalar(0.5) * r(1));
+  const Scalar t3 = cos(Scalar(0.5) * r(1));
+  const Scalar t4 = runtime::SinOfSum(Scalar(0.5) * (r(0) - r(1)), t0 * t3, -t1 * t2);
+  const Scalar t5 = Scalar(-2) * p.L * t4 * t1 * t3;
+  if (!(abs(t4) > tolerance) ||
       !(abs(t1) > tolerance) ||
-      !(abs(t2) > tolerance)) {
-    if (determinant != nullptr) *determinant = t3;
+      !(abs(t3) > tolerance)) {
+    if (determinant != nullptr) *determinant = t5;
     out.setZero();
     return runtime::Status::kSingular;
   }
-  const Scalar t4 = Scalar(1) / (t0 * t1 * t2);
+  const Scalar t6 = Scalar(1) / (t4 * t1 * t3);
   out(0) = Scalar(0);
-  out(1) = Scalar(-0.125) * p.L * t4;
+  out(1) = Scalar(-0.125) * p.L * t6;
   out(2) = Scalar(0);
-  if (determinant != nullptr) *determinant = t3;
+  if (determinant != nullptr) *determinant = t5;
   return runtime::Status::kOk;
 }
 
@@ -282,23 +292,25 @@ runtime::Status Kernels<Scalar>::LarcDeterminant(const Shape& r, const Params<Sc
   using std::abs;
   using std::cos;
   using std::sin;
-  const Scalar t0 = sin(Scalar(0.5) * (r(0) - r(1)));
+  const Scalar t0 = sin(Scalar(0.5) * r(0));
   const Scalar t1 = cos(Scalar(0.5) * r(0));
-  const Scalar t2 = cos(Scalar(0.5) * r(1));
-  const Scalar t3 = Scalar(-2) * p.L * t0 * t1 * t2;
-  if (!(abs(t0) > tolerance) ||
+  const Scalar t2 = sin(Scalar(0.5) * r(1));
+  const Scalar t3 = cos(Scalar(0.5) * r(1));
+  const Scalar t4 = runtime::SinOfSum(Scalar(0.5) * (r(0) - r(1)), t0 * t3, -t1 * t2);
+  const Scalar t5 = Scalar(-2) * p.L * t4 * t1 * t3;
+  if (!(abs(t4) > tolerance) ||
       !(abs(t1) > tolerance) ||
-      !(abs(t2) > tolerance)) {
-    if (determinant != nullptr) *determinant = t3;
+      !(abs(t3) > tolerance)) {
+    if (determinant != nullptr) *determinant = t5;
     out = Scalar(0);
     return runtime::Status::kSingular;
   }
-  const Scalar t4 = t0 * t0;
-  const Scalar t5 = t1 * t1;
-  const Scalar t6 = t2 * t2;
-  const Scalar t7 = Scalar(1) / (t4 * t4 * t5 * t5 * t6 * t6);
-  out = Scalar(0.0009765625) * p.L * p.L * t7;
-  if (determinant != nullptr) *determinant = t3;
+  const Scalar t6 = t4 * t4;
+  const Scalar t7 = t1 * t1;
+  const Scalar t8 = t3 * t3;
+  const Scalar t9 = Scalar(1) / (t6 * t6 * t7 * t7 * t8 * t8);
+  out = Scalar(0.0009765625) * p.L * p.L * t9;
+  if (determinant != nullptr) *determinant = t5;
   return runtime::Status::kOk;
 }
 
@@ -309,20 +321,22 @@ runtime::Status Kernels<Scalar>::FiberControllabilityDeterminant(const Shape& r,
   using std::abs;
   using std::cos;
   using std::sin;
-  const Scalar t0 = sin(Scalar(0.5) * (r(0) - r(1)));
+  const Scalar t0 = sin(Scalar(0.5) * r(0));
   const Scalar t1 = cos(Scalar(0.5) * r(0));
-  const Scalar t2 = cos(Scalar(0.5) * r(1));
-  const Scalar t3 = Scalar(-2) * p.L * t0 * t1 * t2;
-  if (!(abs(t0) > tolerance) ||
+  const Scalar t2 = sin(Scalar(0.5) * r(1));
+  const Scalar t3 = cos(Scalar(0.5) * r(1));
+  const Scalar t4 = runtime::SinOfSum(Scalar(0.5) * (r(0) - r(1)), t0 * t3, -t1 * t2);
+  const Scalar t5 = Scalar(-2) * p.L * t4 * t1 * t3;
+  if (!(abs(t4) > tolerance) ||
       !(abs(t1) > tolerance) ||
-      !(abs(t2) > tolerance)) {
-    if (determinant != nullptr) *determinant = t3;
+      !(abs(t3) > tolerance)) {
+    if (determinant != nullptr) *determinant = t5;
     out = Scalar(0);
     return runtime::Status::kSingular;
   }
-  const Scalar t4 = Scalar(1) / (t0 * t0 * t1 * t1 * t2 * t2);
-  out = Scalar(0.015625) * p.L * p.L * t4;
-  if (determinant != nullptr) *determinant = t3;
+  const Scalar t6 = Scalar(1) / (t4 * t4 * t1 * t1 * t3 * t3);
+  out = Scalar(0.015625) * p.L * p.L * t6;
+  if (determinant != nullptr) *determinant = t5;
   return runtime::Status::kOk;
 }
 
@@ -333,39 +347,39 @@ runtime::Status Kernels<Scalar>::LarcMatrix(const Shape& r, const Params<Scalar>
   using std::abs;
   using std::cos;
   using std::sin;
-  const Scalar t0 = Scalar(0.5) * (r(0) - r(1));
+  const Scalar t0 = Scalar(0.5) * r(0);
   const Scalar t1 = sin(t0);
-  const Scalar t2 = Scalar(0.5) * r(0);
-  const Scalar t3 = cos(t2);
-  const Scalar t4 = Scalar(0.5) * r(1);
-  const Scalar t5 = cos(t4);
-  const Scalar t6 = Scalar(-2) * p.L * t1 * t3 * t5;
-  if (!(abs(t1) > tolerance) ||
-      !(abs(t3) > tolerance) ||
+  const Scalar t2 = cos(t0);
+  const Scalar t3 = Scalar(0.5) * r(1);
+  const Scalar t4 = sin(t3);
+  const Scalar t5 = cos(t3);
+  const Scalar t6 = Scalar(0.5) * (r(0) - r(1));
+  const Scalar t7 = runtime::SinOfSum(t6, t1 * t5, -t2 * t4);
+  const Scalar t8 = Scalar(-2) * p.L * t7 * t2 * t5;
+  if (!(abs(t7) > tolerance) ||
+      !(abs(t2) > tolerance) ||
       !(abs(t5) > tolerance)) {
-    if (determinant != nullptr) *determinant = t6;
+    if (determinant != nullptr) *determinant = t8;
     out.setZero();
     return runtime::Status::kSingular;
   }
-  const Scalar t7 = t3 * t3;
-  const Scalar t8 = t5 * t5;
-  const Scalar t9 = Scalar(1) / (t1 * t1 * t1 * t7 * t8);
-  const Scalar t10 = sin(t2);
-  const Scalar t11 = sin(t4);
-  const Scalar t12 = t11 * t11;
-  const Scalar t13 = t10 * t10;
-  const Scalar t14 = cos(t0);
-  const Scalar t15 = sin(Scalar(0.5) * (r(0) + r(1)));
-  out(0, 0) = Scalar(-0.25) * p.L * t1 * t7 * t8 * t9;
-  out(0, 1) = Scalar(0.0625) * p.L * t5 * t9 * (Scalar(4) * t10 * t11 * t7 * t5 + t10 * t11 * t5 - t12 * t3 + Scalar(4) * t3 * t3 * t3 * t8);
-  out(0, 2) = Scalar(-0.0625) * p.L * t3 * t9 * (t10 * t11 * t3 + Scalar(4) * t10 * t11 * t3 * t8 - t13 * t5 + Scalar(4) * t7 * t5 * t5 * t5);
-  out(1, 0) = Scalar(-0.125) * p.L * t1 * t1 * t3 * t5 * t9;
-  out(1, 1) = Scalar(0.125) * p.L * t1 * t3 * t5 * t14 * t9;
-  out(1, 2) = Scalar(-0.125) * p.L * t1 * t3 * t5 * t14 * t9;
-  out(2, 0) = Scalar(-0.25) * t1 * t15 * t3 * t5 * t9;
-  out(2, 1) = Scalar(0.125) * t5 * t9 * (t10 * t12 * t7 + t10 * t7 - t10 * t10 * t10 * t8 + Scalar(3) * t11 * t3 * t5);
-  out(2, 2) = Scalar(-0.125) * t3 * t9 * (Scalar(3) * t10 * t3 * t5 + t13 * t11 * t8 + t11 * t8 - t11 * t11 * t11 * t7);
-  if (determinant != nullptr) *determinant = t6;
+  const Scalar t9 = t2 * t2;
+  const Scalar t10 = t5 * t5;
+  const Scalar t11 = Scalar(1) / (t7 * t7 * t7 * t9 * t10);
+  const Scalar t12 = t4 * t4;
+  const Scalar t13 = t1 * t1;
+  const Scalar t14 = runtime::CosOfSum(t6, t2 * t5, t1 * t4);
+  const Scalar t15 = runtime::SinOfSum(Scalar(0.5) * (r(0) + r(1)), t1 * t5, t2 * t4);
+  out(0, 0) = Scalar(-0.25) * p.L * t7 * t9 * t10 * t11;
+  out(0, 1) = Scalar(0.0625) * p.L * t5 * t11 * (Scalar(4) * t1 * t4 * t9 * t5 + t1 * t4 * t5 - t12 * t2 + Scalar(4) * t2 * t2 * t2 * t10);
+  out(0, 2) = Scalar(-0.0625) * p.L * t2 * t11 * (t1 * t4 * t2 + Scalar(4) * t1 * t4 * t2 * t10 - t13 * t5 + Scalar(4) * t9 * t5 * t5 * t5);
+  out(1, 0) = Scalar(-0.125) * p.L * t7 * t7 * t2 * t5 * t11;
+  out(1, 1) = Scalar(0.125) * p.L * t7 * t2 * t5 * t14 * t11;
+  out(1, 2) = Scalar(-0.125) * p.L * t7 * t2 * t5 * t14 * t11;
+  out(2, 0) = Scalar(-0.25) * t7 * t15 * t2 * t5 * t11;
+  out(2, 1) = Scalar(0.125) * t5 * t11 * (t1 * t12 * t9 + t1 * t9 - t1 * t1 * t1 * t10 + Scalar(3) * t4 * t2 * t5);
+  out(2, 2) = Scalar(-0.125) * t2 * t11 * (Scalar(3) * t1 * t2 * t5 + t13 * t4 * t10 + t4 * t10 - t4 * t4 * t4 * t9);
+  if (determinant != nullptr) *determinant = t8;
   return runtime::Status::kOk;
 }
 
@@ -411,33 +425,33 @@ runtime::Status Kernels<Scalar>::MassMatrix(const Shape& r, const Params<Scalar>
   using std::abs;
   using std::cos;
   using std::sin;
-  const Scalar t0 = sin(Scalar(0.5) * (r(0) - r(1)));
-  const Scalar t1 = Scalar(0.5) * r(0);
-  const Scalar t2 = cos(t1);
+  const Scalar t0 = Scalar(0.5) * r(0);
+  const Scalar t1 = sin(t0);
+  const Scalar t2 = cos(t0);
   const Scalar t3 = Scalar(0.5) * r(1);
-  const Scalar t4 = cos(t3);
-  const Scalar t5 = Scalar(-2) * p.L * t0 * t2 * t4;
-  if (!(abs(t0) > tolerance) ||
+  const Scalar t4 = sin(t3);
+  const Scalar t5 = cos(t3);
+  const Scalar t6 = runtime::SinOfSum(Scalar(0.5) * (r(0) - r(1)), t1 * t5, -t2 * t4);
+  const Scalar t7 = Scalar(-2) * p.L * t6 * t2 * t5;
+  if (!(abs(t6) > tolerance) ||
       !(abs(t2) > tolerance) ||
-      !(abs(t4) > tolerance)) {
-    if (determinant != nullptr) *determinant = t5;
+      !(abs(t5) > tolerance)) {
+    if (determinant != nullptr) *determinant = t7;
     out.setZero();
     return runtime::Status::kSingular;
   }
-  const Scalar t6 = p.L * p.L;
-  const Scalar t7 = t4 * t4;
-  const Scalar t8 = t0 * t2 * t4;
-  const Scalar t9 = Scalar(1) / (t8 * t8);
-  const Scalar t10 = sin(t3);
-  const Scalar t11 = Scalar(1) / t8;
-  const Scalar t12 = t2 * t2;
-  const Scalar t13 = sin(t1);
-  const Scalar t14 = Scalar(0.1875) * t6 * p.m * t12 * t7 * t9 + Scalar(1.25) * p.J * t13 * t10 * t2 * t4 * t9 + Scalar(0.5) * p.J * t13 * t2 * t11 + Scalar(0.5) * p.J * t10 * t4 * t11;
-  out(0, 0) = Scalar(0.1875) * t6 * p.m * t7 * t7 * t9 + p.J + p.J * t10 * t4 * t11 + Scalar(1.25) * p.J * t10 * t10 * t7 * t9;
+  const Scalar t8 = p.L * p.L;
+  const Scalar t9 = t5 * t5;
+  const Scalar t10 = t6 * t2 * t5;
+  const Scalar t11 = Scalar(1) / (t10 * t10);
+  const Scalar t12 = Scalar(1) / t10;
+  const Scalar t13 = t2 * t2;
+  const Scalar t14 = Scalar(0.1875) * t8 * p.m * t13 * t9 * t11 + Scalar(1.25) * p.J * t1 * t4 * t2 * t5 * t11 + Scalar(0.5) * p.J * t1 * t2 * t12 + Scalar(0.5) * p.J * t4 * t5 * t12;
+  out(0, 0) = Scalar(0.1875) * t8 * p.m * t9 * t9 * t11 + p.J + p.J * t4 * t5 * t12 + Scalar(1.25) * p.J * t4 * t4 * t9 * t11;
   out(0, 1) = t14;
   out(1, 0) = t14;
-  out(1, 1) = Scalar(0.1875) * t6 * p.m * t12 * t12 * t9 + p.J + p.J * t13 * t2 * t11 + Scalar(1.25) * p.J * t13 * t13 * t12 * t9;
-  if (determinant != nullptr) *determinant = t5;
+  out(1, 1) = Scalar(0.1875) * t8 * p.m * t13 * t13 * t11 + p.J + p.J * t1 * t2 * t12 + Scalar(1.25) * p.J * t1 * t1 * t13 * t11;
+  if (determinant != nullptr) *determinant = t7;
   return runtime::Status::kOk;
 }
 
@@ -448,32 +462,32 @@ runtime::Status Kernels<Scalar>::PaperEq21MassMatrix(const Shape& r, const Param
   using std::abs;
   using std::cos;
   using std::sin;
-  const Scalar t0 = sin(Scalar(0.5) * (r(0) - r(1)));
-  const Scalar t1 = Scalar(0.5) * r(0);
-  const Scalar t2 = cos(t1);
+  const Scalar t0 = Scalar(0.5) * r(0);
+  const Scalar t1 = sin(t0);
+  const Scalar t2 = cos(t0);
   const Scalar t3 = Scalar(0.5) * r(1);
-  const Scalar t4 = cos(t3);
-  const Scalar t5 = Scalar(-2) * p.L * t0 * t2 * t4;
-  if (!(abs(t0) > tolerance) ||
+  const Scalar t4 = sin(t3);
+  const Scalar t5 = cos(t3);
+  const Scalar t6 = runtime::SinOfSum(Scalar(0.5) * (r(0) - r(1)), t1 * t5, -t2 * t4);
+  const Scalar t7 = Scalar(-2) * p.L * t6 * t2 * t5;
+  if (!(abs(t6) > tolerance) ||
       !(abs(t2) > tolerance) ||
-      !(abs(t4) > tolerance)) {
-    if (determinant != nullptr) *determinant = t5;
+      !(abs(t5) > tolerance)) {
+    if (determinant != nullptr) *determinant = t7;
     out.setZero();
     return runtime::Status::kSingular;
   }
-  const Scalar t6 = p.L * p.L;
-  const Scalar t7 = t4 * t4;
-  const Scalar t8 = t0 * t2 * t4;
-  const Scalar t9 = Scalar(1) / (t8 * t8);
-  const Scalar t10 = sin(t3);
-  const Scalar t11 = t2 * t2;
-  const Scalar t12 = sin(t1);
-  const Scalar t13 = -Scalar(0.1875) * t6 * p.m * t11 * t7 * t9 - Scalar(1.25) * p.J * t12 * t10 * t2 * t4 * t9;
-  out(0, 0) = -Scalar(0.1875) * t6 * p.m * t7 * t7 * t9 + p.J - Scalar(1.25) * p.J * t10 * t10 * t7 * t9;
+  const Scalar t8 = p.L * p.L;
+  const Scalar t9 = t5 * t5;
+  const Scalar t10 = t6 * t2 * t5;
+  const Scalar t11 = Scalar(1) / (t10 * t10);
+  const Scalar t12 = t2 * t2;
+  const Scalar t13 = -Scalar(0.1875) * t8 * p.m * t12 * t9 * t11 - Scalar(1.25) * p.J * t1 * t4 * t2 * t5 * t11;
+  out(0, 0) = -Scalar(0.1875) * t8 * p.m * t9 * t9 * t11 + p.J - Scalar(1.25) * p.J * t4 * t4 * t9 * t11;
   out(0, 1) = t13;
   out(1, 0) = t13;
-  out(1, 1) = -Scalar(0.1875) * t6 * p.m * t11 * t11 * t9 + p.J - Scalar(1.25) * p.J * t12 * t12 * t11 * t9;
-  if (determinant != nullptr) *determinant = t5;
+  out(1, 1) = -Scalar(0.1875) * t8 * p.m * t12 * t12 * t11 + p.J - Scalar(1.25) * p.J * t1 * t1 * t12 * t11;
+  if (determinant != nullptr) *determinant = t7;
   return runtime::Status::kOk;
 }
 
@@ -484,42 +498,42 @@ runtime::Status Kernels<Scalar>::Coriolis(const Shape& r, const Shape& rdot, con
   using std::abs;
   using std::cos;
   using std::sin;
-  const Scalar t0 = Scalar(0.5) * (r(0) - r(1));
+  const Scalar t0 = Scalar(0.5) * r(0);
   const Scalar t1 = sin(t0);
-  const Scalar t2 = Scalar(0.5) * r(0);
-  const Scalar t3 = cos(t2);
-  const Scalar t4 = Scalar(0.5) * r(1);
-  const Scalar t5 = cos(t4);
-  const Scalar t6 = Scalar(-2) * p.L * t1 * t3 * t5;
-  if (!(abs(t1) > tolerance) ||
-      !(abs(t3) > tolerance) ||
+  const Scalar t2 = cos(t0);
+  const Scalar t3 = Scalar(0.5) * r(1);
+  const Scalar t4 = sin(t3);
+  const Scalar t5 = cos(t3);
+  const Scalar t6 = Scalar(0.5) * (r(0) - r(1));
+  const Scalar t7 = runtime::SinOfSum(t6, t1 * t5, -t2 * t4);
+  const Scalar t8 = Scalar(-2) * p.L * t7 * t2 * t5;
+  if (!(abs(t7) > tolerance) ||
+      !(abs(t2) > tolerance) ||
       !(abs(t5) > tolerance)) {
-    if (determinant != nullptr) *determinant = t6;
+    if (determinant != nullptr) *determinant = t8;
     out.setZero();
     return runtime::Status::kSingular;
   }
-  const Scalar t7 = t5 * t5;
-  const Scalar t8 = t1 * t3 * t5;
-  const Scalar t9 = Scalar(1) / (t8 * t8);
-  const Scalar t10 = Scalar(1) / t8;
-  const Scalar t11 = t3 * t3;
-  const Scalar t12 = Scalar(0.25) * p.L * rdot(0) * t7 * t10 + Scalar(0.25) * p.L * rdot(1) * t11 * t10;
-  const Scalar t13 = sin(t2);
-  const Scalar t14 = cos(t0);
-  const Scalar t15 = Scalar(0.5) * t13 * t1 * t5 - Scalar(0.5) * t3 * t5 * t14;
-  const Scalar t16 = Scalar(0.25) * p.L * rdot(0) * t7 * t9 * t15 - Scalar(0.25) * p.L * rdot(1) * t13 * t3 * t10 + Scalar(0.25) * p.L * rdot(1) * t11 * t9 * t15;
-  const Scalar t17 = sin(t4);
-  const Scalar t18 = t13 * t13;
-  const Scalar t19 = Scalar(0.5) * rdot(0) * t17 * t5 * t9 * t15 + Scalar(0.5) * rdot(1) * t13 * t3 * t9 * t15 - Scalar(0.25) * rdot(1) * t18 * t10 + Scalar(0.25) * rdot(1) * t11 * t10;
-  const Scalar t20 = Scalar(0.5) * rdot(0) * t17 * t5 * t10 + Scalar(0.5) * rdot(1) * t13 * t3 * t10;
+  const Scalar t9 = t5 * t5;
+  const Scalar t10 = t7 * t2 * t5;
+  const Scalar t11 = Scalar(1) / (t10 * t10);
+  const Scalar t12 = Scalar(1) / t10;
+  const Scalar t13 = t2 * t2;
+  const Scalar t14 = Scalar(0.25) * p.L * rdot(0) * t9 * t12 + Scalar(0.25) * p.L * rdot(1) * t13 * t12;
+  const Scalar t15 = runtime::CosOfSum(t6, t2 * t5, t1 * t4);
+  const Scalar t16 = Scalar(0.5) * t1 * t7 * t5 - Scalar(0.5) * t2 * t5 * t15;
+  const Scalar t17 = Scalar(0.25) * p.L * rdot(0) * t9 * t11 * t16 - Scalar(0.25) * p.L * rdot(1) * t1 * t2 * t12 + Scalar(0.25) * p.L * rdot(1) * t13 * t11 * t16;
+  const Scalar t18 = t1 * t1;
+  const Scalar t19 = Scalar(0.5) * rdot(0) * t4 * t5 * t11 * t16 + Scalar(0.5) * rdot(1) * t1 * t2 * t11 * t16 - Scalar(0.25) * rdot(1) * t18 * t12 + Scalar(0.25) * rdot(1) * t13 * t12;
+  const Scalar t20 = Scalar(0.5) * rdot(0) * t4 * t5 * t12 + Scalar(0.5) * rdot(1) * t1 * t2 * t12;
   const Scalar t21 = p.J * rdot(0) + p.J * rdot(1) + Scalar(5) * p.J * t20;
-  const Scalar t22 = Scalar(0.5) * t17 * t1 * t3 + Scalar(0.5) * t3 * t5 * t14;
-  const Scalar t23 = Scalar(0.25) * p.L * rdot(0) * t17 * t5 * t10 - Scalar(0.25) * p.L * rdot(0) * t7 * t9 * t22 - Scalar(0.25) * p.L * rdot(1) * t11 * t9 * t22;
-  const Scalar t24 = t17 * t17;
-  const Scalar t25 = Scalar(0.5) * rdot(0) * t17 * t5 * t9 * t22 - Scalar(0.25) * rdot(0) * t24 * t10 + Scalar(0.25) * rdot(0) * t7 * t10 + Scalar(0.5) * rdot(1) * t13 * t3 * t9 * t22;
-  out(0) = rdot(0) * (Scalar(0.75) * p.L * p.m * t7 * t9 * t12 * t15 + Scalar(0.75) * p.L * p.m * t7 * t10 * t16 + Scalar(2.5) * p.J * t17 * t5 * t10 * t19 + p.J * t19 + Scalar(0.5) * t17 * t5 * t9 * t21 * t15) - rdot(1) * (Scalar(0.75) * p.L * p.m * t17 * t5 * t10 * t12 - Scalar(0.75) * p.L * p.m * t7 * t9 * t12 * t22 + Scalar(0.75) * p.L * p.m * t7 * t10 * t23 - Scalar(2.5) * p.J * t17 * t5 * t10 * t25 - p.J * t25 - Scalar(0.5) * t17 * t5 * t9 * t21 * t22 + Scalar(0.25) * t24 * t10 * t21 - Scalar(0.25) * t7 * t10 * t21) - (Scalar(3) * p.m * t16 * t12 + Scalar(0.5) * p.J * rdot(0) * t19 + Scalar(0.5) * p.J * rdot(1) * t19 + Scalar(2.5) * p.J * t19 * t20 + Scalar(0.5) * t21 * t19);
-  out(1) = Scalar(3) * p.m * t23 * t12 - Scalar(0.5) * p.J * rdot(0) * t25 - Scalar(0.5) * p.J * rdot(1) * t25 - Scalar(2.5) * p.J * t25 * t20 - rdot(0) * (Scalar(0.75) * p.L * p.m * t13 * t3 * t10 * t12 - Scalar(0.75) * p.L * p.m * t11 * t9 * t12 * t15 - Scalar(0.75) * p.L * p.m * t11 * t10 * t16 - Scalar(2.5) * p.J * t13 * t3 * t10 * t19 - p.J * t19 - Scalar(0.5) * t13 * t3 * t9 * t21 * t15 + Scalar(0.25) * t18 * t10 * t21 - Scalar(0.25) * t11 * t10 * t21) + rdot(1) * (Scalar(0.75) * p.L * p.m * t11 * t9 * t12 * t22 - Scalar(0.75) * p.L * p.m * t11 * t10 * t23 + Scalar(2.5) * p.J * t13 * t3 * t10 * t25 + p.J * t25 + Scalar(0.5) * t13 * t3 * t9 * t21 * t22) - Scalar(0.5) * t21 * t25;
-  if (determinant != nullptr) *determinant = t6;
+  const Scalar t22 = Scalar(0.5) * t4 * t7 * t2 + Scalar(0.5) * t2 * t5 * t15;
+  const Scalar t23 = Scalar(0.25) * p.L * rdot(0) * t4 * t5 * t12 - Scalar(0.25) * p.L * rdot(0) * t9 * t11 * t22 - Scalar(0.25) * p.L * rdot(1) * t13 * t11 * t22;
+  const Scalar t24 = t4 * t4;
+  const Scalar t25 = Scalar(0.5) * rdot(0) * t4 * t5 * t11 * t22 - Scalar(0.25) * rdot(0) * t24 * t12 + Scalar(0.25) * rdot(0) * t9 * t12 + Scalar(0.5) * rdot(1) * t1 * t2 * t11 * t22;
+  out(0) = rdot(0) * (Scalar(0.75) * p.L * p.m * t9 * t11 * t14 * t16 + Scalar(0.75) * p.L * p.m * t9 * t12 * t17 + Scalar(2.5) * p.J * t4 * t5 * t12 * t19 + p.J * t19 + Scalar(0.5) * t4 * t5 * t11 * t21 * t16) - rdot(1) * (Scalar(0.75) * p.L * p.m * t4 * t5 * t12 * t14 - Scalar(0.75) * p.L * p.m * t9 * t11 * t14 * t22 + Scalar(0.75) * p.L * p.m * t9 * t12 * t23 - Scalar(2.5) * p.J * t4 * t5 * t12 * t25 - p.J * t25 - Scalar(0.5) * t4 * t5 * t11 * t21 * t22 + Scalar(0.25) * t24 * t12 * t21 - Scalar(0.25) * t9 * t12 * t21) - (Scalar(3) * p.m * t17 * t14 + Scalar(0.5) * p.J * rdot(0) * t19 + Scalar(0.5) * p.J * rdot(1) * t19 + Scalar(2.5) * p.J * t19 * t20 + Scalar(0.5) * t21 * t19);
+  out(1) = Scalar(3) * p.m * t23 * t14 - Scalar(0.5) * p.J * rdot(0) * t25 - Scalar(0.5) * p.J * rdot(1) * t25 - Scalar(2.5) * p.J * t25 * t20 - rdot(0) * (Scalar(0.75) * p.L * p.m * t1 * t2 * t12 * t14 - Scalar(0.75) * p.L * p.m * t13 * t11 * t14 * t16 - Scalar(0.75) * p.L * p.m * t13 * t12 * t17 - Scalar(2.5) * p.J * t1 * t2 * t12 * t19 - p.J * t19 - Scalar(0.5) * t1 * t2 * t11 * t21 * t16 + Scalar(0.25) * t18 * t12 * t21 - Scalar(0.25) * t13 * t12 * t21) + rdot(1) * (Scalar(0.75) * p.L * p.m * t13 * t11 * t14 * t22 - Scalar(0.75) * p.L * p.m * t13 * t12 * t23 + Scalar(2.5) * p.J * t1 * t2 * t12 * t25 + p.J * t25 + Scalar(0.5) * t1 * t2 * t11 * t21 * t22) - Scalar(0.5) * t21 * t25;
+  if (determinant != nullptr) *determinant = t8;
   return runtime::Status::kOk;
 }
 
@@ -530,29 +544,29 @@ runtime::Status Kernels<Scalar>::NonholonomicTerm(const Shape& r, const Shape& r
   using std::abs;
   using std::cos;
   using std::sin;
-  const Scalar t0 = sin(Scalar(0.5) * (r(0) - r(1)));
-  const Scalar t1 = Scalar(0.5) * r(0);
-  const Scalar t2 = cos(t1);
+  const Scalar t0 = Scalar(0.5) * r(0);
+  const Scalar t1 = sin(t0);
+  const Scalar t2 = cos(t0);
   const Scalar t3 = Scalar(0.5) * r(1);
-  const Scalar t4 = cos(t3);
-  const Scalar t5 = Scalar(-2) * p.L * t0 * t2 * t4;
-  if (!(abs(t0) > tolerance) ||
+  const Scalar t4 = sin(t3);
+  const Scalar t5 = cos(t3);
+  const Scalar t6 = runtime::SinOfSum(Scalar(0.5) * (r(0) - r(1)), t1 * t5, -t2 * t4);
+  const Scalar t7 = Scalar(-2) * p.L * t6 * t2 * t5;
+  if (!(abs(t6) > tolerance) ||
       !(abs(t2) > tolerance) ||
-      !(abs(t4) > tolerance)) {
-    if (determinant != nullptr) *determinant = t5;
+      !(abs(t5) > tolerance)) {
+    if (determinant != nullptr) *determinant = t7;
     out.setZero();
     return runtime::Status::kSingular;
   }
-  const Scalar t6 = Scalar(1) / (t0 * t0 * t2 * t4);
-  const Scalar t7 = Scalar(1) / (t0 * t2 * t4);
-  const Scalar t8 = Scalar(0.25) * p.L * rdot(0) * t4 * t4 * t7 + Scalar(0.25) * p.L * rdot(1) * t2 * t2 * t7;
-  const Scalar t9 = sin(Scalar(0.5) * (r(0) + r(1)));
-  const Scalar t10 = sin(t3);
-  const Scalar t11 = sin(t1);
-  const Scalar t12 = p.J * rdot(0) + p.J * rdot(1) + Scalar(5) * p.J * (Scalar(0.5) * rdot(0) * t10 * t4 * t7 + Scalar(0.5) * rdot(1) * t11 * t2 * t7);
-  out(0) = -Scalar(0.75) * p.L * p.m * rdot(1) * t2 * t4 * t6 * t8 - Scalar(0.25) * rdot(1) * t9 * t6 * t12;
-  out(1) = Scalar(0.75) * p.L * p.m * rdot(0) * t2 * t4 * t6 * t8 + Scalar(0.25) * rdot(0) * t9 * t6 * t12;
-  if (determinant != nullptr) *determinant = t5;
+  const Scalar t8 = Scalar(1) / (t6 * t6 * t2 * t5);
+  const Scalar t9 = Scalar(1) / (t6 * t2 * t5);
+  const Scalar t10 = Scalar(0.25) * p.L * rdot(0) * t5 * t5 * t9 + Scalar(0.25) * p.L * rdot(1) * t2 * t2 * t9;
+  const Scalar t11 = runtime::SinOfSum(Scalar(0.5) * (r(0) + r(1)), t1 * t5, t2 * t4);
+  const Scalar t12 = p.J * rdot(0) + p.J * rdot(1) + Scalar(5) * p.J * (Scalar(0.5) * rdot(0) * t4 * t5 * t9 + Scalar(0.5) * rdot(1) * t1 * t2 * t9);
+  out(0) = -Scalar(0.75) * p.L * p.m * rdot(1) * t2 * t5 * t8 * t10 - Scalar(0.25) * rdot(1) * t11 * t8 * t12;
+  out(1) = Scalar(0.75) * p.L * p.m * rdot(0) * t2 * t5 * t8 * t10 + Scalar(0.25) * rdot(0) * t11 * t8 * t12;
+  if (determinant != nullptr) *determinant = t7;
   return runtime::Status::kOk;
 }
 
@@ -563,95 +577,95 @@ runtime::Status Kernels<Scalar>::ForwardDynamics(const Shape& r, const Shape& rd
   using std::abs;
   using std::cos;
   using std::sin;
-  const Scalar t0 = sin(Scalar(0.5) * (r(0) - r(1)));
-  const Scalar t1 = Scalar(0.5) * r(0);
-  const Scalar t2 = cos(t1);
+  const Scalar t0 = Scalar(0.5) * r(0);
+  const Scalar t1 = sin(t0);
+  const Scalar t2 = cos(t0);
   const Scalar t3 = Scalar(0.5) * r(1);
-  const Scalar t4 = cos(t3);
-  const Scalar t5 = Scalar(3) * p.m;
-  const Scalar t6 = abs(t5);
-  const Scalar t7 = Scalar(5) * p.J;
-  const Scalar t8 = p.J * p.J * p.J;
-  const Scalar t9 = Scalar(1) / (t7 * t7);
-  const Scalar t10 = Scalar(-5) * t8 * t9;
-  const Scalar t11 = p.J + t10;
-  const Scalar t12 = abs(p.J);
-  const Scalar t13 = Scalar(5) * abs(t8 * t9);
-  const Scalar t14 = t8 * t8;
-  const Scalar t15 = t7 * t7;
-  const Scalar t16 = Scalar(1) / (t15 * t15);
-  const Scalar t17 = Scalar(1) / t11;
-  const Scalar t18 = p.J + t10 - Scalar(25) * t14 * t16 * t17;
-  const Scalar t19 = t2 * t2;
-  const Scalar t20 = Scalar(1) / t7;
-  const Scalar t21 = Scalar(0.5) * p.L;
-  const Scalar t22 = t21 - p.L * p.J * t19 * t20;
-  const Scalar t23 = p.L * p.J * t19 * t20 - Scalar(5) * t8 * t9 * t22 * t17;
-  const Scalar t24 = Scalar(1) / t18;
-  const Scalar t25 = Scalar(5) * t8 * t9 * t23 * t17 * t24 - t22 * t17;
-  const Scalar t26 = p.L * t19 * (p.L * t19 * t20 + p.J * t20 * t23 * t24 + p.J * t20 * t25);
-  const Scalar t27 = sin(r(0));
-  const Scalar t28 = Scalar(1) / t5;
-  const Scalar t29 = t27 * t27 * t28;
-  const Scalar t30 = cos(r(0));
-  const Scalar t31 = t30 * t30;
-  const Scalar t32 = t31 * t28;
-  const Scalar t33 = t26 - Scalar(0.5) * p.L * t25 + t29 + t32;
-  const Scalar t34 = Scalar(1) / (t5 * t5);
-  const Scalar t35 = Scalar(1) / t33;
-  const Scalar t36 = -t31 * t34 * t35 + t28;
-  const Scalar t37 = t31 * t34 * t35;
-  const Scalar t38 = t4 * t4;
-  const Scalar t39 = p.J * p.J;
-  const Scalar t40 = Scalar(1) / (t7 * t7 * t7);
-  const Scalar t41 = t21 + p.L * p.J * t38 * t20 + Scalar(5) * p.L * t39 * t39 * t38 * t40 * t17;
-  const Scalar t42 = p.L * p.J * t38 * t20 * t17 + Scalar(5) * t8 * t9 * t41 * t17 * t24;
-  const Scalar t43 = p.L * t38 * t20 + p.J * t20 * t41 * t24 + p.J * t20 * t42;
-  const Scalar t44 = p.L * t38 * t43;
-  const Scalar t45 = sin(r(1));
-  const Scalar t46 = t45 * t45 * t28;
-  const Scalar t47 = cos(r(1));
-  const Scalar t48 = t47 * t47 * t28;
-  const Scalar t49 = p.L * t19 * t43 - Scalar(0.5) * p.L * t42 + t27 * t45 * t28 - t30 * t47 * t28;
-  const Scalar t50 = t49 * t49;
-  const Scalar t51 = t30 * t28 * t35 * t49 + t47 * t28;
-  const Scalar t52 = Scalar(1) / (t37 - t28);
-  const Scalar t53 = t51 * t51 * t52;
-  const Scalar t54 = t44 + Scalar(0.5) * p.L * t41 * t24 + t46 + t48 - t35 * t50 + t53;
-  const Scalar t55 = Scalar(-2) * p.L * t0 * t2 * t4;
-  if (!(abs(t0) > tolerance) ||
+  const Scalar t4 = sin(t3);
+  const Scalar t5 = cos(t3);
+  const Scalar t6 = runtime::SinOfSum(Scalar(0.5) * (r(0) - r(1)), t1 * t5, -t2 * t4);
+  const Scalar t7 = Scalar(3) * p.m;
+  const Scalar t8 = abs(t7);
+  const Scalar t9 = Scalar(5) * p.J;
+  const Scalar t10 = p.J * p.J * p.J;
+  const Scalar t11 = Scalar(1) / (t9 * t9);
+  const Scalar t12 = Scalar(-5) * t10 * t11;
+  const Scalar t13 = p.J + t12;
+  const Scalar t14 = abs(p.J);
+  const Scalar t15 = Scalar(5) * abs(t10 * t11);
+  const Scalar t16 = t10 * t10;
+  const Scalar t17 = t9 * t9;
+  const Scalar t18 = Scalar(1) / (t17 * t17);
+  const Scalar t19 = Scalar(1) / t13;
+  const Scalar t20 = p.J + t12 - Scalar(25) * t16 * t18 * t19;
+  const Scalar t21 = t2 * t2;
+  const Scalar t22 = Scalar(1) / t9;
+  const Scalar t23 = Scalar(0.5) * p.L;
+  const Scalar t24 = t23 - p.L * p.J * t21 * t22;
+  const Scalar t25 = p.L * p.J * t21 * t22 - Scalar(5) * t10 * t11 * t24 * t19;
+  const Scalar t26 = Scalar(1) / t20;
+  const Scalar t27 = Scalar(5) * t10 * t11 * t25 * t19 * t26 - t24 * t19;
+  const Scalar t28 = p.L * t21 * (p.L * t21 * t22 + p.J * t22 * t25 * t26 + p.J * t22 * t27);
+  const Scalar t29 = runtime::SinOfSum(r(0), t1 * t2, t2 * t1);
+  const Scalar t30 = Scalar(1) / t7;
+  const Scalar t31 = t29 * t29 * t30;
+  const Scalar t32 = runtime::CosOfSum(r(0), t2 * t2, -t1 * t1);
+  const Scalar t33 = t32 * t32;
+  const Scalar t34 = t33 * t30;
+  const Scalar t35 = t28 - Scalar(0.5) * p.L * t27 + t31 + t34;
+  const Scalar t36 = Scalar(1) / (t7 * t7);
+  const Scalar t37 = Scalar(1) / t35;
+  const Scalar t38 = -t33 * t36 * t37 + t30;
+  const Scalar t39 = t33 * t36 * t37;
+  const Scalar t40 = t5 * t5;
+  const Scalar t41 = p.J * p.J;
+  const Scalar t42 = Scalar(1) / (t9 * t9 * t9);
+  const Scalar t43 = t23 + p.L * p.J * t40 * t22 + Scalar(5) * p.L * t41 * t41 * t40 * t42 * t19;
+  const Scalar t44 = p.L * p.J * t40 * t22 * t19 + Scalar(5) * t10 * t11 * t43 * t19 * t26;
+  const Scalar t45 = p.L * t40 * t22 + p.J * t22 * t43 * t26 + p.J * t22 * t44;
+  const Scalar t46 = p.L * t40 * t45;
+  const Scalar t47 = runtime::SinOfSum(r(1), t4 * t5, t5 * t4);
+  const Scalar t48 = t47 * t47 * t30;
+  const Scalar t49 = runtime::CosOfSum(r(1), t5 * t5, -t4 * t4);
+  const Scalar t50 = t49 * t49 * t30;
+  const Scalar t51 = p.L * t21 * t45 - Scalar(0.5) * p.L * t44 + t29 * t47 * t30 - t32 * t49 * t30;
+  const Scalar t52 = t51 * t51;
+  const Scalar t53 = t32 * t30 * t37 * t51 + t49 * t30;
+  const Scalar t54 = Scalar(1) / (t39 - t30);
+  const Scalar t55 = t53 * t53 * t54;
+  const Scalar t56 = t46 + Scalar(0.5) * p.L * t43 * t26 + t48 + t50 - t37 * t52 + t55;
+  const Scalar t57 = Scalar(-2) * p.L * t6 * t2 * t5;
+  if (!(abs(t6) > tolerance) ||
       !(abs(t2) > tolerance) ||
-      !(abs(t4) > tolerance) ||
-      !(abs(t5) > tolerance * (t6)) ||
-      !(abs(t5) > tolerance * (t6)) ||
-      !(abs(t7) > tolerance * (abs(t7))) ||
-      !(abs(t11) > tolerance * (t12 + t13)) ||
-      !(abs(t18) > tolerance * (t12 + t13 + Scalar(25) * abs(t14 * t16 * t17))) ||
-      !(abs(t33) > tolerance * (abs(t26) + Scalar(0.5) * abs(p.L * t25) + abs(t29) + abs(t32))) ||
-      !(abs(t36) > tolerance * (abs(t28) + abs(t37))) ||
-      !(abs(t54) > tolerance * (abs(t44) + Scalar(0.5) * abs(p.L * t41 * t24) + abs(t46) + abs(t48) + abs(t35 * t50) + abs(t53)))) {
-    if (determinant != nullptr) *determinant = t55;
+      !(abs(t5) > tolerance) ||
+      !(abs(t7) > tolerance * (t8)) ||
+      !(abs(t7) > tolerance * (t8)) ||
+      !(abs(t9) > tolerance * (abs(t9))) ||
+      !(abs(t13) > tolerance * (t14 + t15)) ||
+      !(abs(t20) > tolerance * (t14 + t15 + Scalar(25) * abs(t16 * t18 * t19))) ||
+      !(abs(t35) > tolerance * (abs(t28) + Scalar(0.5) * abs(p.L * t27) + abs(t31) + abs(t34))) ||
+      !(abs(t38) > tolerance * (abs(t30) + abs(t39))) ||
+      !(abs(t56) > tolerance * (abs(t46) + Scalar(0.5) * abs(p.L * t43 * t26) + abs(t48) + abs(t50) + abs(t37 * t52) + abs(t55)))) {
+    if (determinant != nullptr) *determinant = t57;
     out.setZero();
     return runtime::Status::kSingular;
   }
-  const Scalar t56 = Scalar(5) * t8 * tau(0) * t9 * t17 + tau(1);
-  const Scalar t57 = Scalar(5) * t8 * t9 * t17 * t24 * t56;
-  const Scalar t58 = tau(0) * t17;
-  const Scalar t59 = sin(t3);
-  const Scalar t60 = Scalar(1) / (t0 * t2 * t4);
-  const Scalar t61 = sin(t1);
-  const Scalar t62 = Scalar(0.5) * rdot(0) * t59 * t4 * t60 + Scalar(0.5) * rdot(1) * t61 * t2 * t60;
-  const Scalar t63 = t57 + t58;
-  const Scalar t64 = p.J * t20 * t24 * t56 + p.J * t20 * t63;
-  const Scalar t65 = Scalar(0.25) * p.L * rdot(0) * t38 * t60 + Scalar(0.25) * p.L * rdot(1) * t19 * t60;
-  const Scalar t66 = p.L * rdot(0) * t61 * t2 * t62 + p.L * t19 * t64 - Scalar(0.5) * p.L * t63 + Scalar(3) * p.m * t30 * t28 * t65 * t62 + rdot(0) * t30 * t65;
-  const Scalar t67 = Scalar(3) * p.m * t28 * t65 * t62 - t30 * t28 * t66 * t35;
-  const Scalar t68 = p.L * rdot(1) * t59 * t4 * t62 + p.L * t38 * t64 + Scalar(0.5) * p.L * t24 * t56 - Scalar(3) * p.m * t47 * t28 * t65 * t62 + rdot(1) * t47 * t65 - t66 * t35 * t49 - t67 * t51 * t52;
-  const Scalar t69 = Scalar(1) / t54;
-  const Scalar t70 = t30 * t28 * t35 * (t68 * t69 * t51 * t52 + t67 * t52) + t66 * t35 - t68 * t35 * t49 * t69;
-  out(0) = t57 + t58 - t42 * t68 * t69 - t25 * t70;
-  out(1) = -t41 * t68 * t69 * t24 - t23 * t24 * t70 + t24 * t56;
-  if (determinant != nullptr) *determinant = t55;
+  const Scalar t58 = Scalar(5) * t10 * tau(0) * t11 * t19 + tau(1);
+  const Scalar t59 = Scalar(5) * t10 * t11 * t19 * t26 * t58;
+  const Scalar t60 = tau(0) * t19;
+  const Scalar t61 = Scalar(1) / (t6 * t2 * t5);
+  const Scalar t62 = Scalar(0.5) * rdot(0) * t4 * t5 * t61 + Scalar(0.5) * rdot(1) * t1 * t2 * t61;
+  const Scalar t63 = t59 + t60;
+  const Scalar t64 = p.J * t22 * t26 * t58 + p.J * t22 * t63;
+  const Scalar t65 = Scalar(0.25) * p.L * rdot(0) * t40 * t61 + Scalar(0.25) * p.L * rdot(1) * t21 * t61;
+  const Scalar t66 = p.L * rdot(0) * t1 * t2 * t62 + p.L * t21 * t64 - Scalar(0.5) * p.L * t63 + Scalar(3) * p.m * t32 * t30 * t65 * t62 + rdot(0) * t32 * t65;
+  const Scalar t67 = Scalar(3) * p.m * t30 * t65 * t62 - t32 * t30 * t66 * t37;
+  const Scalar t68 = p.L * rdot(1) * t4 * t5 * t62 + p.L * t40 * t64 + Scalar(0.5) * p.L * t26 * t58 - Scalar(3) * p.m * t49 * t30 * t65 * t62 + rdot(1) * t49 * t65 - t66 * t37 * t51 - t67 * t53 * t54;
+  const Scalar t69 = Scalar(1) / t56;
+  const Scalar t70 = t32 * t30 * t37 * (t68 * t69 * t53 * t54 + t67 * t54) + t66 * t37 - t68 * t37 * t51 * t69;
+  out(0) = t59 + t60 - t44 * t68 * t69 - t27 * t70;
+  out(1) = -t43 * t68 * t69 * t26 - t25 * t26 * t70 + t26 * t58;
+  if (determinant != nullptr) *determinant = t57;
   return runtime::Status::kOk;
 }
 
@@ -662,50 +676,50 @@ runtime::Status Kernels<Scalar>::InverseDynamics(const Shape& r, const Shape& rd
   using std::abs;
   using std::cos;
   using std::sin;
-  const Scalar t0 = Scalar(0.5) * (r(0) - r(1));
+  const Scalar t0 = Scalar(0.5) * r(0);
   const Scalar t1 = sin(t0);
-  const Scalar t2 = Scalar(0.5) * r(0);
-  const Scalar t3 = cos(t2);
-  const Scalar t4 = Scalar(0.5) * r(1);
-  const Scalar t5 = cos(t4);
-  const Scalar t6 = Scalar(-2) * p.L * t1 * t3 * t5;
-  if (!(abs(t1) > tolerance) ||
-      !(abs(t3) > tolerance) ||
+  const Scalar t2 = cos(t0);
+  const Scalar t3 = Scalar(0.5) * r(1);
+  const Scalar t4 = sin(t3);
+  const Scalar t5 = cos(t3);
+  const Scalar t6 = Scalar(0.5) * (r(0) - r(1));
+  const Scalar t7 = runtime::SinOfSum(t6, t1 * t5, -t2 * t4);
+  const Scalar t8 = Scalar(-2) * p.L * t7 * t2 * t5;
+  if (!(abs(t7) > tolerance) ||
+      !(abs(t2) > tolerance) ||
       !(abs(t5) > tolerance)) {
-    if (determinant != nullptr) *determinant = t6;
+    if (determinant != nullptr) *determinant = t8;
     out.setZero();
     return runtime::Status::kSingular;
   }
-  const Scalar t7 = Scalar(1) / (t1 * t1 * t3 * t5);
-  const Scalar t8 = t5 * t5;
-  const Scalar t9 = t1 * t3 * t5;
-  const Scalar t10 = Scalar(1) / t9;
-  const Scalar t11 = t3 * t3;
-  const Scalar t12 = Scalar(0.25) * p.L * rdot(0) * t8 * t10 + Scalar(0.25) * p.L * rdot(1) * t11 * t10;
-  const Scalar t13 = Scalar(0.25) * p.L * rddot(0) * t8 * t10 + Scalar(0.25) * p.L * rddot(1) * t11 * t10;
-  const Scalar t14 = p.J * rddot(0);
-  const Scalar t15 = sin(t4);
-  const Scalar t16 = sin(t2);
-  const Scalar t17 = Scalar(0.5) * rddot(0) * t15 * t5 * t10 + Scalar(0.5) * rddot(1) * t16 * t3 * t10;
+  const Scalar t9 = Scalar(1) / (t7 * t7 * t2 * t5);
+  const Scalar t10 = t5 * t5;
+  const Scalar t11 = t7 * t2 * t5;
+  const Scalar t12 = Scalar(1) / t11;
+  const Scalar t13 = t2 * t2;
+  const Scalar t14 = Scalar(0.25) * p.L * rdot(0) * t10 * t12 + Scalar(0.25) * p.L * rdot(1) * t13 * t12;
+  const Scalar t15 = Scalar(0.25) * p.L * rddot(0) * t10 * t12 + Scalar(0.25) * p.L * rddot(1) * t13 * t12;
+  const Scalar t16 = p.J * rddot(0);
+  const Scalar t17 = Scalar(0.5) * rddot(0) * t4 * t5 * t12 + Scalar(0.5) * rddot(1) * t1 * t2 * t12;
   const Scalar t18 = p.J * t17;
-  const Scalar t19 = Scalar(1) / (t9 * t9);
-  const Scalar t20 = cos(t0);
-  const Scalar t21 = Scalar(0.5) * t16 * t1 * t5 - Scalar(0.5) * t3 * t5 * t20;
-  const Scalar t22 = Scalar(0.25) * p.L * rdot(0) * t8 * t19 * t21 - Scalar(0.25) * p.L * rdot(1) * t16 * t3 * t10 + Scalar(0.25) * p.L * rdot(1) * t11 * t19 * t21;
-  const Scalar t23 = t16 * t16;
-  const Scalar t24 = Scalar(0.5) * rdot(0) * t15 * t5 * t19 * t21 + Scalar(0.5) * rdot(1) * t16 * t3 * t19 * t21 - Scalar(0.25) * rdot(1) * t23 * t10 + Scalar(0.25) * rdot(1) * t11 * t10;
-  const Scalar t25 = Scalar(0.5) * rdot(0) * t15 * t5 * t10 + Scalar(0.5) * rdot(1) * t16 * t3 * t10;
+  const Scalar t19 = Scalar(1) / (t11 * t11);
+  const Scalar t20 = runtime::CosOfSum(t6, t2 * t5, t1 * t4);
+  const Scalar t21 = Scalar(0.5) * t1 * t7 * t5 - Scalar(0.5) * t2 * t5 * t20;
+  const Scalar t22 = Scalar(0.25) * p.L * rdot(0) * t10 * t19 * t21 - Scalar(0.25) * p.L * rdot(1) * t1 * t2 * t12 + Scalar(0.25) * p.L * rdot(1) * t13 * t19 * t21;
+  const Scalar t23 = t1 * t1;
+  const Scalar t24 = Scalar(0.5) * rdot(0) * t4 * t5 * t19 * t21 + Scalar(0.5) * rdot(1) * t1 * t2 * t19 * t21 - Scalar(0.25) * rdot(1) * t23 * t12 + Scalar(0.25) * rdot(1) * t13 * t12;
+  const Scalar t25 = Scalar(0.5) * rdot(0) * t4 * t5 * t12 + Scalar(0.5) * rdot(1) * t1 * t2 * t12;
   const Scalar t26 = p.J * rdot(0) + p.J * rdot(1) + Scalar(5) * p.J * t25;
-  const Scalar t27 = sin(Scalar(0.5) * (r(0) + r(1)));
-  const Scalar t28 = Scalar(0.5) * t15 * t1 * t3 + Scalar(0.5) * t3 * t5 * t20;
-  const Scalar t29 = Scalar(0.25) * p.L * rdot(0) * t15 * t5 * t10 - Scalar(0.25) * p.L * rdot(0) * t8 * t19 * t28 - Scalar(0.25) * p.L * rdot(1) * t11 * t19 * t28;
-  const Scalar t30 = t15 * t15;
-  const Scalar t31 = Scalar(0.5) * rdot(0) * t15 * t5 * t19 * t28 - Scalar(0.25) * rdot(0) * t30 * t10 + Scalar(0.25) * rdot(0) * t8 * t10 + Scalar(0.5) * rdot(1) * t16 * t3 * t19 * t28;
+  const Scalar t27 = runtime::SinOfSum(Scalar(0.5) * (r(0) + r(1)), t1 * t5, t2 * t4);
+  const Scalar t28 = Scalar(0.5) * t4 * t7 * t2 + Scalar(0.5) * t2 * t5 * t20;
+  const Scalar t29 = Scalar(0.25) * p.L * rdot(0) * t4 * t5 * t12 - Scalar(0.25) * p.L * rdot(0) * t10 * t19 * t28 - Scalar(0.25) * p.L * rdot(1) * t13 * t19 * t28;
+  const Scalar t30 = t4 * t4;
+  const Scalar t31 = Scalar(0.5) * rdot(0) * t4 * t5 * t19 * t28 - Scalar(0.25) * rdot(0) * t30 * t12 + Scalar(0.25) * rdot(0) * t10 * t12 + Scalar(0.5) * rdot(1) * t1 * t2 * t19 * t28;
   const Scalar t32 = p.J * rddot(1);
-  const Scalar t33 = t14 + t32 + Scalar(5) * p.J * t17;
-  out(0) = -Scalar(0.75) * p.L * p.m * rdot(1) * t3 * t5 * t7 * t12 + Scalar(0.75) * p.L * p.m * t8 * t10 * t13 + t14 + t18 + rdot(0) * (Scalar(0.75) * p.L * p.m * t8 * t19 * t12 * t21 + Scalar(0.75) * p.L * p.m * t8 * t10 * t22 + Scalar(2.5) * p.J * t15 * t5 * t10 * t24 + p.J * t24 + Scalar(0.5) * t15 * t5 * t19 * t26 * t21) - Scalar(0.25) * rdot(1) * t27 * t7 * t26 - rdot(1) * (Scalar(0.75) * p.L * p.m * t15 * t5 * t10 * t12 - Scalar(0.75) * p.L * p.m * t8 * t19 * t12 * t28 + Scalar(0.75) * p.L * p.m * t8 * t10 * t29 - Scalar(2.5) * p.J * t15 * t5 * t10 * t31 - p.J * t31 - Scalar(0.5) * t15 * t5 * t19 * t26 * t28 + Scalar(0.25) * t30 * t10 * t26 - Scalar(0.25) * t8 * t10 * t26) + Scalar(0.5) * t15 * t5 * t10 * t33 - (Scalar(3) * p.m * t22 * t12 + Scalar(0.5) * p.J * rdot(0) * t24 + Scalar(0.5) * p.J * rdot(1) * t24 + Scalar(2.5) * p.J * t24 * t25 + Scalar(0.5) * t26 * t24);
-  out(1) = Scalar(0.75) * p.L * p.m * rdot(0) * t3 * t5 * t7 * t12 + Scalar(0.75) * p.L * p.m * t11 * t10 * t13 + Scalar(3) * p.m * t29 * t12 - Scalar(0.5) * p.J * rdot(0) * t31 - Scalar(0.5) * p.J * rdot(1) * t31 + t32 - Scalar(2.5) * p.J * t31 * t25 + t18 + Scalar(0.25) * rdot(0) * t27 * t7 * t26 - rdot(0) * (Scalar(0.75) * p.L * p.m * t16 * t3 * t10 * t12 - Scalar(0.75) * p.L * p.m * t11 * t19 * t12 * t21 - Scalar(0.75) * p.L * p.m * t11 * t10 * t22 - Scalar(2.5) * p.J * t16 * t3 * t10 * t24 - p.J * t24 - Scalar(0.5) * t16 * t3 * t19 * t26 * t21 + Scalar(0.25) * t23 * t10 * t26 - Scalar(0.25) * t11 * t10 * t26) + rdot(1) * (Scalar(0.75) * p.L * p.m * t11 * t19 * t12 * t28 - Scalar(0.75) * p.L * p.m * t11 * t10 * t29 + Scalar(2.5) * p.J * t16 * t3 * t10 * t31 + p.J * t31 + Scalar(0.5) * t16 * t3 * t19 * t26 * t28) + Scalar(0.5) * t16 * t3 * t10 * t33 - Scalar(0.5) * t26 * t31;
-  if (determinant != nullptr) *determinant = t6;
+  const Scalar t33 = t16 + t32 + Scalar(5) * p.J * t17;
+  out(0) = -Scalar(0.75) * p.L * p.m * rdot(1) * t2 * t5 * t9 * t14 + Scalar(0.75) * p.L * p.m * t10 * t12 * t15 + t16 + t18 + rdot(0) * (Scalar(0.75) * p.L * p.m * t10 * t19 * t14 * t21 + Scalar(0.75) * p.L * p.m * t10 * t12 * t22 + Scalar(2.5) * p.J * t4 * t5 * t12 * t24 + p.J * t24 + Scalar(0.5) * t4 * t5 * t19 * t26 * t21) - Scalar(0.25) * rdot(1) * t27 * t9 * t26 - rdot(1) * (Scalar(0.75) * p.L * p.m * t4 * t5 * t12 * t14 - Scalar(0.75) * p.L * p.m * t10 * t19 * t14 * t28 + Scalar(0.75) * p.L * p.m * t10 * t12 * t29 - Scalar(2.5) * p.J * t4 * t5 * t12 * t31 - p.J * t31 - Scalar(0.5) * t4 * t5 * t19 * t26 * t28 + Scalar(0.25) * t30 * t12 * t26 - Scalar(0.25) * t10 * t12 * t26) + Scalar(0.5) * t4 * t5 * t12 * t33 - (Scalar(3) * p.m * t22 * t14 + Scalar(0.5) * p.J * rdot(0) * t24 + Scalar(0.5) * p.J * rdot(1) * t24 + Scalar(2.5) * p.J * t24 * t25 + Scalar(0.5) * t26 * t24);
+  out(1) = Scalar(0.75) * p.L * p.m * rdot(0) * t2 * t5 * t9 * t14 + Scalar(0.75) * p.L * p.m * t13 * t12 * t15 + Scalar(3) * p.m * t29 * t14 - Scalar(0.5) * p.J * rdot(0) * t31 - Scalar(0.5) * p.J * rdot(1) * t31 + t32 - Scalar(2.5) * p.J * t31 * t25 + t18 + Scalar(0.25) * rdot(0) * t27 * t9 * t26 - rdot(0) * (Scalar(0.75) * p.L * p.m * t1 * t2 * t12 * t14 - Scalar(0.75) * p.L * p.m * t13 * t19 * t14 * t21 - Scalar(0.75) * p.L * p.m * t13 * t12 * t22 - Scalar(2.5) * p.J * t1 * t2 * t12 * t24 - p.J * t24 - Scalar(0.5) * t1 * t2 * t19 * t26 * t21 + Scalar(0.25) * t23 * t12 * t26 - Scalar(0.25) * t13 * t12 * t26) + rdot(1) * (Scalar(0.75) * p.L * p.m * t13 * t19 * t14 * t28 - Scalar(0.75) * p.L * p.m * t13 * t12 * t29 + Scalar(2.5) * p.J * t1 * t2 * t12 * t31 + p.J * t31 + Scalar(0.5) * t1 * t2 * t19 * t26 * t28) + Scalar(0.5) * t1 * t2 * t12 * t33 - Scalar(0.5) * t26 * t31;
+  if (determinant != nullptr) *determinant = t8;
   return runtime::Status::kOk;
 }
 
@@ -716,29 +730,29 @@ runtime::Status Kernels<Scalar>::KineticEnergy(const Shape& r, const Shape& rdot
   using std::abs;
   using std::cos;
   using std::sin;
-  const Scalar t0 = sin(Scalar(0.5) * (r(0) - r(1)));
-  const Scalar t1 = Scalar(0.5) * r(0);
-  const Scalar t2 = cos(t1);
+  const Scalar t0 = Scalar(0.5) * r(0);
+  const Scalar t1 = sin(t0);
+  const Scalar t2 = cos(t0);
   const Scalar t3 = Scalar(0.5) * r(1);
-  const Scalar t4 = cos(t3);
-  const Scalar t5 = Scalar(-2) * p.L * t0 * t2 * t4;
-  if (!(abs(t0) > tolerance) ||
+  const Scalar t4 = sin(t3);
+  const Scalar t5 = cos(t3);
+  const Scalar t6 = runtime::SinOfSum(Scalar(0.5) * (r(0) - r(1)), t1 * t5, -t2 * t4);
+  const Scalar t7 = Scalar(-2) * p.L * t6 * t2 * t5;
+  if (!(abs(t6) > tolerance) ||
       !(abs(t2) > tolerance) ||
-      !(abs(t4) > tolerance)) {
-    if (determinant != nullptr) *determinant = t5;
+      !(abs(t5) > tolerance)) {
+    if (determinant != nullptr) *determinant = t7;
     out = Scalar(0);
     return runtime::Status::kSingular;
   }
-  const Scalar t6 = Scalar(1) / (t0 * t2 * t4);
-  const Scalar t7 = Scalar(0.25) * p.L * rdot(0) * t4 * t4 * t6 + Scalar(0.25) * p.L * rdot(1) * t2 * t2 * t6;
-  const Scalar t8 = p.J * rdot(0);
-  const Scalar t9 = sin(t3);
-  const Scalar t10 = sin(t1);
-  const Scalar t11 = Scalar(0.5) * rdot(0) * t9 * t4 * t6 + Scalar(0.5) * rdot(1) * t10 * t2 * t6;
+  const Scalar t8 = Scalar(1) / (t6 * t2 * t5);
+  const Scalar t9 = Scalar(0.25) * p.L * rdot(0) * t5 * t5 * t8 + Scalar(0.25) * p.L * rdot(1) * t2 * t2 * t8;
+  const Scalar t10 = p.J * rdot(0);
+  const Scalar t11 = Scalar(0.5) * rdot(0) * t4 * t5 * t8 + Scalar(0.5) * rdot(1) * t1 * t2 * t8;
   const Scalar t12 = p.J * t11;
   const Scalar t13 = p.J * rdot(1);
-  out = Scalar(1.5) * p.m * t7 * t7 + Scalar(0.5) * rdot(0) * (t8 + t12) + Scalar(0.5) * rdot(1) * (t13 + t12) + Scalar(0.5) * (t8 + t13 + Scalar(5) * p.J * t11) * t11;
-  if (determinant != nullptr) *determinant = t5;
+  out = Scalar(1.5) * p.m * t9 * t9 + Scalar(0.5) * rdot(0) * (t10 + t12) + Scalar(0.5) * rdot(1) * (t13 + t12) + Scalar(0.5) * (t10 + t13 + Scalar(5) * p.J * t11) * t11;
+  if (determinant != nullptr) *determinant = t7;
   return runtime::Status::kOk;
 }
 
@@ -749,26 +763,26 @@ runtime::Status Kernels<Scalar>::BodyVelocity(const Shape& r, const Shape& rdot,
   using std::abs;
   using std::cos;
   using std::sin;
-  const Scalar t0 = sin(Scalar(0.5) * (r(0) - r(1)));
-  const Scalar t1 = Scalar(0.5) * r(0);
-  const Scalar t2 = cos(t1);
+  const Scalar t0 = Scalar(0.5) * r(0);
+  const Scalar t1 = sin(t0);
+  const Scalar t2 = cos(t0);
   const Scalar t3 = Scalar(0.5) * r(1);
-  const Scalar t4 = cos(t3);
-  const Scalar t5 = Scalar(-2) * p.L * t0 * t2 * t4;
-  if (!(abs(t0) > tolerance) ||
+  const Scalar t4 = sin(t3);
+  const Scalar t5 = cos(t3);
+  const Scalar t6 = runtime::SinOfSum(Scalar(0.5) * (r(0) - r(1)), t1 * t5, -t2 * t4);
+  const Scalar t7 = Scalar(-2) * p.L * t6 * t2 * t5;
+  if (!(abs(t6) > tolerance) ||
       !(abs(t2) > tolerance) ||
-      !(abs(t4) > tolerance)) {
-    if (determinant != nullptr) *determinant = t5;
+      !(abs(t5) > tolerance)) {
+    if (determinant != nullptr) *determinant = t7;
     out.setZero();
     return runtime::Status::kSingular;
   }
-  const Scalar t6 = Scalar(1) / (t0 * t2 * t4);
-  const Scalar t7 = sin(t3);
-  const Scalar t8 = sin(t1);
-  out(0) = Scalar(0.25) * p.L * rdot(0) * t4 * t4 * t6 + Scalar(0.25) * p.L * rdot(1) * t2 * t2 * t6;
+  const Scalar t8 = Scalar(1) / (t6 * t2 * t5);
+  out(0) = Scalar(0.25) * p.L * rdot(0) * t5 * t5 * t8 + Scalar(0.25) * p.L * rdot(1) * t2 * t2 * t8;
   out(1) = Scalar(0);
-  out(2) = Scalar(0.5) * rdot(0) * t7 * t4 * t6 + Scalar(0.5) * rdot(1) * t8 * t2 * t6;
-  if (determinant != nullptr) *determinant = t5;
+  out(2) = Scalar(0.5) * rdot(0) * t4 * t5 * t8 + Scalar(0.5) * rdot(1) * t1 * t2 * t8;
+  if (determinant != nullptr) *determinant = t7;
   return runtime::Status::kOk;
 }
 
@@ -779,36 +793,36 @@ runtime::Status Kernels<Scalar>::BodyAcceleration(const Shape& r, const Shape& r
   using std::abs;
   using std::cos;
   using std::sin;
-  const Scalar t0 = Scalar(0.5) * (r(0) - r(1));
+  const Scalar t0 = Scalar(0.5) * r(0);
   const Scalar t1 = sin(t0);
-  const Scalar t2 = Scalar(0.5) * r(0);
-  const Scalar t3 = cos(t2);
-  const Scalar t4 = Scalar(0.5) * r(1);
-  const Scalar t5 = cos(t4);
-  const Scalar t6 = Scalar(-2) * p.L * t1 * t3 * t5;
-  if (!(abs(t1) > tolerance) ||
-      !(abs(t3) > tolerance) ||
+  const Scalar t2 = cos(t0);
+  const Scalar t3 = Scalar(0.5) * r(1);
+  const Scalar t4 = sin(t3);
+  const Scalar t5 = cos(t3);
+  const Scalar t6 = Scalar(0.5) * (r(0) - r(1));
+  const Scalar t7 = runtime::SinOfSum(t6, t1 * t5, -t2 * t4);
+  const Scalar t8 = Scalar(-2) * p.L * t7 * t2 * t5;
+  if (!(abs(t7) > tolerance) ||
+      !(abs(t2) > tolerance) ||
       !(abs(t5) > tolerance)) {
-    if (determinant != nullptr) *determinant = t6;
+    if (determinant != nullptr) *determinant = t8;
     out.setZero();
     return runtime::Status::kSingular;
   }
-  const Scalar t7 = rdot(0) * rdot(0);
-  const Scalar t8 = t5 * t5;
-  const Scalar t9 = t1 * t3 * t5;
-  const Scalar t10 = Scalar(1) / (t9 * t9);
-  const Scalar t11 = sin(t2);
-  const Scalar t12 = cos(t0);
-  const Scalar t13 = Scalar(0.5) * t11 * t1 * t5 - Scalar(0.5) * t3 * t5 * t12;
-  const Scalar t14 = rdot(1) * rdot(1);
-  const Scalar t15 = t3 * t3;
-  const Scalar t16 = sin(t4);
-  const Scalar t17 = Scalar(0.5) * t16 * t1 * t3 + Scalar(0.5) * t3 * t5 * t12;
-  const Scalar t18 = Scalar(1) / t9;
-  out(0) = Scalar(0.25) * p.L * t7 * t8 * t10 * t13 + Scalar(0.25) * p.L * t14 * t15 * t10 * t17 + Scalar(0.25) * p.L * rddot(0) * t8 * t18 + Scalar(0.25) * p.L * rddot(1) * t15 * t18 - rdot(0) * rdot(1) * (Scalar(0.25) * p.L * t11 * t3 * t18 - Scalar(0.25) * p.L * t15 * t10 * t13) - rdot(0) * rdot(1) * (Scalar(0.25) * p.L * t16 * t5 * t18 - Scalar(0.25) * p.L * t8 * t10 * t17);
+  const Scalar t9 = rdot(0) * rdot(0);
+  const Scalar t10 = t5 * t5;
+  const Scalar t11 = t7 * t2 * t5;
+  const Scalar t12 = Scalar(1) / (t11 * t11);
+  const Scalar t13 = runtime::CosOfSum(t6, t2 * t5, t1 * t4);
+  const Scalar t14 = Scalar(0.5) * t1 * t7 * t5 - Scalar(0.5) * t2 * t5 * t13;
+  const Scalar t15 = rdot(1) * rdot(1);
+  const Scalar t16 = t2 * t2;
+  const Scalar t17 = Scalar(0.5) * t4 * t7 * t2 + Scalar(0.5) * t2 * t5 * t13;
+  const Scalar t18 = Scalar(1) / t11;
+  out(0) = Scalar(0.25) * p.L * t9 * t10 * t12 * t14 + Scalar(0.25) * p.L * t15 * t16 * t12 * t17 + Scalar(0.25) * p.L * rddot(0) * t10 * t18 + Scalar(0.25) * p.L * rddot(1) * t16 * t18 - rdot(0) * rdot(1) * (Scalar(0.25) * p.L * t1 * t2 * t18 - Scalar(0.25) * p.L * t16 * t12 * t14) - rdot(0) * rdot(1) * (Scalar(0.25) * p.L * t4 * t5 * t18 - Scalar(0.25) * p.L * t10 * t12 * t17);
   out(1) = Scalar(0);
-  out(2) = rdot(0) * rdot(1) * (Scalar(0.5) * t11 * t3 * t10 * t13 - Scalar(0.25) * t11 * t11 * t18 + Scalar(0.25) * t15 * t18) + rdot(0) * rdot(1) * (Scalar(0.5) * t16 * t5 * t10 * t17 - Scalar(0.25) * t16 * t16 * t18 + Scalar(0.25) * t8 * t18) + Scalar(0.5) * t7 * t16 * t5 * t10 * t13 + Scalar(0.5) * t14 * t11 * t3 * t10 * t17 + Scalar(0.5) * rddot(0) * t16 * t5 * t18 + Scalar(0.5) * rddot(1) * t11 * t3 * t18;
-  if (determinant != nullptr) *determinant = t6;
+  out(2) = rdot(0) * rdot(1) * (Scalar(0.5) * t1 * t2 * t12 * t14 - Scalar(0.25) * t1 * t1 * t18 + Scalar(0.25) * t16 * t18) + rdot(0) * rdot(1) * (Scalar(0.5) * t4 * t5 * t12 * t17 - Scalar(0.25) * t4 * t4 * t18 + Scalar(0.25) * t10 * t18) + Scalar(0.5) * t9 * t4 * t5 * t12 * t14 + Scalar(0.5) * t15 * t1 * t2 * t12 * t17 + Scalar(0.5) * rddot(0) * t4 * t5 * t18 + Scalar(0.5) * rddot(1) * t1 * t2 * t18;
+  if (determinant != nullptr) *determinant = t8;
   return runtime::Status::kOk;
 }
 
@@ -844,12 +858,16 @@ void Kernels<Scalar>::CenterOfMass(const Shape& r, const Params<Scalar>& p, Eige
   using std::abs;
   using std::cos;
   using std::sin;
-  const Scalar t0 = Scalar(0.5) * (r(0) - r(1));
-  const Scalar t1 = sin(t0);
-  const Scalar t2 = sin(Scalar(0.5) * (r(0) + r(1)));
-  const Scalar t3 = cos(t0);
-  out(0) = (Scalar(-1) / Scalar(3)) * p.L * t1 * t2;
-  out(1) = (Scalar(1) / Scalar(3)) * p.L * t2 * t3;
+  const Scalar t0 = sin(Scalar(0.5) * r(0));
+  const Scalar t1 = cos(Scalar(0.5) * r(0));
+  const Scalar t2 = sin(Scalar(0.5) * r(1));
+  const Scalar t3 = cos(Scalar(0.5) * r(1));
+  const Scalar t4 = Scalar(0.5) * (r(0) - r(1));
+  const Scalar t5 = runtime::SinOfSum(t4, t0 * t3, -t1 * t2);
+  const Scalar t6 = runtime::SinOfSum(Scalar(0.5) * (r(0) + r(1)), t0 * t3, t1 * t2);
+  const Scalar t7 = runtime::CosOfSum(t4, t1 * t3, t0 * t2);
+  out(0) = (Scalar(-1) / Scalar(3)) * p.L * t5 * t6;
+  out(1) = (Scalar(1) / Scalar(3)) * p.L * t6 * t7;
 }
 
 }  // namespace locogen::models::three_link_snake_paper

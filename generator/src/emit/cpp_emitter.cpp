@@ -3,6 +3,7 @@
 #include <cctype>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <unordered_map>
@@ -145,6 +146,9 @@ class LineEmitter {
         static const std::map<Op, const char*> kNames = {
             {Op::kSin, "sin"}, {Op::kCos, "cos"}, {Op::kTan, "tan"},
             {Op::kExp, "exp"}, {Op::kLog, "log"}, {Op::kAbs, "abs"}};
+        if (n.op == Op::kSin || n.op == Op::kCos) {
+          if (std::optional<Printed> shared = FromHalfAngles(n.op, n.args[0])) return *shared;
+        }
         const Printed arg = Get(n.args[0]);
         if (n.op == Op::kSin || n.op == Op::kCos || n.op == Op::kTan) {
           ++ops_.trig;
@@ -217,6 +221,81 @@ class LineEmitter {
       }
     }
     return {"", 2};
+  }
+
+  // Adds scale * e to coef if e is a linear form in the inputs without a constant term.
+  bool Linear(Expr e, const numeric& scale, std::map<int, numeric>* coef) {
+    const ir::Node& n = g_.node(e);
+    switch (n.op) {
+      case Op::kVar:
+        (*coef)[n.var] += scale;
+        return true;
+      case Op::kAdd:
+        for (Expr a : n.args) {
+          if (!Linear(a, scale, coef)) return false;
+        }
+        return true;
+      case Op::kMul: {
+        numeric c = scale;
+        std::optional<Expr> rest;
+        for (Expr a : n.args) {
+          if (g_.IsConst(a)) {
+            c *= g_.node(a).value;
+          } else if (rest) {
+            return false;
+          } else {
+            rest = a;
+          }
+        }
+        return rest && Linear(*rest, c, coef);
+      }
+      default:
+        return false;
+    }
+  }
+
+  // sin(u) or cos(u) for u = (+-x +- y)/2 or u = +-x, x and y kernel inputs: from the sines
+  // and cosines of x/2 and y/2, which the kernel needs anyway or gets from the same sincos call
+  // (runtime::SinOfSum / CosOfSum, accurate next to the zeros of the result), instead of another
+  // libm call. Any other argument: nullopt.
+  std::optional<Printed> FromHalfAngles(Op op, Expr u) {
+    std::map<int, numeric> coef;
+    if (!Linear(u, 1, &coef)) return std::nullopt;
+    for (const auto& [var, c] : coef) {
+      if (var_name_(var).rfind("r(", 0) != 0) return std::nullopt;  // shape variables only
+    }
+    const numeric half(1, 2);
+    struct Part {
+      std::string s, c;  // sin and cos of the half angle (unsigned)
+      bool negative;     // the angle is -x/2
+    };
+    std::vector<Part> parts;
+    auto half_angle = [&](int var, bool negative) {
+      const Expr angle = g_.Mul(g_.Const(half), g_.Var(var));
+      parts.push_back({Get(g_.Sin(angle)).text, Get(g_.Cos(angle)).text, negative});
+    };
+    if (coef.size() == 2 && GiNaC::abs(coef.begin()->second) == half &&
+        GiNaC::abs(std::next(coef.begin())->second) == half) {
+      for (const auto& [var, c] : coef) half_angle(var, c < 0);
+    } else if (coef.size() == 1 && GiNaC::abs(coef.begin()->second) == 1) {
+      half_angle(coef.begin()->first, coef.begin()->second < 0);
+      parts.push_back(parts.back());  // u = a + a
+    } else {
+      return std::nullopt;
+    }
+    const Part& a = parts[0];
+    const Part& b = parts[1];
+    auto term = [](bool negative, const std::string& x, const std::string& y) {
+      return (negative ? "-" : "") + x + " * " + y;
+    };
+    // sin(a + b) = sin a cos b + cos a sin b,  cos(a + b) = cos a cos b - sin a sin b
+    const std::string p = op == Op::kSin ? term(a.negative, a.s, b.c) : term(false, a.c, b.c);
+    const std::string q = op == Op::kSin ? term(b.negative, a.c, b.s) : term(a.negative == b.negative, a.s, b.s);
+    ops_.mul += 10;
+    ops_.add += 8;
+    return Printed{std::string(op == Op::kSin ? "runtime::SinOfSum(" : "runtime::CosOfSum(") + Get(u).text +
+                       ", " + p + ", " + q + ")",
+                   2};
   }
 
   ir::Graph& g_;
@@ -479,7 +558,7 @@ std::string EmitHeader(DerivedModel& m, const EmitOptions& o, const std::vector<
   std::ostringstream os;
   os << Banner(m, o, "kernel declarations");
   os << "#pragma once\n\n#include <Eigen/Core>\n\n#include <locogen/runtime/model.h>\n"
-     << "#include <locogen/runtime/status.h>\n#include <locogen/runtime/version.h>\n\n"
+     << "#include <locogen/runtime/kernel_math.h>\n#include <locogen/runtime/status.h>\n#include <locogen/runtime/version.h>\n\n"
      << "static_assert(locogen::runtime::kAbiVersion == " << runtime::kAbiVersion
      << ", \"regenerate: these kernels target runtime ABI " << runtime::kAbiVersion << "\");\n\n"
      << "namespace locogen::models::" << spec.name << " {\n\n";
