@@ -49,6 +49,8 @@ struct Params {
   }
 };
 
+/// Singular set (zeros of the factors of the constraint determinant): l1*sin(beta)*sin(a2/2)^2*cos(beta) - l1*sin(beta)*cos(beta)*cos(a2/2)^2 + 2*l1*sin(a2/2)*cos(beta)^2*cos(a2/2) - 2*l2*sin(a1/2)*sin(a2/2)^2*cos(a1/2) + 2*l2*sin(a1/2)*cos(a1/2)*cos(a2/2)^2 - 2*l2*sin(a1/2)^2*sin(a2/2)*cos(a2/2) + 2*l2*sin(a2/2)*cos(a1/2)^2*cos(a2/2) - l3*sin(beta)*sin(a1/2)^2*cos(beta) + l3*sin(beta)*cos(beta)*cos(a1/2)^2 + 2*l3*sin(a1/2)*cos(beta)^2*cos(a1/2) + 2*d1*sin(beta)*sin(a2/2)^2*cos(beta) - 2*d1*sin(beta)*cos(beta)*cos(a2/2)^2 + 4*d1*sin(a2/2)*cos(beta)^2*cos(a2/2) - 2*d3*sin(beta)*sin(a1/2)^2*cos(beta) + 2*d3*sin(beta)*cos(beta)*cos(a1/2)^2 + 4*d3*sin(a1/2)*cos(beta)^2*cos(a1/2) = 0;
+
 /// The kernels. Stateless, allocation-free, noexcept; instantiated for double and float.
 /// Shape r in the spec's joint order; theta is the body heading. Kernels that divide
 /// return runtime::Status::kSingular (outputs zeroed, nothing divided) when a denominator
@@ -83,19 +85,19 @@ struct Kernels {
 
   /// body-velocity-matrix: K(r) of the reconstruction equation in the body frame: xi = K(r) rdot.
   /// 3 x 2. Ops after CSE: 79 add, 312 mul, 1 div, 6 trig, 16 other.
-  /// Singular where the constraint determinant vanishes: l1*sin(beta)*sin(a2/2)^2*cos(beta) - l1*sin(beta)*cos(beta)*cos(a2/2)^2 + 2*l1*sin(a2/2)*cos(beta)^2*cos(a2/2) - 2*l2*sin(a1/2)*sin(a2/2)^2*cos(a1/2) + 2*l2*sin(a1/2)*cos(a1/2)*cos(a2/2)^2 - 2*l2*sin(a1/2)^2*sin(a2/2)*cos(a2/2) + 2*l2*sin(a2/2)*cos(a1/2)^2*cos(a2/2) - l3*sin(beta)*sin(a1/2)^2*cos(beta) + l3*sin(beta)*cos(beta)*cos(a1/2)^2 + 2*l3*sin(a1/2)*cos(beta)^2*cos(a1/2) + 2*d1*sin(beta)*sin(a2/2)^2*cos(beta) - 2*d1*sin(beta)*cos(beta)*cos(a2/2)^2 + 4*d1*sin(a2/2)*cos(beta)^2*cos(a2/2) - 2*d3*sin(beta)*sin(a1/2)^2*cos(beta) + 2*d3*sin(beta)*cos(beta)*cos(a1/2)^2 + 4*d3*sin(a1/2)*cos(beta)^2*cos(a1/2) = 0;
+  /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status BodyVelocityMatrix(const Shape& r, const Params<Scalar>& p, Eigen::Ref<BodyVelocityMatrixType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// world-velocity-matrix: reconstruction equation in the world frame: gdot = blkdiag(R(theta), 1) K(r) rdot.
   /// 3 x 2. Ops after CSE: 84 add, 330 mul, 1 div, 8 trig, 16 other.
-  /// Singular where the constraint determinant vanishes: l1*sin(beta)*sin(a2/2)^2*cos(beta) - l1*sin(beta)*cos(beta)*cos(a2/2)^2 + 2*l1*sin(a2/2)*cos(beta)^2*cos(a2/2) - 2*l2*sin(a1/2)*sin(a2/2)^2*cos(a1/2) + 2*l2*sin(a1/2)*cos(a1/2)*cos(a2/2)^2 - 2*l2*sin(a1/2)^2*sin(a2/2)*cos(a2/2) + 2*l2*sin(a2/2)*cos(a1/2)^2*cos(a2/2) - l3*sin(beta)*sin(a1/2)^2*cos(beta) + l3*sin(beta)*cos(beta)*cos(a1/2)^2 + 2*l3*sin(a1/2)*cos(beta)^2*cos(a1/2) + 2*d1*sin(beta)*sin(a2/2)^2*cos(beta) - 2*d1*sin(beta)*cos(beta)*cos(a2/2)^2 + 4*d1*sin(a2/2)*cos(beta)^2*cos(a2/2) - 2*d3*sin(beta)*sin(a1/2)^2*cos(beta) + 2*d3*sin(beta)*cos(beta)*cos(a1/2)^2 + 4*d3*sin(a1/2)*cos(beta)^2*cos(a1/2) = 0;
+  /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status WorldVelocityMatrix(const Shape& r, Scalar theta, const Params<Scalar>& p, Eigen::Ref<WorldVelocityMatrixType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// local-connection: local connection A(r) = -K(r): xi = -A(r) rdot (Ostrowski, Hatton-Choset sign).
   /// 3 x 2. Ops after CSE: 80 add, 312 mul, 1 div, 6 trig, 16 other.
-  /// Singular where the constraint determinant vanishes: l1*sin(beta)*sin(a2/2)^2*cos(beta) - l1*sin(beta)*cos(beta)*cos(a2/2)^2 + 2*l1*sin(a2/2)*cos(beta)^2*cos(a2/2) - 2*l2*sin(a1/2)*sin(a2/2)^2*cos(a1/2) + 2*l2*sin(a1/2)*cos(a1/2)*cos(a2/2)^2 - 2*l2*sin(a1/2)^2*sin(a2/2)*cos(a2/2) + 2*l2*sin(a2/2)*cos(a1/2)^2*cos(a2/2) - l3*sin(beta)*sin(a1/2)^2*cos(beta) + l3*sin(beta)*cos(beta)*cos(a1/2)^2 + 2*l3*sin(a1/2)*cos(beta)^2*cos(a1/2) + 2*d1*sin(beta)*sin(a2/2)^2*cos(beta) - 2*d1*sin(beta)*cos(beta)*cos(a2/2)^2 + 4*d1*sin(a2/2)*cos(beta)^2*cos(a2/2) - 2*d3*sin(beta)*sin(a1/2)^2*cos(beta) + 2*d3*sin(beta)*cos(beta)*cos(a1/2)^2 + 4*d3*sin(a1/2)*cos(beta)^2*cos(a1/2) = 0;
+  /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status LocalConnection(const Shape& r, const Params<Scalar>& p, Eigen::Ref<LocalConnectionType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
@@ -105,43 +107,43 @@ struct Kernels {
 
   /// lie-bracket: [X1, X2] on Q = SE(2) x shape, world coordinates (x, y, theta, r); [X,Y] = (DY)X - (DX)Y.
   /// 5 x 1. Ops after CSE: 143 add, 541 mul, 2 div, 8 trig, 16 other.
-  /// Singular where the constraint determinant vanishes: l1*sin(beta)*sin(a2/2)^2*cos(beta) - l1*sin(beta)*cos(beta)*cos(a2/2)^2 + 2*l1*sin(a2/2)*cos(beta)^2*cos(a2/2) - 2*l2*sin(a1/2)*sin(a2/2)^2*cos(a1/2) + 2*l2*sin(a1/2)*cos(a1/2)*cos(a2/2)^2 - 2*l2*sin(a1/2)^2*sin(a2/2)*cos(a2/2) + 2*l2*sin(a2/2)*cos(a1/2)^2*cos(a2/2) - l3*sin(beta)*sin(a1/2)^2*cos(beta) + l3*sin(beta)*cos(beta)*cos(a1/2)^2 + 2*l3*sin(a1/2)*cos(beta)^2*cos(a1/2) + 2*d1*sin(beta)*sin(a2/2)^2*cos(beta) - 2*d1*sin(beta)*cos(beta)*cos(a2/2)^2 + 4*d1*sin(a2/2)*cos(beta)^2*cos(a2/2) - 2*d3*sin(beta)*sin(a1/2)^2*cos(beta) + 2*d3*sin(beta)*cos(beta)*cos(a1/2)^2 + 4*d3*sin(a1/2)*cos(beta)^2*cos(a1/2) = 0;
+  /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status LieBracket(const Shape& r, Scalar theta, const Params<Scalar>& p, Eigen::Ref<LieBracketType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// height-function: height functions H_ij = dK(i,j) + [K_i, K_j], one row [H_x, H_y, H_theta] per pair i < j (body frame): a small CCW loop of area S displaces the body by H S.
   /// 1 x 3. Ops after CSE: 140 add, 537 mul, 2 div, 6 trig, 16 other.
-  /// Singular where the constraint determinant vanishes: l1*sin(beta)*sin(a2/2)^2*cos(beta) - l1*sin(beta)*cos(beta)*cos(a2/2)^2 + 2*l1*sin(a2/2)*cos(beta)^2*cos(a2/2) - 2*l2*sin(a1/2)*sin(a2/2)^2*cos(a1/2) + 2*l2*sin(a1/2)*cos(a1/2)*cos(a2/2)^2 - 2*l2*sin(a1/2)^2*sin(a2/2)*cos(a2/2) + 2*l2*sin(a2/2)*cos(a1/2)^2*cos(a2/2) - l3*sin(beta)*sin(a1/2)^2*cos(beta) + l3*sin(beta)*cos(beta)*cos(a1/2)^2 + 2*l3*sin(a1/2)*cos(beta)^2*cos(a1/2) + 2*d1*sin(beta)*sin(a2/2)^2*cos(beta) - 2*d1*sin(beta)*cos(beta)*cos(a2/2)^2 + 4*d1*sin(a2/2)*cos(beta)^2*cos(a2/2) - 2*d3*sin(beta)*sin(a1/2)^2*cos(beta) + 2*d3*sin(beta)*cos(beta)*cos(a1/2)^2 + 4*d3*sin(a1/2)*cos(beta)^2*cos(a1/2) = 0;
+  /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status HeightFunction(const Shape& r, const Params<Scalar>& p, Eigen::Ref<HeightFunctionType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// height-function-exterior-derivative: exterior derivative part dK(i,j) = d_i K_j - d_j K_i of the height functions, one row per pair.
   /// 1 x 3. Ops after CSE: 136 add, 517 mul, 2 div, 6 trig, 16 other.
-  /// Singular where the constraint determinant vanishes: l1*sin(beta)*sin(a2/2)^2*cos(beta) - l1*sin(beta)*cos(beta)*cos(a2/2)^2 + 2*l1*sin(a2/2)*cos(beta)^2*cos(a2/2) - 2*l2*sin(a1/2)*sin(a2/2)^2*cos(a1/2) + 2*l2*sin(a1/2)*cos(a1/2)*cos(a2/2)^2 - 2*l2*sin(a1/2)^2*sin(a2/2)*cos(a2/2) + 2*l2*sin(a2/2)*cos(a1/2)^2*cos(a2/2) - l3*sin(beta)*sin(a1/2)^2*cos(beta) + l3*sin(beta)*cos(beta)*cos(a1/2)^2 + 2*l3*sin(a1/2)*cos(beta)^2*cos(a1/2) + 2*d1*sin(beta)*sin(a2/2)^2*cos(beta) - 2*d1*sin(beta)*cos(beta)*cos(a2/2)^2 + 4*d1*sin(a2/2)*cos(beta)^2*cos(a2/2) - 2*d3*sin(beta)*sin(a1/2)^2*cos(beta) + 2*d3*sin(beta)*cos(beta)*cos(a1/2)^2 + 4*d3*sin(a1/2)*cos(beta)^2*cos(a1/2) = 0;
+  /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status HeightFunctionExteriorDerivative(const Shape& r, const Params<Scalar>& p, Eigen::Ref<HeightFunctionExteriorDerivativeType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// height-function-bracket-term: se(2) bracket part [K_i, K_j] of the height functions, one row per pair.
   /// 1 x 3. Ops after CSE: 81 add, 318 mul, 1 div, 6 trig, 16 other.
-  /// Singular where the constraint determinant vanishes: l1*sin(beta)*sin(a2/2)^2*cos(beta) - l1*sin(beta)*cos(beta)*cos(a2/2)^2 + 2*l1*sin(a2/2)*cos(beta)^2*cos(a2/2) - 2*l2*sin(a1/2)*sin(a2/2)^2*cos(a1/2) + 2*l2*sin(a1/2)*cos(a1/2)*cos(a2/2)^2 - 2*l2*sin(a1/2)^2*sin(a2/2)*cos(a2/2) + 2*l2*sin(a2/2)*cos(a1/2)^2*cos(a2/2) - l3*sin(beta)*sin(a1/2)^2*cos(beta) + l3*sin(beta)*cos(beta)*cos(a1/2)^2 + 2*l3*sin(a1/2)*cos(beta)^2*cos(a1/2) + 2*d1*sin(beta)*sin(a2/2)^2*cos(beta) - 2*d1*sin(beta)*cos(beta)*cos(a2/2)^2 + 4*d1*sin(a2/2)*cos(beta)^2*cos(a2/2) - 2*d3*sin(beta)*sin(a1/2)^2*cos(beta) + 2*d3*sin(beta)*cos(beta)*cos(a1/2)^2 + 4*d3*sin(a1/2)*cos(beta)^2*cos(a1/2) = 0;
+  /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status HeightFunctionBracketTerm(const Shape& r, const Params<Scalar>& p, Eigen::Ref<HeightFunctionBracketTermType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// larc-determinant: det[X1, X2, [X1,X2], [X1,[X1,X2]], [X2,[X1,X2]]] on Q (5x5, theta-independent).
   /// 1 x 1. Ops after CSE: 292 add, 971 mul, 3 div, 6 trig, 16 other.
-  /// Singular where the constraint determinant vanishes: l1*sin(beta)*sin(a2/2)^2*cos(beta) - l1*sin(beta)*cos(beta)*cos(a2/2)^2 + 2*l1*sin(a2/2)*cos(beta)^2*cos(a2/2) - 2*l2*sin(a1/2)*sin(a2/2)^2*cos(a1/2) + 2*l2*sin(a1/2)*cos(a1/2)*cos(a2/2)^2 - 2*l2*sin(a1/2)^2*sin(a2/2)*cos(a2/2) + 2*l2*sin(a2/2)*cos(a1/2)^2*cos(a2/2) - l3*sin(beta)*sin(a1/2)^2*cos(beta) + l3*sin(beta)*cos(beta)*cos(a1/2)^2 + 2*l3*sin(a1/2)*cos(beta)^2*cos(a1/2) + 2*d1*sin(beta)*sin(a2/2)^2*cos(beta) - 2*d1*sin(beta)*cos(beta)*cos(a2/2)^2 + 4*d1*sin(a2/2)*cos(beta)^2*cos(a2/2) - 2*d3*sin(beta)*sin(a1/2)^2*cos(beta) + 2*d3*sin(beta)*cos(beta)*cos(a1/2)^2 + 4*d3*sin(a1/2)*cos(beta)^2*cos(a1/2) = 0;
+  /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status LarcDeterminant(const Shape& r, const Params<Scalar>& p, Scalar& out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// fiber-controllability-determinant: det of the group parts of X1, X2, [X1,X2] (the paper's eq. (14)).
   /// 1 x 1. Ops after CSE: 145 add, 559 mul, 2 div, 6 trig, 16 other.
-  /// Singular where the constraint determinant vanishes: l1*sin(beta)*sin(a2/2)^2*cos(beta) - l1*sin(beta)*cos(beta)*cos(a2/2)^2 + 2*l1*sin(a2/2)*cos(beta)^2*cos(a2/2) - 2*l2*sin(a1/2)*sin(a2/2)^2*cos(a1/2) + 2*l2*sin(a1/2)*cos(a1/2)*cos(a2/2)^2 - 2*l2*sin(a1/2)^2*sin(a2/2)*cos(a2/2) + 2*l2*sin(a2/2)*cos(a1/2)^2*cos(a2/2) - l3*sin(beta)*sin(a1/2)^2*cos(beta) + l3*sin(beta)*cos(beta)*cos(a1/2)^2 + 2*l3*sin(a1/2)*cos(beta)^2*cos(a1/2) + 2*d1*sin(beta)*sin(a2/2)^2*cos(beta) - 2*d1*sin(beta)*cos(beta)*cos(a2/2)^2 + 4*d1*sin(a2/2)*cos(beta)^2*cos(a2/2) - 2*d3*sin(beta)*sin(a1/2)^2*cos(beta) + 2*d3*sin(beta)*cos(beta)*cos(a1/2)^2 + 4*d3*sin(a1/2)*cos(beta)^2*cos(a1/2) = 0;
+  /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status FiberControllabilityDeterminant(const Shape& r, const Params<Scalar>& p, Scalar& out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// larc-matrix: body-frame group parts of the Lie brackets up to the bracket depth (columns: [X_i,X_j], then [X_k,[X_i,X_j]]); the fields span TQ iff it has rank 3.
   /// 3 x 3. Ops after CSE: 295 add, 975 mul, 3 div, 6 trig, 16 other.
-  /// Singular where the constraint determinant vanishes: l1*sin(beta)*sin(a2/2)^2*cos(beta) - l1*sin(beta)*cos(beta)*cos(a2/2)^2 + 2*l1*sin(a2/2)*cos(beta)^2*cos(a2/2) - 2*l2*sin(a1/2)*sin(a2/2)^2*cos(a1/2) + 2*l2*sin(a1/2)*cos(a1/2)*cos(a2/2)^2 - 2*l2*sin(a1/2)^2*sin(a2/2)*cos(a2/2) + 2*l2*sin(a2/2)*cos(a1/2)^2*cos(a2/2) - l3*sin(beta)*sin(a1/2)^2*cos(beta) + l3*sin(beta)*cos(beta)*cos(a1/2)^2 + 2*l3*sin(a1/2)*cos(beta)^2*cos(a1/2) + 2*d1*sin(beta)*sin(a2/2)^2*cos(beta) - 2*d1*sin(beta)*cos(beta)*cos(a2/2)^2 + 4*d1*sin(a2/2)*cos(beta)^2*cos(a2/2) - 2*d3*sin(beta)*sin(a1/2)^2*cos(beta) + 2*d3*sin(beta)*cos(beta)*cos(a1/2)^2 + 4*d3*sin(a1/2)*cos(beta)^2*cos(a1/2) = 0;
+  /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status LarcMatrix(const Shape& r, const Params<Scalar>& p, Eigen::Ref<LarcMatrixType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
@@ -151,55 +153,55 @@ struct Kernels {
 
   /// mass-matrix: constrained reduced mass matrix Mt(r) = [K; I]^T M [K; I]: l_c = 1/2 rdot^T Mt rdot.
   /// 2 x 2. Ops after CSE: 162 add, 519 mul, 2 div, 8 trig, 16 other.
-  /// Singular where the constraint determinant vanishes: l1*sin(beta)*sin(a2/2)^2*cos(beta) - l1*sin(beta)*cos(beta)*cos(a2/2)^2 + 2*l1*sin(a2/2)*cos(beta)^2*cos(a2/2) - 2*l2*sin(a1/2)*sin(a2/2)^2*cos(a1/2) + 2*l2*sin(a1/2)*cos(a1/2)*cos(a2/2)^2 - 2*l2*sin(a1/2)^2*sin(a2/2)*cos(a2/2) + 2*l2*sin(a2/2)*cos(a1/2)^2*cos(a2/2) - l3*sin(beta)*sin(a1/2)^2*cos(beta) + l3*sin(beta)*cos(beta)*cos(a1/2)^2 + 2*l3*sin(a1/2)*cos(beta)^2*cos(a1/2) + 2*d1*sin(beta)*sin(a2/2)^2*cos(beta) - 2*d1*sin(beta)*cos(beta)*cos(a2/2)^2 + 4*d1*sin(a2/2)*cos(beta)^2*cos(a2/2) - 2*d3*sin(beta)*sin(a1/2)^2*cos(beta) + 2*d3*sin(beta)*cos(beta)*cos(a1/2)^2 + 4*d3*sin(a1/2)*cos(beta)^2*cos(a1/2) = 0;
+  /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status MassMatrix(const Shape& r, const Params<Scalar>& p, Eigen::Ref<MassMatrixType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// paper-eq21-mass-matrix: the paper's eq. (21) M = m - A^T I A (m shape block, I locked inertia, A = -K): for comparison only, not the mass matrix of this system.
   /// 2 x 2. Ops after CSE: 142 add, 455 mul, 1 div, 8 trig, 16 other.
-  /// Singular where the constraint determinant vanishes: l1*sin(beta)*sin(a2/2)^2*cos(beta) - l1*sin(beta)*cos(beta)*cos(a2/2)^2 + 2*l1*sin(a2/2)*cos(beta)^2*cos(a2/2) - 2*l2*sin(a1/2)*sin(a2/2)^2*cos(a1/2) + 2*l2*sin(a1/2)*cos(a1/2)*cos(a2/2)^2 - 2*l2*sin(a1/2)^2*sin(a2/2)*cos(a2/2) + 2*l2*sin(a2/2)*cos(a1/2)^2*cos(a2/2) - l3*sin(beta)*sin(a1/2)^2*cos(beta) + l3*sin(beta)*cos(beta)*cos(a1/2)^2 + 2*l3*sin(a1/2)*cos(beta)^2*cos(a1/2) + 2*d1*sin(beta)*sin(a2/2)^2*cos(beta) - 2*d1*sin(beta)*cos(beta)*cos(a2/2)^2 + 4*d1*sin(a2/2)*cos(beta)^2*cos(a2/2) - 2*d3*sin(beta)*sin(a1/2)^2*cos(beta) + 2*d3*sin(beta)*cos(beta)*cos(a1/2)^2 + 4*d3*sin(a1/2)*cos(beta)^2*cos(a1/2) = 0;
+  /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status PaperEq21MassMatrix(const Shape& r, const Params<Scalar>& p, Eigen::Ref<PaperEq21MassMatrixType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// coriolis: Coriolis and centripetal terms C(r, rdot) from the Christoffel symbols of Mt.
   /// 2 x 1. Ops after CSE: 364 add, 981 mul, 2 div, 8 trig, 16 other.
-  /// Singular where the constraint determinant vanishes: l1*sin(beta)*sin(a2/2)^2*cos(beta) - l1*sin(beta)*cos(beta)*cos(a2/2)^2 + 2*l1*sin(a2/2)*cos(beta)^2*cos(a2/2) - 2*l2*sin(a1/2)*sin(a2/2)^2*cos(a1/2) + 2*l2*sin(a1/2)*cos(a1/2)*cos(a2/2)^2 - 2*l2*sin(a1/2)^2*sin(a2/2)*cos(a2/2) + 2*l2*sin(a2/2)*cos(a1/2)^2*cos(a2/2) - l3*sin(beta)*sin(a1/2)^2*cos(beta) + l3*sin(beta)*cos(beta)*cos(a1/2)^2 + 2*l3*sin(a1/2)*cos(beta)^2*cos(a1/2) + 2*d1*sin(beta)*sin(a2/2)^2*cos(beta) - 2*d1*sin(beta)*cos(beta)*cos(a2/2)^2 + 4*d1*sin(a2/2)*cos(beta)^2*cos(a2/2) - 2*d3*sin(beta)*sin(a1/2)^2*cos(beta) + 2*d3*sin(beta)*cos(beta)*cos(a1/2)^2 + 4*d3*sin(a1/2)*cos(beta)^2*cos(a1/2) = 0;
+  /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status Coriolis(const Shape& r, const Shape& rdot, const Params<Scalar>& p, Eigen::Ref<CoriolisType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// nonholonomic-term: nonholonomic term N(r, rdot): the momentum dl/dxi paired with the curvature, N_k = sum_j rdot_j <mu, H_kj>; does no work.
   /// 2 x 1. Ops after CSE: 202 add, 650 mul, 2 div, 8 trig, 16 other.
-  /// Singular where the constraint determinant vanishes: l1*sin(beta)*sin(a2/2)^2*cos(beta) - l1*sin(beta)*cos(beta)*cos(a2/2)^2 + 2*l1*sin(a2/2)*cos(beta)^2*cos(a2/2) - 2*l2*sin(a1/2)*sin(a2/2)^2*cos(a1/2) + 2*l2*sin(a1/2)*cos(a1/2)*cos(a2/2)^2 - 2*l2*sin(a1/2)^2*sin(a2/2)*cos(a2/2) + 2*l2*sin(a2/2)*cos(a1/2)^2*cos(a2/2) - l3*sin(beta)*sin(a1/2)^2*cos(beta) + l3*sin(beta)*cos(beta)*cos(a1/2)^2 + 2*l3*sin(a1/2)*cos(beta)^2*cos(a1/2) + 2*d1*sin(beta)*sin(a2/2)^2*cos(beta) - 2*d1*sin(beta)*cos(beta)*cos(a2/2)^2 + 4*d1*sin(a2/2)*cos(beta)^2*cos(a2/2) - 2*d3*sin(beta)*sin(a1/2)^2*cos(beta) + 2*d3*sin(beta)*cos(beta)*cos(a1/2)^2 + 4*d3*sin(a1/2)*cos(beta)^2*cos(a1/2) = 0;
+  /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status NonholonomicTerm(const Shape& r, const Shape& rdot, const Params<Scalar>& p, Eigen::Ref<NonholonomicTermType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// forward-dynamics: shape acceleration rddot = Mt^{-1} (tau - C - N), evaluated by the range-space solve of the body-frame multiplier equations.
   /// 2 x 1. Ops after CSE: 401 add, 1056 mul, 8 div, 10 trig, 51 other.
-  /// Singular where the constraint determinant vanishes: l1*sin(beta)*sin(a2/2)^2*cos(beta) - l1*sin(beta)*cos(beta)*cos(a2/2)^2 + 2*l1*sin(a2/2)*cos(beta)^2*cos(a2/2) - 2*l2*sin(a1/2)*sin(a2/2)^2*cos(a1/2) + 2*l2*sin(a1/2)*cos(a1/2)*cos(a2/2)^2 - 2*l2*sin(a1/2)^2*sin(a2/2)*cos(a2/2) + 2*l2*sin(a2/2)*cos(a1/2)^2*cos(a2/2) - l3*sin(beta)*sin(a1/2)^2*cos(beta) + l3*sin(beta)*cos(beta)*cos(a1/2)^2 + 2*l3*sin(a1/2)*cos(beta)^2*cos(a1/2) + 2*d1*sin(beta)*sin(a2/2)^2*cos(beta) - 2*d1*sin(beta)*cos(beta)*cos(a2/2)^2 + 4*d1*sin(a2/2)*cos(beta)^2*cos(a2/2) - 2*d3*sin(beta)*sin(a1/2)^2*cos(beta) + 2*d3*sin(beta)*cos(beta)*cos(a1/2)^2 + 4*d3*sin(a1/2)*cos(beta)^2*cos(a1/2) = 0;
+  /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status ForwardDynamics(const Shape& r, const Shape& rdot, const Shape& tau, const Params<Scalar>& p, Eigen::Ref<ForwardDynamicsType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// inverse-dynamics: joint torques tau = Mt rddot + C + N (computed-torque control).
   /// 2 x 1. Ops after CSE: 421 add, 1144 mul, 2 div, 8 trig, 16 other.
-  /// Singular where the constraint determinant vanishes: l1*sin(beta)*sin(a2/2)^2*cos(beta) - l1*sin(beta)*cos(beta)*cos(a2/2)^2 + 2*l1*sin(a2/2)*cos(beta)^2*cos(a2/2) - 2*l2*sin(a1/2)*sin(a2/2)^2*cos(a1/2) + 2*l2*sin(a1/2)*cos(a1/2)*cos(a2/2)^2 - 2*l2*sin(a1/2)^2*sin(a2/2)*cos(a2/2) + 2*l2*sin(a2/2)*cos(a1/2)^2*cos(a2/2) - l3*sin(beta)*sin(a1/2)^2*cos(beta) + l3*sin(beta)*cos(beta)*cos(a1/2)^2 + 2*l3*sin(a1/2)*cos(beta)^2*cos(a1/2) + 2*d1*sin(beta)*sin(a2/2)^2*cos(beta) - 2*d1*sin(beta)*cos(beta)*cos(a2/2)^2 + 4*d1*sin(a2/2)*cos(beta)^2*cos(a2/2) - 2*d3*sin(beta)*sin(a1/2)^2*cos(beta) + 2*d3*sin(beta)*cos(beta)*cos(a1/2)^2 + 4*d3*sin(a1/2)*cos(beta)^2*cos(a1/2) = 0;
+  /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status InverseDynamics(const Shape& r, const Shape& rdot, const Shape& rddot, const Params<Scalar>& p, Eigen::Ref<InverseDynamicsType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// kinetic-energy: kinetic energy of the constrained motion l_c = 1/2 rdot^T Mt rdot (evaluated as 1/2 v^T M v, v = (K rdot, rdot)).
   /// 1 x 1. Ops after CSE: 158 add, 439 mul, 1 div, 8 trig, 16 other.
-  /// Singular where the constraint determinant vanishes: l1*sin(beta)*sin(a2/2)^2*cos(beta) - l1*sin(beta)*cos(beta)*cos(a2/2)^2 + 2*l1*sin(a2/2)*cos(beta)^2*cos(a2/2) - 2*l2*sin(a1/2)*sin(a2/2)^2*cos(a1/2) + 2*l2*sin(a1/2)*cos(a1/2)*cos(a2/2)^2 - 2*l2*sin(a1/2)^2*sin(a2/2)*cos(a2/2) + 2*l2*sin(a2/2)*cos(a1/2)^2*cos(a2/2) - l3*sin(beta)*sin(a1/2)^2*cos(beta) + l3*sin(beta)*cos(beta)*cos(a1/2)^2 + 2*l3*sin(a1/2)*cos(beta)^2*cos(a1/2) + 2*d1*sin(beta)*sin(a2/2)^2*cos(beta) - 2*d1*sin(beta)*cos(beta)*cos(a2/2)^2 + 4*d1*sin(a2/2)*cos(beta)^2*cos(a2/2) - 2*d3*sin(beta)*sin(a1/2)^2*cos(beta) + 2*d3*sin(beta)*cos(beta)*cos(a1/2)^2 + 4*d3*sin(a1/2)*cos(beta)^2*cos(a1/2) = 0;
+  /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status KineticEnergy(const Shape& r, const Shape& rdot, const Params<Scalar>& p, Scalar& out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// body-velocity: body velocity xi = K(r) rdot.
   /// 3 x 1. Ops after CSE: 82 add, 318 mul, 1 div, 6 trig, 16 other.
-  /// Singular where the constraint determinant vanishes: l1*sin(beta)*sin(a2/2)^2*cos(beta) - l1*sin(beta)*cos(beta)*cos(a2/2)^2 + 2*l1*sin(a2/2)*cos(beta)^2*cos(a2/2) - 2*l2*sin(a1/2)*sin(a2/2)^2*cos(a1/2) + 2*l2*sin(a1/2)*cos(a1/2)*cos(a2/2)^2 - 2*l2*sin(a1/2)^2*sin(a2/2)*cos(a2/2) + 2*l2*sin(a2/2)*cos(a1/2)^2*cos(a2/2) - l3*sin(beta)*sin(a1/2)^2*cos(beta) + l3*sin(beta)*cos(beta)*cos(a1/2)^2 + 2*l3*sin(a1/2)*cos(beta)^2*cos(a1/2) + 2*d1*sin(beta)*sin(a2/2)^2*cos(beta) - 2*d1*sin(beta)*cos(beta)*cos(a2/2)^2 + 4*d1*sin(a2/2)*cos(beta)^2*cos(a2/2) - 2*d3*sin(beta)*sin(a1/2)^2*cos(beta) + 2*d3*sin(beta)*cos(beta)*cos(a1/2)^2 + 4*d3*sin(a1/2)*cos(beta)^2*cos(a1/2) = 0;
+  /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status BodyVelocity(const Shape& r, const Shape& rdot, const Params<Scalar>& p, Eigen::Ref<BodyVelocityType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// body-acceleration: body acceleration xidot = K rddot + (dK/dt) rdot.
   /// 3 x 1. Ops after CSE: 164 add, 599 mul, 2 div, 6 trig, 16 other.
-  /// Singular where the constraint determinant vanishes: l1*sin(beta)*sin(a2/2)^2*cos(beta) - l1*sin(beta)*cos(beta)*cos(a2/2)^2 + 2*l1*sin(a2/2)*cos(beta)^2*cos(a2/2) - 2*l2*sin(a1/2)*sin(a2/2)^2*cos(a1/2) + 2*l2*sin(a1/2)*cos(a1/2)*cos(a2/2)^2 - 2*l2*sin(a1/2)^2*sin(a2/2)*cos(a2/2) + 2*l2*sin(a2/2)*cos(a1/2)^2*cos(a2/2) - l3*sin(beta)*sin(a1/2)^2*cos(beta) + l3*sin(beta)*cos(beta)*cos(a1/2)^2 + 2*l3*sin(a1/2)*cos(beta)^2*cos(a1/2) + 2*d1*sin(beta)*sin(a2/2)^2*cos(beta) - 2*d1*sin(beta)*cos(beta)*cos(a2/2)^2 + 4*d1*sin(a2/2)*cos(beta)^2*cos(a2/2) - 2*d3*sin(beta)*sin(a1/2)^2*cos(beta) + 2*d3*sin(beta)*cos(beta)*cos(a1/2)^2 + 4*d3*sin(a1/2)*cos(beta)^2*cos(a1/2) = 0;
+  /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status BodyAcceleration(const Shape& r, const Shape& rdot, const Shape& rddot, const Params<Scalar>& p, Eigen::Ref<BodyAccelerationType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
@@ -209,7 +211,7 @@ struct Kernels {
 
   /// center-of-mass: centre of mass of the links (link centres if no masses are given), body frame.
   /// 2 x 1. Ops after CSE: 46 add, 109 mul, 1 div, 8 trig, 3 other.
-  /// Singular where the constraint determinant vanishes: l1*sin(beta)*sin(a2/2)^2*cos(beta) - l1*sin(beta)*cos(beta)*cos(a2/2)^2 + 2*l1*sin(a2/2)*cos(beta)^2*cos(a2/2) - 2*l2*sin(a1/2)*sin(a2/2)^2*cos(a1/2) + 2*l2*sin(a1/2)*cos(a1/2)*cos(a2/2)^2 - 2*l2*sin(a1/2)^2*sin(a2/2)*cos(a2/2) + 2*l2*sin(a2/2)*cos(a1/2)^2*cos(a2/2) - l3*sin(beta)*sin(a1/2)^2*cos(beta) + l3*sin(beta)*cos(beta)*cos(a1/2)^2 + 2*l3*sin(a1/2)*cos(beta)^2*cos(a1/2) + 2*d1*sin(beta)*sin(a2/2)^2*cos(beta) - 2*d1*sin(beta)*cos(beta)*cos(a2/2)^2 + 4*d1*sin(a2/2)*cos(beta)^2*cos(a2/2) - 2*d3*sin(beta)*sin(a1/2)^2*cos(beta) + 2*d3*sin(beta)*cos(beta)*cos(a1/2)^2 + 4*d3*sin(a1/2)*cos(beta)^2*cos(a1/2) = 0;
+  /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status CenterOfMass(const Shape& r, const Params<Scalar>& p, Eigen::Ref<CenterOfMassType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 };

@@ -580,6 +580,12 @@ std::string EmitHeader(DerivedModel& m, const EmitOptions& o, const std::vector<
     os << (k ? ", " : "") << "Scalar(" << Double(spec.parameters[k].default_value) << ")";
   }
   os << "};\n  }\n};\n\n";
+  std::string singular_text;  // "; "-separated conditions, printed once when long
+  for (const SingularCondition& c : m.singular_set) singular_text += " " + c.text + ";";
+  constexpr std::size_t kInlineSingularSet = 160;
+  if (singular_text.size() > kInlineSingularSet) {
+    os << "/// Singular set (zeros of the factors of the constraint determinant):" << singular_text << "\n\n";
+  }
   os << "/// The kernels. Stateless, allocation-free, noexcept; instantiated for double and float.\n"
      << "/// Shape r in the spec's joint order; theta is the body heading. Kernels that divide\n"
      << "/// return runtime::Status::kSingular (outputs zeroed, nothing divided) when a denominator\n"
@@ -595,9 +601,12 @@ std::string EmitHeader(DerivedModel& m, const EmitOptions& o, const std::vector<
     os << "\n  /// " << q.name << ": " << q.description << ".\n"
        << "  /// " << q.rows << " x " << q.cols << ". Ops after CSE: " << bodies[i].ops.ToString() << ".\n";
     if (q.divides()) {
-      os << "  /// Singular where the constraint determinant vanishes:";
-      for (const SingularCondition& c : m.singular_set) os << " " << c.text << ";";
-      os << "\n";
+      os << "  /// Singular where the constraint determinant vanishes";
+      if (singular_text.size() <= kInlineSingularSet) {
+        os << ":" << singular_text << "\n";
+      } else {
+        os << " (the singular set above).\n";
+      }
     }
     os << "  " << Signature(q, true, "") << ";\n";
   }
