@@ -37,6 +37,7 @@ endif()
 add_subdirectory(runtime)
 if(LOCOGEN_BUILD_GENERATOR)
   add_subdirectory(generator)
+  locogen_sanitizer_leak_suppressions(locogen_spec)  # every program that links GiNaC/CLN
 endif()
 include(LocogenGenerate)
 add_subdirectory(models)

@@ -20,6 +20,7 @@ foreach(model ${LOCOGEN_BUILTIN_MODELS})
   target_link_libraries(locogen_builtin_models PUBLIC locogen_model_${model})
 endforeach()
 locogen_target_warnings(locogen_builtin_models)
+locogen_target_sanitizers(locogen_builtin_models)
 
 if(LOCOGEN_BUILD_TESTS AND NOT LOCOGEN_USE_COMMITTED_KERNELS)
   find_program(LOCOGEN_PDFLATEX pdflatex)

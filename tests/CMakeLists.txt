@@ -8,6 +8,7 @@ if(LOCOGEN_BUILD_GENERATOR)
   target_compile_definitions(spec_parser_test PRIVATE
     LOCOGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   locogen_target_warnings(spec_parser_test)
+  locogen_target_sanitizers(spec_parser_test)
   gtest_discover_tests(spec_parser_test DISCOVERY_TIMEOUT 60)
 
   # locogen_cli_test(NAME EXIT_CODE [STDOUT re] [STDERR re] [NOT_STDOUT re] ARGS ...): runs the CLI
@@ -78,6 +79,7 @@ gtest_discover_tests(kernels_test DISCOVERY_TIMEOUT 60)
 add_executable(no_alloc_test kernels/no_alloc_test.cpp)
 target_link_libraries(no_alloc_test PRIVATE locogen::builtin_models GTest::gtest_main)
 locogen_target_warnings(no_alloc_test)
+locogen_target_sanitizers(no_alloc_test)
 gtest_discover_tests(no_alloc_test DISCOVERY_TIMEOUT 60)
 
 # ---- generator (GiNaC) -----------------------------------------------------------------------
@@ -86,6 +88,7 @@ if(LOCOGEN_BUILD_GENERATOR)
   target_link_libraries(generator_test PRIVATE locogen_core locogen::builtin_models GTest::gtest_main)
   target_compile_definitions(generator_test PRIVATE LOCOGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   locogen_target_warnings(generator_test)
+  locogen_target_sanitizers(generator_test)
   gtest_discover_tests(generator_test DISCOVERY_TIMEOUT 120)
 endif()
 
@@ -126,6 +129,26 @@ if(TARGET locogen)
                    ARGS eval --model three_link_snake --quantity local-connection --shape 0.1,abc)
   locogen_cli_test(cli.eval.missing_spec 2 STDERR "nope.yaml: error: cannot read spec file"
                    ARGS eval --spec nope.yaml --quantity local-connection --shape 0.1,0.2)
+  # Hostile numbers: never NaN or inf on stdout; overflow is bad input (2), not a singularity (3).
+  locogen_cli_test(cli.eval.overflow_param 2 STDERR "is not finite here: the inputs" NOT_STDOUT "nan|inf"
+                   ARGS eval --model three_link_snake --quantity local-connection --shape 0.1,0.2 --param L=1e308)
+  locogen_cli_test(cli.eval.overflow_velocity 2 STDERR "is not finite here" NOT_STDOUT "nan|inf"
+                   ARGS eval --model three_link_snake --quantity kinetic-energy --shape 0.1,0.2 --shape-velocity 1e200,1e200)
+  locogen_cli_test(cli.eval.overflow_spec 2 STDERR "is not finite here" NOT_STDOUT "nan|inf"
+                   ARGS eval --spec models/three_link_snake.yaml --quantity forward-dynamics --shape 0.1,0.2
+                        --shape-velocity 0,0 --torque 1e308,1e308)
+  locogen_cli_test(cli.eval.subnormal 2 STDERR "'1e-320' is below the normal double range"
+                   ARGS eval --model three_link_snake --quantity local-connection --shape 1e-320,0.5)
+  locogen_cli_test(cli.eval.huge_literal 2 STDERR "'1e999' is not a finite number"
+                   ARGS eval --model three_link_snake --quantity local-connection --shape 0.1,0.2 --theta 1e999)
+  locogen_cli_test(cli.eval.spaces 0 STDOUT "\"value\":..-0.079264917590829"
+                   ARGS eval --model three_link_snake --quantity local-connection "--shape= 0.3, -0.7")
+  locogen_cli_test(cli.eval.tolerance_range 2 STDERR "--tolerance must be in .0, 1."
+                   ARGS eval --model three_link_snake --quantity local-connection --shape 0.1,0.2 --tolerance 1)
+  locogen_cli_test(cli.eval.duplicate_param 2 STDERR "--param L is given more than once"
+                   ARGS eval --model three_link_snake --quantity local-connection --shape 0.1,0.2 --param L=1 --param L=2)
+  locogen_cli_test(cli.eval.zero_tolerance_singular 3 STDERR "singular configuration" NOT_STDOUT "nan|inf"
+                   ARGS eval --model three_link_snake --quantity local-connection --shape 0.4,0.4 --tolerance 0)
   locogen_cli_test(cli.derive 0 STDOUT "singular configurations:.*alpha1 - alpha2 = 0"
                    ARGS derive models/three_link_snake.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/derive_out)
 endif()
@@ -163,6 +186,7 @@ if(LOCOGEN_BUILD_GENERATOR)
   target_link_libraries(gait_file_test PRIVATE locogen_spec locogen::runtime yaml-cpp GTest::gtest_main)
   target_compile_definitions(gait_file_test PRIVATE LOCOGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   locogen_target_warnings(gait_file_test)
+  locogen_target_sanitizers(gait_file_test)
   gtest_discover_tests(gait_file_test DISCOVERY_TIMEOUT 60)
 endif()
 
@@ -198,6 +222,32 @@ if(TARGET locogen)
                    ARGS simulate --model three_link_snake --gait "alpha1 = x<SEMI> alpha2 = 0")
   locogen_cli_test(cli.simulate.missing_variable 2 STDERR "alpha2"
                    ARGS simulate --model three_link_snake --gait "alpha1 = sin(t)")
+  # Hostile gaits and step counts: a message and exit 2, never NaN/inf, never a hang.
+  locogen_cli_test(cli.simulate.gait_division_by_zero 2 STDERR "the gait is not finite at t = 0" NOT_STDOUT "nan|inf"
+                   ARGS simulate --model three_link_snake --gait "alpha1 = 1/0<SEMI> alpha2 = 0")
+  locogen_cli_test(cli.simulate.gait_sqrt_negative 2 STDERR "the gait is not finite" NOT_STDOUT "nan|inf"
+                   ARGS simulate --model three_link_snake --gait "alpha1 = sqrt(t - 1)<SEMI> alpha2 = 0")
+  locogen_cli_test(cli.simulate.gait_literal_overflow 2 STDERR "number '1e400' is too large for a double"
+                   ARGS simulate --model three_link_snake --gait "alpha1 = 1e400<SEMI> alpha2 = 0")
+  locogen_cli_test(cli.simulate.overflow_param 2 STDERR "the body velocity is not finite" NOT_STDOUT "nan|inf"
+                   ARGS simulate --model three_link_snake --param L=1e308
+                        --gait "alpha1 = 0.8 + 0.1*cos(t)<SEMI> alpha2 = -0.5 + 0.1*sin(t)")
+  locogen_cli_test(cli.simulate.overflow_result 2 STDERR "is not finite: the inputs" NOT_STDOUT "nan|inf"
+                   ARGS simulate --model three_link_snake --param L=1e200
+                        --gait "alpha1 = 0.8 + 0.1*cos(t)<SEMI> alpha2 = -0.5 + 0.1*sin(t)")
+  locogen_cli_test(cli.simulate.total_steps 2 STDERR "--periods x --steps is 4300000000 steps. at most 100000000"
+                   ARGS simulate --model three_link_snake --gait "alpha1 = 0.5*sin(t)<SEMI> alpha2 = 0.5*cos(t)"
+                        --periods 430 --steps 10000000)
+  locogen_cli_test(cli.simulate.periods_zero 2 STDERR "--periods must be in"
+                   ARGS simulate --model three_link_snake --gait "alpha1 = 0.5*sin(t)<SEMI> alpha2 = 0.5*cos(t)" --periods 0)
+  locogen_cli_test(cli.simulate.steps_negative 2 STDERR "--steps must be in"
+                   ARGS simulate --model three_link_snake --gait "alpha1 = 0.5*sin(t)<SEMI> alpha2 = 0.5*cos(t)" --steps=-5)
+  locogen_cli_test(cli.simulate.steps_huge 2 STDERR "steps"
+                   ARGS simulate --model three_link_snake --gait "alpha1 = 0.5*sin(t)<SEMI> alpha2 = 0.5*cos(t)" --steps 99999999999)
+  locogen_cli_test(cli.simulate.steps_not_integer 2 STDERR "steps"
+                   ARGS simulate --model three_link_snake --gait "alpha1 = 0.5*sin(t)<SEMI> alpha2 = 0.5*cos(t)" --steps 1e3)
+  locogen_cli_test(cli.simulate.torque_option_with_gait 2 STDERR "apply to --torque only"
+                   ARGS simulate --model three_link_snake --gait "alpha1 = 0.5*sin(t)<SEMI> alpha2 = 0.5*cos(t)" --duration 3)
 endif()
 
 # ---- report ------------------------------------------------------------------------------------
@@ -211,10 +261,20 @@ if(LOCOGEN_BUILD_GENERATOR AND TARGET locogen)
                         nlohmann_json::nlohmann_json GTest::gtest_main)
   target_compile_definitions(report_test PRIVATE LOCOGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   locogen_target_warnings(report_test)
+  locogen_target_sanitizers(report_test)
   gtest_discover_tests(report_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
   locogen_cli_test(cli.report 0 STDOUT "\"files\":.*index.html"
                    ARGS report --model three_link_snake --gait "alpha1 = 0.8 + 0.3*cos(t)<SEMI> alpha2 = -0.5 + 0.3*sin(t)"
                         --out ${CMAKE_CURRENT_BINARY_DIR}/report_cli)
+  # Hostile report inputs fail before anything is written (gnuplot used to fail on NaN or empty data).
+  locogen_cli_test(cli.report.bad_gait 2 STDERR "the gait is not finite at t = 0"
+                   ARGS report --model three_link_snake --gait "alpha1 = sqrt(t - 1)<SEMI> alpha2 = 0"
+                        --out ${CMAKE_CURRENT_BINARY_DIR}/report_bad_gait)
+  locogen_cli_test(cli.report.overflow_param 2 STDERR "the parameters are too large for double precision"
+                   ARGS report --model three_link_snake --param L=1e308 --out ${CMAKE_CURRENT_BINARY_DIR}/report_overflow)
+  locogen_cli_test(cli.report.total_steps 2 STDERR "at most 100000000"
+                   ARGS report --model three_link_snake --gait "alpha1 = 0.5*sin(t)<SEMI> alpha2 = 0.5*cos(t)"
+                        --periods 1000 --steps 1000000 --out ${CMAKE_CURRENT_BINARY_DIR}/report_steps)
 endif()
 
 # ---- simulate (torque-driven) -----------------------------------------------------------------
@@ -230,6 +290,31 @@ if(TARGET locogen)
                    ARGS simulate --spec tests/specs/good/massless.yaml --torque "tau1 = 0<SEMI> tau2 = 0" --duration 1)
   locogen_cli_test(cli.simulate.torque_bad 2 STDERR "--duration"
                    ARGS simulate --model three_link_snake --torque "tau1 = 0<SEMI> tau2 = 0" --duration -1)
+  # Hostile torque runs: --steps 0 printed inf, 2e9 steps hung, a diverging run claimed the singular set.
+  locogen_cli_test(cli.simulate.torque_steps_zero 2 STDERR "--steps must be in 1..10000000" NOT_STDOUT "nan|inf"
+                   ARGS simulate --model three_link_snake --torque "tau1 = 0<SEMI> tau2 = 0" --duration 1
+                        --initial-shape=1,-1 --steps 0)
+  locogen_cli_test(cli.simulate.torque_steps_negative 2 STDERR "--steps must be in"
+                   ARGS simulate --model three_link_snake --torque "tau1 = 0<SEMI> tau2 = 0" --duration 1
+                        --initial-shape=1,-1 --steps=-1)
+  locogen_cli_test(cli.simulate.torque_steps_huge 2 STDERR "--steps must be in"
+                   ARGS simulate --model three_link_snake --torque "tau1 = 0<SEMI> tau2 = 0" --duration 1
+                        --initial-shape=1,-1 --steps 2000000000)
+  locogen_cli_test(cli.simulate.torque_periods 2 STDERR "--periods applies to --gait only"
+                   ARGS simulate --model three_link_snake --torque "tau1 = 0<SEMI> tau2 = 0" --duration 1
+                        --initial-shape=1,-1 --periods 3)
+  locogen_cli_test(cli.simulate.torque_not_finite 2 STDERR "the torque law is not finite at t = 0"
+                   ARGS simulate --model three_link_snake --torque "tau1 = 1/0<SEMI> tau2 = 0" --duration 1
+                        --initial-shape=1,-1)
+  locogen_cli_test(cli.simulate.torque_diverges 2 STDERR "is not finite .the integration diverged" NOT_STDOUT "nan|inf"
+                   ARGS simulate --model three_link_snake --torque "tau1 = 1e10<SEMI> tau2 = 0" --duration 1
+                        --initial-shape=1,-1)
+  locogen_cli_test(cli.simulate.torque_overflow_velocity 2 STDERR "not finite" NOT_STDOUT "nan|inf"
+                   ARGS simulate --model three_link_snake --torque "tau1 = 0<SEMI> tau2 = 0" --duration 1
+                        --initial-shape=1,-1 --initial-shape-velocity=1e200,0)
+  locogen_cli_test(cli.simulate.torque_nan_initial 2 STDERR "--initial-shape: 'nan' is not a finite number"
+                   ARGS simulate --model three_link_snake --torque "tau1 = 0<SEMI> tau2 = 0" --duration 1
+                        --initial-shape=nan,0)
 endif()
 
 # ---- accuracy against CLN and fuzzing (their own CMakeLists) -------------------------------------

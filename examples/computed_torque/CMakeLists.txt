@@ -3,4 +3,5 @@
 add_executable(computed_torque main.cpp)
 target_link_libraries(computed_torque PRIVATE locogen::builtin_models)
 locogen_target_warnings(computed_torque)
+locogen_target_sanitizers(computed_torque)
 add_test(NAME example.computed_torque COMMAND computed_torque)

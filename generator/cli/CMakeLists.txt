@@ -3,6 +3,7 @@ add_executable(locogen src/main.cpp src/model_handle.cpp src/gait_file.cpp src/r
 target_link_libraries(locogen PRIVATE locogen_core locogen::builtin_models CLI11::CLI11
                       nlohmann_json::nlohmann_json yaml-cpp)
 locogen_target_warnings(locogen)
+locogen_target_sanitizers(locogen)
 
 # The README's main job (cmake --build build --target main_job).
 add_custom_target(main_job

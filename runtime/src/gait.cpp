@@ -117,9 +117,10 @@ void FourierGait::Evaluate(double t, double* r, double* rdot, double* rddot) con
       sk = sk * c1 + ck * s1;
       ck = next_c;
     }
-    r[j] = v;
-    if (rdot != nullptr) rdot[j] = d;
-    if (rddot != nullptr) rddot[j] = dd;
+    // Finite or NaN (the Gait contract), also if huge coefficients overflow.
+    r[j] = std::isfinite(v) ? v : kNaN;
+    if (rdot != nullptr) rdot[j] = std::isfinite(d) ? d : kNaN;
+    if (rddot != nullptr) rddot[j] = std::isfinite(dd) ? dd : kNaN;
   }
 }
 

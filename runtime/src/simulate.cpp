@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 #include "locogen/runtime/se2.h"
 
@@ -66,12 +67,20 @@ class Integrator {
       }
     }
     const Status st = model_.body_velocity_matrix(r_.data(), K_.data(), det);
+    if (!std::isfinite(*det)) {  // the parameters (or the shape) overflow the kernel
+      overflow_ = true;
+      return Status::kSingular;
+    }
     if (st != Status::kOk) return st;
     xi->setZero();
     for (int i = 0; i < 3; ++i) {
       for (int j = 0; j < s_; ++j) {
         (*xi)(i) += K_[static_cast<std::size_t>(i * s_ + j)] * rdot_[static_cast<std::size_t>(j)];
       }
+    }
+    if (!xi->allFinite()) {
+      overflow_ = true;
+      return Status::kSingular;
     }
     return Status::kOk;
   }
@@ -83,7 +92,11 @@ class Integrator {
   bool Xi(double t, Vec3* xi, double* det) {
     Status st = RawXi(t, xi, det);
     if (non_finite_) {
-      Stop(t, false, "the gait is not finite at t = " + Num(t));
+      Stop(t, false, "the gait is not finite at t = " + Num(t), true);
+      return false;
+    }
+    if (overflow_) {
+      StopOverflow(t);
       return false;
     }
     if (st == Status::kOk) {
@@ -97,7 +110,11 @@ class Integrator {
       return true;
     }
     if (!Limit(t, xi)) {
-      Stop(t, false, "");
+      if (non_finite_ || overflow_) {
+        StopOverflow(t);
+      } else {
+        Stop(t, false, "");
+      }
       return false;
     }
     ++regularised_;
@@ -149,13 +166,19 @@ class Integrator {
     return Limit(t, &xi);
   }
 
-  void Stop(double t, bool removable, const std::string& why) {
+  void StopOverflow(double t) {
+    Stop(t, false, "the body velocity is not finite at t = " + Num(t) +
+                       ": the parameters or the gait are too large for double precision", true);
+  }
+
+  void Stop(double t, bool removable, const std::string& why, bool non_finite = false) {
     if (event_) return;
     SingularEvent e;
     e.t = t;
     gait_.Evaluate(t, r_.data(), nullptr, nullptr);
     e.r = r_;
     e.removable = removable;
+    e.non_finite = non_finite;
     std::string r_text;
     for (std::size_t j = 0; j < e.r.size(); ++j) r_text += (j ? ", " : "") + Num(e.r[j]);
     e.message = !why.empty() ? why
@@ -169,7 +192,8 @@ class Integrator {
     SimulationResult out;
     out.periods = options_.periods;
     out.steps = options_.steps_per_period;
-    const int n = options_.periods * options_.steps_per_period;
+    // 64-bit: periods * steps_per_period may exceed INT_MAX.
+    const long long n = static_cast<long long>(options_.periods) * options_.steps_per_period;
     const double h = options_.period / options_.steps_per_period;
     Vec3 g = Vec3::Zero(), xi0, xi_mid, xi_end;
     double det0 = 0, det_mid = 0, det_end = 0;
@@ -179,8 +203,8 @@ class Integrator {
     const Eigen::Vector2d com0(c[0], c[1]);
     if (!Xi(0, &xi0, &det0)) return Finish(std::move(out), g);
     if (options_.record) Record(&out, 0, g, xi0);
-    for (int k = 0; k < n; ++k) {
-      const double t = k * h;
+    for (long long k = 0; k < n; ++k) {
+      const double t = static_cast<double>(k) * h;
       if (!Xi(t + 0.5 * h, &xi_mid, &det_mid) || !Xi(t + h, &xi_end, &det_end)) break;
       if ((det0 > 0) != (det_mid > 0) || (det_mid > 0) != (det_end > 0)) {
         // The path crosses the singular set inside this step: integrate on only if the crossing
@@ -188,7 +212,11 @@ class Integrator {
         const bool first = (det0 > 0) != (det_mid > 0);
         const double tc = first ? Crossing(t, t + 0.5 * h, det0) : Crossing(t + 0.5 * h, t + h, det_mid);
         if (!Removable(tc)) {
-          Stop(tc, false, "");
+          if (non_finite_ || overflow_) {
+            StopOverflow(tc);
+          } else {
+            Stop(tc, false, "");
+          }
           break;
         }
         ++crossings_;
@@ -206,7 +234,7 @@ class Integrator {
       if (options_.record) Record(&out, t + h, g, xi_end);
     }
     if (!event_) {
-      gait_.Evaluate(n * h, r_.data(), nullptr, nullptr);
+      gait_.Evaluate(static_cast<double>(n) * h, r_.data(), nullptr, nullptr);
       model_.center_of_mass(r_.data(), c.data());
       const Vec3 com_end = se2::Compose<double>(g, Vec3(c[0], c[1], 0));
       out.com_displacement = com_end.head<2>() - com0;
@@ -247,6 +275,7 @@ class Integrator {
   double det_scale_ = 0;
   double max_xi_ = 0;
   bool non_finite_ = false;
+  bool overflow_ = false;
   int regularised_ = 0;
   int crossings_ = 0;
   std::optional<SingularEvent> event_;
@@ -275,6 +304,10 @@ KinematicModel FromRegistry(const ModelInfo& model, const std::vector<double>& p
 
 SimulationResult SimulateKinematic(const KinematicModel& model, const Gait& gait,
                                    const SimulationOptions& options) {
+  if (options.periods < 1 || options.steps_per_period < 1 || !(options.period > 0) ||
+      !std::isfinite(options.period)) {
+    throw std::invalid_argument("SimulateKinematic: periods and steps_per_period must be >= 1 and the period positive");
+  }
   Integrator integrator(model, gait, options);
   return integrator.Run();
 }
@@ -370,6 +403,16 @@ DynamicModel DynamicFromRegistry(const ModelInfo& model, const std::vector<doubl
 DynamicResult SimulateDynamic(const DynamicModel& model, const TorqueLaw& torque, const DynamicOptions& options) {
   const int s = model.shape_dim;
   const std::size_t us = static_cast<std::size_t>(s);
+  if (options.steps < 1 || !(options.duration > 0) || !std::isfinite(options.duration) ||
+      options.initial_shape.size() != us || options.initial_shape_velocity.size() != us) {
+    throw std::invalid_argument("SimulateDynamic: steps must be >= 1, the duration finite and positive, and the "
+                                "initial shape and shape velocity must have shape_dim values");
+  }
+  for (std::size_t j = 0; j < us; ++j) {
+    if (!std::isfinite(options.initial_shape[j]) || !std::isfinite(options.initial_shape_velocity[j])) {
+      throw std::invalid_argument("SimulateDynamic: the initial state must be finite");
+    }
+  }
   DynamicResult out;
   out.steps = options.steps;
   out.periods = 0;
@@ -383,37 +426,60 @@ DynamicResult SimulateDynamic(const DynamicModel& model, const TorqueLaw& torque
   }
   std::vector<double> tau(us), rddot(us), xi(3), c(2);
   double min_abs_det = std::numeric_limits<double>::infinity();
-  auto fail = [&](double t, const State& at, const std::string& why) {
+  auto fail = [&](double t, const State& at, const std::string& why, bool non_finite = false) {
     SingularEvent e;
     e.t = t;
+    e.non_finite = non_finite;
     e.r.assign(at.begin(), at.begin() + static_cast<std::ptrdiff_t>(us));
     char buf[64];
     std::string r_text;
+    bool finite = true;
     for (std::size_t j = 0; j < us; ++j) {
+      finite = finite && std::isfinite(e.r[j]);
       std::snprintf(buf, sizeof buf, "%s%.9g", j ? ", " : "", e.r[j]);
       r_text += buf;
     }
     std::snprintf(buf, sizeof buf, "%.9g", t);
-    e.message = why + " at t = " + buf + ", r = (" + r_text + ")";
+    e.message = why + " at t = " + buf + (finite ? ", r = (" + r_text + ")" : std::string());
     out.singular = e;
   };
   // dz/dt and the body velocity at (t, z); false if undefined.
   auto f = [&](double t, const State& at, State* dz, Vec3* body) {
+    for (double v : at) {
+      if (!std::isfinite(v)) {
+        fail(t, at, "the state is no longer finite (the integration diverged: the torques or velocities are "
+                    "too large for the step; try more --steps)", true);
+        return false;
+      }
+    }
     torque(t, at.data(), at.data() + us, tau.data());
     for (double v : tau) {
       if (!std::isfinite(v)) {
-        fail(t, at, "the torque law is not finite");
+        fail(t, at, "the torque law is not finite", true);
         return false;
       }
     }
     double det = 0;
-    if (model.forward_dynamics(at.data(), at.data() + us, tau.data(), rddot.data(), &det) != Status::kOk) {
+    const Status st = model.forward_dynamics(at.data(), at.data() + us, tau.data(), rddot.data(), &det);
+    bool finite = std::isfinite(det);
+    for (double v : rddot) finite = finite && (st != Status::kOk || std::isfinite(v));
+    if (!finite) {
+      fail(t, at, "the shape acceleration is not finite (the integration diverged, or the parameters, "
+                  "velocities or torques are too large for double precision; try more --steps)", true);
+      return false;
+    }
+    if (st != Status::kOk) {
       fail(t, at, "the state meets the singular set (the mass matrix is unbounded or not invertible)");
       return false;
     }
     min_abs_det = std::min(min_abs_det, std::abs(det));
     if (model.body_velocity(at.data(), at.data() + us, xi.data()) != Status::kOk) {
       fail(t, at, "the state meets the singular set");
+      return false;
+    }
+    if (!std::isfinite(xi[0]) || !std::isfinite(xi[1]) || !std::isfinite(xi[2])) {
+      fail(t, at, "the body velocity is not finite (the parameters or velocities are too large for double "
+                  "precision)", true);
       return false;
     }
     dz->assign(2 * us + 1, 0.0);

@@ -490,7 +490,9 @@ TEST_F(ExpressionTest, HugeExactNumbersAreRefused) {
   ExpectFails("0/0", "division by zero");
   ExpectFails("1/(1-1)", "division by zero");
   EXPECT_TRUE(Parse("(2^10)^3").is_equal(GiNaC::numeric(1073741824)));
-  EXPECT_TRUE(Equal(Parse("L^1000"), GiNaC::pow(L_, 1000)));
+  // Polynomial degree is bounded (the derivation factors polynomials in the parameters).
+  EXPECT_TRUE(Equal(Parse("L^12"), GiNaC::pow(L_, 12)));
+  ExpectFails("L^1000", "has degree 1000 in its variables; at most 12");
   EXPECT_TRUE(Parse("1e-300*1e300").is_equal(GiNaC::numeric(1)));
 }
 
@@ -613,15 +615,19 @@ TEST(SpecErrorTest, ValuesAtDefaults) {
               "t.yaml:11:22: error: ", "link 'front': wheel lateral cannot be evaluated");
   ExpectError(Replace(kBlockSpec, "  link: middle", "  link: middle\n  position: exp(exp(L*100))"),
               "t.yaml:25:13: error: ", "body_frame: position is not finite");
-  // Signs are decided beyond the double range: L^1000 is positive, not 0.
-  EXPECT_NO_THROW(
-      ParseSpecText(Replace(kBlockSpec, "    length: L\n", "    length: L^1000\n"), "t.yaml"));
+  // Signs are decided beyond the double range (-1.6e-601 is negative, not 0), but a nonzero value
+  // below the double range is an error of its own: the kernels compute in double precision.
+  ExpectError(Replace(kBlockSpec, "    length: L\n", "    length: -L*1e-300*1e-300\n"),
+              "t.yaml:9:13: error: ", "link 'front': length evaluates to -1.6E-601 at the");
+  ExpectError(Replace(kBlockSpec, "    length: L\n", "    length: L*1e-300*1e-300\n"),
+              "t.yaml:9:13: error: ", "length evaluates to 1.6E-601 at the default parameters, below the double-precision range");
   ExpectError(Replace(kBlockSpec, "    length: L\n", "    length: -L*1e-1000\n"),
-              "t.yaml:9:13: error: ", "link 'front': length evaluates to -1.6E-1001 at the");
+              "t.yaml:9:13: error: ", "numeric literal '1e-1000' is out of range");
   // Symbolic exponents are evaluated in floating point, not exactly: (4/25)^(20^8) exactly would
-  // have billions of digits; in floating point it is a (tiny) positive number.
-  EXPECT_NO_THROW(
-      ParseSpecText(Replace(kBlockSpec, "    length: L\n", "    length: L^(1/m^8)\n"), "t.yaml"));
+  // have billions of digits; in floating point it is a (tiny) positive number, below the double
+  // range.
+  ExpectError(Replace(kBlockSpec, "    length: L\n", "    length: L^(1/m^8)\n"), "t.yaml:9:13: error: ",
+              "below the double-precision range");
   // A zero mass and inertia is fine (massless links are allowed).
   EXPECT_NO_THROW(ParseSpecText(Replace(kBlockSpec, "    mass: m\n", "    mass: 0\n"), "t.yaml"));
 }
@@ -769,10 +775,11 @@ TEST(SpecErrorTest, LagrangianShapeAndSymmetry) {
                   "    - [m, 0, 0, 0, 0]\n    - [0, m, 0, 0, 0]\n    - [0, 0, m, 0, 0]\n"
                   "    - [0, 0, 0, m, 0]\n    - [0, 0, 0, 0, {a: 1}]\n",
               "t.yaml:31:20: error: ", "lagrangian matrix entry (5,5) must be an expression");
-  // Symmetry is checked symbolically: equal after normalisation is symmetric.
+  // Symmetry is checked symbolically: equal after normalisation is symmetric. (The diagonal is
+  // 2 there so that the matrix is also positive definite, as a kinetic energy must be.)
   EXPECT_NO_THROW(ParseSpecText(
-      base + "    - [m, 0, 0, 0, 0]\n    - [0, m, 0, (L^2-1)/(L-1), 0]\n"
-             "    - [0, 0, m, 0, 0]\n    - [0, L+1, 0, m, 0]\n    - [0, 0, 0, 0, m]\n",
+      base + "    - [m, 0, 0, 0, 0]\n    - [0, 2, 0, (L^2-1)/(L-1), 0]\n"
+             "    - [0, 0, m, 0, 0]\n    - [0, L+1, 0, 2, 0]\n    - [0, 0, 0, 0, m]\n",
       "t.yaml"));
 }
 
@@ -815,6 +822,60 @@ TEST(SpecErrorTest, TruncatedSpecsNeverCrash) {
       ADD_FAILURE() << "non-SpecError exception for '" << junk << "'";
     }
   }
+}
+
+// Hostile input that the corpus cannot hold (sizes) and the evaluation paths GiNaC would throw
+// from (it leaks the node whose evaluation throws; the asan preset checks these for leaks).
+TEST(SpecErrorTest, HostileInput) {
+  ExpectError(std::string(kBlockSpec) + "# " + std::string(std::size_t{1} << 20, 'x') + "\n",
+              "t.yaml:1:1: error: ", "the spec is too large");
+  ExpectError(std::string("model: m\0\n", 10), "t.yaml:1:9: error: ", "control character 0x00");
+  ExpectError("model: \"m\n", "t.yaml:1:8: error: ", "quoted string without a closing quote");
+  ExpectError("model: m\rlinks: []\r", "t.yaml:1:9: error: ", "carriage return without a line feed");
+  ExpectError("model: \xc3\x28\n", "t.yaml:1:8: error: ", "not valid UTF-8 (byte 0xc3)");
+  for (const char* length : {"1/(m - m)", "L/0", "0^0", "(L - L)^(-2)", "log(0)", "log(L - L)",
+                             "tan(pi/2)", "tan(-3*pi/2)"}) {
+    SCOPED_TRACE(length);
+    ExpectError(Replace(kBlockSpec, "    length: L\n", "    length: \"" + std::string(length) + "\"\n"),
+                "t.yaml:9:13: error: ", "");
+  }
+  // exp(exp(exp(100))): CLN would try to allocate petabytes (abort under ASan).
+  ExpectError(Replace(kBlockSpec, "    mass: m\n", "    mass: exp(exp(exp(100)))\n"), "t.yaml:10:11: error: ",
+              "mass is not finite at the default parameters");
+  for (const char* mass : {"1/(m - 0.05)", "log(m - 0.05)", "(m - 0.05)^(-1/2)"}) {
+    SCOPED_TRACE(mass);
+    ExpectError(Replace(kBlockSpec, "    mass: m\n", "    mass: \"" + std::string(mass) + "\"\n"),
+                "t.yaml:10:11: error: ", "cannot be evaluated at the default parameters");
+  }
+  ExpectError(Replace(kBlockSpec, "    length: L\n", "    length: L^13\n"), "t.yaml:9:13: error: ",
+              "has degree 13");
+  ExpectError(Replace(kBlockSpec, "    length: L\n", "    length: L^L^L\n"), "t.yaml:9:13: error: ",
+              "chained '^'");
+  ExpectError(Replace(kBlockSpec, "    length: L\n", "    length: L*1e-301\n"), "t.yaml:9:13: error: ",
+              "numeric literal '1e-301' is out of range");
+  // A placeholder-like name and a huge identifier are ordinary names.
+  ExpectError(Replace(kBlockSpec, "    length: L\n", "    length: lit0\n"), "t.yaml:9:13: error: ",
+              "undefined name 'lit0'");
+  ExpectError(Replace(kBlockSpec, "    length: L\n", "    length: " + std::string(100000, 'z') + "lit\n"),
+              "t.yaml:9:13: error: ", "undefined name 'zzzz");
+}
+
+TEST(SpecErrorTest, NamesTheGeneratedCodeCannotUse) {
+  ExpectError(Replace(kBlockSpec, "  - name: L\n", "  - name: Scalar\n  - name: L\n    default: 1\n"),
+              "t.yaml:3:11: error: ", "invalid name 'Scalar'");
+  ExpectError(Replace(kBlockSpec, "model: snake", "model: std"), "t.yaml:1:8: error: ", "invalid model name 'std'");
+  ExpectError(Replace(kBlockSpec, "model: snake", "model: " + std::string(65, 's')), "t.yaml:1:8: error: ",
+              "it has 65 characters, at most 64");
+  ExpectError(Replace(kBlockSpec, "model: snake", "model: M_PI"), "t.yaml:1:8: error: ", "library macro");
+  // One line of text, not ending in a backslash (generated comments and string literals).
+  ExpectError(Replace(kBlockSpec, "model: snake", "model: snake\ndescription: \"a\\nb\""),
+              "t.yaml:2:14: error: ", "'description' must be one line");
+  ExpectError(Replace(kBlockSpec, "model: snake", "model: snake\ndescription: 'a\\'"),
+              "t.yaml:2:14: error: ", "must not end with a backslash");
+  // A folded block scalar's final line break is dropped.
+  const ModelSpec spec = ParseSpecText(Replace(kBlockSpec, "model: snake", "model: snake\ndescription: >\n  one\n  two\n"),
+                                       "t.yaml");
+  EXPECT_EQ(spec.description, "one two");
 }
 
 // ---- the corpus of bad specs -------------------------------------------------------------------

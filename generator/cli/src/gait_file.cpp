@@ -2,6 +2,7 @@
 // runtime::ExpressionGait, with every problem reported as a gen::SpecError at the offending node.
 #include "gait_file.h"
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
@@ -259,8 +260,14 @@ class GaitReader {
         throw SpecError(loc, "too many harmonics in " + what + " (at most " +
                                  std::to_string(kMaxHarmonics) + ")");
       }
-      out.push_back(ReadNumber(item, loc,
-                               list.key + "[" + std::to_string(k - 1) + "] of '" + variable + "'"));
+      const std::string name = list.key + "[" + std::to_string(k - 1) + "] of '" + variable + "'";
+      const double v = ReadNumber(item, loc, name);
+      // Harmonic k enters the second derivative as k^2 v: keep every term (and their sum) finite.
+      if (!(static_cast<double>(k) * k * std::abs(v) <= 1e300)) {
+        throw SpecError(loc, name + " is too large: the gait's second derivative (" + std::to_string(k * k) +
+                                 " times it) would overflow double precision");
+      }
+      out.push_back(v);
     }
     return out;
   }
@@ -382,7 +389,9 @@ std::unique_ptr<runtime::Gait> ReadGaitText(const std::string& text,
   } catch (const SpecError&) {
     throw;
   } catch (const YAML::Exception& e) {
-    throw SpecError(MarkLoc(e.mark, display_path), "invalid YAML: " + e.msg);
+    const bool deep = dynamic_cast<const YAML::DeepRecursion*>(&e) != nullptr;  // its msg is "bad file"
+    throw SpecError(MarkLoc(e.mark, display_path),
+                    deep ? std::string("invalid YAML: the document is nested too deeply") : "invalid YAML: " + e.msg);
   } catch (const std::exception& e) {
     throw SpecError(SourceLoc{display_path, 1, 1}, std::string("invalid YAML: ") + e.what());
   }

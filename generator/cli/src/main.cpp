@@ -5,8 +5,11 @@
 //                [--param NAME=VALUE]... [--tolerance TOL]
 // Exit codes: 0 success; 2 bad input (unknown names, malformed or non-finite numbers, bad spec);
 // 3 singular configuration for a quantity that divides; 1 internal error.
+#include <cerrno>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 #include <fstream>
 #include <iostream>
@@ -51,18 +54,36 @@ std::string Number(double v) {
 
 std::string String(const std::string& s) { return nlohmann::json(s).dump(); }
 
-double ParseNumber(const std::string& text, const std::string& what) {
+double ParseNumber(const std::string& text_in, const std::string& what) {
+  // Spaces around a number are allowed ("--shape '0.3, -0.7'").
+  const std::size_t first = text_in.find_first_not_of(" \t");
+  const std::size_t last = text_in.find_last_not_of(" \t");
+  const std::string text = first == std::string::npos ? std::string() : text_in.substr(first, last - first + 1);
   const char* begin = text.c_str();
   char* end = nullptr;
   errno = 0;
   const double v = std::strtod(begin, &end);
   if (text.empty() || end != begin + text.size()) {
-    throw UsageError(what + ": '" + text + "' is not a number");
+    throw UsageError(what + ": '" + text_in + "' is not a number");
   }
-  if (!std::isfinite(v) || errno == ERANGE) {
-    throw UsageError(what + ": '" + text + "' is not a finite number");
+  if (!std::isfinite(v) || (errno == ERANGE && std::abs(v) > 1)) {
+    throw UsageError(what + ": '" + text_in + "' is not a finite number");
+  }
+  if (errno == ERANGE || (v != 0 && std::abs(v) < std::numeric_limits<double>::min())) {
+    throw UsageError(what + ": '" + text_in + "' is below the normal double range (use 0 or a larger value)");
   }
   return v;
+}
+
+// Every number the CLI prints must be finite (the JSON has no NaN or inf): a non-finite value
+// here means the inputs overflow double precision.
+void RequireFinite(const double* v, std::size_t n, const std::string& what) {
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!std::isfinite(v[i])) {
+      throw UsageError("the " + what + " is not finite: the inputs (parameters, initial state, gait or "
+                       "torques) are too large for double precision");
+    }
+  }
 }
 
 std::vector<double> ParseList(const std::string& text, const std::string& what) {
@@ -95,12 +116,15 @@ std::vector<double> Params(const ModelHandle& m, const std::vector<std::string>&
   const std::vector<locogen::cli::ParamDesc> params = m.params();
   std::vector<double> values;
   for (const auto& p : params) values.push_back(p.default_value);
+  std::vector<bool> given(params.size(), false);
   for (const std::string& a : assignments) {
     const std::size_t eq = a.find('=');
     if (eq == std::string::npos) throw UsageError("--param expects NAME=VALUE, got '" + a + "'");
     const std::string name = a.substr(0, eq);
     std::size_t k = 0;
     while (k < params.size() && params[k].name != name) ++k;
+    if (k < params.size() && given[k]) throw UsageError("--param " + name + " is given more than once");
+    if (k < params.size()) given[k] = true;
     if (k == params.size()) {
       std::vector<std::string> names;
       for (const auto& p : params) names.push_back(p.name);
@@ -204,7 +228,8 @@ int CmdEval(const EvalArgs& a) {
   if (!theta_text.empty()) in.theta = ParseNumber(theta_text, "--theta");
   if (!tolerance_text.empty()) {
     in.tolerance = ParseNumber(tolerance_text, "--tolerance");
-    if (!(in.tolerance >= 0)) throw UsageError("--tolerance must be >= 0");
+    // |f| <= tolerance * scale(f) with |f| <= scale(f): a tolerance of 1 or more flags everything.
+    if (!(in.tolerance >= 0 && in.tolerance < 1)) throw UsageError("--tolerance must be in [0, 1)");
   }
   in.params = Params(*m, params);
   in.shape_velocity = ShapeVector(*m, a.shape_velocity, "--shape-velocity",
@@ -223,13 +248,26 @@ int CmdEval(const EvalArgs& a) {
     return 0;
   }
   const locogen::cli::Result r = m->Evaluate(quantity, in);
+  if (r.status == locogen::runtime::Status::kSingular && !std::isfinite(r.determinant)) {
+    throw UsageError("the constraint determinant is not finite here: the parameters are too large for double "
+                     "precision");
+  }
   if (r.status == locogen::runtime::Status::kSingular) {
     throw SingularError("singular configuration: " + quantity + " divides by a factor of the "
                         "constraint determinant that vanishes here (determinant = " +
                         Number(r.determinant) + ", relative tolerance " + Number(in.tolerance) + ")");
   }
   for (double v : r.values) {
-    if (!std::isfinite(v)) throw SingularError("non-finite result: the configuration is numerically singular");
+    if (std::isfinite(v)) continue;
+    // Kernels that divide are bounded by 1/tolerance away from the singular set, so with the
+    // default tolerance a non-finite value is an overflow of huge inputs; with a lowered one the
+    // configuration may be numerically singular.
+    if (in.tolerance < locogen::runtime::DefaultTolerance<double>()) {
+      throw SingularError("non-finite result: the configuration is numerically singular (the relative "
+                          "tolerance " + Number(in.tolerance) + " is below the default)");
+    }
+    throw UsageError("the value of " + quantity + " is not finite here: the inputs (parameters, "
+                     "velocities, torques) are too large for double precision");
   }
   std::cout << out << Value(*q, r.values) << "}\n";
   return 0;
@@ -267,12 +305,23 @@ std::vector<std::string> TorqueNames(int s) {
   return names;
 }
 
+// A stop that is not at the singular set (undefined gait or torque, overflow) is bad input.
+[[noreturn]] void ThrowStop(const locogen::runtime::SingularEvent& e) {
+  if (e.non_finite) throw UsageError(e.message);
+  throw SingularError(e.message);
+}
+
+constexpr int kMaxSteps = 10000000;
+constexpr long long kMaxTotalSteps = 100000000;
+
 int CmdSimulateTorque(const SimulateArgs& a, ModelHandle& m) {
   const int s = static_cast<int>(m.shape_names().size());
   if (!a.gait.empty() || !a.gait_file.empty()) throw UsageError("give either --gait/--gait-file or --torque, not both");
   if (!(a.duration > 0) || !std::isfinite(a.duration) || a.duration > 1e6) {
     throw UsageError("--duration must be a positive number of seconds (at most 1e6)");
   }
+  if (a.steps < 1 || a.steps > kMaxSteps) throw UsageError("--steps must be in 1.." + std::to_string(kMaxSteps));
+  if (a.periods != 1) throw UsageError("--periods applies to --gait only; a torque-driven run lasts --duration");
   const std::vector<double> params = Params(m, a.params);
   const locogen::runtime::DynamicModel dm = m.Dynamic(params);
   if (!dm.forward_dynamics) {
@@ -305,7 +354,15 @@ int CmdSimulateTorque(const SimulateArgs& a, ModelHandle& m) {
     f << locogen::runtime::TrajectoryCsv(r, m.shape_names());
     if (!f) throw UsageError("cannot write " + a.out);
   }
-  if (r.singular) throw SingularError(r.singular->message);
+  if (r.singular) ThrowStop(*r.singular);
+  RequireFinite(r.net_displacement_body.data(), 3, "net displacement");
+  RequireFinite(r.net_displacement_world.data(), 3, "net displacement");
+  RequireFinite(r.com_displacement.data(), 2, "centre-of-mass displacement");
+  RequireFinite(r.final_shape.data(), r.final_shape.size(), "final shape");
+  RequireFinite(r.final_shape_velocity.data(), r.final_shape_velocity.size(), "final shape velocity");
+  for (double v : {r.path_length, r.min_abs_determinant, r.energy_initial, r.energy_final, r.work}) {
+    RequireFinite(&v, 1, "result");
+  }
   std::cout << "{\"model\":" << String(m.name()) << ",\"torque\":" << String(a.torque)
             << ",\"duration\":" << Number(a.duration) << ",\"periods\":" << Number(a.duration / (2 * std::numbers::pi))
             << ",\"steps\":" << r.steps
@@ -324,8 +381,15 @@ int CmdSimulateTorque(const SimulateArgs& a, ModelHandle& m) {
 int CmdSimulate(const SimulateArgs& a) {
   auto m = Open(a.model, a.spec);
   if (!a.torque.empty()) return CmdSimulateTorque(a, *m);
+  if (!a.initial_shape.empty() || !a.initial_shape_velocity.empty() || a.duration != 0) {
+    throw UsageError("--initial-shape, --initial-shape-velocity and --duration apply to --torque only");
+  }
   if (a.periods < 1 || a.periods > 100000) throw UsageError("--periods must be in 1..100000");
-  if (a.steps < 1 || a.steps > 10000000) throw UsageError("--steps must be in 1..10000000");
+  if (a.steps < 1 || a.steps > kMaxSteps) throw UsageError("--steps must be in 1.." + std::to_string(kMaxSteps));
+  if (static_cast<long long>(a.periods) * a.steps > kMaxTotalSteps) {
+    throw UsageError("--periods x --steps is " + std::to_string(static_cast<long long>(a.periods) * a.steps) +
+                     " steps; at most " + std::to_string(kMaxTotalSteps) + " are allowed");
+  }
   const std::unique_ptr<locogen::runtime::Gait> gait = OpenGait(*m, a.gait, a.gait_file);
   const std::vector<double> params = Params(*m, a.params);
   const locogen::runtime::KinematicModel km = m->Kinematic(params);
@@ -339,7 +403,12 @@ int CmdSimulate(const SimulateArgs& a) {
     f << locogen::runtime::TrajectoryCsv(r, m->shape_names());
     if (!f) throw UsageError("cannot write " + a.out);
   }
-  if (r.singular) throw SingularError(r.singular->message);
+  if (r.singular) ThrowStop(*r.singular);
+  RequireFinite(r.net_displacement_body.data(), 3, "net displacement");
+  RequireFinite(r.net_displacement_world.data(), 3, "net displacement");
+  RequireFinite(r.com_displacement.data(), 2, "centre-of-mass displacement");
+  RequireFinite(&r.path_length, 1, "path length");
+  RequireFinite(&r.min_abs_determinant, 1, "minimum determinant");
   std::string out = "{\"model\":" + String(m->name()) + ",\"gait\":" + String(gait->Describe()) +
                     ",\"periods\":" + std::to_string(r.periods) + ",\"steps\":" + std::to_string(r.steps) +
                     ",\"net_displacement_body\":" + Array(r.net_displacement_body.data(), 3) +
@@ -350,6 +419,7 @@ int CmdSimulate(const SimulateArgs& a) {
                     ",\"removable_crossings\":" + std::to_string(r.removable_crossings);
   if (const auto stokes = locogen::runtime::StokesPrediction(km, *gait)) {
     const Eigen::Vector3d per_run = *stokes * r.periods;
+    RequireFinite(per_run.data(), 3, "Stokes prediction");
     out += ",\"stokes_prediction_body\":" + Array(per_run.data(), 3);
   }
   std::cout << out << "}\n";
@@ -367,11 +437,48 @@ int CmdReport(const ReportArgs& a) {
   if (a.grid < 5 || a.grid > 401) throw UsageError("--grid must be in 5..401");
   if (a.periods < 1 || a.periods > 1000) throw UsageError("--periods must be in 1..1000");
   if (a.steps < 10 || a.steps > 1000000) throw UsageError("--steps must be in 10..1000000");
+  if (static_cast<long long>(a.periods) * a.steps > kMaxTotalSteps) {
+    throw UsageError("--periods x --steps is " + std::to_string(static_cast<long long>(a.periods) * a.steps) +
+                     " steps; at most " + std::to_string(kMaxTotalSteps) + " are allowed");
+  }
   std::unique_ptr<locogen::runtime::Gait> gait;
   if (!a.gait.empty() || !a.gait_file.empty()) gait = OpenGait(*m, a.gait, a.gait_file);
   locogen::cli::ReportOptions o;
   o.out_dir = a.out;
   o.params = Params(*m, a.params);
+  // The plots would be empty or NaN (and gnuplot fails): refuse an undefined gait and parameters
+  // that overflow the kernels before writing anything.
+  if (gait) {
+    std::vector<double> r(m->shape_names().size()), rdot(r.size());
+    constexpr int kSamples = 256;
+    for (int k = 0; k <= kSamples; ++k) {
+      const double t = 2 * std::numbers::pi * a.periods * k / kSamples;
+      gait->Evaluate(t, r.data(), rdot.data(), nullptr);
+      for (std::size_t j = 0; j < r.size(); ++j) {
+        if (!std::isfinite(r[j]) || !std::isfinite(rdot[j])) {
+          throw UsageError("the gait is not finite at t = " + Number(t) + " (" + m->shape_names()[j] + ")");
+        }
+      }
+    }
+  }
+  {
+    locogen::cli::Inputs in;
+    in.params = o.params;
+    for (std::size_t j = 0; j < m->shape_names().size(); ++j) {
+      in.shape.push_back(j % 2 == 0 ? 0.3 + 0.1 * static_cast<double>(j) : -0.7 + 0.1 * static_cast<double>(j));
+    }
+    in.shape_velocity.assign(in.shape.size(), 0.1);
+    in.shape_acceleration.assign(in.shape.size(), 0.1);
+    in.torque.assign(in.shape.size(), 0.0);
+    for (const auto& q : m->quantities()) {
+      const locogen::cli::Result r = m->Evaluate(q.name, in);
+      const bool finite = std::all_of(r.values.begin(), r.values.end(), [](double v) { return std::isfinite(v); });
+      if ((r.status == locogen::runtime::Status::kOk && !finite) || !std::isfinite(r.determinant)) {
+        throw UsageError("the parameters are too large for double precision: " + q.name +
+                         " is not finite at a generic shape");
+      }
+    }
+  }
   o.gait = gait.get();
   o.gait_description = !a.gait_file.empty() ? a.gait_file : a.gait;
   o.periods = a.periods;

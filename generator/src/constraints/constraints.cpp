@@ -1,5 +1,6 @@
 #include "locogen/constraints/constraints.h"
 
+#include <cmath>
 #include <sstream>
 
 namespace locogen::gen {
@@ -13,13 +14,23 @@ ex Det3(const std::vector<std::vector<ex>>& m) {
          m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
 }
 
+// The exact rational value of a finite double (GiNaC::numeric(double) is a CLN float, whose
+// arithmetic throws on underflow for tiny defaults).
+GiNaC::numeric ExactValue(double v) {
+  if (v == 0) return 0;
+  int exponent = 0;
+  const double mantissa = std::frexp(v, &exponent);  // v = mantissa * 2^exponent, |m| in [0.5, 1)
+  const auto digits = static_cast<long>(std::ldexp(mantissa, 53));
+  return GiNaC::numeric(digits) * GiNaC::numeric(2).power(exponent - 53);
+}
+
 // The value of a ring element at the default parameters and a few fixed irrational-ish shapes,
 // with the half-angle tangents substituted.
 bool VanishesAtDefaults(const Context& ctx, const ex& e) {
   GiNaC::exmap defaults;
   for (int k = 0; k < static_cast<int>(ctx.spec().parameters.size()); ++k) {
     defaults[ctx.Param(k)] =
-        GiNaC::numeric(ctx.spec().parameters[static_cast<std::size_t>(k)].default_value);
+        ExactValue(ctx.spec().parameters[static_cast<std::size_t>(k)].default_value);
   }
   const ex at = GiNaC::normal(e.subs(defaults));
   return at.is_zero();
@@ -27,10 +38,9 @@ bool VanishesAtDefaults(const Context& ctx, const ex& e) {
 
 }  // namespace
 
-Constraints ComputeConstraints(Context& ctx, const Kinematics& kin) {
-  const ModelSpec& spec = ctx.spec();
+void CheckWheelCount(const ModelSpec& spec) {
   const int s = spec.shape_dim();
-  const int k = static_cast<int>(kin.wheels.size());
+  const int k = spec.num_wheels();
   if (k != 3) {
     std::ostringstream msg;
     msg << "the model has " << k << " wheel" << (k == 1 ? "" : "s") << ", i.e. " << k
@@ -47,6 +57,12 @@ Constraints ComputeConstraints(Context& ctx, const Kinematics& kin) {
     }
     throw SpecError(spec.links_loc, msg.str());
   }
+}
+
+Constraints ComputeConstraints(Context& ctx, const Kinematics& kin) {
+  const ModelSpec& spec = ctx.spec();
+  const int s = spec.shape_dim();
+  CheckWheelCount(spec);
 
   Constraints c;
   for (const WheelGeometry& w : kin.wheels) {

@@ -1,8 +1,63 @@
 #include "locogen/dynamics/dynamics.h"
 
+#include <algorithm>
+
+#include <string>
+
 namespace locogen::gen {
 
 using GiNaC::ex;
+
+namespace {
+
+// The forward dynamics solve M y = f (the range-space method, see dynamics.h), so M must be
+// invertible somewhere. A matrix singular at every configuration (masses and inertias on too few
+// links, an all-zero user matrix) is detected exactly: its rank at two rational points of the
+// ring (every ring variable a distinct positive rational) is below 3 + s at both.
+void CheckInvertible(const Context& ctx, const std::vector<std::vector<ex>>& M, bool user_supplied) {
+  const std::size_t n = M.size();
+  unsigned best = 0;
+  bool evaluated = false;
+  for (int sample = 0; sample < 2; ++sample) {
+    GiNaC::exmap at;
+    long k = 0;
+    for (const RingVar& v : ctx.ring()) {
+      ++k;
+      at[v.symbol] = sample == 0 ? GiNaC::numeric(2 * k + 1, 3 * k + 4) : GiNaC::numeric(5 * k + 3, 2 * k + 7);
+    }
+    GiNaC::matrix values(static_cast<unsigned>(n), static_cast<unsigned>(n));
+    bool ok = true;
+    for (std::size_t i = 0; i < n && ok; ++i) {
+      for (std::size_t j = 0; j < n && ok; ++j) {
+        try {
+          const ex v = GiNaC::normal(M[i][j].subs(at));
+          ok = GiNaC::is_a<GiNaC::numeric>(v);
+          if (ok) values(static_cast<unsigned>(i), static_cast<unsigned>(j)) = v;
+        } catch (const std::exception&) {
+          ok = false;  // a pole at this point
+        }
+      }
+    }
+    if (!ok) continue;
+    evaluated = true;
+    best = std::max(best, values.rank());
+  }
+  if (!evaluated || best == n) return;
+  const ModelSpec& spec = ctx.spec();
+  const std::string rank = "rank " + std::to_string(best) + " of " + std::to_string(n);
+  if (user_supplied) {
+    throw SpecError(spec.lagrangian->loc,
+                    "the lagrangian matrix is singular at every configuration (" + rank +
+                        "); the dynamics need it invertible (a positive definite kinetic energy)");
+  }
+  throw SpecError(spec.links_loc,
+                  "the link masses and inertias give a reduced Lagrangian matrix M that is "
+                  "singular at every configuration (" + rank +
+                      "); the dynamics need M invertible: give more links a mass and an inertia "
+                      "(every link with both suffices), or none for a kinematic model");
+}
+
+}  // namespace
 
 Lagrangian ComputeLagrangian(Context& ctx, const Kinematics& kin) {
   const ModelSpec& spec = ctx.spec();
@@ -18,6 +73,7 @@ Lagrangian ComputeLagrangian(Context& ctx, const Kinematics& kin) {
         l.M[i][j] = GiNaC::normal(ctx.ShapeExprToRing(e.value, e.loc));
       }
     }
+    CheckInvertible(ctx, l.M, /*user_supplied=*/true);
     return l;
   }
   std::vector<std::vector<ex>> M(n, std::vector<ex>(n, ex(0)));
@@ -53,6 +109,7 @@ Lagrangian ComputeLagrangian(Context& ctx, const Kinematics& kin) {
   for (auto& row : M) {
     for (ex& e : row) e = GiNaC::normal(e);
   }
+  CheckInvertible(ctx, M, /*user_supplied=*/false);
   l.M = std::move(M);
   return l;
 }

@@ -1,5 +1,7 @@
 #include "locogen/kinematics/kinematics.h"
 
+#include "locogen/constraints/constraints.h"
+
 namespace locogen::gen {
 namespace {
 
@@ -18,6 +20,7 @@ Point Offset(const Point& p, const Direction& d, const ex& along, const ex& left
 
 Kinematics ComputeKinematics(Context& ctx) {
   const ModelSpec& spec = ctx.spec();
+  CheckWheelCount(spec);  // before the geometry, which is expensive for long chains
   const int n = static_cast<int>(spec.links.size());
   const int s = spec.shape_dim();
   const int b = spec.body.link_index;

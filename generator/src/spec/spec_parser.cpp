@@ -8,6 +8,7 @@
 // for the literals, and the exact values go in once the tree has been checked.
 #include "locogen/spec/spec_parser.h"
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
@@ -20,6 +21,10 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <new>
+#include <optional>
+#include <set>
+#include <stdexcept>
 #include <sstream>
 #include <string_view>
 #include <system_error>
@@ -37,13 +42,23 @@ namespace {
 
 constexpr int kMinLinks = 2;
 constexpr int kMaxLinks = 12;
+constexpr std::size_t kMaxSpecBytes = std::size_t{1} << 20;  // a spec is a few kilobytes
+constexpr std::size_t kMaxNameLength = 64;
+constexpr std::size_t kMaxParameters = 256;
 constexpr int kMaxParenDepth = 128;         // GiNaC's parser recurses once per level
 constexpr int kMaxUnaryOperators = 256;     // ... and once per unary sign
 constexpr long kMaxLiteralExponent = 1000;  // |decimal exponent| of an exact literal
+constexpr long kMaxLiteralMagnitude = 300;  // |decimal exponent| of a literal's value: doubles
 constexpr std::size_t kMaxExponentDigits = 6;
 constexpr std::size_t kMaxLiteralDigits = 1000;
 constexpr int kMaxExponent = 1000;        // |constant exponent| in an expression
 constexpr double kMaxExactBits = 100000;  // size of an exactly computed power
+// The derivation multiplies, differentiates and factors polynomials in the parameters (GiNaC's
+// multivariate factorisation is exponential in the worst case): an expression may have at most
+// this degree (L^12, (L + d)^12, m*L^11) ...
+constexpr int kMaxDegree = 12;
+// ... and use at most this many distinct parameters.
+constexpr std::size_t kMaxExpressionParameters = 16;
 
 // clang-format off
 constexpr auto kCppKeywords = std::to_array<std::string_view>({
@@ -70,6 +85,29 @@ constexpr auto kReservedNames = std::to_array<std::string_view>({
 
 constexpr auto kFunctions = std::to_array<std::string_view>({
     "sin", "cos", "tan", "exp", "log", "sqrt"});
+
+// Names the generated C++ cannot use: macros of the headers the kernels include (<cmath>,
+// <cstdlib>, <cerrno>, <climits>, <cfloat>) and of GNU dialects.
+constexpr auto kMacroNames = std::to_array<std::string_view>({
+    "NAN", "INFINITY", "HUGE_VAL", "HUGE_VALF", "HUGE_VALL", "errno", "EOF", "EDOM", "ERANGE",
+    "EILSEQ", "EXIT_SUCCESS", "EXIT_FAILURE", "RAND_MAX", "MB_CUR_MAX", "BUFSIZ", "FILENAME_MAX",
+    "FOPEN_MAX", "TMP_MAX", "L_tmpnam", "SEEK_SET", "SEEK_CUR", "SEEK_END", "CHAR_BIT",
+    "CHAR_MIN", "CHAR_MAX", "SCHAR_MIN", "SCHAR_MAX", "UCHAR_MAX", "SHRT_MIN", "SHRT_MAX",
+    "USHRT_MAX", "INT_MIN", "INT_MAX", "UINT_MAX", "LONG_MIN", "LONG_MAX", "ULONG_MAX",
+    "LLONG_MIN", "LLONG_MAX", "ULLONG_MAX", "MATH_ERRNO", "MATH_ERREXCEPT", "math_errhandling",
+    "assert", "offsetof", "setjmp", "va_arg", "va_start", "va_end", "va_copy", "stdin", "stdout",
+    "stderr", "linux", "unix", "i386"});
+// Prefixes of macro families (M_PI, FP_NAN, DBL_MAX, INT32_MAX, EIGEN_..., LOCOGEN_...).
+constexpr auto kMacroPrefixes = std::to_array<std::string_view>({
+    "M_", "FP_", "DBL_", "FLT_", "LDBL_", "INT8_", "INT16_", "INT32_", "INT64_", "UINT8_",
+    "UINT16_", "UINT32_", "UINT64_", "INTMAX_", "UINTMAX_", "INTPTR_", "UINTPTR_", "SIZE_",
+    "PTRDIFF_", "WCHAR_", "EIGEN_", "LOCOGEN_"});
+// Parameters are members of the generated Params<Scalar> struct ...
+constexpr auto kReservedParameterNames = std::to_array<std::string_view>({
+    "Scalar", "Params", "Defaults"});
+// ... and the model is a namespace inside locogen::models and a CMake target locogen::NAME.
+constexpr auto kReservedModelNames = std::to_array<std::string_view>({
+    "std", "runtime", "Eigen", "builtin_models", "gen"});
 
 constexpr auto kGreekLetters = std::to_array<std::string_view>({
     "alpha", "beta", "gamma", "delta", "epsilon", "zeta", "eta", "theta", "iota",
@@ -110,9 +148,16 @@ std::string Join(const Container& items, std::string_view sep) {
 /// An expression's text for messages: one line, at most 60 characters.
 std::string Excerpt(const std::string& text) {
   std::string out;
-  for (char c : text) out += (c == '\n' || c == '\r' || c == '\t') ? ' ' : c;
+  for (char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    out += (byte < 0x20 || byte == 0x7f) ? ' ' : c;  // control characters (from YAML escapes)
+  }
   constexpr std::size_t kMax = 60;
-  if (out.size() > kMax) out = out.substr(0, kMax - 3) + "...";
+  if (out.size() > kMax) {
+    std::size_t cut = kMax - 3;
+    while (cut > 0 && (static_cast<unsigned char>(out[cut]) & 0xc0U) == 0x80U) --cut;  // UTF-8
+    out = out.substr(0, cut) + "...";
+  }
   return out;
 }
 
@@ -137,9 +182,18 @@ std::string CleanGinacMessage(const std::string& what) {
   return msg;
 }
 
+/// The first line of an exception's text, without GiNaC's "function(): " prefix
+/// ("power::eval(): division by zero" -> "division by zero").
 std::string FirstLine(const std::string& what) {
   const std::size_t nl = what.find('\n');
-  return nl == std::string::npos ? what : what.substr(0, nl);
+  std::string line = nl == std::string::npos ? what : what.substr(0, nl);
+  const std::size_t call = line.find("(): ");
+  if (call != std::string::npos &&
+      std::all_of(line.begin(), line.begin() + static_cast<std::ptrdiff_t>(call),
+                  [](char c) { return IsIdentChar(c) || c == ':'; })) {
+    line = line.substr(call + 4);
+  }
+  return line;
 }
 
 std::string DescribeChar(char c) {
@@ -149,6 +203,135 @@ std::string DescribeChar(char c) {
     return std::string("byte 0x") + kHex[byte >> 4] + kHex[byte & 0xf];
   }
   return std::string("'") + c + "'";
+}
+
+/// The length of the UTF-8 sequence starting at s[i] (1..4), or 0 if it is not well-formed
+/// (overlong forms, surrogates and code points above U+10FFFF are not). `cp` is its code point.
+std::size_t Utf8Sequence(std::string_view s, std::size_t i, char32_t* cp) {
+  const auto b = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
+  const unsigned char c = b(i);
+  std::size_t len = 0;
+  char32_t v = 0;
+  if (c < 0x80) {
+    *cp = c;
+    return 1;
+  }
+  if (c >= 0xc2 && c <= 0xdf) {
+    len = 2;
+    v = c & 0x1fU;
+  } else if (c >= 0xe0 && c <= 0xef) {
+    len = 3;
+    v = c & 0x0fU;
+  } else if (c >= 0xf0 && c <= 0xf4) {
+    len = 4;
+    v = c & 0x07U;
+  } else {
+    return 0;
+  }
+  if (i + len > s.size()) return 0;
+  for (std::size_t k = 1; k < len; ++k) {
+    if ((b(i + k) & 0xc0U) != 0x80U) return 0;
+    v = (v << 6) | (b(i + k) & 0x3fU);
+  }
+  const char32_t min = len == 2 ? 0x80 : len == 3 ? 0x800 : 0x10000;
+  if (v < min || v > 0x10ffff || (v >= 0xd800 && v <= 0xdfff)) return 0;
+  *cp = v;
+  return len;
+}
+
+/// Characters YAML does not allow in a stream (outside its escapes): C0 and C1 controls other
+/// than tab, line feed, carriage return and NEL; DEL; U+FFFE and U+FFFF.
+bool IsYamlForbidden(char32_t cp) {
+  if (cp == '\t' || cp == '\n' || cp == '\r' || cp == 0x85) return false;
+  return cp < 0x20 || cp == 0x7f || (cp >= 0x80 && cp <= 0x9f) || cp == 0xfffe || cp == 0xffff;
+}
+
+std::string HexByte(unsigned char byte) {
+  static constexpr char kHex[] = "0123456789abcdef";
+  return std::string("0x") + kHex[byte >> 4] + kHex[byte & 0xf];
+}
+
+/// The raw text must be a YAML stream of reasonable size: UTF-8 without control characters,
+/// with LF or CRLF line ends. Errors point at the byte (1-based line and byte column, as
+/// yaml-cpp counts them).
+void CheckSpecText(std::string_view text, const std::string& path) {
+  if (text.size() > kMaxSpecBytes) {
+    throw SpecError(SourceLoc{path, 1, 1}, "the spec is too large (" + std::to_string(text.size()) +
+                                               " bytes; at most " + std::to_string(kMaxSpecBytes) +
+                                               ")");
+  }
+  int line = 1;
+  std::size_t line_start = 0;
+  for (std::size_t i = 0; i < text.size();) {
+    const auto loc = [&] {
+      return SourceLoc{path, line, static_cast<int>(i - line_start) + 1};
+    };
+    char32_t cp = 0;
+    const std::size_t len = Utf8Sequence(text, i, &cp);
+    if (len == 0) {
+      throw SpecError(loc(), "the spec is not valid UTF-8 (byte " +
+                                 HexByte(static_cast<unsigned char>(text[i])) + ")");
+    }
+    if (cp == 0xfeff && i != 0) {
+      throw SpecError(loc(), "byte order mark (U+FEFF) inside the spec");
+    }
+    if (IsYamlForbidden(cp)) {
+      throw SpecError(loc(), "control character " +
+                                 (len == 1 ? HexByte(static_cast<unsigned char>(cp))
+                                           : "U+00" + HexByte(static_cast<unsigned char>(cp)).substr(2)) +
+                                 " in the spec (YAML allows only tab, line feed and carriage "
+                                 "return; write escapes such as \\n inside double quotes)");
+    }
+    if (cp == '\r' && (i + 1 >= text.size() || text[i + 1] != '\n')) {
+      throw SpecError(loc(), "carriage return without a line feed: the spec must use LF or CRLF "
+                             "line ends");
+    }
+    if (cp == '\n') {
+      ++line;
+      line_start = i + 1;
+    }
+    i += len;
+  }
+}
+
+/// Free text that ends up in comments and string literals of the generated C++ and in LaTeX:
+/// one line of printable characters, not ending in a backslash (which would continue a C++
+/// comment onto the next line).
+std::string CheckFreeText(const std::string& text) {
+  for (std::size_t i = 0; i < text.size();) {
+    char32_t cp = 0;
+    const std::size_t len = Utf8Sequence(text, i, &cp);
+    if (len == 0) return "is not valid UTF-8";
+    if (cp == '\n' || cp == '\r' || cp == 0x85 || cp == 0x2028 || cp == 0x2029) {
+      return "must be one line (it contains a line break)";
+    }
+    if (cp != '\t' && IsYamlForbidden(cp)) return "contains a control character";
+    i += len;
+  }
+  const std::size_t last = text.find_last_not_of(" \t");
+  if (last != std::string::npos && text[last] == '\\') return "must not end with a backslash";
+  return "";
+}
+
+/// A TeX math fragment (latex: fields): free text with balanced braces and no unescaped
+/// $ % # & (which would end math mode, comment out or break the surrounding formula).
+std::string CheckLatex(const std::string& text) {
+  if (std::string problem = CheckFreeText(text); !problem.empty()) return problem;
+  int depth = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\\') {
+      ++i;  // \{ \} \$ \% \# \& \\ are escapes
+      continue;
+    }
+    if (c == '{') ++depth;
+    if (c == '}' && --depth < 0) return "has an unbalanced '}'";
+    if (c == '$' || c == '%' || c == '#' || c == '&') {
+      return std::string("has an unescaped '") + c + "' (write \\" + c + ")";
+    }
+  }
+  if (depth != 0) return "has an unbalanced '{'";
+  return "";
 }
 
 // ---- expressions ------------------------------------------------------------------------------
@@ -164,10 +347,16 @@ using ForbiddenNames = std::map<std::string, std::string>;
 
 /// The scanned form of an expression.
 struct PreparedExpression {
-  std::string text;                      ///< for GiNaC: literals replaced by placeholder names
-  std::vector<GiNaC::numeric> literals;  ///< exact value of placeholder k
-  std::string placeholder_prefix;        ///< placeholder k is prefix + k
+  /// For GiNaC: every literal and every occurrence of a name replaced by its own placeholder
+  /// (kPlaceholderPrefix + k), so that nothing can cancel or evaluate while GiNaC parses (GiNaC
+  /// leaks the node whose evaluation throws, e.g. 1/(m - m), inside its parser).
+  std::string text;
+  std::vector<GiNaC::ex> values;      ///< value of placeholder k: exact number, symbol or pi
+  std::vector<std::string> original;  ///< its text in the expression
 };
+
+// Only function names and placeholders remain in the prepared text, so this cannot clash.
+constexpr std::string_view kPlaceholderPrefix = "lit";
 
 /// Reads the numeric literal starting at s[i] (a digit, or '.' before a digit), advances i, and
 /// returns its exact value.
@@ -218,41 +407,39 @@ GiNaC::numeric ReadNumber(const std::string& s, std::size_t& i, const SourceLoc&
   if (scale > kMaxLiteralExponent || scale < -kMaxLiteralExponent) {
     throw SpecError(loc, "numeric literal '" + s.substr(start, j - start) + "' is out of range");
   }
+  // The value is about 10^magnitude; the kernels compute in double (and float) precision.
+  const long magnitude = scale + static_cast<long>(mantissa.size()) - 1;
+  if (magnitude > kMaxLiteralMagnitude || magnitude < -kMaxLiteralMagnitude) {
+    throw SpecError(loc, "numeric literal '" + Excerpt(s.substr(start, j - start)) +
+                             "' is out of range (nonzero literals must lie between 1e-" +
+                             std::to_string(kMaxLiteralMagnitude) + " and 1e" +
+                             std::to_string(kMaxLiteralMagnitude) + " in magnitude)");
+  }
   const GiNaC::numeric value(mantissa.c_str());
   const GiNaC::numeric ten_power = GiNaC::numeric(10).power(static_cast<int>(scale));
   return value * ten_power;
 }
 
-/// A prefix that neither a known name nor an identifier in `text` starts with.
-std::string ChoosePlaceholderPrefix(const std::string& text,
-                                    const std::map<std::string, GiNaC::ex>& symbols) {
-  std::string prefix = "lit";
-  auto clashes = [&](const std::string& p) {
-    for (const auto& [name, sym] : symbols) {
-      if (name.rfind(p, 0) == 0) return true;
-    }
-    for (std::size_t i = 0; i < text.size(); ++i) {
-      const bool starts = IsAsciiLetter(text[i]) && (i == 0 || !IsIdentChar(text[i - 1]));
-      if (starts && text.compare(i, p.size(), p) == 0) return true;
-    }
-    return false;
-  };
-  while (clashes(prefix)) prefix = "z" + prefix;
-  return prefix;
-}
-
-/// Scans `text`: checks characters, names and nesting, and replaces the literals by placeholders.
+/// Scans `text`: checks characters, names and nesting, and replaces literals and names by
+/// placeholders.
 PreparedExpression PrepareExpression(const std::string& text,
                                      const std::map<std::string, GiNaC::ex>& symbols,
                                      const ForbiddenNames& forbidden, const SourceLoc& loc) {
   const std::size_t n = text.size();
   if (std::all_of(text.begin(), text.end(), IsSpace)) throw SpecError(loc, "empty expression");
   PreparedExpression out;
-  out.placeholder_prefix = ChoosePlaceholderPrefix(text, symbols);
   out.text.reserve(n + 16);
+  auto placeholder = [&](GiNaC::ex value, std::string original) {
+    out.text += " " + std::string(kPlaceholderPrefix) + std::to_string(out.values.size()) + " ";
+    out.values.push_back(std::move(value));
+    out.original.push_back(std::move(original));
+  };
   int depth = 0;
   int unary = 0;
   bool expect_operand = true;
+  // Per nesting level: whether a '^' has been seen since the last + - * / (GiNaC's parser
+  // rejects a^b^c with an internal message).
+  std::vector<bool> after_power{false};
   std::size_t i = 0;
   while (i < n) {
     const char c = text[i];
@@ -286,22 +473,39 @@ PreparedExpression PrepareExpression(const std::string& text,
         if (Contains(kFunctions, name)) {
           throw SpecError(loc, "'" + name + "' is a function; write " + name + "(...)");
         }
-        throw SpecError(loc, "undefined name '" + name + "'");
+        std::string lower = name;
+        for (char& ch : lower) ch = (ch >= 'A' && ch <= 'Z') ? static_cast<char>(ch - 'A' + 'a') : ch;
+        if (lower == "nan" || lower == "inf" || lower == "infinity") {
+          throw SpecError(loc, "'" + name + "' is not a finite number; every value must be finite");
+        }
+        if (lower == "true" || lower == "false") {
+          throw SpecError(loc, "'" + name + "' is a boolean, not a number or an expression");
+        }
+        throw SpecError(loc, "undefined name '" + Excerpt(name) + "'");
       }
-      out.text += name;
+      if (call) {
+        out.text += name;
+      } else if (name == "pi") {
+        placeholder(GiNaC::Pi, name);
+      } else {
+        placeholder(symbols.at(name), name);
+      }
       i = j;
       expect_operand = false;
     } else if (IsDigit(c) || (c == '.' && i + 1 < n && IsDigit(text[i + 1]))) {
-      out.text += " " + out.placeholder_prefix + std::to_string(out.literals.size()) + " ";
-      out.literals.push_back(ReadNumber(text, i, loc));
+      const std::size_t start = i;
+      const GiNaC::numeric value = ReadNumber(text, i, loc);
+      placeholder(value, text.substr(start, i - start));
       expect_operand = false;
     } else if (c == '(') {
       if (++depth > kMaxParenDepth) throw SpecError(loc, "expression is nested too deeply");
+      after_power.push_back(false);
       out.text += c;
       ++i;
       expect_operand = true;
     } else if (c == ')') {
       --depth;
+      if (after_power.size() > 1) after_power.pop_back();
       out.text += c;
       ++i;
       expect_operand = false;
@@ -309,14 +513,67 @@ PreparedExpression PrepareExpression(const std::string& text,
       if (expect_operand && (c == '+' || c == '-') && ++unary > kMaxUnaryOperators) {
         throw SpecError(loc, "expression has too many unary signs");
       }
+      if (c == '^') {
+        if (after_power.back()) {
+          throw SpecError(loc, "chained '^' in expression '" + Excerpt(text) +
+                                   "': add parentheses, (a^b)^c or a^(b^c)");
+        }
+        after_power.back() = true;
+      } else if (!expect_operand) {
+        after_power.back() = false;
+      }
       out.text += c;
       ++i;
       expect_operand = true;
+    } else if (c == '.' && i + 1 < n && IsAsciiLetter(text[i + 1])) {
+      std::size_t j = i + 1;
+      while (j < n && IsIdentChar(text[j])) ++j;
+      std::string lower = text.substr(i + 1, j - i - 1);
+      for (char& ch : lower) ch = (ch >= 'A' && ch <= 'Z') ? static_cast<char>(ch - 'A' + 'a') : ch;
+      if (lower == "nan" || lower == "inf") {
+        throw SpecError(loc, "'" + text.substr(i, j - i) +
+                                 "' is not a finite number; every value must be finite");
+      }
+      throw SpecError(loc, "unexpected character '.' in expression '" + Excerpt(text) + "'");
     } else {
       throw SpecError(loc, "unexpected character " + DescribeChar(c) + " in expression '" +
                                Excerpt(text) + "'");
     }
   }
+  return out;
+}
+
+/// Eigenvalues of a symmetric n x n matrix (row-major), by cyclic Jacobi rotations.
+std::vector<double> SymmetricEigenvalues(std::vector<double> a, std::size_t n) {
+  auto at = [&](std::size_t i, std::size_t j) -> double& { return a[i * n + j]; };
+  for (int sweep = 0; sweep < 100; ++sweep) {
+    double off = 0, diag = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      diag += at(i, i) * at(i, i);
+      for (std::size_t j = i + 1; j < n; ++j) off += at(i, j) * at(i, j);
+    }
+    if (off <= 1e-30 * diag || off == 0) break;
+    for (std::size_t p = 0; p < n; ++p) {
+      for (std::size_t q = p + 1; q < n; ++q) {
+        if (at(p, q) == 0) continue;
+        const double theta = (at(q, q) - at(p, p)) / (2 * at(p, q));
+        const double t = (theta >= 0 ? 1.0 : -1.0) / (std::abs(theta) + std::sqrt(theta * theta + 1));
+        const double c = 1 / std::sqrt(t * t + 1), sn = t * c;
+        for (std::size_t k = 0; k < n; ++k) {  // A <- A J (columns p, q)
+          const double akp = at(k, p), akq = at(k, q);
+          at(k, p) = c * akp - sn * akq;
+          at(k, q) = sn * akp + c * akq;
+        }
+        for (std::size_t k = 0; k < n; ++k) {  // A <- J^T A (rows p, q)
+          const double apk = at(p, k), aqk = at(q, k);
+          at(p, k) = c * apk - sn * aqk;
+          at(q, k) = sn * apk + c * aqk;
+        }
+      }
+    }
+  }
+  std::vector<double> out(n);
+  for (std::size_t i = 0; i < n; ++i) out[i] = at(i, i);
   return out;
 }
 
@@ -370,8 +627,10 @@ void CheckExpressionTree(const GiNaC::ex& e, const std::string& text, const Sour
   for (std::size_t k = 0; k < e.nops(); ++k) CheckExpressionTree(e.op(k), text, loc);
 }
 
-/// Substitutes the exact literal values into a placeholder tree, bottom-up, and refuses every
-/// power that would be too expensive to compute exactly before GiNaC computes it.
+/// Substitutes the placeholder values into a placeholder tree, bottom-up. Before GiNaC builds a
+/// node it refuses every power that would be too expensive to compute exactly and every node
+/// whose evaluation would throw (0^-k, 0^0, log(0), tan at a pole): GiNaC does not free a node
+/// whose evaluation throws.
 class LiteralSubstituter : public GiNaC::map_function {
  public:
   LiteralSubstituter(const GiNaC::exmap& literals, const std::string& text, const SourceLoc& loc)
@@ -388,10 +647,34 @@ class LiteralSubstituter : public GiNaC::map_function {
       CheckPower(base, exponent);
       return GiNaC::pow(base, exponent);
     }
+    if (GiNaC::is_a<GiNaC::function>(e)) {
+      const auto& f = GiNaC::ex_to<GiNaC::function>(e);
+      GiNaC::exvector args;
+      for (std::size_t k = 0; k < e.nops(); ++k) args.push_back((*this)(e.op(k)));
+      CheckFunction(f.get_name(), args);
+      return GiNaC::function(f.get_serial(), args);
+    }
     return e.map(*this);
   }
 
  private:
+  void CheckFunction(const std::string& name, const GiNaC::exvector& args) const {
+    if (args.size() != 1) return;
+    if (name == "log" && args[0].is_zero()) {
+      throw SpecError(loc_, "expression '" + Excerpt(text_) + "' is singular (log(0))");
+    }
+    if (name == "tan") {  // a pole at odd multiples of pi/2
+      const GiNaC::ex q = args[0] / GiNaC::Pi;
+      if (GiNaC::is_a<GiNaC::numeric>(q) && GiNaC::ex_to<GiNaC::numeric>(q).is_rational()) {
+        const GiNaC::numeric twice = GiNaC::ex_to<GiNaC::numeric>(q) * 2;
+        if (twice.is_odd()) {
+          throw SpecError(loc_, "expression '" + Excerpt(text_) +
+                                    "' is singular (tan at an odd multiple of pi/2)");
+        }
+      }
+    }
+  }
+
   static double Bits(const GiNaC::numeric& n) {
     if (!n.is_rational()) return 64;
     return static_cast<double>(n.numer().int_length() + n.denom().int_length()) + 2;
@@ -400,6 +683,10 @@ class LiteralSubstituter : public GiNaC::map_function {
   void CheckPower(const GiNaC::ex& base, const GiNaC::ex& exponent) const {
     if (!GiNaC::is_a<GiNaC::numeric>(exponent)) return;  // symbolic: never expanded
     const auto& p = GiNaC::ex_to<GiNaC::numeric>(exponent);
+    if (base.is_zero() && !(p.is_real() && p.is_positive())) {
+      if (p.is_zero()) throw SpecError(loc_, "0^0 is undefined in expression '" + Excerpt(text_) + "'");
+      throw SpecError(loc_, "division by zero in expression '" + Excerpt(text_) + "'");
+    }
     if (ExponentTooLarge(p)) ThrowExponentTooLarge(p, text_, loc_);
     if (!GiNaC::is_a<GiNaC::numeric>(base)) return;
     const double bits =
@@ -415,19 +702,157 @@ class LiteralSubstituter : public GiNaC::map_function {
   const SourceLoc& loc_;
 };
 
+/// A value far outside the double range (Evaluate reports it as not finite).
+struct NotFinite : std::domain_error {
+  NotFinite() : std::domain_error("its value is too large") {}
+};
+
+/// The value of `e` with every symbol given by `at` (numbers), in CLN floats. Computed on
+/// GiNaC::numeric values (no GiNaC nodes are built, so a pole or an overflow throws without
+/// leaking, unlike subs() + evalf()). Throws NotFinite, std::domain_error or CLN's exceptions.
+GiNaC::numeric NumericValue(const GiNaC::ex& e, const GiNaC::exmap& at) {
+  using GiNaC::numeric;
+  // exp(1e15) is still a CLN long float (binary exponents are 64-bit) and cheap; beyond, CLN
+  // tries to allocate petabytes (exp(exp(exp(100)))). Both are far outside the double range.
+  constexpr double kMaxExpArgument = 1e15;
+  if (GiNaC::is_a<numeric>(e)) return GiNaC::ex_to<numeric>(e.evalf());
+  if (GiNaC::is_a<GiNaC::constant>(e)) return GiNaC::ex_to<numeric>(e.evalf());
+  if (GiNaC::is_a<GiNaC::symbol>(e)) {
+    const auto it = at.find(e);
+    if (it == at.end() || !GiNaC::is_a<numeric>(it->second)) throw std::domain_error("not a number");
+    return GiNaC::ex_to<numeric>(it->second);
+  }
+  if (GiNaC::is_a<GiNaC::add>(e)) {
+    numeric sum = 0;
+    for (std::size_t k = 0; k < e.nops(); ++k) sum = sum + NumericValue(e.op(k), at);
+    return sum;
+  }
+  if (GiNaC::is_a<GiNaC::mul>(e)) {
+    numeric product = 1;
+    for (std::size_t k = 0; k < e.nops(); ++k) product = product * NumericValue(e.op(k), at);
+    return product;
+  }
+  if (GiNaC::is_a<GiNaC::power>(e)) {
+    const numeric base = NumericValue(e.op(0), at);
+    // A rational exponent stays exact: (-0.84)^(-1) is real, (-0.84)^(-1.0) in CLN is complex.
+    const numeric exponent = GiNaC::is_a<numeric>(e.op(1)) && GiNaC::ex_to<numeric>(e.op(1)).is_rational()
+                                 ? GiNaC::ex_to<numeric>(e.op(1))
+                                 : NumericValue(e.op(1), at);
+    if (base.is_zero()) {
+      if (!(exponent.is_real() && exponent.is_positive())) {
+        throw std::domain_error(exponent.is_zero() ? "0^0 is undefined" : "division by zero");
+      }
+      return 0;
+    }
+    // |base^exponent| = exp(Re(exponent log base)): far outside the double range CLN would need
+    // absurd amounts of memory (it tries to allocate petabytes for exp(exp(exp(100)))).
+    const numeric growth = (exponent * GiNaC::log(GiNaC::abs(base))).real();
+    if (growth > kMaxExpArgument) throw NotFinite();
+    if (growth < -kMaxExpArgument) return 0;
+    return base.power(exponent);
+  }
+  if (GiNaC::is_a<GiNaC::function>(e) && e.nops() == 1) {
+    const std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
+    const numeric x = NumericValue(e.op(0), at);
+    // sin(1e4000) would need thousands of digits of pi for the argument reduction.
+    if (GiNaC::abs(x) > numeric(1e300)) throw std::domain_error("its argument is too large");
+    if (name == "sin") return GiNaC::sin(x);
+    if (name == "cos") return GiNaC::cos(x);
+    if (name == "tan") return GiNaC::tan(x);
+    if (name == "exp") {
+      if (x.real() > kMaxExpArgument) throw NotFinite();
+      if (x.real() < -kMaxExpArgument) return 0;
+      return GiNaC::exp(x);
+    }
+    if (name == "sqrt") return GiNaC::sqrt(x);
+    if (name == "log") {
+      if (x.is_zero()) throw std::domain_error("log(0)");
+      return GiNaC::log(x);
+    }
+  }
+  throw std::domain_error("unsupported expression");
+}
+
+/// A bound on the polynomial degree of `e` in its symbols (a non-polynomial part, such as sin(L)
+/// or L^m, counts as one atom); `worst` becomes the largest degree of any subexpression.
+long DegreeBound(const GiNaC::ex& e, long* worst) {
+  constexpr long kCap = 1L << 30;
+  long d = 0;
+  if (GiNaC::is_a<GiNaC::numeric>(e) || GiNaC::is_a<GiNaC::constant>(e)) {
+    d = 0;
+  } else if (GiNaC::is_a<GiNaC::symbol>(e)) {
+    d = 1;
+  } else if (GiNaC::is_a<GiNaC::add>(e)) {
+    for (std::size_t k = 0; k < e.nops(); ++k) d = std::max(d, DegreeBound(e.op(k), worst));
+  } else if (GiNaC::is_a<GiNaC::mul>(e)) {
+    for (std::size_t k = 0; k < e.nops(); ++k) d = std::min(kCap, d + DegreeBound(e.op(k), worst));
+  } else if (GiNaC::is_a<GiNaC::power>(e)) {
+    const long base = DegreeBound(e.op(0), worst);
+    const long exponent = DegreeBound(e.op(1), worst);
+    if (GiNaC::is_a<GiNaC::numeric>(e.op(1)) && GiNaC::ex_to<GiNaC::numeric>(e.op(1)).is_rational()) {
+      const double p = std::ceil(std::abs(GiNaC::ex_to<GiNaC::numeric>(e.op(1)).to_double()));
+      d = static_cast<long>(std::min(static_cast<double>(kCap), p * static_cast<double>(base)));
+    } else {
+      d = (base > 0 || exponent > 0) ? 1 : 0;
+    }
+  } else {  // a function: one atom
+    for (std::size_t k = 0; k < e.nops(); ++k) d = std::max(d, DegreeBound(e.op(k), worst) > 0 ? 1L : 0L);
+  }
+  *worst = std::max(*worst, d);
+  return d;
+}
+
+void CollectSymbols(const GiNaC::ex& e, std::set<GiNaC::ex, GiNaC::ex_is_less>* out) {
+  if (GiNaC::is_a<GiNaC::symbol>(e)) {
+    out->insert(e);
+    return;
+  }
+  for (std::size_t k = 0; k < e.nops(); ++k) CollectSymbols(e.op(k), out);
+}
+
+/// Bounds what the symbolic derivation has to work with (see kMaxDegree).
+void CheckExpressionSize(const GiNaC::ex& e, const std::string& text, const SourceLoc& loc) {
+  long worst = 0;
+  DegreeBound(e, &worst);
+  if (worst > kMaxDegree) {
+    throw SpecError(loc, "expression '" + Excerpt(text) + "' has degree " +
+                             (worst >= (1L << 30) ? std::string("> 1e9") : std::to_string(worst)) +
+                             " in its variables; at most " + std::to_string(kMaxDegree) +
+                             " is supported (high powers make the symbolic derivation intractable)");
+  }
+  std::set<GiNaC::ex, GiNaC::ex_is_less> symbols;
+  CollectSymbols(e, &symbols);
+  if (symbols.size() > kMaxExpressionParameters) {
+    throw SpecError(loc, "expression '" + Excerpt(text) + "' uses " +
+                             std::to_string(symbols.size()) + " distinct names; at most " +
+                             std::to_string(kMaxExpressionParameters) + " are supported");
+  }
+}
+
 GiNaC::ex ParseExpressionImpl(const std::string& text,
                               const std::map<std::string, GiNaC::ex>& symbols,
                               const ForbiddenNames& forbidden, const SourceLoc& loc) {
   const PreparedExpression prepared = PrepareExpression(text, symbols, forbidden, loc);
-  GiNaC::symtab table(symbols.begin(), symbols.end());
-  table.emplace("pi", GiNaC::Pi);
+  GiNaC::symtab table;
   GiNaC::exmap literals;
-  for (std::size_t k = 0; k < prepared.literals.size(); ++k) {
-    const std::string name = prepared.placeholder_prefix + std::to_string(k);
+  for (std::size_t k = 0; k < prepared.values.size(); ++k) {
+    const std::string name = std::string(kPlaceholderPrefix) + std::to_string(k);
     const GiNaC::symbol placeholder(name);
     table.emplace(name, placeholder);
-    literals.emplace(placeholder, prepared.literals[k]);
+    literals.emplace(placeholder, prepared.values[k]);
   }
+  // GiNaC's messages name placeholders: put the original text back (longest index first).
+  auto restore = [&](std::string msg) {
+    for (std::size_t k = prepared.values.size(); k-- > 0;) {
+      const std::string name = std::string(kPlaceholderPrefix) + std::to_string(k);
+      for (std::size_t at = msg.find(name); at != std::string::npos; at = msg.find(name, at)) {
+        const std::string& original = prepared.original[k];
+        msg.replace(at, name.size(), original);
+        at += original.size();
+      }
+    }
+    return msg;
+  };
   GiNaC::ex value;
   try {
     GiNaC::parser reader(table, /*strict=*/true);
@@ -438,8 +863,8 @@ GiNaC::ex ParseExpressionImpl(const std::string& text,
   } catch (const SpecError&) {
     throw;
   } catch (const GiNaC::parse_error& e) {
-    throw SpecError(
-        loc, "syntax error in expression '" + Excerpt(text) + "': " + CleanGinacMessage(e.what()));
+    throw SpecError(loc, "syntax error in expression '" + Excerpt(text) +
+                             "': " + Excerpt(restore(CleanGinacMessage(e.what()))));
   } catch (const GiNaC::pole_error& e) {
     const std::string what = e.what();
     if (what.find("division by zero") != std::string::npos) {
@@ -451,6 +876,7 @@ GiNaC::ex ParseExpressionImpl(const std::string& text,
     throw SpecError(loc, "invalid expression '" + Excerpt(text) + "': " + FirstLine(e.what()));
   }
   CheckExpressionTree(value, text, loc);
+  CheckExpressionSize(value, text, loc);
   return value;
 }
 
@@ -540,6 +966,7 @@ class SpecReader {
   void ReadLink(const YAML::Node& node, const SourceLoc& loc, ModelSpec& spec);
   void ReadBodyFrame(const Entry& entry, ModelSpec& spec);
   void ReadLagrangian(const Entry& entry, ModelSpec& spec);
+  void CheckSemidefinite(const BodyLagrangian& lag, const SourceLoc& loc) const;
 
   MapView ViewMap(const YAML::Node& node, const SourceLoc& loc, const std::string& what,
                   std::string context, const std::vector<std::string_view>& allowed) const {
@@ -565,6 +992,17 @@ class SpecReader {
     return entry.value.Scalar();
   }
 
+  /// A one-line text field (description, unit, latex) that the emitters copy into C++ comments,
+  /// string literals and LaTeX.
+  std::string ReadText(const Entry& entry, bool latex = false) const {
+    std::string text = ReadString(entry);
+    // A block scalar's final line break (description: >) is not part of the text.
+    text.erase(text.find_last_not_of("\r\n") + 1);
+    const std::string problem = latex ? CheckLatex(text) : CheckFreeText(text);
+    if (!problem.empty()) throw SpecError(entry.value_loc, "'" + entry.key + "' " + problem);
+    return text;
+  }
+
   /// An identifier; `symbol` names (parameters, shape variables) must also not be reserved.
   std::string ReadName(const Entry& entry, bool symbol) const {
     const std::string name = ReadString(entry);
@@ -574,8 +1012,24 @@ class SpecReader {
                           "': a name must start with a letter and contain only letters, digits "
                           "and '_'");
     }
+    if (name.size() > kMaxNameLength) {
+      throw SpecError(entry.value_loc, "invalid name '" + Excerpt(name) + "': it has " +
+                                           std::to_string(name.size()) + " characters, at most " +
+                                           std::to_string(kMaxNameLength) + " are allowed");
+    }
     if (IsCppKeyword(name)) {
       throw SpecError(entry.value_loc, "invalid name '" + name + "': it is a C++ keyword");
+    }
+    if (name.find("__") != std::string::npos) {
+      throw SpecError(entry.value_loc, "invalid name '" + name +
+                                           "': names containing '__' are reserved in C++");
+    }
+    const bool macro_prefix = std::any_of(kMacroPrefixes.begin(), kMacroPrefixes.end(),
+                                          [&](std::string_view p) { return name.rfind(p, 0) == 0; });
+    if (Contains(kMacroNames, name) || macro_prefix) {
+      throw SpecError(entry.value_loc, "invalid name '" + name +
+                                           "': it is (or looks like) a C/C++ library macro, which "
+                                           "the generated code cannot use");
     }
     if (symbol && IsReservedName(name)) {
       throw SpecError(entry.value_loc, "invalid name '" + name + "': it is reserved (" +
@@ -631,17 +1085,22 @@ class SpecReader {
   /// Floating-point (CLN long floats) rather than exact: exact substitution of a symbolic exponent
   /// such as L^(1/m^8) could produce numbers with billions of digits.
   GiNaC::numeric Evaluate(const SpecExpr& e, const std::string& what) const {
-    GiNaC::ex v;
+    GiNaC::numeric num;
     try {
-      v = e.value.subs(defaults_).evalf();
+      num = NumericValue(e.value, defaults_);
+    } catch (const NotFinite&) {
+      throw SpecError(e.loc, what + " is not finite at the default parameters");
+    } catch (const std::bad_alloc&) {
+      throw SpecError(e.loc, what + " cannot be evaluated at the default parameters (its value "
+                                    "is too large)");
     } catch (const std::exception& ex) {
-      throw SpecError(e.loc, what + " cannot be evaluated at the default parameters (" +
-                                 FirstLine(ex.what()) + ")");
+      std::string why = FirstLine(ex.what());
+      if (why.find("virtual memory") != std::string::npos ||
+          why.find("overflow") != std::string::npos) {
+        why = "its value is too large";
+      }
+      throw SpecError(e.loc, what + " cannot be evaluated at the default parameters (" + why + ")");
     }
-    if (!GiNaC::is_a<GiNaC::numeric>(v)) {
-      throw SpecError(e.loc, what + " does not evaluate to a number at the default parameters");
-    }
-    const GiNaC::numeric num = GiNaC::ex_to<GiNaC::numeric>(v);
     if (!num.is_real()) {
       throw SpecError(e.loc, what + " is not real at the default parameters");
     }
@@ -653,6 +1112,10 @@ class SpecReader {
     }
     if (!std::isfinite(d)) {
       throw SpecError(e.loc, what + " is not finite at the default parameters");
+    }
+    if (!num.is_zero() && !(std::abs(d) >= std::numeric_limits<double>::min())) {
+      throw SpecError(e.loc, what + " evaluates to " + FormatValue(num) +
+                                 " at the default parameters, below the double-precision range");
     }
     return num;
   }
@@ -753,6 +1216,10 @@ double ReadDefault(const Entry& entry, const std::string& context, GiNaC::ex& ex
     throw SpecError(entry.value_loc,
                     context + ": default must be a finite number, got '" + text + "'");
   }
+  if (value != 0 && std::abs(value) < std::numeric_limits<double>::min()) {
+    throw SpecError(entry.value_loc, context + ": default '" + Excerpt(text) +
+                                         "' is below the normal double range (subnormal)");
+  }
   try {
     exact = ParseExpressionImpl(text, {}, {}, entry.value_loc);
     if (!GiNaC::is_a<GiNaC::numeric>(exact)) exact = GiNaC::numeric(value);
@@ -779,10 +1246,22 @@ void SpecReader::Read(const YAML::Node& root, ModelSpec& spec) {
   const Entry& body = top.Require("body_frame");
 
   spec.name = ReadName(model, /*symbol=*/false);
-  if (const Entry* e = top.Find("description")) spec.description = ReadString(*e);
+  if (Contains(kReservedModelNames, spec.name)) {
+    throw SpecError(model.value_loc, "invalid model name '" + spec.name +
+                                         "': the generated namespace locogen::models::" +
+                                         spec.name + " and the CMake target locogen::" +
+                                         spec.name + " would clash (" +
+                                         Join(kReservedModelNames, " ") + " are reserved)");
+  }
+  if (const Entry* e = top.Find("description")) spec.description = ReadText(*e);
   spec.links_loc = links.key_loc;
 
   if (const Entry* e = top.Find("parameters")) {
+    if (RequireList(*e).size() > kMaxParameters) {
+      throw SpecError(e->key_loc, "too many parameters (" + std::to_string(e->value.size()) +
+                                      "); at most " + std::to_string(kMaxParameters) +
+                                      " are supported");
+    }
     for (const YAML::Node& item : RequireList(*e)) {
       const SourceLoc loc = Loc(item, e->value_loc);
       if (!item.IsMap()) {
@@ -791,15 +1270,6 @@ void SpecReader::Read(const YAML::Node& root, ModelSpec& spec) {
       }
       ReadParameter(item, loc, spec);
     }
-  }
-
-  for (const YAML::Node& item : RequireList(joints)) {
-    const SourceLoc loc = Loc(item, joints.value_loc);
-    if (!item.IsMap()) {
-      throw SpecError(loc,
-                      "each entry of 'joints' must be a map, not " + WithArticle(TypeName(item)));
-    }
-    ReadJoint(item, loc, spec);
   }
 
   const YAML::Node& link_list = RequireList(links);
@@ -812,6 +1282,21 @@ void SpecReader::Read(const YAML::Node& root, ModelSpec& spec) {
     throw SpecError(links.key_loc, "too many links (" + std::to_string(num_links) + "); at most " +
                                        std::to_string(kMaxLinks) + " are supported");
   }
+  if (RequireList(joints).size() > static_cast<std::size_t>(kMaxLinks - 1)) {
+    throw SpecError(joints.key_loc, "too many joints (" + std::to_string(joints.value.size()) +
+                                        "); at most " + std::to_string(kMaxLinks - 1) +
+                                        " are supported (" + std::to_string(kMaxLinks) +
+                                        " links)");
+  }
+  for (const YAML::Node& item : RequireList(joints)) {
+    const SourceLoc loc = Loc(item, joints.value_loc);
+    if (!item.IsMap()) {
+      throw SpecError(loc,
+                      "each entry of 'joints' must be a map, not " + WithArticle(TypeName(item)));
+    }
+    ReadJoint(item, loc, spec);
+  }
+
   for (const YAML::Node& item : link_list) {
     const SourceLoc loc = Loc(item, links.value_loc);
     if (!item.IsMap()) {
@@ -837,6 +1322,11 @@ void SpecReader::ReadParameter(const YAML::Node& node, const SourceLoc& loc, Mod
   p.loc = loc;
   const Entry& name = m.Require("name");
   p.name = ReadName(name, /*symbol=*/true);
+  if (Contains(kReservedParameterNames, p.name)) {
+    throw SpecError(name.value_loc, "invalid name '" + p.name +
+                                        "': it is used by the generated Params struct (" +
+                                        Join(kReservedParameterNames, " ") + " are reserved)");
+  }
   const std::string context = "parameter '" + p.name + "'";
   m.set_context(context);
   Declare(p.name, "a parameter", name.value_loc);
@@ -866,10 +1356,10 @@ void SpecReader::ReadParameter(const YAML::Node& node, const SourceLoc& loc, Mod
     throw SpecError(def.value_loc, context + ": default " + shown +
                                        " is outside the domain 'nonnegative'; it must be >= 0");
   }
-  if (const Entry* e = m.Find("unit")) p.unit = ReadString(*e);
-  if (const Entry* e = m.Find("description")) p.description = ReadString(*e);
+  if (const Entry* e = m.Find("unit")) p.unit = ReadText(*e);
+  if (const Entry* e = m.Find("description")) p.description = ReadText(*e);
   p.latex = DefaultLatexName(p.name);
-  if (const Entry* e = m.Find("latex")) p.latex = ReadString(*e);
+  if (const Entry* e = m.Find("latex")) p.latex = ReadText(*e, /*latex=*/true);
 
   if (p.domain == ParamDomain::kPositive) {
     p.symbol = GiNaC::possymbol(p.name, p.latex);
@@ -904,7 +1394,7 @@ void SpecReader::ReadJoint(const YAML::Node& node, const SourceLoc& loc, ModelSp
     }
   }
   j.latex = DefaultLatexName(j.name);
-  if (const Entry* e = m.Find("latex")) j.latex = ReadString(*e);
+  if (const Entry* e = m.Find("latex")) j.latex = ReadText(*e, /*latex=*/true);
   j.symbol = GiNaC::realsymbol(j.name, j.latex);
   all_symbols_[j.name] = j.symbol;
   shape_names_.push_back(j.name);
@@ -1051,26 +1541,96 @@ void SpecReader::ReadLagrangian(const Entry& entry, ModelSpec& spec) {
       }
     }
   }
+  CheckSemidefinite(lag, matrix.value_loc);
   spec.lagrangian = std::move(lag);
 }
 
-/// Records where each document of a YAML stream starts.
+// A kinetic energy is never negative: M must be positive semidefinite. Checked at the default
+// parameters on a few shapes (shapes where an entry is undefined are skipped).
+void SpecReader::CheckSemidefinite(const BodyLagrangian& lag, const SourceLoc& loc) const {
+  const std::size_t n = lag.matrix.size();
+  const std::size_t s = shape_symbols_.size();
+  for (int sample = 0; sample < 3; ++sample) {
+    GiNaC::exmap at = defaults_;
+    std::string where;
+    for (std::size_t j = 0; j < s; ++j) {
+      const long jj = static_cast<long>(j);
+      // r = 0, 0.7 - 0.45 j, -1.3 + 0.8 j (exact: CLN's double floats throw on underflow)
+      const GiNaC::numeric r = sample == 0 ? GiNaC::numeric(0)
+                               : sample == 1 ? GiNaC::numeric(70 - 45 * jj, 100)
+                                             : GiNaC::numeric(-130 + 80 * jj, 100);
+      at[shape_symbols_[j]] = r;
+      where += (j ? ", " : "") + shape_names_[j] + " = " + FormatNumber(r.to_double());
+    }
+    std::vector<double> values(n * n);
+    bool defined = true;
+    double scale = 0;
+    for (std::size_t i = 0; i < n && defined; ++i) {
+      for (std::size_t j = 0; j < n && defined; ++j) {
+        try {
+          const GiNaC::numeric v = NumericValue(lag.matrix[i][j].value, at);
+          defined = v.is_real();
+          if (defined) values[i * n + j] = v.to_double();
+          defined = defined && std::isfinite(values[i * n + j]);
+        } catch (const std::exception&) {
+          defined = false;
+        }
+        if (defined) scale = std::max(scale, std::abs(values[i * n + j]));
+      }
+    }
+    if (!defined) continue;
+    const std::vector<double> eig = SymmetricEigenvalues(values, n);
+    const double lowest = *std::min_element(eig.begin(), eig.end());
+    if (lowest < -1e-9 * scale) {
+      throw SpecError(loc, "the lagrangian matrix is not positive semidefinite at " + where +
+                               " (default parameters): it has the eigenvalue " +
+                               FormatNumber(lowest) +
+                               ", so the kinetic energy 1/2 v^T M v could be negative");
+    }
+  }
+}
+
+/// Records where each document of a YAML stream starts, and the first quoted scalar without a
+/// closing quote (yaml-cpp 0.7 silently ends such a scalar at the end of the stream).
 class DocumentCounter : public YAML::EventHandler {
  public:
+  explicit DocumentCounter(std::string_view text) : text_(text) {}
+
   std::vector<YAML::Mark> starts;
+  std::optional<YAML::Mark> unterminated;
 
   void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
   void OnDocumentEnd() override {}
   void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
   void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                const std::string&) override {}
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    if (unterminated || mark.pos < 0 || static_cast<std::size_t>(mark.pos) >= text_.size()) return;
+    const auto start = static_cast<std::size_t>(mark.pos);
+    const char quote = text_[start];
+    if (quote != '"' && quote != '\'') return;
+    for (std::size_t i = start + 1; i < text_.size(); ++i) {
+      if (quote == '"' && text_[i] == '\\') {
+        ++i;
+      } else if (text_[i] == quote) {
+        if (quote == '\'' && i + 1 < text_.size() && text_[i + 1] == '\'') {
+          ++i;  // '' is an escaped quote
+        } else {
+          return;
+        }
+      }
+    }
+    unterminated = mark;
+  }
   void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
                        YAML::EmitterStyle::value) override {}
   void OnSequenceEnd() override {}
   void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
                   YAML::EmitterStyle::value) override {}
   void OnMapEnd() override {}
+
+ private:
+  std::string_view text_;
 };
 
 SourceLoc MarkLoc(const YAML::Mark& mark, const std::string& path) {
@@ -1134,10 +1694,33 @@ bool IsValidIdentifier(const std::string& name) {
   return HasIdentifierSyntax(name) && !IsCppKeyword(name);
 }
 
-ModelSpec ParseSpecText(const std::string& text, const std::string& display_path) {
+/// yaml-cpp's message for an error, with a hint when a tab indents the offending line.
+std::string YamlErrorMessage(const YAML::Exception& e, std::string_view text) {
+  std::string msg = "invalid YAML: " + e.msg;
+  if (dynamic_cast<const YAML::DeepRecursion*>(&e) != nullptr) {
+    return "invalid YAML: the document is nested too deeply";
+  }
+  if (e.mark.pos >= 0 && static_cast<std::size_t>(e.mark.pos) <= text.size()) {
+    std::size_t begin = text.rfind('\n', static_cast<std::size_t>(e.mark.pos) == 0
+                                              ? std::string_view::npos
+                                              : static_cast<std::size_t>(e.mark.pos) - 1);
+    begin = begin == std::string_view::npos ? 0 : begin + 1;
+    const std::size_t first = text.find_first_not_of(" \t", begin);
+    if (text.substr(begin, first == std::string_view::npos ? text.size() - begin : first - begin)
+            .find('\t') != std::string_view::npos) {
+      msg += " (a tab indents this line; YAML indentation must use spaces)";
+    }
+  }
+  return msg;
+}
+
+ModelSpec ParseSpecText(const std::string& text_in, const std::string& display_path) {
   ModelSpec spec;
   spec.path = display_path;
-  spec.source_text = text;
+  spec.source_text = text_in;
+  CheckSpecText(text_in, display_path);
+  // A byte order mark is allowed at the start; yaml-cpp's positions then count from after it.
+  const std::string text = text_in.rfind("\xef\xbb\xbf", 0) == 0 ? text_in.substr(3) : text_in;
   YAML::Node root;
   try {
     // Count the documents first (at most two). YAML::LoadAll is not used: yaml-cpp 0.7 loops
@@ -1145,8 +1728,12 @@ ModelSpec ParseSpecText(const std::string& text, const std::string& display_path
     // the parser reports empty documents without consuming anything.
     std::istringstream in(text);
     YAML::Parser parser(in);
-    DocumentCounter counter;
+    DocumentCounter counter(text);
     while (counter.starts.size() < 2 && parser.HandleNextDocument(counter)) {
+    }
+    if (counter.unterminated) {
+      throw SpecError(MarkLoc(*counter.unterminated, display_path),
+                      "invalid YAML: quoted string without a closing quote");
     }
     if (counter.starts.empty()) {
       throw SpecError(SourceLoc{display_path, 1, 1},
@@ -1168,7 +1755,7 @@ ModelSpec ParseSpecText(const std::string& text, const std::string& display_path
   } catch (const SpecError&) {
     throw;
   } catch (const YAML::Exception& e) {
-    throw SpecError(MarkLoc(e.mark, display_path), "invalid YAML: " + e.msg);
+    throw SpecError(MarkLoc(e.mark, display_path), YamlErrorMessage(e, text));
   } catch (const std::exception& e) {
     throw SpecError(SourceLoc{display_path, 1, 1}, std::string("invalid YAML: ") + e.what());
   }

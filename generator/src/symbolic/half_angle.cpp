@@ -323,7 +323,17 @@ void FactorPolynomial(const Context& ctx, const ex& polynomial, numeric* coeffic
     if (k > 0) out->push_back({f, k});
   }
   const std::size_t terms = GiNaC::is_a<GiNaC::add>(rest) ? rest.nops() : 1;
-  if (terms <= kFactorTermLimit) {
+  // GiNaC's multivariate factorisation recombines modular factors exhaustively, so a high degree
+  // in a parameter (a spec length L^50, say) can take hours; such polynomials stay unfactored.
+  constexpr int kFactorParamDegreeLimit = 16;
+  bool low_degree = true;
+  for (const RingVar& v : ctx.ring()) {
+    if (v.kind == RingVar::kParam && rest.degree(v.symbol) > kFactorParamDegreeLimit) {
+      low_degree = false;
+      break;
+    }
+  }
+  if (terms <= kFactorTermLimit && low_degree) {
     SplitFactors(GiNaC::factor(rest), coefficient, out);
   } else {
     SplitFactors(rest, coefficient, out);

@@ -33,4 +33,10 @@ struct Constraints {
 /// `links` key), saying whether it is mixed, over-constrained or dependent everywhere.
 Constraints ComputeConstraints(Context& ctx, const Kinematics& kin);
 
+/// The part of the classification that needs only the spec: exactly three wheels. Throws the
+/// same SpecError as ComputeConstraints for a mixed or over-constrained system. ComputeKinematics
+/// calls it first, so that such a spec fails at once instead of after the (for long chains
+/// expensive) link geometry.
+void CheckWheelCount(const ModelSpec& spec);
+
 }  // namespace locogen::gen

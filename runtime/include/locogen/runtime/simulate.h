@@ -63,6 +63,10 @@ struct SingularEvent {
   /// True if the body velocity stays bounded approaching t (the numerator vanishes with the
   /// determinant: a removable singularity along this path).
   bool removable = false;
+  /// True if the run stopped not at the singular set but because a value is not finite: the
+  /// gait or torque law is undefined there, or the state or body velocity overflowed (huge
+  /// parameters, gaits or torques; a diverging integration).
+  bool non_finite = false;
   std::string message;
 };
 
@@ -82,8 +86,9 @@ struct SimulationResult {
   std::optional<SingularEvent> singular;  ///< set if the run stopped at the singular set
 };
 
-/// Integrates from g = identity at t = 0 to t = periods * period. Non-finite gait values stop
-/// the run with a SingularEvent whose message says so.
+/// Integrates from g = identity at t = 0 to t = periods * period. Non-finite gait values and body
+/// velocities stop the run with a SingularEvent (non_finite set) whose message says so. Throws
+/// std::invalid_argument unless periods >= 1 and steps_per_period >= 1.
 SimulationResult SimulateKinematic(const KinematicModel& model, const Gait& gait,
                                    const SimulationOptions& options);
 
@@ -133,8 +138,10 @@ struct DynamicResult : SimulationResult {
 };
 
 /// Integrates the reduced base dynamics and the reconstruction equation together from g =
-/// identity. Stops with a SingularEvent if a state meets the singular set (or the torque law
-/// returns non-finite values).
+/// identity. Stops with a SingularEvent if a state meets the singular set, or (non_finite set)
+/// if the torque law returns non-finite values or the state stops being finite. Throws
+/// std::invalid_argument unless steps >= 1, the duration is finite and positive and the initial
+/// state has shape_dim finite values.
 DynamicResult SimulateDynamic(const DynamicModel& model, const TorqueLaw& torque, const DynamicOptions& options);
 
 /// One row "t,x,y,theta,r...,xi_x,xi_y,xi_theta" per sample, with a header line.

@@ -1,0 +1,14 @@
+# expect: tests/specs/bad/expression_semicolon.yaml:9:28: error: unexpected character '.' in expression 'L. m'
+# two expressions
+model: snake
+parameters:
+  - {name: L, default: 0.16, unit: m}
+  - {name: m, default: 0.05, unit: kg}
+links:
+  - {name: front, length: L, wheel: {}}
+  - {name: middle, length: "L; m", wheel: {}}
+  - {name: back, length: L, wheel: {}}
+joints:
+  - {name: alpha1}
+  - {name: alpha2}
+body_frame: {link: middle}

@@ -1,0 +1,14 @@
+# expect: tests/specs/bad/expression_tab.yaml:9:28: error: unexpected character byte 0x0b in expression '2. L'
+# a tab is whitespace, a vertical tab is not
+model: snake
+parameters:
+  - {name: L, default: 0.16, unit: m}
+  - {name: m, default: 0.05, unit: kg}
+links:
+  - {name: front, length: L, wheel: {}}
+  - {name: middle, length: "2*\vL", wheel: {}}
+  - {name: back, length: L, wheel: {}}
+joints:
+  - {name: alpha1}
+  - {name: alpha2}
+body_frame: {link: middle}

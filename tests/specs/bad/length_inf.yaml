@@ -1,0 +1,14 @@
+# expect: tests/specs/bad/length_inf.yaml:9:28: error: '.inf' is not a finite number. every value must be finite
+# YAML's .inf
+model: snake
+parameters:
+  - {name: L, default: 0.16, unit: m}
+  - {name: m, default: 0.05, unit: kg}
+links:
+  - {name: front, length: L, wheel: {}}
+  - {name: middle, length: .inf, wheel: {}}
+  - {name: back, length: L, wheel: {}}
+joints:
+  - {name: alpha1}
+  - {name: alpha2}
+body_frame: {link: middle}

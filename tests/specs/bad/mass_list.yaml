@@ -1,0 +1,14 @@
+# expect: tests/specs/bad/mass_list.yaml:9:37: error: 'mass' must be an expression, not a list
+# a mass given as a list
+model: snake
+parameters:
+  - {name: L, default: 0.16, unit: m}
+  - {name: m, default: 0.05, unit: kg}
+links:
+  - {name: front, length: L, wheel: {}}
+  - {name: middle, length: L, mass: [m], wheel: {}}
+  - {name: back, length: L, wheel: {}}
+joints:
+  - {name: alpha1}
+  - {name: alpha2}
+body_frame: {link: middle}

@@ -1,0 +1,15 @@
+# expect: tests/specs/bad/name_macro.yaml:5:12: error: invalid name 'NAN': it is .or looks like. a C/C.. library macro, which the generated code cannot use
+# NAN is a <cmath> macro
+model: snake
+parameters:
+  - {name: NAN, default: 0.16}
+  - {name: L, default: 0.16}
+  - {name: m, default: 0.05}
+links:
+  - {name: front, length: L, wheel: {}}
+  - {name: middle, length: L, wheel: {}}
+  - {name: back, length: L, wheel: {}}
+joints:
+  - {name: alpha1}
+  - {name: alpha2}
+body_frame: {link: middle}

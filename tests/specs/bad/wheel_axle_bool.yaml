@@ -1,0 +1,14 @@
+# expect: tests/specs/bad/wheel_axle_bool.yaml:9:51: error: 'false' is a boolean, not a number or an expression
+# a boolean axle angle
+model: snake
+parameters:
+  - {name: L, default: 0.16, unit: m}
+  - {name: m, default: 0.05, unit: kg}
+links:
+  - {name: front, length: L, wheel: {}}
+  - {name: middle, length: L, wheel: {axle_angle: false}}
+  - {name: back, length: L, wheel: {}}
+joints:
+  - {name: alpha1}
+  - {name: alpha2}
+body_frame: {link: middle}

@@ -1,0 +1,3 @@
+# expect: tests/specs/bad/yaml_cr_line_ends.yaml:3:13: error: carriage return without a line feed: the spec must use LF or CRLF line ends
+# classic-Mac line ends (CR only)
+model: snakeparameters:  - {name: L, default: 0.16, unit: m}  - {name: m, default: 0.05, unit: kg}links:  - {name: front, length: L, wheel: {}}  - {name: middle, length: L, wheel: {}}  - {name: back, length: L, wheel: {}}joints:  - {name: alpha1}  - {name: alpha2}body_frame: {link: middle}
