@@ -77,121 +77,121 @@ struct Kernels {
   static void ConstraintMatrix(const Shape& r, Scalar theta, const Params<Scalar>& p, Eigen::Ref<ConstraintMatrixType> out) noexcept;
 
   /// body-velocity-matrix: K(r) of the reconstruction equation in the body frame: xi = K(r) rdot.
-  /// 3 x 4. Ops after CSE: 52 add, 120 mul, 1 div, 8 trig, 2 other.
+  /// 3 x 4. Ops after CSE: 54 add, 124 mul, 1 div, 8 trig, 2 other.
   /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status BodyVelocityMatrix(const Shape& r, const Params<Scalar>& p, Eigen::Ref<BodyVelocityMatrixType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// world-velocity-matrix: reconstruction equation in the world frame: gdot = blkdiag(R(theta), 1) K(r) rdot.
-  /// 3 x 4. Ops after CSE: 52 add, 140 mul, 1 div, 10 trig, 2 other.
+  /// 3 x 4. Ops after CSE: 54 add, 144 mul, 1 div, 10 trig, 2 other.
   /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status WorldVelocityMatrix(const Shape& r, Scalar theta, const Params<Scalar>& p, Eigen::Ref<WorldVelocityMatrixType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// local-connection: local connection A(r) = -K(r): xi = -A(r) rdot (Ostrowski, Hatton-Choset sign).
-  /// 3 x 4. Ops after CSE: 48 add, 120 mul, 1 div, 8 trig, 2 other.
+  /// 3 x 4. Ops after CSE: 50 add, 124 mul, 1 div, 8 trig, 2 other.
   /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status LocalConnection(const Shape& r, const Params<Scalar>& p, Eigen::Ref<LocalConnectionType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// constraint-determinant: det of the SE(2) block of the body-frame constraint matrix; zero exactly on singular configurations.
-  /// 1 x 1. Ops after CSE: 43 add, 82 mul, 0 div, 8 trig.
+  /// 1 x 1. Ops after CSE: 45 add, 86 mul, 0 div, 8 trig.
   static Scalar ConstraintDeterminant(const Shape& r, const Params<Scalar>& p) noexcept;
 
   /// lie-bracket: [X1, X2] on Q = SE(2) x shape, world coordinates (x, y, theta, r); [X,Y] = (DY)X - (DX)Y.
-  /// 7 x 1. Ops after CSE: 66 add, 147 mul, 2 div, 10 trig, 2 other.
+  /// 7 x 1. Ops after CSE: 68 add, 151 mul, 2 div, 10 trig, 2 other.
   /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status LieBracket(const Shape& r, Scalar theta, const Params<Scalar>& p, Eigen::Ref<LieBracketType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// height-function: height functions H_ij = dK(i,j) + [K_i, K_j], one row [H_x, H_y, H_theta] per pair i < j (body frame): a small CCW loop of area S displaces the body by H S.
-  /// 6 x 3. Ops after CSE: 125 add, 360 mul, 2 div, 8 trig, 2 other.
+  /// 6 x 3. Ops after CSE: 127 add, 364 mul, 2 div, 8 trig, 2 other.
   /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status HeightFunction(const Shape& r, const Params<Scalar>& p, Eigen::Ref<HeightFunctionType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// height-function-exterior-derivative: exterior derivative part dK(i,j) = d_i K_j - d_j K_i of the height functions, one row per pair.
-  /// 6 x 3. Ops after CSE: 121 add, 313 mul, 2 div, 8 trig, 2 other.
+  /// 6 x 3. Ops after CSE: 123 add, 317 mul, 2 div, 8 trig, 2 other.
   /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status HeightFunctionExteriorDerivative(const Shape& r, const Params<Scalar>& p, Eigen::Ref<HeightFunctionExteriorDerivativeType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// height-function-bracket-term: se(2) bracket part [K_i, K_j] of the height functions, one row per pair.
-  /// 6 x 3. Ops after CSE: 52 add, 144 mul, 1 div, 8 trig, 2 other.
+  /// 6 x 3. Ops after CSE: 54 add, 148 mul, 1 div, 8 trig, 2 other.
   /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status HeightFunctionBracketTerm(const Shape& r, const Params<Scalar>& p, Eigen::Ref<HeightFunctionBracketTermType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// larc-matrix: body-frame group parts of the Lie brackets up to the bracket depth (columns: [X_i,X_j], then [X_k,[X_i,X_j]]); the fields span TQ iff it has rank 3.
-  /// 3 x 6. Ops after CSE: 125 add, 360 mul, 2 div, 8 trig, 2 other.
+  /// 3 x 6. Ops after CSE: 127 add, 364 mul, 2 div, 8 trig, 2 other.
   /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status LarcMatrix(const Shape& r, const Params<Scalar>& p, Eigen::Ref<LarcMatrixType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// lagrangian-matrix: reduced Lagrangian matrix M(r) from the links: l = 1/2 v^T M v, v = (xi, rdot).
-  /// 7 x 7. Ops after CSE: 100 add, 179 mul, 0 div, 8 trig.
+  /// 7 x 7. Ops after CSE: 102 add, 183 mul, 0 div, 8 trig.
   static void LagrangianMatrix(const Shape& r, const Params<Scalar>& p, Eigen::Ref<LagrangianMatrixType> out) noexcept;
 
   /// mass-matrix: constrained reduced mass matrix Mt(r) = [K; I]^T M [K; I]: l_c = 1/2 rdot^T Mt rdot.
-  /// 4 x 4. Ops after CSE: 203 add, 582 mul, 2 div, 12 trig, 2 other.
+  /// 4 x 4. Ops after CSE: 207 add, 590 mul, 2 div, 12 trig, 2 other.
   /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status MassMatrix(const Shape& r, const Params<Scalar>& p, Eigen::Ref<MassMatrixType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// paper-eq21-mass-matrix: the paper's eq. (21) M = m - A^T I A (m shape block, I locked inertia, A = -K): for comparison only, not the mass matrix of this system.
-  /// 4 x 4. Ops after CSE: 159 add, 420 mul, 1 div, 12 trig, 2 other.
+  /// 4 x 4. Ops after CSE: 163 add, 428 mul, 1 div, 12 trig, 2 other.
   /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status PaperEq21MassMatrix(const Shape& r, const Params<Scalar>& p, Eigen::Ref<PaperEq21MassMatrixType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// coriolis: Coriolis and centripetal terms C(r, rdot) from the Christoffel symbols of Mt.
-  /// 4 x 1. Ops after CSE: 493 add, 1285 mul, 2 div, 12 trig, 2 other.
+  /// 4 x 1. Ops after CSE: 497 add, 1293 mul, 2 div, 12 trig, 2 other.
   /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status Coriolis(const Shape& r, const Shape& rdot, const Params<Scalar>& p, Eigen::Ref<CoriolisType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// nonholonomic-term: nonholonomic term N(r, rdot): the momentum dl/dxi paired with the curvature, N_k = sum_j rdot_j <mu, H_kj>; does no work.
-  /// 4 x 1. Ops after CSE: 245 add, 621 mul, 2 div, 12 trig, 2 other.
+  /// 4 x 1. Ops after CSE: 249 add, 629 mul, 2 div, 12 trig, 2 other.
   /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status NonholonomicTerm(const Shape& r, const Shape& rdot, const Params<Scalar>& p, Eigen::Ref<NonholonomicTermType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// forward-dynamics: shape acceleration rddot = Mt^{-1} (tau - C - N), evaluated by the range-space solve of the body-frame multiplier equations.
-  /// 4 x 1. Ops after CSE: 625 add, 1387 mul, 10 div, 12 trig, 50 other.
+  /// 4 x 1. Ops after CSE: 629 add, 1395 mul, 10 div, 12 trig, 50 other.
   /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status ForwardDynamics(const Shape& r, const Shape& rdot, const Shape& tau, const Params<Scalar>& p, Eigen::Ref<ForwardDynamicsType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// inverse-dynamics: joint torques tau = Mt rddot + C + N (computed-torque control).
-  /// 4 x 1. Ops after CSE: 636 add, 1717 mul, 2 div, 12 trig, 2 other.
+  /// 4 x 1. Ops after CSE: 640 add, 1725 mul, 2 div, 12 trig, 2 other.
   /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status InverseDynamics(const Shape& r, const Shape& rdot, const Shape& rddot, const Params<Scalar>& p, Eigen::Ref<InverseDynamicsType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// kinetic-energy: kinetic energy of the constrained motion l_c = 1/2 rdot^T Mt rdot (evaluated as 1/2 v^T M v, v = (K rdot, rdot)).
-  /// 1 x 1. Ops after CSE: 171 add, 327 mul, 1 div, 12 trig, 2 other.
+  /// 1 x 1. Ops after CSE: 175 add, 335 mul, 1 div, 12 trig, 2 other.
   /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status KineticEnergy(const Shape& r, const Shape& rdot, const Params<Scalar>& p, Scalar& out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// body-velocity: body velocity xi = K(r) rdot.
-  /// 3 x 1. Ops after CSE: 55 add, 128 mul, 1 div, 8 trig, 2 other.
+  /// 3 x 1. Ops after CSE: 57 add, 132 mul, 1 div, 8 trig, 2 other.
   /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status BodyVelocity(const Shape& r, const Shape& rdot, const Params<Scalar>& p, Eigen::Ref<BodyVelocityType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// body-acceleration: body acceleration xidot = K rddot + (dK/dt) rdot.
-  /// 3 x 1. Ops after CSE: 143 add, 437 mul, 2 div, 8 trig, 2 other.
+  /// 3 x 1. Ops after CSE: 145 add, 441 mul, 2 div, 8 trig, 2 other.
   /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status BodyAcceleration(const Shape& r, const Shape& rdot, const Shape& rddot, const Params<Scalar>& p, Eigen::Ref<BodyAccelerationType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// link-poses: pose (x, y, heading) and length of every link, centre in the body frame, head to tail.
-  /// 5 x 4. Ops after CSE: 45 add, 64 mul, 0 div, 8 trig.
+  /// 5 x 4. Ops after CSE: 47 add, 68 mul, 0 div, 8 trig.
   static void LinkPoses(const Shape& r, const Params<Scalar>& p, Eigen::Ref<LinkPosesType> out) noexcept;
 
   /// center-of-mass: centre of mass of the links (link centres if no masses are given), body frame.
-  /// 2 x 1. Ops after CSE: 91 add, 157 mul, 1 div, 12 trig, 2 other.
+  /// 2 x 1. Ops after CSE: 95 add, 165 mul, 1 div, 12 trig, 2 other.
   /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status CenterOfMass(const Shape& r, const Params<Scalar>& p, Eigen::Ref<CenterOfMassType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;

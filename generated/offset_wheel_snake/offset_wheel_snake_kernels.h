@@ -148,47 +148,47 @@ struct Kernels {
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// lagrangian-matrix: reduced Lagrangian matrix M(r) from the links: l = 1/2 v^T M v, v = (xi, rdot).
-  /// 5 x 5. Ops after CSE: 60 add, 87 mul, 0 div, 4 trig.
+  /// 5 x 5. Ops after CSE: 61 add, 89 mul, 0 div, 4 trig.
   static void LagrangianMatrix(const Shape& r, const Params<Scalar>& p, Eigen::Ref<LagrangianMatrixType> out) noexcept;
 
   /// mass-matrix: constrained reduced mass matrix Mt(r) = [K; I]^T M [K; I]: l_c = 1/2 rdot^T Mt rdot.
-  /// 2 x 2. Ops after CSE: 162 add, 519 mul, 2 div, 8 trig, 16 other.
+  /// 2 x 2. Ops after CSE: 163 add, 521 mul, 2 div, 8 trig, 16 other.
   /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status MassMatrix(const Shape& r, const Params<Scalar>& p, Eigen::Ref<MassMatrixType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// paper-eq21-mass-matrix: the paper's eq. (21) M = m - A^T I A (m shape block, I locked inertia, A = -K): for comparison only, not the mass matrix of this system.
-  /// 2 x 2. Ops after CSE: 142 add, 455 mul, 1 div, 8 trig, 16 other.
+  /// 2 x 2. Ops after CSE: 143 add, 457 mul, 1 div, 8 trig, 16 other.
   /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status PaperEq21MassMatrix(const Shape& r, const Params<Scalar>& p, Eigen::Ref<PaperEq21MassMatrixType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// coriolis: Coriolis and centripetal terms C(r, rdot) from the Christoffel symbols of Mt.
-  /// 2 x 1. Ops after CSE: 364 add, 981 mul, 2 div, 8 trig, 16 other.
+  /// 2 x 1. Ops after CSE: 365 add, 983 mul, 2 div, 8 trig, 16 other.
   /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status Coriolis(const Shape& r, const Shape& rdot, const Params<Scalar>& p, Eigen::Ref<CoriolisType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// nonholonomic-term: nonholonomic term N(r, rdot): the momentum dl/dxi paired with the curvature, N_k = sum_j rdot_j <mu, H_kj>; does no work.
-  /// 2 x 1. Ops after CSE: 202 add, 650 mul, 2 div, 8 trig, 16 other.
+  /// 2 x 1. Ops after CSE: 203 add, 652 mul, 2 div, 8 trig, 16 other.
   /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status NonholonomicTerm(const Shape& r, const Shape& rdot, const Params<Scalar>& p, Eigen::Ref<NonholonomicTermType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// forward-dynamics: shape acceleration rddot = Mt^{-1} (tau - C - N), evaluated by the range-space solve of the body-frame multiplier equations.
-  /// 2 x 1. Ops after CSE: 401 add, 1056 mul, 8 div, 10 trig, 51 other.
+  /// 2 x 1. Ops after CSE: 402 add, 1058 mul, 8 div, 10 trig, 51 other.
   /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status ForwardDynamics(const Shape& r, const Shape& rdot, const Shape& tau, const Params<Scalar>& p, Eigen::Ref<ForwardDynamicsType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// inverse-dynamics: joint torques tau = Mt rddot + C + N (computed-torque control).
-  /// 2 x 1. Ops after CSE: 421 add, 1144 mul, 2 div, 8 trig, 16 other.
+  /// 2 x 1. Ops after CSE: 422 add, 1146 mul, 2 div, 8 trig, 16 other.
   /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status InverseDynamics(const Shape& r, const Shape& rdot, const Shape& rddot, const Params<Scalar>& p, Eigen::Ref<InverseDynamicsType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// kinetic-energy: kinetic energy of the constrained motion l_c = 1/2 rdot^T Mt rdot (evaluated as 1/2 v^T M v, v = (K rdot, rdot)).
-  /// 1 x 1. Ops after CSE: 158 add, 439 mul, 1 div, 8 trig, 16 other.
+  /// 1 x 1. Ops after CSE: 159 add, 441 mul, 1 div, 8 trig, 16 other.
   /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status KineticEnergy(const Shape& r, const Shape& rdot, const Params<Scalar>& p, Scalar& out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
@@ -206,11 +206,11 @@ struct Kernels {
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// link-poses: pose (x, y, heading) and length of every link, centre in the body frame, head to tail.
-  /// 3 x 4. Ops after CSE: 26 add, 33 mul, 0 div, 4 trig.
+  /// 3 x 4. Ops after CSE: 27 add, 35 mul, 0 div, 4 trig.
   static void LinkPoses(const Shape& r, const Params<Scalar>& p, Eigen::Ref<LinkPosesType> out) noexcept;
 
   /// center-of-mass: centre of mass of the links (link centres if no masses are given), body frame.
-  /// 2 x 1. Ops after CSE: 46 add, 109 mul, 1 div, 8 trig, 3 other.
+  /// 2 x 1. Ops after CSE: 47 add, 111 mul, 1 div, 8 trig, 3 other.
   /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status CenterOfMass(const Shape& r, const Params<Scalar>& p, Eigen::Ref<CenterOfMassType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;

@@ -72,65 +72,65 @@ struct Kernels {
   static void ConstraintMatrix(const Shape& r, Scalar theta, const Params<Scalar>& p, Eigen::Ref<ConstraintMatrixType> out) noexcept;
 
   /// body-velocity-matrix: K(r) of the reconstruction equation in the body frame: xi = K(r) rdot.
-  /// 3 x 2. Ops after CSE: 9 add, 33 mul, 1 div, 4 trig.
+  /// 3 x 2. Ops after CSE: 9 add, 34 mul, 1 div, 4 trig.
   /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
   static runtime::Status BodyVelocityMatrix(const Shape& r, const Params<Scalar>& p, Eigen::Ref<BodyVelocityMatrixType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// world-velocity-matrix: reconstruction equation in the world frame: gdot = blkdiag(R(theta), 1) K(r) rdot.
-  /// 3 x 2. Ops after CSE: 9 add, 43 mul, 1 div, 6 trig.
+  /// 3 x 2. Ops after CSE: 9 add, 44 mul, 1 div, 6 trig.
   /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
   static runtime::Status WorldVelocityMatrix(const Shape& r, Scalar theta, const Params<Scalar>& p, Eigen::Ref<WorldVelocityMatrixType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// local-connection: local connection A(r) = -K(r): xi = -A(r) rdot (Ostrowski, Hatton-Choset sign).
-  /// 3 x 2. Ops after CSE: 9 add, 33 mul, 1 div, 4 trig.
+  /// 3 x 2. Ops after CSE: 9 add, 34 mul, 1 div, 4 trig.
   /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
   static runtime::Status LocalConnection(const Shape& r, const Params<Scalar>& p, Eigen::Ref<LocalConnectionType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// constraint-determinant: det of the SE(2) block of the body-frame constraint matrix; zero exactly on singular configurations.
-  /// 1 x 1. Ops after CSE: 9 add, 19 mul, 0 div, 4 trig.
+  /// 1 x 1. Ops after CSE: 9 add, 20 mul, 0 div, 4 trig.
   static Scalar ConstraintDeterminant(const Shape& r, const Params<Scalar>& p) noexcept;
 
   /// lie-bracket: [X1, X2] on Q = SE(2) x shape, world coordinates (x, y, theta, r); [X,Y] = (DY)X - (DX)Y.
-  /// 5 x 1. Ops after CSE: 21 add, 53 mul, 1 div, 6 trig.
+  /// 5 x 1. Ops after CSE: 21 add, 55 mul, 1 div, 6 trig.
   /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
   static runtime::Status LieBracket(const Shape& r, Scalar theta, const Params<Scalar>& p, Eigen::Ref<LieBracketType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// height-function: height functions H_ij = dK(i,j) + [K_i, K_j], one row [H_x, H_y, H_theta] per pair i < j (body frame): a small CCW loop of area S displaces the body by H S.
-  /// 1 x 3. Ops after CSE: 18 add, 42 mul, 1 div, 4 trig.
+  /// 1 x 3. Ops after CSE: 18 add, 44 mul, 1 div, 4 trig.
   /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
   static runtime::Status HeightFunction(const Shape& r, const Params<Scalar>& p, Eigen::Ref<HeightFunctionType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// height-function-exterior-derivative: exterior derivative part dK(i,j) = d_i K_j - d_j K_i of the height functions, one row per pair.
-  /// 1 x 3. Ops after CSE: 18 add, 39 mul, 1 div, 4 trig.
+  /// 1 x 3. Ops after CSE: 18 add, 41 mul, 1 div, 4 trig.
   /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
   static runtime::Status HeightFunctionExteriorDerivative(const Shape& r, const Params<Scalar>& p, Eigen::Ref<HeightFunctionExteriorDerivativeType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// height-function-bracket-term: se(2) bracket part [K_i, K_j] of the height functions, one row per pair.
-  /// 1 x 3. Ops after CSE: 9 add, 23 mul, 1 div, 4 trig.
+  /// 1 x 3. Ops after CSE: 9 add, 24 mul, 1 div, 4 trig.
   /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
   static runtime::Status HeightFunctionBracketTerm(const Shape& r, const Params<Scalar>& p, Eigen::Ref<HeightFunctionBracketTermType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// larc-determinant: det[X1, X2, [X1,X2], [X1,[X1,X2]], [X2,[X1,X2]]] on Q (5x5, theta-independent).
-  /// 1 x 1. Ops after CSE: 9 add, 30 mul, 1 div, 4 trig.
+  /// 1 x 1. Ops after CSE: 9 add, 31 mul, 1 div, 4 trig.
   /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
   static runtime::Status LarcDeterminant(const Shape& r, const Params<Scalar>& p, Scalar& out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// fiber-controllability-determinant: det of the group parts of X1, X2, [X1,X2] (the paper's eq. (14)).
-  /// 1 x 1. Ops after CSE: 9 add, 27 mul, 1 div, 4 trig.
+  /// 1 x 1. Ops after CSE: 9 add, 28 mul, 1 div, 4 trig.
   /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
   static runtime::Status FiberControllabilityDeterminant(const Shape& r, const Params<Scalar>& p, Scalar& out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// larc-matrix: body-frame group parts of the Lie brackets up to the bracket depth (columns: [X_i,X_j], then [X_k,[X_i,X_j]]); the fields span TQ iff it has rank 3.
-  /// 3 x 3. Ops after CSE: 38 add, 128 mul, 1 div, 4 trig.
+  /// 3 x 3. Ops after CSE: 39 add, 131 mul, 1 div, 4 trig.
   /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
   static runtime::Status LarcMatrix(const Shape& r, const Params<Scalar>& p, Eigen::Ref<LarcMatrixType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
@@ -140,55 +140,55 @@ struct Kernels {
   static void LagrangianMatrix(const Shape& r, const Params<Scalar>& p, Eigen::Ref<LagrangianMatrixType> out) noexcept;
 
   /// mass-matrix: constrained reduced mass matrix Mt(r) = [K; I]^T M [K; I]: l_c = 1/2 rdot^T Mt rdot.
-  /// 2 x 2. Ops after CSE: 18 add, 68 mul, 2 div, 4 trig.
+  /// 2 x 2. Ops after CSE: 18 add, 69 mul, 2 div, 4 trig.
   /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
   static runtime::Status MassMatrix(const Shape& r, const Params<Scalar>& p, Eigen::Ref<MassMatrixType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// paper-eq21-mass-matrix: the paper's eq. (21) M = m - A^T I A (m shape block, I locked inertia, A = -K): for comparison only, not the mass matrix of this system.
-  /// 2 x 2. Ops after CSE: 17 add, 54 mul, 1 div, 4 trig.
+  /// 2 x 2. Ops after CSE: 17 add, 55 mul, 1 div, 4 trig.
   /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
   static runtime::Status PaperEq21MassMatrix(const Shape& r, const Params<Scalar>& p, Eigen::Ref<PaperEq21MassMatrixType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// coriolis: Coriolis and centripetal terms C(r, rdot) from the Christoffel symbols of Mt.
-  /// 2 x 1. Ops after CSE: 67 add, 272 mul, 2 div, 4 trig.
+  /// 2 x 1. Ops after CSE: 68 add, 274 mul, 2 div, 4 trig.
   /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
   static runtime::Status Coriolis(const Shape& r, const Shape& rdot, const Params<Scalar>& p, Eigen::Ref<CoriolisType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// nonholonomic-term: nonholonomic term N(r, rdot): the momentum dl/dxi paired with the curvature, N_k = sum_j rdot_j <mu, H_kj>; does no work.
-  /// 2 x 1. Ops after CSE: 25 add, 77 mul, 2 div, 4 trig.
+  /// 2 x 1. Ops after CSE: 25 add, 79 mul, 2 div, 4 trig.
   /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
   static runtime::Status NonholonomicTerm(const Shape& r, const Shape& rdot, const Params<Scalar>& p, Eigen::Ref<NonholonomicTermType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// forward-dynamics: shape acceleration rddot = Mt^{-1} (tau - C - N), evaluated by the range-space solve of the body-frame multiplier equations.
-  /// 2 x 1. Ops after CSE: 106 add, 268 mul, 12 div, 4 trig, 17 other.
+  /// 2 x 1. Ops after CSE: 108 add, 273 mul, 12 div, 4 trig, 17 other.
   /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
   static runtime::Status ForwardDynamics(const Shape& r, const Shape& rdot, const Shape& tau, const Params<Scalar>& p, Eigen::Ref<ForwardDynamicsType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// inverse-dynamics: joint torques tau = Mt rddot + C + N (computed-torque control).
-  /// 2 x 1. Ops after CSE: 93 add, 347 mul, 3 div, 4 trig.
+  /// 2 x 1. Ops after CSE: 94 add, 350 mul, 3 div, 4 trig.
   /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
   static runtime::Status InverseDynamics(const Shape& r, const Shape& rdot, const Shape& rddot, const Params<Scalar>& p, Eigen::Ref<InverseDynamicsType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// kinetic-energy: kinetic energy of the constrained motion l_c = 1/2 rdot^T Mt rdot (evaluated as 1/2 v^T M v, v = (K rdot, rdot)).
-  /// 1 x 1. Ops after CSE: 18 add, 51 mul, 1 div, 4 trig.
+  /// 1 x 1. Ops after CSE: 18 add, 52 mul, 1 div, 4 trig.
   /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
   static runtime::Status KineticEnergy(const Shape& r, const Shape& rdot, const Params<Scalar>& p, Scalar& out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// body-velocity: body velocity xi = K(r) rdot.
-  /// 3 x 1. Ops after CSE: 11 add, 37 mul, 1 div, 4 trig.
+  /// 3 x 1. Ops after CSE: 11 add, 38 mul, 1 div, 4 trig.
   /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
   static runtime::Status BodyVelocity(const Shape& r, const Shape& rdot, const Params<Scalar>& p, Eigen::Ref<BodyVelocityType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// body-acceleration: body acceleration xidot = K rddot + (dK/dt) rdot.
-  /// 3 x 1. Ops after CSE: 35 add, 124 mul, 2 div, 4 trig.
+  /// 3 x 1. Ops after CSE: 36 add, 126 mul, 2 div, 4 trig.
   /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
   static runtime::Status BodyAcceleration(const Shape& r, const Shape& rdot, const Shape& rddot, const Params<Scalar>& p, Eigen::Ref<BodyAccelerationType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
@@ -198,7 +198,7 @@ struct Kernels {
   static void LinkPoses(const Shape& r, const Params<Scalar>& p, Eigen::Ref<LinkPosesType> out) noexcept;
 
   /// center-of-mass: centre of mass of the links (link centres if no masses are given), body frame.
-  /// 2 x 1. Ops after CSE: 26 add, 42 mul, 0 div, 4 trig.
+  /// 2 x 1. Ops after CSE: 27 add, 45 mul, 0 div, 4 trig.
   static void CenterOfMass(const Shape& r, const Params<Scalar>& p, Eigen::Ref<CenterOfMassType> out) noexcept;
 };
 

@@ -44,10 +44,10 @@ locogen_fuzz_target(fuzz_expression
   SOURCES fuzz_expression.cpp ${src}/runtime/src/expression.cpp ${src}/runtime/src/gait.cpp
   INCLUDES ${src}/runtime/include)
 locogen_fuzz_target(fuzz_gait_file
-  SOURCES fuzz_gait_file.cpp ${src}/generator/cli/src/gait_file.cpp ${src}/generator/src/core/diagnostics.cpp
-          ${src}/runtime/src/expression.cpp ${src}/runtime/src/gait.cpp
+  SOURCES fuzz_gait_file.cpp ${src}/generator/cli/src/gait_file.cpp ${src}/generator/src/spec/spec_parser.cpp
+          ${src}/generator/src/core/diagnostics.cpp ${src}/runtime/src/expression.cpp ${src}/runtime/src/gait.cpp
   INCLUDES ${src}/generator/include ${src}/generator/cli/src ${src}/runtime/include
-  LIBS yaml-cpp)
+  LIBS GiNaC::GiNaC yaml-cpp)
 add_custom_target(fuzz_targets DEPENDS fuzz_spec_parser fuzz_expression fuzz_gait_file)
 
 # ctest: every seed (the corpora of good, bad and unsupported specs, gaits, expression seeds) run

@@ -18,6 +18,7 @@
 #include <string_view>
 #include <vector>
 
+#include "finding.h"
 #include "locogen/runtime/expression.h"
 #include "locogen/runtime/gait.h"
 
@@ -26,10 +27,7 @@ namespace {
 using locogen::runtime::Expression;
 using locogen::runtime::ExpressionError;
 
-[[noreturn]] void Finding(const char* what, std::string_view text) {
-  std::fprintf(stderr, "FINDING: %s\ninput: %.*s\n", what, static_cast<int>(text.size()), text.data());
-  std::abort();
-}
+using locogen::fuzz::Finding;
 
 constexpr double kTimes[] = {0.0, 1.0, -2.5, 3.141592653589793, 1e-300, 7e5, -1e300};
 

@@ -10,17 +10,11 @@
 #include <memory>
 #include <string>
 
+#include "finding.h"
 #include "gait_file.h"
 #include "locogen/core/diagnostics.h"
 
-namespace {
-
-[[noreturn]] void Finding(const char* what, const std::string& detail) {
-  std::fprintf(stderr, "FINDING: %s\n%s\n", what, detail.c_str());
-  std::abort();
-}
-
-}  // namespace
+using locogen::fuzz::Finding;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

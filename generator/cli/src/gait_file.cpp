@@ -2,28 +2,25 @@
 // runtime::ExpressionGait, with every problem reported as a gen::SpecError at the offending node.
 #include "gait_file.h"
 
-#include <yaml-cpp/depthguard.h>
-#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <exception>
-#include <fstream>
-#include <iterator>
-#include <sstream>
 #include <string_view>
 #include <system_error>
 #include <utility>
 
 #include "locogen/core/diagnostics.h"
+#include "locogen/spec/spec_parser.h"
 #include "locogen/runtime/expression.h"
 
 namespace locogen::cli {
 
 namespace {
 
+using gen::MarkLoc;
 using gen::SourceLoc;
 using gen::SpecError;
 
@@ -63,39 +60,6 @@ std::string WithArticle(const YAML::Node& node) {
       return "an undefined node";
   }
 }
-
-std::string DescribeChar(char c) {
-  const auto byte = static_cast<unsigned char>(c);
-  if (byte < 0x20 || byte >= 0x7f) {
-    static constexpr char kHex[] = "0123456789abcdef";
-    return std::string("byte 0x") + kHex[byte >> 4] + kHex[byte & 0xf];
-  }
-  return std::string("'") + c + "'";
-}
-
-SourceLoc MarkLoc(const YAML::Mark& mark, const std::string& path) {
-  if (mark.line < 0) return SourceLoc{path, 1, 1};
-  return SourceLoc{path, mark.line + 1, mark.column + 1};
-}
-
-/// Records where each document of a YAML stream starts.
-class DocumentCounter : public YAML::EventHandler {
- public:
-  std::vector<YAML::Mark> starts;
-
-  void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
-  void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                const std::string&) override {}
-  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                       YAML::EmitterStyle::value) override {}
-  void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                  YAML::EmitterStyle::value) override {}
-  void OnMapEnd() override {}
-};
 
 /// A map entry with the positions of its key and value.
 struct Entry {
@@ -360,44 +324,11 @@ class GaitReader {
 std::unique_ptr<runtime::Gait> ReadGaitText(const std::string& text,
                                             const std::string& display_path,
                                             const std::vector<std::string>& shape_names) {
-  YAML::Node root;
+  const gen::YamlSource source =
+      gen::LoadYamlSource(text, display_path, "gait file", "a map with keys gait and shape");
+  const SourceLoc root_loc = MarkLoc(source.root.Mark(), display_path);
   try {
-    // Count the documents first (at most two). YAML::LoadAll is not used: yaml-cpp 0.7 loops
-    // forever on streams such as a stray top-level ',' (jbeder/yaml-cpp#1040).
-    std::istringstream in(text);
-    YAML::Parser parser(in);
-    DocumentCounter counter;
-    while (counter.starts.size() < 2 && parser.HandleNextDocument(counter)) {
-    }
-    if (counter.starts.empty()) {
-      throw SpecError(SourceLoc{display_path, 1, 1},
-                      "the gait file is empty; expected a map with keys gait and shape");
-    }
-    if (counter.starts.size() > 1) {
-      const YAML::Mark& first = counter.starts[0];
-      const YAML::Mark& second = counter.starts[1];
-      if (second.pos == first.pos && second.pos >= 0 &&
-          static_cast<std::size_t>(second.pos) < text.size()) {
-        throw SpecError(
-            MarkLoc(second, display_path),
-            "invalid YAML: unexpected " + DescribeChar(text[static_cast<std::size_t>(second.pos)]));
-      }
-      throw SpecError(MarkLoc(second, display_path),
-                      "the gait file must be a single YAML document");
-    }
-    root = YAML::Load(text);
-  } catch (const SpecError&) {
-    throw;
-  } catch (const YAML::Exception& e) {
-    const bool deep = dynamic_cast<const YAML::DeepRecursion*>(&e) != nullptr;  // its msg is "bad file"
-    throw SpecError(MarkLoc(e.mark, display_path),
-                    deep ? std::string("invalid YAML: the document is nested too deeply") : "invalid YAML: " + e.msg);
-  } catch (const std::exception& e) {
-    throw SpecError(SourceLoc{display_path, 1, 1}, std::string("invalid YAML: ") + e.what());
-  }
-  const SourceLoc root_loc = MarkLoc(root.Mark(), display_path);
-  try {
-    return GaitReader(text, display_path, shape_names).Read(root);
+    return GaitReader(source.text, display_path, shape_names).Read(source.root);
   } catch (const SpecError&) {
     throw;
   } catch (const YAML::Exception& e) {
@@ -409,19 +340,7 @@ std::unique_ptr<runtime::Gait> ReadGaitText(const std::string& text,
 
 std::unique_ptr<runtime::Gait> ReadGaitFile(const std::string& path,
                                             const std::vector<std::string>& shape_names) {
-  std::string text;
-  bool ok = false;
-  try {
-    std::ifstream in(path, std::ios::binary);
-    if (in) {
-      text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-      ok = !in.bad();
-    }
-  } catch (const std::exception&) {
-    ok = false;
-  }
-  if (!ok) throw SpecError(SourceLoc{path, 0, 0}, "cannot read gait file");
-  return ReadGaitText(text, path, shape_names);
+  return ReadGaitText(gen::ReadSourceFile(path, "gait file"), path, shape_names);
 }
 
 }  // namespace locogen::cli

@@ -291,8 +291,8 @@ class LineEmitter {
     // sin(a + b) = sin a cos b + cos a sin b,  cos(a + b) = cos a cos b - sin a sin b
     const std::string p = op == Op::kSin ? term(a.negative, a.s, b.c) : term(false, a.c, b.c);
     const std::string q = op == Op::kSin ? term(b.negative, a.c, b.s) : term(a.negative == b.negative, a.s, b.s);
-    ops_.mul += 10;
-    ops_.add += 8;
+    ops_.mul += 11;  // the two products and the degree-13 Taylor polynomial in Horner form
+    ops_.add += op == Op::kSin ? 8 : 9;
     return Printed{std::string(op == Op::kSin ? "runtime::SinOfSum(" : "runtime::CosOfSum(") + Get(u).text +
                        ", " + p + ", " + q + ")",
                    2};

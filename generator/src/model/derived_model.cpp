@@ -222,38 +222,49 @@ RationalMatrix StructuredK(DerivedModel& m, HalfAngleCache& cache) {
 
 using IrMatrix = std::vector<std::vector<ir::Expr>>;
 
-// x = A^{-1} b for a symmetric matrix by an unrolled LDL^T factorisation (no square roots, so
-// an indefinite matrix never produces NaN); the pivots D_j go into the guard.
-std::vector<ir::Expr> SolveSymmetric(ir::Graph& g, const IrMatrix& A, const std::vector<ir::Expr>& b,
-                                     std::vector<Factor>* guard) {
-  const std::size_t n = b.size();
-  IrMatrix L(n, std::vector<ir::Expr>(n, g.Int(0)));
-  std::vector<ir::Expr> D(n), Dinv(n);
-  for (std::size_t j = 0; j < n; ++j) {
-    std::vector<ir::Expr> d{A[j][j]};
-    for (std::size_t k = 0; k < j; ++k) d.push_back(g.Neg(g.Mul({L[j][k], L[j][k], D[k]})));
-    D[j] = g.Add(std::move(d));
-    Dinv[j] = g.Pow(D[j], -1);
-    guard->push_back({D[j], 1, false, false});
-    for (std::size_t i = j + 1; i < n; ++i) {
-      std::vector<ir::Expr> t{A[i][j]};
-      for (std::size_t k = 0; k < j; ++k) t.push_back(g.Neg(g.Mul({L[i][k], L[j][k], D[k]})));
-      L[i][j] = g.Mul(g.Add(std::move(t)), Dinv[j]);
+// Unrolled LDL^T factorisation of a symmetric IR matrix (no square roots, so an indefinite
+// matrix never produces NaN); its pivots D_j join `guard`. One factorisation serves any number
+// of right-hand sides.
+struct Ldl {
+  IrMatrix L;
+  std::vector<ir::Expr> D, Dinv;
+
+  Ldl(ir::Graph& g, const IrMatrix& A, std::vector<Factor>* guard) {
+    const std::size_t n = A.size();
+    L.assign(n, std::vector<ir::Expr>(n, g.Int(0)));
+    D.resize(n);
+    Dinv.resize(n);
+    for (std::size_t j = 0; j < n; ++j) {
+      std::vector<ir::Expr> d{A[j][j]};
+      for (std::size_t k = 0; k < j; ++k) d.push_back(g.Neg(g.Mul({L[j][k], L[j][k], D[k]})));
+      D[j] = g.Add(std::move(d));
+      Dinv[j] = g.Pow(D[j], -1);
+      guard->push_back({D[j], 1, false, false});
+      for (std::size_t i = j + 1; i < n; ++i) {
+        std::vector<ir::Expr> t{A[i][j]};
+        for (std::size_t k = 0; k < j; ++k) t.push_back(g.Neg(g.Mul({L[i][k], L[j][k], D[k]})));
+        L[i][j] = g.Mul(g.Add(std::move(t)), Dinv[j]);
+      }
     }
   }
-  std::vector<ir::Expr> y(n), x(n);
-  for (std::size_t i = 0; i < n; ++i) {  // L y = b
-    std::vector<ir::Expr> t{b[i]};
-    for (std::size_t k = 0; k < i; ++k) t.push_back(g.Neg(g.Mul(L[i][k], y[k])));
-    y[i] = g.Add(std::move(t));
+
+  // A^{-1} b
+  std::vector<ir::Expr> Solve(ir::Graph& g, const std::vector<ir::Expr>& b) const {
+    const std::size_t n = b.size();
+    std::vector<ir::Expr> y(n), x(n);
+    for (std::size_t i = 0; i < n; ++i) {  // L y = b
+      std::vector<ir::Expr> t{b[i]};
+      for (std::size_t k = 0; k < i; ++k) t.push_back(g.Neg(g.Mul(L[i][k], y[k])));
+      y[i] = g.Add(std::move(t));
+    }
+    for (std::size_t ii = n; ii-- > 0;) {  // D L^T x = y
+      std::vector<ir::Expr> t{g.Mul(y[ii], Dinv[ii])};
+      for (std::size_t k = ii + 1; k < n; ++k) t.push_back(g.Neg(g.Mul(L[k][ii], x[k])));
+      x[ii] = g.Add(std::move(t));
+    }
+    return x;
   }
-  for (std::size_t ii = n; ii-- > 0;) {  // D L^T x = y
-    std::vector<ir::Expr> t{g.Mul(y[ii], Dinv[ii])};
-    for (std::size_t k = ii + 1; k < n; ++k) t.push_back(g.Neg(g.Mul(L[k][ii], x[k])));
-    x[ii] = g.Add(std::move(t));
-  }
-  return x;
-}
+};
 
 // Mass matrix, Coriolis and nonholonomic terms, forward and inverse dynamics, energy (see
 // dynamics.h for the equations). Built on the IR of K and of the height functions.
@@ -504,11 +515,12 @@ void AddDynamics(DerivedModel& m, const IrMatrix& M, const std::vector<Factor>& 
       }
       f[a] = g.Add(std::move(t));
     }
-    std::vector<Factor> fd_guard = all_guard, repeated;
-    const std::vector<ir::Expr> y = SolveSymmetric(g, M, f, &fd_guard);  // M^{-1} f
+    std::vector<Factor> fd_guard = all_guard;
+    const Ldl m_ldl(g, M, &fd_guard);
+    const std::vector<ir::Expr> y = m_ldl.Solve(g, f);  // M^{-1} f
     const std::size_t k_rows = W.size();
     IrMatrix Z(k_rows);  // Z[i] = M^{-1} W_i^T
-    for (std::size_t i = 0; i < k_rows; ++i) Z[i] = SolveSymmetric(g, M, W[i], &repeated);
+    for (std::size_t i = 0; i < k_rows; ++i) Z[i] = m_ldl.Solve(g, W[i]);
     IrMatrix S(k_rows, std::vector<ir::Expr>(k_rows));
     std::vector<ir::Expr> rhs(k_rows);
     for (std::size_t i = 0; i < k_rows; ++i) {
@@ -524,7 +536,7 @@ void AddDynamics(DerivedModel& m, const IrMatrix& M, const std::vector<Factor>& 
       }
       rhs[i] = g.Add(std::move(t));
     }
-    const std::vector<ir::Expr> lambda = SolveSymmetric(g, S, rhs, &fd_guard);
+    const std::vector<ir::Expr> lambda = Ldl(g, S, &fd_guard).Solve(g, rhs);
     std::vector<ir::Expr> acc(us);
     for (std::size_t j = 0; j < us; ++j) {
       std::vector<ir::Expr> t{y[3 + j]};

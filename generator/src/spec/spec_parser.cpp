@@ -251,12 +251,12 @@ std::string HexByte(unsigned char byte) {
   return std::string("0x") + kHex[byte >> 4] + kHex[byte & 0xf];
 }
 
-/// The raw text must be a YAML stream of reasonable size: UTF-8 without control characters,
+/// The raw text of a spec or gait file (`kind` in messages) must be a YAML stream of reasonable size: UTF-8 without control characters,
 /// with LF or CRLF line ends. Errors point at the byte (1-based line and byte column, as
 /// yaml-cpp counts them).
-void CheckSpecText(std::string_view text, const std::string& path) {
+void CheckSourceText(std::string_view text, const std::string& path, const std::string& kind) {
   if (text.size() > kMaxSpecBytes) {
-    throw SpecError(SourceLoc{path, 1, 1}, "the spec is too large (" + std::to_string(text.size()) +
+    throw SpecError(SourceLoc{path, 1, 1}, "the " + kind + " is too large (" + std::to_string(text.size()) +
                                                " bytes; at most " + std::to_string(kMaxSpecBytes) +
                                                ")");
   }
@@ -269,22 +269,22 @@ void CheckSpecText(std::string_view text, const std::string& path) {
     char32_t cp = 0;
     const std::size_t len = Utf8Sequence(text, i, &cp);
     if (len == 0) {
-      throw SpecError(loc(), "the spec is not valid UTF-8 (byte " +
+      throw SpecError(loc(), "the " + kind + " is not valid UTF-8 (byte " +
                                  HexByte(static_cast<unsigned char>(text[i])) + ")");
     }
     if (cp == 0xfeff && i != 0) {
-      throw SpecError(loc(), "byte order mark (U+FEFF) inside the spec");
+      throw SpecError(loc(), "byte order mark (U+FEFF) inside the " + kind);
     }
     if (IsYamlForbidden(cp)) {
       throw SpecError(loc(), "control character " +
                                  (len == 1 ? HexByte(static_cast<unsigned char>(cp))
                                            : "U+00" + HexByte(static_cast<unsigned char>(cp)).substr(2)) +
-                                 " in the spec (YAML allows only tab, line feed and carriage "
+                                 " in the " + kind + " (YAML allows only tab, line feed and carriage "
                                  "return; write escapes such as \\n inside double quotes)");
     }
     if (cp == '\r' && (i + 1 >= text.size() || text[i + 1] != '\n')) {
-      throw SpecError(loc(), "carriage return without a line feed: the spec must use LF or CRLF "
-                             "line ends");
+      throw SpecError(loc(), "carriage return without a line feed: the " + kind +
+                                 " must use LF or CRLF line ends");
     }
     if (cp == '\n') {
       ++line;
@@ -1633,11 +1633,6 @@ class DocumentCounter : public YAML::EventHandler {
   std::string_view text_;
 };
 
-SourceLoc MarkLoc(const YAML::Mark& mark, const std::string& path) {
-  if (mark.line < 0) return SourceLoc{path, 1, 1};
-  return SourceLoc{path, mark.line + 1, mark.column + 1};
-}
-
 /// The TeX for one part of a name: Greek letters get a backslash, single characters and digit
 /// strings stay, longer words are upright.
 std::string LatexAtom(const std::string& s) {
@@ -1714,14 +1709,18 @@ std::string YamlErrorMessage(const YAML::Exception& e, std::string_view text) {
   return msg;
 }
 
-ModelSpec ParseSpecText(const std::string& text_in, const std::string& display_path) {
-  ModelSpec spec;
-  spec.path = display_path;
-  spec.source_text = text_in;
-  CheckSpecText(text_in, display_path);
+SourceLoc MarkLoc(const YAML::Mark& mark, const std::string& path) {
+  if (mark.line < 0) return SourceLoc{path, 1, 1};
+  return SourceLoc{path, mark.line + 1, mark.column + 1};
+}
+
+YamlSource LoadYamlSource(const std::string& text_in, const std::string& display_path,
+                          const std::string& kind, const std::string& expected) {
+  CheckSourceText(text_in, display_path, kind);
+  YamlSource source;
   // A byte order mark is allowed at the start; yaml-cpp's positions then count from after it.
-  const std::string text = text_in.rfind("\xef\xbb\xbf", 0) == 0 ? text_in.substr(3) : text_in;
-  YAML::Node root;
+  source.text = text_in.rfind("\xef\xbb\xbf", 0) == 0 ? text_in.substr(3) : text_in;
+  const std::string& text = source.text;
   try {
     // Count the documents first (at most two). YAML::LoadAll is not used: yaml-cpp 0.7 loops
     // forever, allocating, on streams such as a stray top-level ',' (jbeder/yaml-cpp#1040), where
@@ -1736,9 +1735,7 @@ ModelSpec ParseSpecText(const std::string& text_in, const std::string& display_p
                       "invalid YAML: quoted string without a closing quote");
     }
     if (counter.starts.empty()) {
-      throw SpecError(SourceLoc{display_path, 1, 1},
-                      "the spec is empty; expected a map with keys model, links, joints and "
-                      "body_frame");
+      throw SpecError(SourceLoc{display_path, 1, 1}, "the " + kind + " is empty; expected " + expected);
     }
     if (counter.starts.size() > 1) {
       const YAML::Mark& first = counter.starts[0];
@@ -1749,9 +1746,9 @@ ModelSpec ParseSpecText(const std::string& text_in, const std::string& display_p
             MarkLoc(second, display_path),
             "invalid YAML: unexpected " + DescribeChar(text[static_cast<std::size_t>(second.pos)]));
       }
-      throw SpecError(MarkLoc(second, display_path), "the spec must be a single YAML document");
+      throw SpecError(MarkLoc(second, display_path), "the " + kind + " must be a single YAML document");
     }
-    root = YAML::Load(text);
+    source.root = YAML::Load(text);
   } catch (const SpecError&) {
     throw;
   } catch (const YAML::Exception& e) {
@@ -1759,9 +1756,34 @@ ModelSpec ParseSpecText(const std::string& text_in, const std::string& display_p
   } catch (const std::exception& e) {
     throw SpecError(SourceLoc{display_path, 1, 1}, std::string("invalid YAML: ") + e.what());
   }
-  const SourceLoc root_loc = MarkLoc(root.Mark(), display_path);
+  return source;
+}
+
+std::string ReadSourceFile(const std::string& path, const std::string& kind) {
+  std::string text;
+  bool ok = false;
   try {
-    SpecReader(display_path).Read(root, spec);
+    std::ifstream in(path, std::ios::binary);
+    if (in) {
+      text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+      ok = !in.bad();
+    }
+  } catch (const std::exception&) {
+    ok = false;
+  }
+  if (!ok) throw SpecError(SourceLoc{path, 0, 0}, "cannot read " + kind);
+  return text;
+}
+
+ModelSpec ParseSpecText(const std::string& text, const std::string& display_path) {
+  ModelSpec spec;
+  spec.path = display_path;
+  spec.source_text = text;
+  const YamlSource source =
+      LoadYamlSource(text, display_path, "spec", "a map with keys model, links, joints and body_frame");
+  const SourceLoc root_loc = MarkLoc(source.root.Mark(), display_path);
+  try {
+    SpecReader(display_path).Read(source.root, spec);
   } catch (const SpecError&) {
     throw;
   } catch (const YAML::Exception& e) {
@@ -1774,20 +1796,6 @@ ModelSpec ParseSpecText(const std::string& text_in, const std::string& display_p
   return spec;
 }
 
-ModelSpec ParseSpecFile(const std::string& path) {
-  std::string text;
-  bool ok = false;
-  try {
-    std::ifstream in(path, std::ios::binary);
-    if (in) {
-      text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-      ok = !in.bad();
-    }
-  } catch (const std::exception&) {
-    ok = false;
-  }
-  if (!ok) throw SpecError(SourceLoc{path, 0, 0}, "cannot read spec file");
-  return ParseSpecText(text, path);
-}
+ModelSpec ParseSpecFile(const std::string& path) { return ParseSpecText(ReadSourceFile(path, "spec file"), path); }
 
 }  // namespace locogen::gen

@@ -5,6 +5,7 @@
 #include <string>
 
 #include <ginac/ginac.h>
+#include <yaml-cpp/yaml.h>
 
 #include "locogen/core/diagnostics.h"
 #include "locogen/spec/model_spec.h"
@@ -16,6 +17,24 @@ ModelSpec ParseSpecFile(const std::string& path);
 
 /// Parses spec text; `display_path` is used in diagnostics and ModelSpec::path.
 ModelSpec ParseSpecText(const std::string& text, const std::string& display_path);
+
+/// A spec or gait file loaded as its single YAML document.
+struct YamlSource {
+  std::string text;  ///< the raw text without a leading byte order mark (yaml-cpp's positions count in it)
+  YAML::Node root;
+};
+
+/// Checks raw YAML text (size, UTF-8, control characters, line ends, one document, closed quotes)
+/// and loads it; every problem is a SpecError at its position. `kind` names the file in messages
+/// ("spec", "gait file"); `expected` says what an empty file should have held.
+YamlSource LoadYamlSource(const std::string& text, const std::string& display_path, const std::string& kind,
+                          const std::string& expected);
+
+/// The whole file at `path`; SpecError "cannot read KIND" (line 0) if it cannot be read.
+std::string ReadSourceFile(const std::string& path, const std::string& kind);
+
+/// A yaml-cpp mark as a 1-based SourceLoc in `path` (line 1, column 1 when the mark is unset).
+SourceLoc MarkLoc(const YAML::Mark& mark, const std::string& path);
 
 /// Parses one expression over `symbols` (name -> GiNaC symbol) with exact decimals, `pi`, and the
 /// functions sin cos tan exp log sqrt. `loc` locates the text for diagnostics (the column is
