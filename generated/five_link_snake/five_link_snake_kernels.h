@@ -40,6 +40,12 @@ struct Params {
   static constexpr Params Defaults() noexcept {
     return Params{Scalar(0.10000000000000001), Scalar(0.059999999999999998), Scalar(0.050000000000000003), Scalar(0.02), Scalar(4.0000000000000003e-05), Scalar(6.0000000000000002e-06)};
   }
+
+  /// The same values in another scalar type.
+  template <typename To>
+  constexpr Params<To> Cast() const noexcept {
+    return Params<To>{static_cast<To>(L), static_cast<To>(l), static_cast<To>(m), static_cast<To>(mf), static_cast<To>(J), static_cast<To>(Jf)};
+  }
 };
 
 /// Singular set (zeros of the factors of the constraint determinant): 2*sin((q1 + q2)/2)*cos((q1 + q2)/2)*(2*L*sin(q3/2)*sin(q4/2)*cos(q3/2)*cos(q4/2) - L*sin(q3/2)^2*sin(q4/2)^2 - L*cos(q3/2)^2*cos(q4/2)^2 + l*sin(q4/2)^2 - l*cos(q4/2)^2) - 2*sin((q3 + q4)/2)*cos((q3 + q4)/2)*(2*L*sin(q1/2)*sin(q2/2)*cos(q1/2)*cos(q2/2) - L*sin(q1/2)^2*sin(q2/2)^2 - L*cos(q1/2)^2*cos(q2/2)^2 + l*sin(q1/2)^2 - l*cos(q1/2)^2) = 0;
@@ -48,6 +54,8 @@ struct Params {
 /// Shape r in the spec's joint order; theta is the body heading. Kernels that divide
 /// return runtime::Status::kSingular (outputs zeroed, nothing divided) when a denominator
 /// factor f has |f| <= tolerance * scale(f), and report the constraint determinant.
+/// Kernels that take shape velocities evaluate in the next wider type (runtime::WiderScalar)
+/// where prod |f| / scale(f) over the determinant's factors is below 0.01 (docs/accuracy.md).
 template <typename Scalar>
 struct Kernels {
   using Shape = Eigen::Matrix<Scalar, Dims::kShape, 1>;

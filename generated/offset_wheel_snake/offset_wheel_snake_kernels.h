@@ -47,6 +47,12 @@ struct Params {
   static constexpr Params Defaults() noexcept {
     return Params{Scalar(0.12), Scalar(0.17999999999999999), Scalar(0.14999999999999999), Scalar(0.02), Scalar(0.029999999999999999), Scalar(0.01), Scalar(0.20000000000000001), Scalar(0.040000000000000001), Scalar(0.059999999999999998), Scalar(0.050000000000000003), Scalar(5.0000000000000002e-05), Scalar(0.00016000000000000001), Scalar(0.0001)};
   }
+
+  /// The same values in another scalar type.
+  template <typename To>
+  constexpr Params<To> Cast() const noexcept {
+    return Params<To>{static_cast<To>(l1), static_cast<To>(l2), static_cast<To>(l3), static_cast<To>(d1), static_cast<To>(d3), static_cast<To>(w2), static_cast<To>(beta), static_cast<To>(m1), static_cast<To>(m2), static_cast<To>(m3), static_cast<To>(J1), static_cast<To>(J2), static_cast<To>(J3)};
+  }
 };
 
 /// Singular set (zeros of the factors of the constraint determinant): l1*sin(beta)*sin(a2/2)^2*cos(beta) - l1*sin(beta)*cos(beta)*cos(a2/2)^2 + 2*l1*sin(a2/2)*cos(beta)^2*cos(a2/2) - 2*l2*sin(a1/2)*sin(a2/2)^2*cos(a1/2) + 2*l2*sin(a1/2)*cos(a1/2)*cos(a2/2)^2 - 2*l2*sin(a1/2)^2*sin(a2/2)*cos(a2/2) + 2*l2*sin(a2/2)*cos(a1/2)^2*cos(a2/2) - l3*sin(beta)*sin(a1/2)^2*cos(beta) + l3*sin(beta)*cos(beta)*cos(a1/2)^2 + 2*l3*sin(a1/2)*cos(beta)^2*cos(a1/2) + 2*d1*sin(beta)*sin(a2/2)^2*cos(beta) - 2*d1*sin(beta)*cos(beta)*cos(a2/2)^2 + 4*d1*sin(a2/2)*cos(beta)^2*cos(a2/2) - 2*d3*sin(beta)*sin(a1/2)^2*cos(beta) + 2*d3*sin(beta)*cos(beta)*cos(a1/2)^2 + 4*d3*sin(a1/2)*cos(beta)^2*cos(a1/2) = 0;
@@ -55,6 +61,8 @@ struct Params {
 /// Shape r in the spec's joint order; theta is the body heading. Kernels that divide
 /// return runtime::Status::kSingular (outputs zeroed, nothing divided) when a denominator
 /// factor f has |f| <= tolerance * scale(f), and report the constraint determinant.
+/// Kernels that take shape velocities evaluate in the next wider type (runtime::WiderScalar)
+/// where prod |f| / scale(f) over the determinant's factors is below 0.01 (docs/accuracy.md).
 template <typename Scalar>
 struct Kernels {
   using Shape = Eigen::Matrix<Scalar, Dims::kShape, 1>;

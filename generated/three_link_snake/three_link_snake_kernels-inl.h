@@ -544,6 +544,19 @@ runtime::Status Kernels<Scalar>::Coriolis(const Shape& r, const Shape& rdot, con
     out.setZero();
     return runtime::Status::kSingular;
   }
+  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {
+    // Next to the singular set: evaluated in the wider type (cancelling velocity terms).
+    if (abs(t7 * t2 * t5) < Scalar(0.01)) {
+      using Wide = runtime::WiderScalar<Scalar>;
+      typename Kernels<Wide>::CoriolisType wide;
+      Wide wide_determinant = 0;
+      const runtime::Status status = Kernels<Wide>::Coriolis(r.template cast<Wide>(), rdot.template cast<Wide>(), p.template Cast<Wide>(), wide,
+          &wide_determinant, static_cast<Wide>(tolerance));
+      out = wide.template cast<Scalar>();
+      if (determinant != nullptr) *determinant = static_cast<Scalar>(wide_determinant);
+      return status;
+    }
+  }
   const Scalar t9 = t5 * t5;
   const Scalar t10 = t7 * t2 * t5;
   const Scalar t11 = Scalar(1) / (t10 * t10);
@@ -617,6 +630,19 @@ runtime::Status Kernels<Scalar>::NonholonomicTerm(const Shape& r, const Shape& r
     if (determinant != nullptr) *determinant = t7;
     out.setZero();
     return runtime::Status::kSingular;
+  }
+  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {
+    // Next to the singular set: evaluated in the wider type (cancelling velocity terms).
+    if (abs(t6 * t2 * t5) < Scalar(0.01)) {
+      using Wide = runtime::WiderScalar<Scalar>;
+      typename Kernels<Wide>::NonholonomicTermType wide;
+      Wide wide_determinant = 0;
+      const runtime::Status status = Kernels<Wide>::NonholonomicTerm(r.template cast<Wide>(), rdot.template cast<Wide>(), p.template Cast<Wide>(), wide,
+          &wide_determinant, static_cast<Wide>(tolerance));
+      out = wide.template cast<Scalar>();
+      if (determinant != nullptr) *determinant = static_cast<Scalar>(wide_determinant);
+      return status;
+    }
   }
   const Scalar t8 = Scalar(1) / (t6 * t6 * t2 * t5);
   const Scalar t9 = t2 * t2;
@@ -761,6 +787,19 @@ runtime::Status Kernels<Scalar>::ForwardDynamics(const Shape& r, const Shape& rd
     out.setZero();
     return runtime::Status::kSingular;
   }
+  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {
+    // Next to the singular set: evaluated in the wider type (cancelling velocity terms).
+    if (abs(t6 * t2 * t5) < Scalar(0.01)) {
+      using Wide = runtime::WiderScalar<Scalar>;
+      typename Kernels<Wide>::ForwardDynamicsType wide;
+      Wide wide_determinant = 0;
+      const runtime::Status status = Kernels<Wide>::ForwardDynamics(r.template cast<Wide>(), rdot.template cast<Wide>(), tau.template cast<Wide>(), p.template Cast<Wide>(), wide,
+          &wide_determinant, static_cast<Wide>(tolerance));
+      out = wide.template cast<Scalar>();
+      if (determinant != nullptr) *determinant = static_cast<Scalar>(wide_determinant);
+      return status;
+    }
+  }
   const Scalar t101 = Scalar(0.5) * p.m1 * t21 - Scalar(0.5) * p.m1 * t10;
   const Scalar t102 = Scalar(1) / (t6 * t2 * t5);
   const Scalar t103 = Scalar(0.5) * rdot(0) * t4 * t5 * t102 + Scalar(0.5) * rdot(1) * t1 * t2 * t102;
@@ -821,6 +860,19 @@ runtime::Status Kernels<Scalar>::InverseDynamics(const Shape& r, const Shape& rd
     if (determinant != nullptr) *determinant = t8;
     out.setZero();
     return runtime::Status::kSingular;
+  }
+  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {
+    // Next to the singular set: evaluated in the wider type (cancelling velocity terms).
+    if (abs(t7 * t2 * t5) < Scalar(0.01)) {
+      using Wide = runtime::WiderScalar<Scalar>;
+      typename Kernels<Wide>::InverseDynamicsType wide;
+      Wide wide_determinant = 0;
+      const runtime::Status status = Kernels<Wide>::InverseDynamics(r.template cast<Wide>(), rdot.template cast<Wide>(), rddot.template cast<Wide>(), p.template Cast<Wide>(), wide,
+          &wide_determinant, static_cast<Wide>(tolerance));
+      out = wide.template cast<Scalar>();
+      if (determinant != nullptr) *determinant = static_cast<Scalar>(wide_determinant);
+      return status;
+    }
   }
   const Scalar t9 = Scalar(1) / (t7 * t7 * t2 * t5);
   const Scalar t10 = t2 * t2;
@@ -903,6 +955,19 @@ runtime::Status Kernels<Scalar>::KineticEnergy(const Shape& r, const Shape& rdot
     out = Scalar(0);
     return runtime::Status::kSingular;
   }
+  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {
+    // Next to the singular set: evaluated in the wider type (cancelling velocity terms).
+    if (abs(t6 * t2 * t5) < Scalar(0.01)) {
+      using Wide = runtime::WiderScalar<Scalar>;
+      Wide wide = 0;
+      Wide wide_determinant = 0;
+      const runtime::Status status = Kernels<Wide>::KineticEnergy(r.template cast<Wide>(), rdot.template cast<Wide>(), p.template Cast<Wide>(), wide,
+          &wide_determinant, static_cast<Wide>(tolerance));
+      out = static_cast<Scalar>(wide);
+      if (determinant != nullptr) *determinant = static_cast<Scalar>(wide_determinant);
+      return status;
+    }
+  }
   const Scalar t8 = t5 * t5;
   const Scalar t9 = Scalar(1) / (t6 * t2 * t5);
   const Scalar t10 = t2 * t2;
@@ -941,6 +1006,19 @@ runtime::Status Kernels<Scalar>::BodyVelocity(const Shape& r, const Shape& rdot,
     out.setZero();
     return runtime::Status::kSingular;
   }
+  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {
+    // Next to the singular set: evaluated in the wider type (cancelling velocity terms).
+    if (abs(t6 * t2 * t5) < Scalar(0.01)) {
+      using Wide = runtime::WiderScalar<Scalar>;
+      typename Kernels<Wide>::BodyVelocityType wide;
+      Wide wide_determinant = 0;
+      const runtime::Status status = Kernels<Wide>::BodyVelocity(r.template cast<Wide>(), rdot.template cast<Wide>(), p.template Cast<Wide>(), wide,
+          &wide_determinant, static_cast<Wide>(tolerance));
+      out = wide.template cast<Scalar>();
+      if (determinant != nullptr) *determinant = static_cast<Scalar>(wide_determinant);
+      return status;
+    }
+  }
   const Scalar t8 = Scalar(1) / (t6 * t2 * t5);
   out(0) = Scalar(0.25) * p.L * rdot(0) * t5 * t5 * t8 + Scalar(0.25) * p.L * rdot(1) * t2 * t2 * t8;
   out(1) = Scalar(0);
@@ -971,6 +1049,19 @@ runtime::Status Kernels<Scalar>::BodyAcceleration(const Shape& r, const Shape& r
     if (determinant != nullptr) *determinant = t8;
     out.setZero();
     return runtime::Status::kSingular;
+  }
+  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {
+    // Next to the singular set: evaluated in the wider type (cancelling velocity terms).
+    if (abs(t7 * t2 * t5) < Scalar(0.01)) {
+      using Wide = runtime::WiderScalar<Scalar>;
+      typename Kernels<Wide>::BodyAccelerationType wide;
+      Wide wide_determinant = 0;
+      const runtime::Status status = Kernels<Wide>::BodyAcceleration(r.template cast<Wide>(), rdot.template cast<Wide>(), rddot.template cast<Wide>(), p.template Cast<Wide>(), wide,
+          &wide_determinant, static_cast<Wide>(tolerance));
+      out = wide.template cast<Scalar>();
+      if (determinant != nullptr) *determinant = static_cast<Scalar>(wide_determinant);
+      return status;
+    }
   }
   const Scalar t9 = rdot(0) * rdot(0);
   const Scalar t10 = t5 * t5;

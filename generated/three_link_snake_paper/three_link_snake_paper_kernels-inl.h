@@ -514,6 +514,19 @@ runtime::Status Kernels<Scalar>::Coriolis(const Shape& r, const Shape& rdot, con
     out.setZero();
     return runtime::Status::kSingular;
   }
+  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {
+    // Next to the singular set: evaluated in the wider type (cancelling velocity terms).
+    if (abs(t7 * t2 * t5) < Scalar(0.01)) {
+      using Wide = runtime::WiderScalar<Scalar>;
+      typename Kernels<Wide>::CoriolisType wide;
+      Wide wide_determinant = 0;
+      const runtime::Status status = Kernels<Wide>::Coriolis(r.template cast<Wide>(), rdot.template cast<Wide>(), p.template Cast<Wide>(), wide,
+          &wide_determinant, static_cast<Wide>(tolerance));
+      out = wide.template cast<Scalar>();
+      if (determinant != nullptr) *determinant = static_cast<Scalar>(wide_determinant);
+      return status;
+    }
+  }
   const Scalar t9 = t5 * t5;
   const Scalar t10 = t7 * t2 * t5;
   const Scalar t11 = Scalar(1) / (t10 * t10);
@@ -558,6 +571,19 @@ runtime::Status Kernels<Scalar>::NonholonomicTerm(const Shape& r, const Shape& r
     if (determinant != nullptr) *determinant = t7;
     out.setZero();
     return runtime::Status::kSingular;
+  }
+  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {
+    // Next to the singular set: evaluated in the wider type (cancelling velocity terms).
+    if (abs(t6 * t2 * t5) < Scalar(0.01)) {
+      using Wide = runtime::WiderScalar<Scalar>;
+      typename Kernels<Wide>::NonholonomicTermType wide;
+      Wide wide_determinant = 0;
+      const runtime::Status status = Kernels<Wide>::NonholonomicTerm(r.template cast<Wide>(), rdot.template cast<Wide>(), p.template Cast<Wide>(), wide,
+          &wide_determinant, static_cast<Wide>(tolerance));
+      out = wide.template cast<Scalar>();
+      if (determinant != nullptr) *determinant = static_cast<Scalar>(wide_determinant);
+      return status;
+    }
   }
   const Scalar t8 = Scalar(1) / (t6 * t6 * t2 * t5);
   const Scalar t9 = Scalar(1) / (t6 * t2 * t5);
@@ -650,6 +676,19 @@ runtime::Status Kernels<Scalar>::ForwardDynamics(const Shape& r, const Shape& rd
     out.setZero();
     return runtime::Status::kSingular;
   }
+  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {
+    // Next to the singular set: evaluated in the wider type (cancelling velocity terms).
+    if (abs(t6 * t2 * t5) < Scalar(0.01)) {
+      using Wide = runtime::WiderScalar<Scalar>;
+      typename Kernels<Wide>::ForwardDynamicsType wide;
+      Wide wide_determinant = 0;
+      const runtime::Status status = Kernels<Wide>::ForwardDynamics(r.template cast<Wide>(), rdot.template cast<Wide>(), tau.template cast<Wide>(), p.template Cast<Wide>(), wide,
+          &wide_determinant, static_cast<Wide>(tolerance));
+      out = wide.template cast<Scalar>();
+      if (determinant != nullptr) *determinant = static_cast<Scalar>(wide_determinant);
+      return status;
+    }
+  }
   const Scalar t58 = Scalar(5) * t10 * tau(0) * t11 * t19 + tau(1);
   const Scalar t59 = Scalar(5) * t10 * t11 * t19 * t26 * t58;
   const Scalar t60 = tau(0) * t19;
@@ -691,6 +730,19 @@ runtime::Status Kernels<Scalar>::InverseDynamics(const Shape& r, const Shape& rd
     if (determinant != nullptr) *determinant = t8;
     out.setZero();
     return runtime::Status::kSingular;
+  }
+  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {
+    // Next to the singular set: evaluated in the wider type (cancelling velocity terms).
+    if (abs(t7 * t2 * t5) < Scalar(0.01)) {
+      using Wide = runtime::WiderScalar<Scalar>;
+      typename Kernels<Wide>::InverseDynamicsType wide;
+      Wide wide_determinant = 0;
+      const runtime::Status status = Kernels<Wide>::InverseDynamics(r.template cast<Wide>(), rdot.template cast<Wide>(), rddot.template cast<Wide>(), p.template Cast<Wide>(), wide,
+          &wide_determinant, static_cast<Wide>(tolerance));
+      out = wide.template cast<Scalar>();
+      if (determinant != nullptr) *determinant = static_cast<Scalar>(wide_determinant);
+      return status;
+    }
   }
   const Scalar t9 = Scalar(1) / (t7 * t7 * t2 * t5);
   const Scalar t10 = t5 * t5;
@@ -745,6 +797,19 @@ runtime::Status Kernels<Scalar>::KineticEnergy(const Shape& r, const Shape& rdot
     out = Scalar(0);
     return runtime::Status::kSingular;
   }
+  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {
+    // Next to the singular set: evaluated in the wider type (cancelling velocity terms).
+    if (abs(t6 * t2 * t5) < Scalar(0.01)) {
+      using Wide = runtime::WiderScalar<Scalar>;
+      Wide wide = 0;
+      Wide wide_determinant = 0;
+      const runtime::Status status = Kernels<Wide>::KineticEnergy(r.template cast<Wide>(), rdot.template cast<Wide>(), p.template Cast<Wide>(), wide,
+          &wide_determinant, static_cast<Wide>(tolerance));
+      out = static_cast<Scalar>(wide);
+      if (determinant != nullptr) *determinant = static_cast<Scalar>(wide_determinant);
+      return status;
+    }
+  }
   const Scalar t8 = Scalar(1) / (t6 * t2 * t5);
   const Scalar t9 = Scalar(0.25) * p.L * rdot(0) * t5 * t5 * t8 + Scalar(0.25) * p.L * rdot(1) * t2 * t2 * t8;
   const Scalar t10 = p.J * rdot(0);
@@ -778,6 +843,19 @@ runtime::Status Kernels<Scalar>::BodyVelocity(const Shape& r, const Shape& rdot,
     out.setZero();
     return runtime::Status::kSingular;
   }
+  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {
+    // Next to the singular set: evaluated in the wider type (cancelling velocity terms).
+    if (abs(t6 * t2 * t5) < Scalar(0.01)) {
+      using Wide = runtime::WiderScalar<Scalar>;
+      typename Kernels<Wide>::BodyVelocityType wide;
+      Wide wide_determinant = 0;
+      const runtime::Status status = Kernels<Wide>::BodyVelocity(r.template cast<Wide>(), rdot.template cast<Wide>(), p.template Cast<Wide>(), wide,
+          &wide_determinant, static_cast<Wide>(tolerance));
+      out = wide.template cast<Scalar>();
+      if (determinant != nullptr) *determinant = static_cast<Scalar>(wide_determinant);
+      return status;
+    }
+  }
   const Scalar t8 = Scalar(1) / (t6 * t2 * t5);
   out(0) = Scalar(0.25) * p.L * rdot(0) * t5 * t5 * t8 + Scalar(0.25) * p.L * rdot(1) * t2 * t2 * t8;
   out(1) = Scalar(0);
@@ -808,6 +886,19 @@ runtime::Status Kernels<Scalar>::BodyAcceleration(const Shape& r, const Shape& r
     if (determinant != nullptr) *determinant = t8;
     out.setZero();
     return runtime::Status::kSingular;
+  }
+  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {
+    // Next to the singular set: evaluated in the wider type (cancelling velocity terms).
+    if (abs(t7 * t2 * t5) < Scalar(0.01)) {
+      using Wide = runtime::WiderScalar<Scalar>;
+      typename Kernels<Wide>::BodyAccelerationType wide;
+      Wide wide_determinant = 0;
+      const runtime::Status status = Kernels<Wide>::BodyAcceleration(r.template cast<Wide>(), rdot.template cast<Wide>(), rddot.template cast<Wide>(), p.template Cast<Wide>(), wide,
+          &wide_determinant, static_cast<Wide>(tolerance));
+      out = wide.template cast<Scalar>();
+      if (determinant != nullptr) *determinant = static_cast<Scalar>(wide_determinant);
+      return status;
+    }
   }
   const Scalar t9 = rdot(0) * rdot(0);
   const Scalar t10 = t5 * t5;

@@ -37,12 +37,20 @@ struct Params {
   static constexpr Params Defaults() noexcept {
     return Params{Scalar(0.16), Scalar(0.052249999999999998), Scalar(7.487727e-05)};
   }
+
+  /// The same values in another scalar type.
+  template <typename To>
+  constexpr Params<To> Cast() const noexcept {
+    return Params<To>{static_cast<To>(L), static_cast<To>(m), static_cast<To>(J)};
+  }
 };
 
 /// The kernels. Stateless, allocation-free, noexcept; instantiated for double and float.
 /// Shape r in the spec's joint order; theta is the body heading. Kernels that divide
 /// return runtime::Status::kSingular (outputs zeroed, nothing divided) when a denominator
 /// factor f has |f| <= tolerance * scale(f), and report the constraint determinant.
+/// Kernels that take shape velocities evaluate in the next wider type (runtime::WiderScalar)
+/// where prod |f| / scale(f) over the determinant's factors is below 0.01 (docs/accuracy.md).
 template <typename Scalar>
 struct Kernels {
   using Shape = Eigen::Matrix<Scalar, Dims::kShape, 1>;

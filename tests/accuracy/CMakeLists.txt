@@ -1,7 +1,9 @@
 # Accuracy of the compiled kernels against the IR evaluated in CLN at 50 digits
 # (docs/accuracy.md). Links the generator (GiNaC/CLN), so it is not instrumented by
-# LOCOGEN_SANITIZE; it only runs when the generator is built.
-add_executable(accuracy_test accuracy_test.cpp)
+# LOCOGEN_SANITIZE; it only runs when the generator is built. The benchmarks' numeric baselines
+# (what a user writes without locogen) are compiled in to compare their accuracy on the same points.
+add_executable(accuracy_test accuracy_test.cpp ${PROJECT_SOURCE_DIR}/bench/numeric_baselines.cpp)
+target_include_directories(accuracy_test PRIVATE ${PROJECT_SOURCE_DIR}/bench)
 target_link_libraries(accuracy_test PRIVATE locogen_core locogen::builtin_models GTest::gtest_main)
 target_compile_definitions(accuracy_test PRIVATE LOCOGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 locogen_target_warnings(accuracy_test)

@@ -17,9 +17,10 @@
 // kSingular are skipped for that kernel and counted (none is expected: the sets stay far outside
 // the guard's tolerance, so a skip fails the test).
 //
-// The local connection of the 3-link models is also computed "the Eigen numeric way" (constraint
-// matrix built numerically, partialPivLu) and the kernel must never be less accurate than that
-// (max over each set, with a floor of 4 eps).
+// The benchmarked kernels of the 3-link models are also computed the numeric way a user would write
+// them (bench/numeric_baselines.cpp: Eigen LU and inverse of the numerically built constraint
+// matrix, forward AD, the full-coordinate Lagrange-multiplier solve) and each kernel must never be
+// less accurate than the better of the two (max over each set, with a floor of 4 eps).
 //
 // LOCOGEN_ACCURACY_SCALE=<k> multiplies the number of points (longer local runs); the default
 // keeps the whole test well under a minute in Release.
@@ -32,6 +33,7 @@
 #include <map>
 #include <memory>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <string>
@@ -44,6 +46,7 @@
 #include "locogen/model/pipeline.h"
 #include "locogen/models/builtin.h"
 #include "locogen/runtime/model.h"
+#include "bench_variants.h"
 
 namespace locogen::gen {
 namespace {
@@ -250,37 +253,83 @@ std::vector<Config> MakePoints(const Harness& h, PointSet set, int count, unsign
   return points;
 }
 
-// ---- the Eigen numeric approach (3-link models) -------------------------------------------------
+// ---- the numeric approach (3-link models) -----------------------------------------------------
 
-// The local connection A = w_g^{-1} w_r of the paper's snake built numerically in the body frame
-// (middle link, wheels at the link centres, front heading a1, back heading -a2) and solved with
-// partialPivLu: rows [sin psi, -cos psi, moment, dw/da1, dw/da2].
-Eigen::Matrix<double, 3, 2> EigenLocalConnection(double a1, double a2, double L) {
-  const double h = L / 2;
-  struct Wheel {
-    Eigen::Vector2d p, dp1, dp2;
-    double psi;
-  };
-  const Eigen::Vector2d e1(std::cos(a1), std::sin(a1)), e2(std::cos(-a2), std::sin(-a2));
-  const Wheel front{Eigen::Vector2d(h, 0) + h * e1, h * Eigen::Vector2d(-std::sin(a1), std::cos(a1)),
-                    Eigen::Vector2d::Zero(), a1};
-  const Wheel middle{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), 0.0};
-  // d/da2 of -h e2 with e2 = (cos(-a2), sin(-a2)): -h (sin(-a2), -cos(-a2)).
-  const Wheel back{Eigen::Vector2d(-h, 0) - h * e2, Eigen::Vector2d::Zero(),
-                   -h * Eigen::Vector2d(std::sin(-a2), -std::cos(-a2)), -a2};
-  Eigen::Matrix3d wg;
-  Eigen::Matrix<double, 3, 2> wr;
-  int i = 0;
-  for (const Wheel* w : {&front, &middle, &back}) {
-    const Eigen::Vector2d n(std::sin(w->psi), -std::cos(w->psi));
-    wg(i, 0) = n.x();
-    wg(i, 1) = n.y();
-    wg(i, 2) = -w->p.y() * n.x() + w->p.x() * n.y();  // (e_z x p) . n
-    wr(i, 0) = w->dp1.dot(n);
-    wr(i, 1) = w->dp2.dot(n);
-    ++i;
+// What a user writes without locogen (bench/numeric_baselines.cpp, the benchmarks' EigenInverse and
+// EigenLU variants): the constraint matrix built numerically and solved with Eigen, brackets and
+// height functions by forward AD of that solve, the dynamics by the full-coordinate
+// Lagrange-multiplier solve. The kinematic ones need only the link length; the dynamics are those
+// of three_link_snake's exact link Lagrangian (its parameters are bench::Params).
+struct NumericVariant {
+  const char* quantity;
+  bool dynamics;  ///< needs three_link_snake's masses and inertias
+  std::vector<double> (*eval)(const Config& c, const bench::Params& p, bench::Solve solve);
+};
+
+template <typename M>
+std::vector<double> RowMajorOf(const M& m) {
+  std::vector<double> out;
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    for (Eigen::Index j = 0; j < m.cols(); ++j) out.push_back(m(i, j));
   }
-  return wg.partialPivLu().solve(wr);
+  return out;
+}
+
+bench::Vec2 Vec(const std::vector<double>& v) { return bench::Vec2(v.at(0), v.at(1)); }
+
+template <bench::Solve S>
+std::vector<double> NumericEval(const char* quantity, const Config& c, const bench::Params& p) {
+  using namespace bench;  // NOLINT(google-build-using-namespace): the baselines' names
+  const Vec2 r = Vec(c.shape);
+  const std::string q = quantity;
+  if (q == "constraint-determinant") return {NumConstraintDeterminant<S>(r, p)};
+  if (q == "local-connection") {
+    Mat32 m;
+    NumLocalConnection<S>(r, p, m);
+    return RowMajorOf(m);
+  }
+  if (q == "height-function") {
+    Row3 m;
+    NumHeightFunction<S>(r, p, m);
+    return RowMajorOf(m);
+  }
+  if (q == "lie-bracket") {
+    Vec5 m;
+    NumLieBracket<S>(r, c.theta, p, m);
+    return RowMajorOf(m);
+  }
+  if (q == "larc-determinant") return {NumLarcDeterminant<S>(r, p)};
+  if (q == "mass-matrix") {
+    Mat22 m;
+    NumMassMatrix<S>(r, p, m);
+    return RowMajorOf(m);
+  }
+  Vec2 out;
+  if (q == "forward-dynamics") NumForwardDynamics<S>(r, Vec(c.rdot), Vec(c.tau), p, out);
+  if (q == "inverse-dynamics") NumInverseDynamics<S>(r, Vec(c.rdot), Vec(c.rddot), p, out);
+  return RowMajorOf(out);
+}
+
+constexpr const char* kNumericQuantities[] = {"constraint-determinant", "local-connection", "height-function",
+                                              "lie-bracket", "larc-determinant", "mass-matrix",
+                                              "forward-dynamics", "inverse-dynamics"};
+bool IsDynamics(const std::string& q) { return q == "mass-matrix" || q.find("dynamics") != std::string::npos; }
+
+// The baselines' parameters for a configuration of `h`'s model, or nullopt if `quantity` has no
+// baseline for it (dynamics of any model but three_link_snake).
+std::optional<bench::Params> NumericParams(const Harness& h, const std::string& quantity, const Config& c) {
+  if (!h.three_link) return std::nullopt;
+  if (std::find(std::begin(kNumericQuantities), std::end(kNumericQuantities), quantity) ==
+      std::end(kNumericQuantities)) {
+    return std::nullopt;
+  }
+  const bool exact_lagrangian = std::string(h.info->name) == "three_link_snake";
+  if (IsDynamics(quantity) && !exact_lagrangian) return std::nullopt;
+  if (exact_lagrangian) return bench::Params{c.params[0], c.params[1], c.params[2], c.params[3],
+                                             c.params[4], c.params[5], c.params[6]};
+  bench::Params p = bench::Params::Defaults();
+  p.L = c.params.at(static_cast<std::size_t>(runtime::FindParameter(*h.info, "L")));
+  return p;
 }
 
 // ---- measurement ---------------------------------------------------------------------------------
@@ -353,7 +402,7 @@ std::vector<DoubleDouble> Reference(const KernelQuantity& q, const std::vector<D
 struct Measured {
   std::vector<Config> points;
   std::map<std::string, Stats> stats;  ///< by quantity
-  Stats eigen_local_connection;        ///< the Eigen numeric approach (3-link models)
+  std::map<std::string, Stats> numeric_lu, numeric_inverse;  ///< the numeric approach, by quantity
 };
 
 Measured Measure(const Harness& h, std::vector<Config> points) {
@@ -374,38 +423,38 @@ Measured Measure(const Harness& h, std::vector<Config> points) {
       }
       const std::vector<DoubleDouble> ref = Reference(q, exact);
       stats.Add(ErrorInEps(out, ref), p);
-      if (h.three_link && std::string(q.rt->name) == "local-connection") {
-        const Eigen::Matrix<double, 3, 2> a = EigenLocalConnection(c.shape[0], c.shape[1], c.params[0]);
-        std::vector<double> flat;
-        for (int i = 0; i < 3; ++i) {
-          for (int j = 0; j < 2; ++j) flat.push_back(a(i, j));
-        }
-        m.eigen_local_connection.Add(ErrorInEps(flat, ref), p);
+      if (const std::optional<bench::Params> np = NumericParams(h, q.rt->name, c)) {
+        m.numeric_lu[q.rt->name].Add(ErrorInEps(NumericEval<bench::Solve::kLU>(q.rt->name, c, *np), ref), p);
+        m.numeric_inverse[q.rt->name].Add(ErrorInEps(NumericEval<bench::Solve::kInverse>(q.rt->name, c, *np), ref), p);
       }
     }
   }
   return m;
 }
 
-// Sensitivity of quantity `q` at configuration `c` to 1-ulp perturbations of every input: the
-// largest normwise relative change (in eps) of its exact value over a few random perturbations.
-// An error of the order of the sensitivity is what any algorithm working on rounded inputs would
-// make; an error far above it is a weakness of the generated form.
-double Sensitivity(const Harness& h, const KernelQuantity& q, const Config& c, unsigned seed) {
+// Sensitivity of every quantity at configuration `c` to 1-ulp perturbations of every input (by
+// index into h.quantities): the largest normwise relative change (in eps) of its exact value over a
+// few random perturbations. An error of the order of the sensitivity is what any algorithm working
+// on rounded inputs would make; an error far above it is a weakness of the generated form.
+std::vector<double> Sensitivities(const Harness& h, const Config& c, unsigned seed) {
   const std::vector<double> vars = IrVariables(h, c);
-  const std::vector<DoubleDouble> ref = Reference(q, ExactRoots(h, vars));
+  const std::vector<DoubleDouble> exact = ExactRoots(h, vars);
   std::mt19937 rng(seed);
   std::bernoulli_distribution coin(0.5);
-  double worst = 0;
+  std::vector<double> worst(h.quantities.size(), 0.0);
   for (int trial = 0; trial < 8; ++trial) {
     std::vector<double> perturbed = vars;
     for (double& x : perturbed) {
       if (x != 0) x = std::nextafter(x, coin(rng) ? HUGE_VAL : -HUGE_VAL);
     }
-    const std::vector<DoubleDouble> moved = Reference(q, ExactRoots(h, perturbed));
-    std::vector<double> hi(moved.size());
-    for (std::size_t i = 0; i < moved.size(); ++i) hi[i] = moved[i].hi;
-    worst = std::max(worst, ErrorInEps(hi, ref));
+    const std::vector<DoubleDouble> moved = ExactRoots(h, perturbed);
+    for (std::size_t k = 0; k < h.quantities.size(); ++k) {
+      const std::vector<DoubleDouble> ref = Reference(h.quantities[k], exact);
+      const std::vector<DoubleDouble> now = Reference(h.quantities[k], moved);
+      std::vector<double> hi(now.size());
+      for (std::size_t i = 0; i < now.size(); ++i) hi[i] = now[i].hi;
+      worst[k] = std::max(worst[k], ErrorInEps(hi, ref));
+    }
   }
   return worst;
 }
@@ -452,13 +501,13 @@ constexpr MeasuredBound kMeasured[] = {
     {"lagrangian-matrix",                     1e-15,  1e-15,  1e-15,  5e-16, 1e-15},
     {"mass-matrix",                           5e-15,  1e-14,  5e-15,  5e-14, 5e-14},
     {"paper-eq21-mass-matrix",                5e-14,  1e-14,  5e-15,  1e-13, 5e-14},
-    {"coriolis",                              2e-12,  5e-12,  1e-14,  5e-13, 5e-14},
-    {"nonholonomic-term",                     2e-10,  5e-12,  5e-13,  2e-11, 1e-13},
-    {"forward-dynamics",                      2e-11,  1e-9,   5e-10,  5e-13, 1e-13},
-    {"inverse-dynamics",                      5e-12,  1e-10,  5e-13,  2e-13, 5e-13},
-    {"kinetic-energy",                        1e-13,  2e-12,  1e-14,  5e-14, 5e-14},
-    {"body-velocity",                         5e-13,  2e-12,  2e-14,  5e-14, 1e-13},
-    {"body-acceleration",                     5e-13,  5e-12,  2e-13,  2e-13, 5e-13},
+    {"coriolis",                              2e-12,  2e-15,  1e-15,  5e-13, 5e-14},
+    {"nonholonomic-term",                     2e-10,  2e-15,  2e-15,  2e-11, 1e-13},
+    {"forward-dynamics",                      1e-11,  5e-13,  1e-13,  5e-13, 1e-13},
+    {"inverse-dynamics",                      5e-12,  2e-14,  1e-15,  2e-13, 5e-13},
+    {"kinetic-energy",                        1e-13,  5e-16,  1e-15,  5e-14, 5e-14},
+    {"body-velocity",                         5e-13,  1e-15,  5e-16,  5e-14, 1e-13},
+    {"body-acceleration",                     5e-13,  5e-15,  5e-16,  2e-13, 5e-13},
     {"link-poses",                            kT,     kT,     kT,     1e-15, 5e-16},
     {"center-of-mass",                        kT,     kT,     kT,     5e-14, 5e-14},
 };
@@ -573,22 +622,39 @@ TEST_P(AccuracyTest, KernelsMatchFiftyDigitReference) {
   std::printf("\n%s, %s: %zu points (errors in eps = %.3g; normwise relative; sens = sensitivity to 1-ulp "
               "input perturbations at the worst point)\n",
               tc.model, SetName(tc.set), points.size(), kEps);
-  std::printf("  %-36s %2s %11s %10s %11s %11s %7s\n", "quantity", "cf", "max", "median", "sens@worst", "bound",
-              "skipped");
-  std::string worst_lines;
+  std::printf("  %-36s %2s %11s %10s %11s %9s %11s %7s\n", "quantity", "cf", "max", "median", "sens@worst",
+              "err/sens", "bound", "skipped");
+  // The sensitivities at every point where some kernel misses the target (and at each worst
+  // point): how much of each miss the problem's own conditioning explains.
+  std::map<std::size_t, std::vector<double>> sens_at;
   for (const KernelQuantity& q : h->quantities) {
+    const Stats& s = m.stats.at(q.rt->name);
+    for (std::size_t p = 0; p < s.errors.size(); ++p) {
+      if (s.errors[p] * kEps > kTarget || (p == s.worst && !s.errors.empty())) sens_at[p];
+    }
+  }
+  for (auto& [p, v] : sens_at) v = Sensitivities(*h, m.points[p], seed);
+  std::string worst_lines;
+  for (std::size_t qi = 0; qi < h->quantities.size(); ++qi) {
+    const KernelQuantity& q = h->quantities[qi];
     const std::string name = q.rt->name;
     const Stats& s = m.stats.at(name);
     const double bound = Bound(tc.model, name, tc.set);
     const bool known_miss = TargetApplies(tc.model, name) && FindKnownMiss(tc.model, name, tc.set) != nullptr;
-    const double sens = s.errors.empty() ? 0 : Sensitivity(*h, q, m.points[s.worst], seed);
+    const double sens = s.errors.empty() ? 0 : sens_at.at(s.worst)[qi];
+    // Above the target: the largest error / sensitivity ratio (1 = explained by the conditioning).
+    double excess = 0;
+    for (std::size_t p = 0; p < s.errors.size(); ++p) {
+      if (s.errors[p] * kEps > kTarget) excess = std::max(excess, s.errors[p] / std::max(sens_at.at(p)[qi], 1.0));
+    }
     const char* flag = s.max * kEps > bound                ? "  FAIL"
                        : known_miss && s.max * kEps > kTarget ? "  KNOWN MISS (target 1e-13)"
                        : known_miss                         ? "  known miss (within the target on these points)"
                        : s.max * kEps > kTarget             ? "  above 1e-13"
                                                             : "";
-    std::printf("  %-36s %2s %11.3g %10.3g %11.3g %11.3g %7d%s\n", name.c_str(), q.gq->closed_form ? "y" : "n",
-                s.max, s.Median(), sens, bound / kEps, s.skipped, flag);
+    std::printf("  %-36s %2s %11.3g %10.3g %11.3g %9.3g %11.3g %7d%s\n", name.c_str(), q.gq->closed_form ? "y" : "n",
+                s.max, s.Median(), sens, excess, bound / kEps, s.skipped, flag);
+    RecordProperty("excess." + name, std::to_string(excess));
     if (s.max * kEps > kTarget) {
       worst_lines += "  " + name + ": " + Describe(m.points[s.worst]) + "\n";
     }
@@ -601,15 +667,23 @@ TEST_P(AccuracyTest, KernelsMatchFiftyDigitReference) {
     EXPECT_EQ(s.skipped, 0) << tc.model << " " << name << " reported kSingular on " << s.skipped
                             << " points of " << SetName(tc.set);
   }
-  if (h->three_link) {
-    const Stats& k = m.stats.at("local-connection");
-    const Stats& e = m.eigen_local_connection;
-    std::printf("  %-36s %2s %11.3g %10.3g\n", "(Eigen partialPivLu local connection)", "", e.max, e.Median());
-    RecordProperty("max_eps.eigen-local-connection", std::to_string(e.max));
-    RecordProperty("median_eps.eigen-local-connection", std::to_string(e.Median()));
-    EXPECT_LE(k.max, std::max(e.max, 4.0))
-        << "the local-connection kernel is less accurate than the Eigen numeric approach on " << SetName(tc.set)
-        << ": kernel max " << k.max << " eps at " << Describe(m.points[k.worst]) << "; Eigen max " << e.max << " eps";
+  if (!m.numeric_lu.empty()) {
+    std::printf("  the numeric approach on the same points (max / median; Eigen LU, Eigen inverse):\n");
+  }
+  for (const auto& [name, lu] : m.numeric_lu) {
+    const Stats& inv = m.numeric_inverse.at(name);
+    const Stats& k = m.stats.at(name);
+    std::printf("  %-36s    %11.3g %10.3g %11.3g %10.3g\n", ("(numeric " + name + ")").c_str(), lu.max, lu.Median(),
+                inv.max, inv.Median());
+    RecordProperty("max_eps.numeric-lu." + name, std::to_string(lu.max));
+    RecordProperty("max_eps.numeric-inverse." + name, std::to_string(inv.max));
+    // Never less accurate than what a user would write (the better of the two variants), with a
+    // floor of 4 eps.
+    const double numeric = std::min(lu.max, inv.max);
+    EXPECT_LE(k.max, std::max(numeric, 4.0))
+        << "the " << name << " kernel is less accurate than the numeric approach on " << SetName(tc.set)
+        << ": kernel max " << k.max << " eps at " << Describe(m.points[k.worst]) << "; numeric max " << numeric
+        << " eps";
   }
   if (!worst_lines.empty()) std::printf("  worst points of the quantities above 1e-13:\n%s", worst_lines.c_str());
 }

@@ -9,7 +9,10 @@
 
 #include "kernel_eval.h"
 #include "locogen/models/builtin.h"
+#include "locogen/runtime/linalg.h"
 #include "model_chains.h"
+// The kernel definitions, to instantiate them for long double (the wider type of double).
+#include "three_link_snake/three_link_snake_kernels-inl.h"
 
 namespace locogen {
 namespace {
@@ -121,6 +124,62 @@ TEST(PaperDynamicsTest, Equation21IsNotTheMassMatrix) {
   }
   EXPECT_GT(indefinite, 0);
   EXPECT_EQ(differs, n);
+}
+
+// Next to the singular set (prod of the determinant's factors < 0.01) the kernels that take shape
+// velocities return their evaluation in the wider type, converted: bit-identical to calling the
+// wider instantiation directly. Away from it they evaluate in their own type, and the two agree to
+// the accuracy of the double form on both sides of the switch.
+TEST(WiderEvaluationTest, VelocityKernelsEvaluateWiderNextToTheSingularSet) {
+  namespace snake = models::three_link_snake;
+  using Kf = snake::Kernels<float>;
+  using Kd = snake::Kernels<double>;
+  using Kl = snake::Kernels<long double>;
+  const auto p = snake::Params<double>::Defaults();
+  const Kd::Shape rdot(0.3, -0.8), tau(1e-3, -2e-3);
+  auto product = [](const Kd::Shape& r) {
+    return std::abs(std::sin((r(0) - r(1)) / 2) * std::cos(r(0) / 2) * std::cos(r(1) / 2));
+  };
+  for (const double gap : {1e-4, 0.0195, 0.0205, 0.5}) {  // the product is 0.01 at gap ~ 0.02
+    const Kd::Shape r(0.7 + gap, 0.7);
+    const bool wider = product(r) < 0.01;
+    Kd::ForwardDynamicsType d;
+    Kl::ForwardDynamicsType l;
+    double det = 0;
+    long double det_l = 0;
+    ASSERT_EQ(Kd::ForwardDynamics(r, rdot, tau, p, d, &det), runtime::Status::kOk);
+    ASSERT_EQ(Kl::ForwardDynamics(r.cast<long double>(), rdot.cast<long double>(), tau.cast<long double>(),
+                                  p.Cast<long double>(), l, &det_l),
+              runtime::Status::kOk);
+    const Eigen::Vector2d narrowed = l.cast<double>();
+    if (wider) {
+      EXPECT_EQ(d, narrowed) << "gap " << gap;
+      EXPECT_EQ(det, static_cast<double>(det_l));
+    }
+    EXPECT_LT(RelativeError(d, narrowed), 1e-13) << "gap " << gap;
+    double energy = 0, energy_wide = 0;
+    long double energy_l = 0;
+    ASSERT_EQ(Kd::KineticEnergy(r, rdot, p, energy), runtime::Status::kOk);
+    ASSERT_EQ(Kl::KineticEnergy(r.cast<long double>(), rdot.cast<long double>(), p.Cast<long double>(), energy_l),
+              runtime::Status::kOk);
+    energy_wide = static_cast<double>(energy_l);
+    if (wider) {
+      EXPECT_EQ(energy, energy_wide) << "gap " << gap;
+    }
+    // float evaluates in double there (the inputs rounded to float first: Eigen folds a
+    // cast<float>().cast<double>() chain into one cast).
+    const Kf::Shape rf = r.cast<float>(), rdotf = rdot.cast<float>(), tauf = tau.cast<float>();
+    const snake::Params<float> pf = p.Cast<float>();
+    Kf::ForwardDynamicsType f;
+    ASSERT_EQ(Kf::ForwardDynamics(rf, rdotf, tauf, pf, f), runtime::Status::kOk);
+    if (wider && product(rf.cast<double>()) < 0.005) {
+      Kd::ForwardDynamicsType from_double;
+      ASSERT_EQ(Kd::ForwardDynamics(rf.cast<double>(), rdotf.cast<double>(), tauf.cast<double>(), pf.Cast<double>(),
+                                    from_double),
+                runtime::Status::kOk);
+      EXPECT_EQ(f, from_double.cast<float>()) << "gap " << gap;
+    }
+  }
 }
 
 }  // namespace

@@ -398,15 +398,55 @@ std::string VarName(const Context& ctx, int v) {
   return "?";
 }
 
+// Kernels that take shape velocities re-evaluate themselves in the next wider floating-point type
+// (runtime::WiderScalar) where the normalised constraint determinant prod |f| / scale(f) over its
+// configuration-dependent factors is below this: there the body velocity is O(|rdot| / det), the
+// velocity terms are O(1/det^2) and cancel against the constraint forces, and the rounding error
+// of the double form grows like 1/det (docs/accuracy.md, "Wider evaluation").
+constexpr const char* kWiderBelow = "0.01";
+
+// The factors whose product decides the wider evaluation of `q`; empty if `q` has none.
+std::vector<Factor> WiderFactors(const DerivedModel& m, const Quantity& q) {
+  std::vector<Factor> out;
+  if (!q.divides() || (q.inputs & runtime::kInputShapeVelocity) == 0) return out;
+  for (const Factor& f : m.determinant.factors) {
+    if (!f.positive) out.push_back(f);
+  }
+  return out;
+}
+
+// The call of the same kernel in the wider type, returning its result converted back.
+std::string WiderCall(const Quantity& q) {
+  std::string args = "r.template cast<Wide>()";
+  for (const InputDecl& in : kInputs) {
+    if (!(q.inputs & in.flag)) continue;
+    args += in.flag == runtime::kInputTheta ? ", static_cast<Wide>(theta)"
+                                            : std::string(", ") + in.name + ".template cast<Wide>()";
+  }
+  std::string code = "      using Wide = runtime::WiderScalar<Scalar>;\n";
+  code += IsScalar(q) ? "      Wide wide = 0;\n" : "      typename Kernels<Wide>::" + TypeName(q) + " wide;\n";
+  code += "      Wide wide_determinant = 0;\n";
+  code += "      const runtime::Status status = Kernels<Wide>::" + q.function + "(" + args +
+          ", p.template Cast<Wide>(), wide,\n          &wide_determinant, static_cast<Wide>(tolerance));\n";
+  code += IsScalar(q) ? "      out = static_cast<Scalar>(wide);\n" : "      out = wide.template cast<Scalar>();\n";
+  code += "      if (determinant != nullptr) *determinant = static_cast<Scalar>(wide_determinant);\n";
+  return code + "      return status;\n";
+}
+
 KernelBody EmitKernel(DerivedModel& m, const Quantity& q) {
   ir::Graph& g = m.graph();
   const Context& ctx = *m.ctx;
   const std::function<std::string(int)> var_name = [&ctx](int v) { return VarName(ctx, v); };
   std::vector<Expr> scales;
   for (const Factor& f : q.guard) scales.push_back(GuardScale(g, f));
+  const std::vector<Factor> wider = WiderFactors(m, q);
+  std::vector<Expr> wider_scales;
+  for (const Factor& f : wider) wider_scales.push_back(GuardScale(g, f));
   std::vector<Expr> roots;
   for (const Factor& f : q.guard) roots.push_back(f.expr);
   roots.insert(roots.end(), scales.begin(), scales.end());
+  for (const Factor& f : wider) roots.push_back(f.expr);
+  roots.insert(roots.end(), wider_scales.begin(), wider_scales.end());
   if (q.divides()) roots.push_back(m.determinant_expr);
   roots.insert(roots.end(), q.entries.begin(), q.entries.end());
 
@@ -430,6 +470,7 @@ KernelBody EmitKernel(DerivedModel& m, const Quantity& q) {
   LineEmitter em(g, var_name, "t");
   em.CountUses(roots);
   for (const Factor& f : q.guard) em.Force(f.expr);
+  for (const Factor& f : wider) em.Force(f.expr);
   std::string det;
   if (q.divides()) {
     em.Force(m.determinant_expr);
@@ -440,6 +481,11 @@ KernelBody EmitKernel(DerivedModel& m, const Quantity& q) {
       const std::string scale = unit ? "" : " * (" + em.Root(scales[i]) + ")";
       tests.push_back("!(abs(" + f + ") > tolerance" + scale + ")");
     }
+    std::string product, product_scale;
+    for (std::size_t i = 0; i < wider.size(); ++i) {
+      product += (i ? " * " : "") + em.Root(wider[i].expr);
+      if (!g.IsOne(wider_scales[i])) product_scale += " * (" + em.Root(wider_scales[i]) + ")";
+    }
     det = em.Root(m.determinant_expr);
     code += Indent(em.TakeLines(), "  ");
     code += "  if (";
@@ -447,6 +493,12 @@ KernelBody EmitKernel(DerivedModel& m, const Quantity& q) {
     code += ") {\n    if (determinant != nullptr) *determinant = " + det + ";\n";
     code += IsScalar(q) ? "    out = Scalar(0);\n" : "    out.setZero();\n";
     code += "    return runtime::Status::kSingular;\n  }\n";
+    if (!wider.empty()) {
+      code += "  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {\n"
+              "    // Next to the singular set: evaluated in the wider type (cancelling velocity terms).\n"
+              "    if (abs(" + product + ") < Scalar(" + kWiderBelow + ")" + product_scale + ") {\n" +
+              WiderCall(q) + "    }\n  }\n";
+    }
   }
   std::vector<std::string> outs;
   for (Expr e : q.entries) outs.push_back(em.Root(e));
@@ -579,6 +631,11 @@ std::string EmitHeader(DerivedModel& m, const EmitOptions& o, const std::vector<
   for (std::size_t k = 0; k < spec.parameters.size(); ++k) {
     os << (k ? ", " : "") << "Scalar(" << Double(spec.parameters[k].default_value) << ")";
   }
+  os << "};\n  }\n\n  /// The same values in another scalar type.\n  template <typename To>\n"
+     << "  constexpr Params<To> Cast() const noexcept {\n    return Params<To>{";
+  for (std::size_t k = 0; k < spec.parameters.size(); ++k) {
+    os << (k ? ", " : "") << "static_cast<To>(" << spec.parameters[k].name << ")";
+  }
   os << "};\n  }\n};\n\n";
   std::string singular_text;  // "; "-separated conditions, printed once when long
   for (const SingularCondition& c : m.singular_set) singular_text += " " + c.text + ";";
@@ -590,6 +647,9 @@ std::string EmitHeader(DerivedModel& m, const EmitOptions& o, const std::vector<
      << "/// Shape r in the spec's joint order; theta is the body heading. Kernels that divide\n"
      << "/// return runtime::Status::kSingular (outputs zeroed, nothing divided) when a denominator\n"
      << "/// factor f has |f| <= tolerance * scale(f), and report the constraint determinant.\n"
+     << "/// Kernels that take shape velocities evaluate in the next wider type (runtime::WiderScalar)\n"
+     << "/// where prod |f| / scale(f) over the determinant's factors is below " << kWiderBelow
+     << " (docs/accuracy.md).\n"
      << "template <typename Scalar>\nstruct Kernels {\n"
      << "  using Shape = Eigen::Matrix<Scalar, Dims::kShape, 1>;\n";
   for (const Quantity& q : m.quantities) {

@@ -2,6 +2,8 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
+#include <type_traits>
 
 namespace locogen::runtime {
 
@@ -41,5 +43,24 @@ inline Scalar CosOfSum(Scalar u, Scalar p, Scalar q) noexcept {
   const Scalar small = detail::SmallSin(w);
   return abs(w) < Scalar(0.5) ? small : p + q;
 }
+
+/// The type a kernel re-evaluates itself in where its form loses digits (next to the singular
+/// set, for the kernels that take shape velocities: docs/accuracy.md, "Wider evaluation"): float ->
+/// double -> long double where long double is wider than double; void where there is none.
+template <typename Scalar>
+struct Wider {
+  using type = void;
+};
+template <>
+struct Wider<float> {
+  using type = double;
+};
+template <>
+struct Wider<double> {
+  using type = std::conditional_t<(std::numeric_limits<long double>::digits > std::numeric_limits<double>::digits),
+                                  long double, void>;
+};
+template <typename Scalar>
+using WiderScalar = typename Wider<Scalar>::type;
 
 }  // namespace locogen::runtime
