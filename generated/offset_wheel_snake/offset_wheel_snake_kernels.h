@@ -138,13 +138,13 @@ struct Kernels {
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// larc-determinant: det[X1, X2, [X1,X2], [X1,[X1,X2]], [X2,[X1,X2]]] on Q (5x5, theta-independent).
-  /// 1 x 1. Ops after CSE: 292 add, 971 mul, 3 div, 6 trig, 16 other.
+  /// 1 x 1. Ops after CSE: 344 add, 1109 mul, 3 div, 6 trig, 25 other.
   /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status LarcDeterminant(const Shape& r, const Params<Scalar>& p, Scalar& out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// fiber-controllability-determinant: det of the group parts of X1, X2, [X1,X2] (the paper's eq. (14)).
-  /// 1 x 1. Ops after CSE: 145 add, 559 mul, 2 div, 6 trig, 16 other.
+  /// 1 x 1. Ops after CSE: 157 add, 589 mul, 2 div, 6 trig, 25 other.
   /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status FiberControllabilityDeterminant(const Shape& r, const Params<Scalar>& p, Scalar& out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;

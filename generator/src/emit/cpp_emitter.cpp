@@ -402,8 +402,11 @@ std::string VarName(const Context& ctx, int v) {
 // (runtime::WiderScalar) where the normalised constraint determinant prod |f| / scale(f) over its
 // configuration-dependent factors is below this: there the body velocity is O(|rdot| / det), the
 // velocity terms are O(1/det^2) and cancel against the constraint forces, and the rounding error
-// of the double form grows like 1/det (docs/accuracy.md, "Wider evaluation").
+// of the double form grows like 1/det. Determinants formed on the IR (cofactor expansions) do so
+// where |det| is below this times the product of their columns' 1-norms (docs/accuracy.md,
+// "Wider evaluation").
 constexpr const char* kWiderBelow = "0.01";
+constexpr const char* kCancellationBelow = "0.001";
 
 // The factors whose product decides the wider evaluation of `q`; empty if `q` has none.
 std::vector<Factor> WiderFactors(const DerivedModel& m, const Quantity& q) {
@@ -447,6 +450,8 @@ KernelBody EmitKernel(DerivedModel& m, const Quantity& q) {
   roots.insert(roots.end(), scales.begin(), scales.end());
   for (const Factor& f : wider) roots.push_back(f.expr);
   roots.insert(roots.end(), wider_scales.begin(), wider_scales.end());
+  const bool cancels = q.cancellation_bound >= 0 && q.divides() && IsScalar(q);
+  if (cancels) roots.push_back(q.cancellation_bound);
   if (q.divides()) roots.push_back(m.determinant_expr);
   roots.insert(roots.end(), q.entries.begin(), q.entries.end());
 
@@ -501,8 +506,16 @@ KernelBody EmitKernel(DerivedModel& m, const Quantity& q) {
     }
   }
   std::vector<std::string> outs;
+  if (cancels) em.Force(q.entries[0]);
   for (Expr e : q.entries) outs.push_back(em.Root(e));
+  const std::string bound = cancels ? em.Root(q.cancellation_bound) : "";
   code += Indent(em.TakeLines(), "  ");
+  if (cancels) {
+    code += "  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {\n"
+            "    // The expansion cancels next to the determinant's zeros: evaluated in the wider type.\n"
+            "    if (abs(" + outs[0] + ") < Scalar(" + kCancellationBelow + ") * (" + bound + ")) {\n" +
+            WiderCall(q) + "    }\n  }\n";
+  }
   if (q.divides() || !IsScalar(q)) {
     for (std::size_t i = 0; i < outs.size(); ++i) {
       code += "  " + OutputRef(q, static_cast<int>(i)) + " = " + outs[i] + ";\n";

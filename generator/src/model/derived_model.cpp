@@ -85,6 +85,17 @@ SingularCondition DescribeFactor(DerivedModel& m, const Factor& f) {
 }
 
 // Ring entries -> common-denominator IR and the guard of the quantity.
+// prod_j sum_i |cols[j][i]|: bounds |det[cols]| and every term of its cofactor expansion.
+ir::Expr ColumnNormBound(ir::Graph& g, const std::vector<std::vector<ir::Expr>>& cols) {
+  std::vector<ir::Expr> norms;
+  for (const std::vector<ir::Expr>& c : cols) {
+    std::vector<ir::Expr> terms;
+    for (ir::Expr e : c) terms.push_back(g.Call(ir::Op::kAbs, e));
+    norms.push_back(g.Add(std::move(terms)));
+  }
+  return g.Mul(std::move(norms));
+}
+
 struct RationalMatrix {
   std::vector<ir::Expr> entries;
   std::vector<Factor> guard;
@@ -789,6 +800,9 @@ DerivedModel Derive(ModelSpec spec_in, const DeriveOptions& options) {
                                                   : std::vector<RingVec3>{},
                                       {height[0], second[0], second[1]})));
       m.quantities.back().definition = "\\det[H_{12},\\ \\partial_1 H_{12} + [K_1, H_{12}],\\ \\partial_2 H_{12} + [K_2, H_{12}]]";
+      if (formed_on_ir.count("larc-determinant")) {
+        m.quantities.back().cancellation_bound = ColumnNormBound(g, {height[0], second[0], second[1]});
+      }
       m.quantities.push_back(Make("fiber-controllability-determinant", "FiberControllabilityDeterminant",
                                   "det of the group parts of X1, X2, [X1,X2] (the paper's eq. (14))",
                                   "\\det[h_1, h_2, h_3]", 1, 1, 0,
@@ -796,6 +810,9 @@ DerivedModel Derive(ModelSpec spec_in, const DeriveOptions& options) {
                                       closed_form ? std::vector<RingVec3>{k1, k2, m.brackets.height[0]} : std::vector<RingVec3>{},
                                       {column(0), column(1), height[0]})));
       m.quantities.back().definition = "\\det[K_1, K_2, H_{12}]";
+      if (formed_on_ir.count("fiber-controllability-determinant")) {
+        m.quantities.back().cancellation_bound = ColumnNormBound(g, {column(0), column(1), height[0]});
+      }
     }
     // Rank test for any number of shape variables: body group parts of all brackets as columns.
     std::vector<std::vector<ir::Expr>> cols = height;

@@ -41,6 +41,10 @@ struct Quantity {
   /// How the quantity is defined, in TeX (printed when its entries are too large to print).
   std::string definition;
   bool divides() const { return !guard.empty(); }
+  /// For a scalar formed on the IR whose value can cancel (a cofactor expansion): a bound on the
+  /// magnitude of its terms (prod of the columns' 1-norms). The kernel evaluates in the wider type
+  /// where |value| < 0.01 * bound. -1: none.
+  ir::Expr cancellation_bound = -1;
 };
 
 /// One factor of the constraint determinant: the configurations where it vanishes.
