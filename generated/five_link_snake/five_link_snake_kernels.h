@@ -55,7 +55,8 @@ struct Params {
 /// return runtime::Status::kSingular (outputs zeroed, nothing divided) when a denominator
 /// factor f has |f| <= tolerance * scale(f), and report the constraint determinant.
 /// Kernels that take shape velocities evaluate in the next wider type (runtime::WiderScalar)
-/// where prod |f| / scale(f) over the determinant's factors is below 0.01 (docs/accuracy.md).
+/// where prod |f| / scale(f) over the determinant's factors is below 0.01 or where their
+/// result cancels (docs/accuracy.md, "Wider evaluation").
 template <typename Scalar>
 struct Kernels {
   using Shape = Eigen::Matrix<Scalar, Dims::kShape, 1>;
@@ -153,43 +154,43 @@ struct Kernels {
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// coriolis: Coriolis and centripetal terms C(r, rdot) from the Christoffel symbols of Mt.
-  /// 4 x 1. Ops after CSE: 497 add, 1293 mul, 2 div, 12 trig, 2 other.
+  /// 4 x 1. Ops after CSE: 541 add, 1361 mul, 2 div, 12 trig, 50 other.
   /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status Coriolis(const Shape& r, const Shape& rdot, const Params<Scalar>& p, Eigen::Ref<CoriolisType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// nonholonomic-term: nonholonomic term N(r, rdot): the momentum dl/dxi paired with the curvature, N_k = sum_j rdot_j <mu, H_kj>; does no work.
-  /// 4 x 1. Ops after CSE: 249 add, 629 mul, 2 div, 12 trig, 2 other.
+  /// 4 x 1. Ops after CSE: 277 add, 661 mul, 2 div, 12 trig, 34 other.
   /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status NonholonomicTerm(const Shape& r, const Shape& rdot, const Params<Scalar>& p, Eigen::Ref<NonholonomicTermType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// forward-dynamics: shape acceleration rddot = Mt^{-1} (tau - C - N), evaluated by the range-space solve of the body-frame multiplier equations.
-  /// 4 x 1. Ops after CSE: 629 add, 1395 mul, 10 div, 12 trig, 50 other.
+  /// 4 x 1. Ops after CSE: 647 add, 1404 mul, 10 div, 12 trig, 72 other.
   /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status ForwardDynamics(const Shape& r, const Shape& rdot, const Shape& tau, const Params<Scalar>& p, Eigen::Ref<ForwardDynamicsType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// inverse-dynamics: joint torques tau = Mt rddot + C + N (computed-torque control).
-  /// 4 x 1. Ops after CSE: 640 add, 1725 mul, 2 div, 12 trig, 2 other.
+  /// 4 x 1. Ops after CSE: 737 add, 1863 mul, 2 div, 12 trig, 103 other.
   /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status InverseDynamics(const Shape& r, const Shape& rdot, const Shape& rddot, const Params<Scalar>& p, Eigen::Ref<InverseDynamicsType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// kinetic-energy: kinetic energy of the constrained motion l_c = 1/2 rdot^T Mt rdot (evaluated as 1/2 v^T M v, v = (K rdot, rdot)).
-  /// 1 x 1. Ops after CSE: 175 add, 335 mul, 1 div, 12 trig, 2 other.
+  /// 1 x 1. Ops after CSE: 180 add, 347 mul, 1 div, 12 trig, 8 other.
   /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status KineticEnergy(const Shape& r, const Shape& rdot, const Params<Scalar>& p, Scalar& out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// body-velocity: body velocity xi = K(r) rdot.
-  /// 3 x 1. Ops after CSE: 57 add, 132 mul, 1 div, 8 trig, 2 other.
+  /// 3 x 1. Ops after CSE: 63 add, 164 mul, 1 div, 8 trig, 11 other.
   /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status BodyVelocity(const Shape& r, const Shape& rdot, const Params<Scalar>& p, Eigen::Ref<BodyVelocityType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// body-acceleration: body acceleration xidot = K rddot + (dK/dt) rdot.
-  /// 3 x 1. Ops after CSE: 145 add, 441 mul, 2 div, 8 trig, 2 other.
+  /// 3 x 1. Ops after CSE: 183 add, 557 mul, 2 div, 8 trig, 43 other.
   /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status BodyAcceleration(const Shape& r, const Shape& rdot, const Shape& rddot, const Params<Scalar>& p, Eigen::Ref<BodyAccelerationType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;

@@ -1219,45 +1219,66 @@ runtime::Status Kernels<Scalar>::Coriolis(const Shape& r, const Shape& rdot, con
   const Scalar t106 = -t38 * t93;
   const Scalar t107 = t97 * t51;
   const Scalar t108 = t61 * t92;
-  const Scalar t109 = Scalar(0.5) * p.l3 * p.m3 * t58 * t53;
-  const Scalar t110 = Scalar(0.5) * p.l3 * p.m3 * t29 * t67;
-  const Scalar t111 = -p.l3 * t29 * t59;
-  const Scalar t112 = p.m3 * rdot(0) * (p.l3 * t58 * t37 + t111);
-  const Scalar t113 = Scalar(0.5) * p.l3 * t58 * t37;
-  const Scalar t114 = Scalar(-0.5) * p.l3 * t29 * t59;
-  const Scalar t115 = t113 + t114;
-  const Scalar t116 = -p.m3 * rdot(1) * t115;
-  const Scalar t117 = t95 + t113 + t111;
-  const Scalar t118 = -p.m3 * t117 * t51;
-  const Scalar t119 = Scalar(2) * p.l1 * t0 * t2 * t4 * t6 - p.l1 * t3 * t8 + p.l1 * t8 * t7 - Scalar(4) * p.l2 * t10 * t2 * t11 * t6 + p.l2 * t12 * t3 - p.l2 * t12 * t7 - p.l2 * t3 * t13 + p.l2 * t13 * t7 + Scalar(4) * p.d1 * t0 * t2 * t4 * t6 - Scalar(2) * p.d1 * t3 * t8 + Scalar(2) * p.d1 * t8 * t7;
-  const Scalar t120 = t73 + t74 + t75 + t76 + t77 + t78 + t79 + t80 + t81 - Scalar(4) * p.l2 * t0 * t3 + Scalar(4) * p.l2 * t0 * t7 - Scalar(8) * p.l2 * t2 * t4 * t6;
-  const Scalar t121 = Scalar(2) * p.l2 * t0 * t3 - Scalar(2) * p.l2 * t0 * t7 + Scalar(4) * p.l2 * t2 * t4 * t6;
-  const Scalar t122 = Scalar(0.5) * p.l2 * (Scalar(0.25) * t0 * t120 + t83) - Scalar(0.5) * t121 * t26;
-  const Scalar t123 = t86 - Scalar(0.5) * t121 * t48;
-  const Scalar t124 = Scalar(0.5) * rdot(0) * t18 * t119 * t49 + rdot(0) * t44 * t123 - Scalar(0.25) * rdot(1) * t4 * t18 * t119 * t50 * t48;
-  const Scalar t125 = Scalar(0.5) * rdot(0) * t18 * t119 * t27 + rdot(0) * t44 * t122 - Scalar(0.25) * rdot(1) * t4 * t18 * t119 * t50 * t26;
-  const Scalar t126 = Scalar(0.5) * p.l3 * p.m3 * rdot(0) * t58 - Scalar(0.5) * p.l3 * p.m3 * rdot(1) * t58 - Scalar(0.5) * p.l3 * p.m3 * t58 * t51 - t43 * t124 + t52 * t125;
-  const Scalar t127 = t95 + t114;
-  const Scalar t128 = Scalar(0.5) * p.l2 * (t23 - Scalar(0.25) * t4 * t120) - Scalar(0.5) * t121 * t65;
-  const Scalar t129 = Scalar(0.5) * rdot(0) * t18 * t119 * t66 + rdot(0) * t44 * t128 - Scalar(0.25) * rdot(1) * t4 * t18 * t119 * t50 * t65;
-  const Scalar t130 = -t64 * t129;
-  const Scalar t131 = t109 + t110 + p.m3 * rdot(0) * t117 - p.m3 * rdot(1) * t127 - p.m3 * (p.l3 * t58 * t42 + t111) * t51 + t43 * t125 - t63 * t124 + t130;
-  const Scalar t132 = Scalar(0.5) * p.l3 * p.m3 * rdot(0) * t29 - Scalar(0.5) * p.l3 * p.m3 * rdot(1) * t29 - Scalar(0.5) * p.l3 * p.m3 * t29 * t51 + t52 * t129 + t64 * t124;
-  const Scalar t133 = t38 * t125;
-  const Scalar t134 = -t61 * t124;
-  const Scalar t135 = Scalar(0.5) * p.l3 * p.m3 * t58 * t100;
-  const Scalar t136 = Scalar(-0.5) * p.l3 * p.m3 * t58 * t53;
-  const Scalar t137 = Scalar(-0.5) * p.l3 * p.m3 * t29 * t93;
-  const Scalar t138 = Scalar(-0.5) * p.l3 * p.m3 * t29 * t67;
-  const Scalar t139 = p.m3 * t96 * t51;
-  const Scalar t140 = t62 * t92;
-  const Scalar t141 = Scalar(0.5) * p.l3 * p.m3 * t58 * t129;
-  const Scalar t142 = Scalar(-0.5) * p.l3 * p.m3 * t29 * t125;
-  const Scalar t143 = -p.m3 * rdot(0) * t115;
-  const Scalar t144 = p.m3 * t127 * t51;
-  const Scalar t145 = t62 * t124;
-  out(0) = rdot(0) * (Scalar(0.5) * t18 * t19 * t27 * t54 + Scalar(0.5) * t18 * t19 * t49 * t68 - Scalar(0.5) * t18 * t19 * t66 * t72 + t44 * t85 * t54 + t44 * t27 * t94 + t44 * t91 * t68 - t44 * t49 * t104 - t44 * t99 * t72 + t44 * t66 * t105 + t101 + t102 + t106 + t103 + t107 + t108) + rdot(1) * (t109 + t110 + t112 + t116 + t118 - Scalar(0.5) * t18 * t119 * t27 * t54 - Scalar(0.5) * t18 * t119 * t49 * t68 + Scalar(0.5) * t18 * t119 * t66 * t72 - t44 * t122 * t54 + t44 * t27 * t126 - t44 * t123 * t68 - t44 * t49 * t131 + t44 * t128 * t72 + t44 * t66 * t132 + t130 + t133 + t134) - (Scalar(0.5) * rdot(0) * (t101 + t102 + t106 + t103 + t107 + t108) - Scalar(0.5) * rdot(1) * (t135 + t136 + t137 + t138 + t139 + t140) + Scalar(0.5) * t94 * t53 - Scalar(0.5) * t72 * t100 + Scalar(0.5) * t54 * t93 + Scalar(0.5) * t105 * t67 - Scalar(0.5) * t104 * t51 + Scalar(0.5) * t92 * t68);
-  out(1) = -rdot(0) * (t135 + t136 + t137 + t138 + t139 - Scalar(0.25) * t4 * t18 * t19 * t50 * t72 * t65 + Scalar(0.25) * t4 * t18 * t19 * t50 * t54 * t26 + Scalar(0.25) * t4 * t18 * t19 * t50 * t68 * t48 - Scalar(0.5) * t4 * t44 * t84 * t50 * t54 - Scalar(0.5) * t4 * t44 * t98 * t50 * t72 + Scalar(0.5) * t4 * t44 * t50 * t94 * t26 + Scalar(0.5) * t4 * t44 * t50 * t105 * t65 - Scalar(0.5) * t4 * t44 * t50 * t104 * t48 + Scalar(0.5) * t4 * t44 * t50 * t68 * t90 + t140) + rdot(1) * (t141 + t136 + t142 + t138 + t143 + t144 - Scalar(0.25) * t4 * t18 * t119 * t50 * t72 * t65 + Scalar(0.25) * t4 * t18 * t119 * t50 * t54 * t26 + Scalar(0.25) * t4 * t18 * t119 * t50 * t68 * t48 - Scalar(0.5) * t4 * t44 * t50 * t126 * t26 - Scalar(0.5) * t4 * t44 * t50 * t132 * t65 + Scalar(0.5) * t4 * t44 * t50 * t131 * t48 + t145) - (Scalar(0.5) * rdot(0) * (t109 + t110 + t112 + t116 + t118 + t130 + t133 + t134) + Scalar(0.5) * rdot(1) * (t141 + t136 + t142 + t138 + t143 + t144 + t145) + Scalar(0.5) * t126 * t53 + Scalar(0.5) * t132 * t67 + Scalar(0.5) * t72 * t129 - Scalar(0.5) * t54 * t125 - Scalar(0.5) * t131 * t51 - Scalar(0.5) * t124 * t68);
+  const Scalar t109 = rdot(0) * (Scalar(0.5) * t18 * t19 * t27 * t54 + Scalar(0.5) * t18 * t19 * t49 * t68 - Scalar(0.5) * t18 * t19 * t66 * t72 + t44 * t85 * t54 + t44 * t27 * t94 + t44 * t91 * t68 - t44 * t49 * t104 - t44 * t99 * t72 + t44 * t66 * t105 + t101 + t102 + t106 + t103 + t107 + t108);
+  const Scalar t110 = Scalar(0.5) * p.l3 * p.m3 * t58 * t53;
+  const Scalar t111 = Scalar(0.5) * p.l3 * p.m3 * t29 * t67;
+  const Scalar t112 = -p.l3 * t29 * t59;
+  const Scalar t113 = p.m3 * rdot(0) * (p.l3 * t58 * t37 + t112);
+  const Scalar t114 = Scalar(0.5) * p.l3 * t58 * t37;
+  const Scalar t115 = Scalar(-0.5) * p.l3 * t29 * t59;
+  const Scalar t116 = t114 + t115;
+  const Scalar t117 = -p.m3 * rdot(1) * t116;
+  const Scalar t118 = t95 + t114 + t112;
+  const Scalar t119 = -p.m3 * t118 * t51;
+  const Scalar t120 = Scalar(2) * p.l1 * t0 * t2 * t4 * t6 - p.l1 * t3 * t8 + p.l1 * t8 * t7 - Scalar(4) * p.l2 * t10 * t2 * t11 * t6 + p.l2 * t12 * t3 - p.l2 * t12 * t7 - p.l2 * t3 * t13 + p.l2 * t13 * t7 + Scalar(4) * p.d1 * t0 * t2 * t4 * t6 - Scalar(2) * p.d1 * t3 * t8 + Scalar(2) * p.d1 * t8 * t7;
+  const Scalar t121 = t73 + t74 + t75 + t76 + t77 + t78 + t79 + t80 + t81 - Scalar(4) * p.l2 * t0 * t3 + Scalar(4) * p.l2 * t0 * t7 - Scalar(8) * p.l2 * t2 * t4 * t6;
+  const Scalar t122 = Scalar(2) * p.l2 * t0 * t3 - Scalar(2) * p.l2 * t0 * t7 + Scalar(4) * p.l2 * t2 * t4 * t6;
+  const Scalar t123 = Scalar(0.5) * p.l2 * (Scalar(0.25) * t0 * t121 + t83) - Scalar(0.5) * t122 * t26;
+  const Scalar t124 = t86 - Scalar(0.5) * t122 * t48;
+  const Scalar t125 = Scalar(0.5) * rdot(0) * t18 * t120 * t49 + rdot(0) * t44 * t124 - Scalar(0.25) * rdot(1) * t4 * t18 * t120 * t50 * t48;
+  const Scalar t126 = Scalar(0.5) * rdot(0) * t18 * t120 * t27 + rdot(0) * t44 * t123 - Scalar(0.25) * rdot(1) * t4 * t18 * t120 * t50 * t26;
+  const Scalar t127 = Scalar(0.5) * p.l3 * p.m3 * rdot(0) * t58 - Scalar(0.5) * p.l3 * p.m3 * rdot(1) * t58 - Scalar(0.5) * p.l3 * p.m3 * t58 * t51 - t43 * t125 + t52 * t126;
+  const Scalar t128 = t95 + t115;
+  const Scalar t129 = Scalar(0.5) * p.l2 * (t23 - Scalar(0.25) * t4 * t121) - Scalar(0.5) * t122 * t65;
+  const Scalar t130 = Scalar(0.5) * rdot(0) * t18 * t120 * t66 + rdot(0) * t44 * t129 - Scalar(0.25) * rdot(1) * t4 * t18 * t120 * t50 * t65;
+  const Scalar t131 = -t64 * t130;
+  const Scalar t132 = t110 + t111 + p.m3 * rdot(0) * t118 - p.m3 * rdot(1) * t128 - p.m3 * (p.l3 * t58 * t42 + t112) * t51 + t43 * t126 - t63 * t125 + t131;
+  const Scalar t133 = Scalar(0.5) * p.l3 * p.m3 * rdot(0) * t29 - Scalar(0.5) * p.l3 * p.m3 * rdot(1) * t29 - Scalar(0.5) * p.l3 * p.m3 * t29 * t51 + t52 * t130 + t64 * t125;
+  const Scalar t134 = t38 * t126;
+  const Scalar t135 = -t61 * t125;
+  const Scalar t136 = rdot(1) * (t110 + t111 + t113 + t117 + t119 - Scalar(0.5) * t18 * t120 * t27 * t54 - Scalar(0.5) * t18 * t120 * t49 * t68 + Scalar(0.5) * t18 * t120 * t66 * t72 - t44 * t123 * t54 + t44 * t27 * t127 - t44 * t124 * t68 - t44 * t49 * t132 + t44 * t129 * t72 + t44 * t66 * t133 + t131 + t134 + t135);
+  const Scalar t137 = Scalar(0.5) * p.l3 * p.m3 * t58 * t100;
+  const Scalar t138 = Scalar(-0.5) * p.l3 * p.m3 * t58 * t53;
+  const Scalar t139 = Scalar(-0.5) * p.l3 * p.m3 * t29 * t93;
+  const Scalar t140 = Scalar(-0.5) * p.l3 * p.m3 * t29 * t67;
+  const Scalar t141 = p.m3 * t96 * t51;
+  const Scalar t142 = t62 * t92;
+  const Scalar t143 = Scalar(0.5) * rdot(0) * (t101 + t102 + t106 + t103 + t107 + t108) - Scalar(0.5) * rdot(1) * (t137 + t138 + t139 + t140 + t141 + t142) + Scalar(0.5) * t94 * t53 - Scalar(0.5) * t72 * t100 + Scalar(0.5) * t54 * t93 + Scalar(0.5) * t105 * t67 - Scalar(0.5) * t104 * t51 + Scalar(0.5) * t92 * t68;
+  const Scalar t144 = t109 + t136 - t143;
+  const Scalar t145 = t137 + t138 + t139 + t140 + t141 - Scalar(0.25) * t4 * t18 * t19 * t50 * t72 * t65 + Scalar(0.25) * t4 * t18 * t19 * t50 * t54 * t26 + Scalar(0.25) * t4 * t18 * t19 * t50 * t68 * t48 - Scalar(0.5) * t4 * t44 * t84 * t50 * t54 - Scalar(0.5) * t4 * t44 * t98 * t50 * t72 + Scalar(0.5) * t4 * t44 * t50 * t94 * t26 + Scalar(0.5) * t4 * t44 * t50 * t105 * t65 - Scalar(0.5) * t4 * t44 * t50 * t104 * t48 + Scalar(0.5) * t4 * t44 * t50 * t68 * t90 + t142;
+  const Scalar t146 = Scalar(0.5) * p.l3 * p.m3 * t58 * t130;
+  const Scalar t147 = Scalar(-0.5) * p.l3 * p.m3 * t29 * t126;
+  const Scalar t148 = -p.m3 * rdot(0) * t116;
+  const Scalar t149 = p.m3 * t128 * t51;
+  const Scalar t150 = t62 * t125;
+  const Scalar t151 = rdot(1) * (t146 + t138 + t147 + t140 + t148 + t149 - Scalar(0.25) * t4 * t18 * t120 * t50 * t72 * t65 + Scalar(0.25) * t4 * t18 * t120 * t50 * t54 * t26 + Scalar(0.25) * t4 * t18 * t120 * t50 * t68 * t48 - Scalar(0.5) * t4 * t44 * t50 * t127 * t26 - Scalar(0.5) * t4 * t44 * t50 * t133 * t65 + Scalar(0.5) * t4 * t44 * t50 * t132 * t48 + t150);
+  const Scalar t152 = Scalar(0.5) * rdot(0) * (t110 + t111 + t113 + t117 + t119 + t131 + t134 + t135) + Scalar(0.5) * rdot(1) * (t146 + t138 + t147 + t140 + t148 + t149 + t150) + Scalar(0.5) * t127 * t53 + Scalar(0.5) * t133 * t67 + Scalar(0.5) * t72 * t130 - Scalar(0.5) * t54 * t126 - Scalar(0.5) * t132 * t51 - Scalar(0.5) * t125 * t68;
+  const Scalar t153 = -rdot(0) * t145 + t151 - t152;
+  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {
+    // The result cancels against its terms: evaluated in the wider type.
+    if (std::max(std::max(Scalar(0), abs(t144)), abs(t153)) < Scalar(0.01) * std::max(std::max(Scalar(0), abs(abs(t109) + abs(t136) + abs(t143))), abs(abs(rdot(0) * t145) + abs(t151) + abs(t152)))) {
+      using Wide = runtime::WiderScalar<Scalar>;
+      typename Kernels<Wide>::CoriolisType wide;
+      Wide wide_determinant = 0;
+      const runtime::Status status = Kernels<Wide>::Coriolis(r.template cast<Wide>(), rdot.template cast<Wide>(), p.template Cast<Wide>(), wide,
+          &wide_determinant, static_cast<Wide>(tolerance));
+      out = wide.template cast<Scalar>();
+      if (determinant != nullptr) *determinant = static_cast<Scalar>(wide_determinant);
+      return status;
+    }
+  }
+  out(0) = t144;
+  out(1) = t153;
   if (determinant != nullptr) *determinant = t17;
   return runtime::Status::kOk;
 }
@@ -1341,27 +1362,45 @@ runtime::Status Kernels<Scalar>::NonholonomicTerm(const Shape& r, const Shape& r
   const Scalar t51 = Scalar(12) * p.l1 * t0 * t10 * t2 * t11 * t6 + Scalar(3) * p.l1 * t0 * t12 * t3 - Scalar(3) * p.l1 * t0 * t12 * t7 - Scalar(3) * p.l1 * t0 * t3 * t13 + Scalar(3) * p.l1 * t0 * t13 * t7 - Scalar(6) * p.l1 * t10 * t3 * t4 * t11 + Scalar(6) * p.l1 * t10 * t4 * t11 * t7 + Scalar(6) * p.l1 * t12 * t2 * t4 * t6 - Scalar(6) * p.l1 * t2 * t4 * t13 * t6 - Scalar(4) * p.l2 * t0 * t3 + Scalar(4) * p.l2 * t0 * t7 - Scalar(8) * p.l2 * t2 * t4 * t6;
   const Scalar t52 = Scalar(2) * p.l2 * t0 * t3 - Scalar(2) * p.l2 * t0 * t7 + Scalar(4) * p.l2 * t2 * t4 * t6;
   const Scalar t53 = Scalar(0.25) * t4 * t42 * t43 * t35 * t33 + Scalar(0.5) * t4 * t42 * t46 * t35 * t38 - Scalar(0.5) * t4 * t42 * t39 * t35 * t45 + Scalar(0.5) * t4 * t25 * (Scalar(1.5) * p.l1 * t10 * t4 * t11 + Scalar(0.25) * t4 * t26 * t48 * t30 - Scalar(0.25) * t4 * t26 * t49 * t31) * t35 - Scalar(0.5) * t42 * t50 * t34 - t25 * (Scalar(0.5) * p.l2 * (t44 - Scalar(0.25) * t4 * t51) - Scalar(0.5) * t52 * t33);
-  const Scalar t54 = cos(t18);
-  const Scalar t55 = runtime::CosOfSum(r(0), t11 * t11, -t10 * t10);
-  const Scalar t56 = Scalar(0.5) * p.l2 * t55;
-  const Scalar t57 = (Scalar(-1) / Scalar(100)) * t55;
-  const Scalar t58 = t56 + t57;
-  const Scalar t59 = p.l2 * t55;
-  const Scalar t60 = Scalar(0.5) * p.l3 * t54;
-  const Scalar t61 = t59 + t60;
-  const Scalar t62 = Scalar(0.75) * p.l1;
-  const Scalar t63 = t62 + t56 + t57;
-  const Scalar t64 = t62 + t59 + t60;
-  const Scalar t65 = Scalar(0.25) * p.l1 * p.m1 + p.m2 * t63 + p.m3 * t64;
-  const Scalar t66 = rdot(0) * t25 * t46 - Scalar(0.5) * rdot(1) * t4 * t25 * t35 * t45;
-  const Scalar t67 = Scalar(0.5) * p.l3 * p.m3 * rdot(1) * t54 - rdot(0) * (p.m2 * t58 + p.m3 * t61) + t65 * t40 - t24 * t66;
-  const Scalar t68 = Scalar(0.25) * t4 * t42 * t43 * t35 * t45 + Scalar(0.5) * t4 * t42 * t39 * t35 * t33 - Scalar(0.5) * t4 * t42 * t34 * t35 * t38 - Scalar(0.5) * t4 * t25 * (Scalar(1.5) * p.l1 * t0 * t10 * t11 + Scalar(0.25) * t12 * t4 * t26 - Scalar(0.25) * t4 * t13 * t26) * t35 - (Scalar(0.5) * t42 * t50 * t46 + t25 * (Scalar(0.5) * p.l2 * (Scalar(0.25) * t0 * t51 - Scalar(0.25) * t4 * t26 * t27) - Scalar(0.5) * t52 * t45));
-  const Scalar t69 = t21 * t21;
-  const Scalar t70 = t22 * t22;
-  const Scalar t71 = rdot(0) * (p.m2 * (t63 * t58 + t69) + p.m3 * (t64 * t61 + t70) + p.J2 + p.J3) - rdot(1) * (p.m3 * (Scalar(0.5) * p.l3 * t19 * t22 + Scalar(0.5) * p.l3 * t54 * t64) + p.J3) + t65 * t66 - (Scalar(0.0625) * p.l1 * p.l1 * p.m1 + p.m2 * (t63 * t63 + t69) + p.m3 * (t64 * t64 + t70) + p.J1 + p.J2 + p.J3) * t40 - t23 * t36;
-  const Scalar t72 = Scalar(0.25) * t4 * t42 * t43 * t35 * t38 + Scalar(0.5) * t4 * t25 * t35 * (t0 * t48 * t30 - t0 * t49 * t31 - t12 * t4 + t4 * t13) - (Scalar(0.5) * t42 * t50 * t39 + t25 * (Scalar(0.5) * p.l2 * (t0 * t37 - t4 * t27) - Scalar(0.5) * t52 * t38));
-  out(0) = rdot(1) * t41 * t53 - rdot(1) * t67 * t68 - rdot(1) * t71 * t72;
-  out(1) = -rdot(0) * t41 * t53 + rdot(0) * t67 * t68 + rdot(0) * t71 * t72;
+  const Scalar t54 = rdot(1) * t41 * t53;
+  const Scalar t55 = cos(t18);
+  const Scalar t56 = runtime::CosOfSum(r(0), t11 * t11, -t10 * t10);
+  const Scalar t57 = Scalar(0.5) * p.l2 * t56;
+  const Scalar t58 = (Scalar(-1) / Scalar(100)) * t56;
+  const Scalar t59 = t57 + t58;
+  const Scalar t60 = p.l2 * t56;
+  const Scalar t61 = Scalar(0.5) * p.l3 * t55;
+  const Scalar t62 = t60 + t61;
+  const Scalar t63 = Scalar(0.75) * p.l1;
+  const Scalar t64 = t63 + t57 + t58;
+  const Scalar t65 = t63 + t60 + t61;
+  const Scalar t66 = Scalar(0.25) * p.l1 * p.m1 + p.m2 * t64 + p.m3 * t65;
+  const Scalar t67 = rdot(0) * t25 * t46 - Scalar(0.5) * rdot(1) * t4 * t25 * t35 * t45;
+  const Scalar t68 = Scalar(0.5) * p.l3 * p.m3 * rdot(1) * t55 - rdot(0) * (p.m2 * t59 + p.m3 * t62) + t66 * t40 - t24 * t67;
+  const Scalar t69 = Scalar(0.25) * t4 * t42 * t43 * t35 * t45 + Scalar(0.5) * t4 * t42 * t39 * t35 * t33 - Scalar(0.5) * t4 * t42 * t34 * t35 * t38 - Scalar(0.5) * t4 * t25 * (Scalar(1.5) * p.l1 * t0 * t10 * t11 + Scalar(0.25) * t12 * t4 * t26 - Scalar(0.25) * t4 * t13 * t26) * t35 - (Scalar(0.5) * t42 * t50 * t46 + t25 * (Scalar(0.5) * p.l2 * (Scalar(0.25) * t0 * t51 - Scalar(0.25) * t4 * t26 * t27) - Scalar(0.5) * t52 * t45));
+  const Scalar t70 = t21 * t21;
+  const Scalar t71 = t22 * t22;
+  const Scalar t72 = rdot(0) * (p.m2 * (t64 * t59 + t70) + p.m3 * (t65 * t62 + t71) + p.J2 + p.J3) - rdot(1) * (p.m3 * (Scalar(0.5) * p.l3 * t19 * t22 + Scalar(0.5) * p.l3 * t55 * t65) + p.J3) + t66 * t67 - (Scalar(0.0625) * p.l1 * p.l1 * p.m1 + p.m2 * (t64 * t64 + t70) + p.m3 * (t65 * t65 + t71) + p.J1 + p.J2 + p.J3) * t40 - t23 * t36;
+  const Scalar t73 = Scalar(0.25) * t4 * t42 * t43 * t35 * t38 + Scalar(0.5) * t4 * t25 * t35 * (t0 * t48 * t30 - t0 * t49 * t31 - t12 * t4 + t4 * t13) - (Scalar(0.5) * t42 * t50 * t39 + t25 * (Scalar(0.5) * p.l2 * (t0 * t37 - t4 * t27) - Scalar(0.5) * t52 * t38));
+  const Scalar t74 = t54 - rdot(1) * t68 * t69 - rdot(1) * t72 * t73;
+  const Scalar t75 = rdot(0) * t68 * t69;
+  const Scalar t76 = rdot(0) * t72 * t73;
+  const Scalar t77 = -rdot(0) * t41 * t53 + t75 + t76;
+  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {
+    // The result cancels against its terms: evaluated in the wider type.
+    if (std::max(std::max(Scalar(0), abs(t74)), abs(t77)) < Scalar(0.01) * std::max(std::max(Scalar(0), abs(abs(t54) + abs(rdot(1) * t68 * t69) + abs(rdot(1) * t72 * t73))), abs(abs(rdot(0) * t41 * t53) + abs(t75) + abs(t76)))) {
+      using Wide = runtime::WiderScalar<Scalar>;
+      typename Kernels<Wide>::NonholonomicTermType wide;
+      Wide wide_determinant = 0;
+      const runtime::Status status = Kernels<Wide>::NonholonomicTerm(r.template cast<Wide>(), rdot.template cast<Wide>(), p.template Cast<Wide>(), wide,
+          &wide_determinant, static_cast<Wide>(tolerance));
+      out = wide.template cast<Scalar>();
+      if (determinant != nullptr) *determinant = static_cast<Scalar>(wide_determinant);
+      return status;
+    }
+  }
+  out(0) = t74;
+  out(1) = t77;
   if (determinant != nullptr) *determinant = t17;
   return runtime::Status::kOk;
 }
@@ -1577,8 +1616,26 @@ runtime::Status Kernels<Scalar>::ForwardDynamics(const Shape& r, const Shape& rd
   const Scalar t175 = Scalar(1) / (t122 - Scalar(0.5) * t4 * t104 * t110 * t81 + t123 - Scalar(0.25) * t106 * t112 - Scalar(0.5) * t108 * t111 + t124 - t98 * t119);
   const Scalar t176 = t173 * t115 - t115 * t117 * t174 * t175;
   const Scalar t177 = t174 * t98 * t116 * t175 + t97 * t98 * t176 - t98 * t172;
-  out(0) = t157 + t158 - t174 * t175 * t111 - t176 * t93 + t82 * t177;
-  out(1) = t92 * t81 * t176 - t80 * t81 * t177 + t110 * t81 * t174 * t175 - t156 * t81;
+  const Scalar t178 = t82 * t177;
+  const Scalar t179 = t157 + t158 - t174 * t175 * t111 - t176 * t93 + t178;
+  const Scalar t180 = t92 * t81 * t176;
+  const Scalar t181 = t110 * t81 * t174 * t175;
+  const Scalar t182 = t180 - t80 * t81 * t177 + t181 - t156 * t81;
+  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {
+    // The result cancels against its terms: evaluated in the wider type.
+    if (std::max(std::max(Scalar(0), abs(t179)), abs(t182)) < Scalar(0.01) * std::max(std::max(Scalar(0), abs(abs(t157) + abs(t72 * t155) + abs(t174 * t175 * t111) + abs(t176 * t93) + abs(t178))), abs(abs(t180) + abs(t80 * t81 * t177) + abs(t181) + abs(t156 * t81)))) {
+      using Wide = runtime::WiderScalar<Scalar>;
+      typename Kernels<Wide>::ForwardDynamicsType wide;
+      Wide wide_determinant = 0;
+      const runtime::Status status = Kernels<Wide>::ForwardDynamics(r.template cast<Wide>(), rdot.template cast<Wide>(), tau.template cast<Wide>(), p.template Cast<Wide>(), wide,
+          &wide_determinant, static_cast<Wide>(tolerance));
+      out = wide.template cast<Scalar>();
+      if (determinant != nullptr) *determinant = static_cast<Scalar>(wide_determinant);
+      return status;
+    }
+  }
+  out(0) = t179;
+  out(1) = t182;
   if (determinant != nullptr) *determinant = t125;
   return runtime::Status::kOk;
 }
@@ -1718,57 +1775,86 @@ runtime::Status Kernels<Scalar>::InverseDynamics(const Shape& r, const Shape& rd
   const Scalar t107 = -t38 * t94;
   const Scalar t108 = t98 * t51;
   const Scalar t109 = t61 * t93;
-  const Scalar t110 = Scalar(2) * p.l1 * t0 * t2 * t4 * t6 - p.l1 * t3 * t8 + p.l1 * t8 * t7 - Scalar(4) * p.l2 * t10 * t2 * t11 * t6 + p.l2 * t12 * t3 - p.l2 * t12 * t7 - p.l2 * t3 * t13 + p.l2 * t13 * t7 + Scalar(4) * p.d1 * t0 * t2 * t4 * t6 - Scalar(2) * p.d1 * t3 * t8 + Scalar(2) * p.d1 * t8 * t7;
-  const Scalar t111 = t74 + t75 + t76 + t77 + t78 + t79 + t80 + t81 + t82 - Scalar(4) * p.l2 * t0 * t3 + Scalar(4) * p.l2 * t0 * t7 - Scalar(8) * p.l2 * t2 * t4 * t6;
-  const Scalar t112 = Scalar(2) * p.l2 * t0 * t3 - Scalar(2) * p.l2 * t0 * t7 + Scalar(4) * p.l2 * t2 * t4 * t6;
-  const Scalar t113 = Scalar(0.5) * p.l2 * (t23 - Scalar(0.25) * t4 * t111) - Scalar(0.5) * t112 * t66;
-  const Scalar t114 = Scalar(0.25) * t4 * t18 * t19 * t50 * t66 + Scalar(0.5) * t4 * t18 * t27 * t50 * t48 - Scalar(0.5) * t4 * t18 * t49 * t50 * t26 + Scalar(0.5) * t4 * t44 * t99 * t50 - Scalar(0.5) * t18 * t110 * t67 - t44 * t113;
-  const Scalar t115 = Scalar(0.5) * p.l2 * (Scalar(0.25) * t0 * t111 + t84) - Scalar(0.5) * t112 * t26;
-  const Scalar t116 = Scalar(0.25) * t4 * t18 * t19 * t50 * t26 + Scalar(0.5) * t4 * t18 * t49 * t50 * t66 - Scalar(0.5) * t4 * t18 * t67 * t50 * t48 - Scalar(0.5) * t4 * t44 * t85 * t50 - (Scalar(0.5) * t18 * t110 * t27 + t44 * t115);
-  const Scalar t117 = Scalar(0.5) * p.l3 * p.m3 * t58 * t53;
-  const Scalar t118 = Scalar(0.5) * p.l3 * p.m3 * t29 * t68;
-  const Scalar t119 = -p.l3 * t29 * t59;
-  const Scalar t120 = p.m3 * rdot(0) * (p.l3 * t58 * t37 + t119);
-  const Scalar t121 = Scalar(0.5) * p.l3 * t58 * t37;
-  const Scalar t122 = Scalar(-0.5) * p.l3 * t29 * t59;
-  const Scalar t123 = t121 + t122;
-  const Scalar t124 = -p.m3 * rdot(1) * t123;
-  const Scalar t125 = t96 + t121 + t119;
-  const Scalar t126 = -p.m3 * t125 * t51;
-  const Scalar t127 = t87 - Scalar(0.5) * t112 * t48;
-  const Scalar t128 = Scalar(0.5) * rdot(0) * t18 * t110 * t49 + rdot(0) * t44 * t127 - Scalar(0.25) * rdot(1) * t4 * t18 * t110 * t50 * t48;
-  const Scalar t129 = Scalar(0.5) * rdot(0) * t18 * t110 * t27 + rdot(0) * t44 * t115 - Scalar(0.25) * rdot(1) * t4 * t18 * t110 * t50 * t26;
-  const Scalar t130 = Scalar(0.5) * p.l3 * p.m3 * rdot(0) * t58 - Scalar(0.5) * p.l3 * p.m3 * rdot(1) * t58 - Scalar(0.5) * p.l3 * p.m3 * t58 * t51 - t43 * t128 + t52 * t129;
-  const Scalar t131 = t96 + t122;
-  const Scalar t132 = Scalar(0.5) * rdot(0) * t18 * t110 * t67 + rdot(0) * t44 * t113 - Scalar(0.25) * rdot(1) * t4 * t18 * t110 * t50 * t66;
-  const Scalar t133 = -t65 * t132;
-  const Scalar t134 = t117 + t118 + p.m3 * rdot(0) * t125 - p.m3 * rdot(1) * t131 - p.m3 * (p.l3 * t58 * t42 + t119) * t51 + t43 * t129 - t64 * t128 + t133;
-  const Scalar t135 = Scalar(0.5) * p.l3 * p.m3 * rdot(0) * t29 - Scalar(0.5) * p.l3 * p.m3 * rdot(1) * t29 - Scalar(0.5) * p.l3 * p.m3 * t29 * t51 + t52 * t132 + t65 * t128;
-  const Scalar t136 = t38 * t129;
-  const Scalar t137 = -t61 * t128;
-  const Scalar t138 = Scalar(0.25) * t4 * t18 * t19 * t50 * t48 + Scalar(0.5) * t4 * t44 * t50 * t91 - (Scalar(0.5) * t18 * t110 * t49 + t44 * t127);
-  const Scalar t139 = p.m3 * (t62 + Scalar(0.5) * p.l3 * t29 * t37) + p.J3;
-  const Scalar t140 = rddot(0) * t44 * t49 - Scalar(0.5) * rddot(1) * t4 * t44 * t50 * t48;
-  const Scalar t141 = rddot(0) * t44 * t27 - Scalar(0.5) * rddot(1) * t4 * t44 * t50 * t26;
-  const Scalar t142 = Scalar(0.5) * p.l3 * p.m3 * rddot(1) * t29 - rddot(0) * t38 + t43 * t140 - t52 * t141;
-  const Scalar t143 = rddot(0) * t44 * t67 - Scalar(0.5) * rddot(1) * t4 * t44 * t50 * t66;
-  const Scalar t144 = -t65 * t143;
-  const Scalar t145 = rddot(0) * t61 - rddot(1) * t63 + t43 * t141 - t64 * t140 + t144;
-  const Scalar t146 = Scalar(0.5) * p.l3 * p.m3 * rddot(1) * t58 - rddot(0) * t65 + t52 * t143 + t65 * t140;
-  const Scalar t147 = Scalar(0.5) * p.l3 * p.m3 * t58 * t101;
-  const Scalar t148 = Scalar(-0.5) * p.l3 * p.m3 * t58 * t53;
-  const Scalar t149 = Scalar(-0.5) * p.l3 * p.m3 * t29 * t94;
-  const Scalar t150 = Scalar(-0.5) * p.l3 * p.m3 * t29 * t68;
-  const Scalar t151 = p.m3 * t97 * t51;
-  const Scalar t152 = t63 * t93;
-  const Scalar t153 = Scalar(0.5) * p.l3 * p.m3 * t58 * t132;
-  const Scalar t154 = Scalar(-0.5) * p.l3 * p.m3 * t29 * t129;
-  const Scalar t155 = -p.m3 * rdot(0) * t123;
-  const Scalar t156 = p.m3 * t131 * t51;
-  const Scalar t157 = t63 * t128;
-  const Scalar t158 = p.l3 * p.l3;
-  out(0) = rdot(0) * (Scalar(0.5) * t18 * t19 * t27 * t54 + Scalar(0.5) * t18 * t19 * t49 * t69 - Scalar(0.5) * t18 * t19 * t67 * t73 + t44 * t86 * t54 + t44 * t27 * t95 + t44 * t92 * t69 - t44 * t49 * t105 - t44 * t100 * t73 + t44 * t67 * t106 + t102 + t103 + t107 + t104 + t108 + t109) + rdot(1) * t73 * t114 - rdot(1) * t54 * t116 + rdot(1) * (t117 + t118 + t120 + t124 + t126 - Scalar(0.5) * t18 * t110 * t27 * t54 - Scalar(0.5) * t18 * t110 * t49 * t69 + Scalar(0.5) * t18 * t110 * t67 * t73 - t44 * t115 * t54 + t44 * t27 * t130 - t44 * t127 * t69 - t44 * t49 * t134 + t44 * t113 * t73 + t44 * t67 * t135 + t133 + t136 + t137) - rdot(1) * t69 * t138 + rddot(0) * (p.m2 * (t57 + t34 * t34) + p.m3 * (t60 + t37 * t37) + p.J2 + p.J3) - rddot(1) * t139 - t44 * t27 * t142 - t44 * t49 * t145 + t44 * t67 * t146 + t144 + t38 * t141 - t61 * t140 - (Scalar(0.5) * rdot(0) * (t102 + t103 + t107 + t104 + t108 + t109) - Scalar(0.5) * rdot(1) * (t147 + t148 + t149 + t150 + t151 + t152) + Scalar(0.5) * t95 * t53 - Scalar(0.5) * t73 * t101 + Scalar(0.5) * t54 * t94 + Scalar(0.5) * t106 * t68 - Scalar(0.5) * t105 * t51 + Scalar(0.5) * t93 * t69);
-  out(1) = Scalar(0.5) * p.l3 * p.m3 * t58 * t143 - Scalar(0.5) * p.l3 * p.m3 * t29 * t141 - rdot(0) * t73 * t114 + rdot(0) * t54 * t116 - rdot(0) * (t147 + t148 + t149 + t150 + t151 - Scalar(0.25) * t4 * t18 * t19 * t50 * t73 * t66 + Scalar(0.25) * t4 * t18 * t19 * t50 * t54 * t26 + Scalar(0.25) * t4 * t18 * t19 * t50 * t69 * t48 - Scalar(0.5) * t4 * t44 * t85 * t50 * t54 - Scalar(0.5) * t4 * t44 * t99 * t50 * t73 + Scalar(0.5) * t4 * t44 * t50 * t95 * t26 + Scalar(0.5) * t4 * t44 * t50 * t106 * t66 - Scalar(0.5) * t4 * t44 * t50 * t105 * t48 + Scalar(0.5) * t4 * t44 * t50 * t69 * t91 + t152) + rdot(0) * t69 * t138 + rdot(1) * (t153 + t148 + t154 + t150 + t155 + t156 - Scalar(0.25) * t4 * t18 * t110 * t50 * t73 * t66 + Scalar(0.25) * t4 * t18 * t110 * t50 * t54 * t26 + Scalar(0.25) * t4 * t18 * t110 * t50 * t69 * t48 - Scalar(0.5) * t4 * t44 * t50 * t130 * t26 - Scalar(0.5) * t4 * t44 * t50 * t135 * t66 + Scalar(0.5) * t4 * t44 * t50 * t134 * t48 + t157) - rddot(0) * t139 + rddot(1) * (p.m3 * (Scalar(0.25) * t158 * t58 * t58 + Scalar(0.25) * t158 * t29 * t29) + p.J3) - Scalar(0.5) * t4 * t44 * t50 * t146 * t66 + Scalar(0.5) * t4 * t44 * t50 * t142 * t26 + Scalar(0.5) * t4 * t44 * t50 * t145 * t48 + t63 * t140 - (Scalar(0.5) * rdot(0) * (t117 + t118 + t120 + t124 + t126 + t133 + t136 + t137) + Scalar(0.5) * rdot(1) * (t153 + t148 + t154 + t150 + t155 + t156 + t157) + Scalar(0.5) * t130 * t53 + Scalar(0.5) * t135 * t68 + Scalar(0.5) * t73 * t132 - Scalar(0.5) * t54 * t129 - Scalar(0.5) * t134 * t51 - Scalar(0.5) * t128 * t69);
+  const Scalar t110 = rdot(0) * (Scalar(0.5) * t18 * t19 * t27 * t54 + Scalar(0.5) * t18 * t19 * t49 * t69 - Scalar(0.5) * t18 * t19 * t67 * t73 + t44 * t86 * t54 + t44 * t27 * t95 + t44 * t92 * t69 - t44 * t49 * t105 - t44 * t100 * t73 + t44 * t67 * t106 + t102 + t103 + t107 + t104 + t108 + t109);
+  const Scalar t111 = Scalar(2) * p.l1 * t0 * t2 * t4 * t6 - p.l1 * t3 * t8 + p.l1 * t8 * t7 - Scalar(4) * p.l2 * t10 * t2 * t11 * t6 + p.l2 * t12 * t3 - p.l2 * t12 * t7 - p.l2 * t3 * t13 + p.l2 * t13 * t7 + Scalar(4) * p.d1 * t0 * t2 * t4 * t6 - Scalar(2) * p.d1 * t3 * t8 + Scalar(2) * p.d1 * t8 * t7;
+  const Scalar t112 = t74 + t75 + t76 + t77 + t78 + t79 + t80 + t81 + t82 - Scalar(4) * p.l2 * t0 * t3 + Scalar(4) * p.l2 * t0 * t7 - Scalar(8) * p.l2 * t2 * t4 * t6;
+  const Scalar t113 = Scalar(2) * p.l2 * t0 * t3 - Scalar(2) * p.l2 * t0 * t7 + Scalar(4) * p.l2 * t2 * t4 * t6;
+  const Scalar t114 = Scalar(0.5) * p.l2 * (t23 - Scalar(0.25) * t4 * t112) - Scalar(0.5) * t113 * t66;
+  const Scalar t115 = Scalar(0.25) * t4 * t18 * t19 * t50 * t66 + Scalar(0.5) * t4 * t18 * t27 * t50 * t48 - Scalar(0.5) * t4 * t18 * t49 * t50 * t26 + Scalar(0.5) * t4 * t44 * t99 * t50 - Scalar(0.5) * t18 * t111 * t67 - t44 * t114;
+  const Scalar t116 = rdot(1) * t73 * t115;
+  const Scalar t117 = Scalar(0.5) * p.l2 * (Scalar(0.25) * t0 * t112 + t84) - Scalar(0.5) * t113 * t26;
+  const Scalar t118 = Scalar(0.25) * t4 * t18 * t19 * t50 * t26 + Scalar(0.5) * t4 * t18 * t49 * t50 * t66 - Scalar(0.5) * t4 * t18 * t67 * t50 * t48 - Scalar(0.5) * t4 * t44 * t85 * t50 - (Scalar(0.5) * t18 * t111 * t27 + t44 * t117);
+  const Scalar t119 = Scalar(0.5) * p.l3 * p.m3 * t58 * t53;
+  const Scalar t120 = Scalar(0.5) * p.l3 * p.m3 * t29 * t68;
+  const Scalar t121 = -p.l3 * t29 * t59;
+  const Scalar t122 = p.m3 * rdot(0) * (p.l3 * t58 * t37 + t121);
+  const Scalar t123 = Scalar(0.5) * p.l3 * t58 * t37;
+  const Scalar t124 = Scalar(-0.5) * p.l3 * t29 * t59;
+  const Scalar t125 = t123 + t124;
+  const Scalar t126 = -p.m3 * rdot(1) * t125;
+  const Scalar t127 = t96 + t123 + t121;
+  const Scalar t128 = -p.m3 * t127 * t51;
+  const Scalar t129 = t87 - Scalar(0.5) * t113 * t48;
+  const Scalar t130 = Scalar(0.5) * rdot(0) * t18 * t111 * t49 + rdot(0) * t44 * t129 - Scalar(0.25) * rdot(1) * t4 * t18 * t111 * t50 * t48;
+  const Scalar t131 = Scalar(0.5) * rdot(0) * t18 * t111 * t27 + rdot(0) * t44 * t117 - Scalar(0.25) * rdot(1) * t4 * t18 * t111 * t50 * t26;
+  const Scalar t132 = Scalar(0.5) * p.l3 * p.m3 * rdot(0) * t58 - Scalar(0.5) * p.l3 * p.m3 * rdot(1) * t58 - Scalar(0.5) * p.l3 * p.m3 * t58 * t51 - t43 * t130 + t52 * t131;
+  const Scalar t133 = t96 + t124;
+  const Scalar t134 = Scalar(0.5) * rdot(0) * t18 * t111 * t67 + rdot(0) * t44 * t114 - Scalar(0.25) * rdot(1) * t4 * t18 * t111 * t50 * t66;
+  const Scalar t135 = -t65 * t134;
+  const Scalar t136 = t119 + t120 + p.m3 * rdot(0) * t127 - p.m3 * rdot(1) * t133 - p.m3 * (p.l3 * t58 * t42 + t121) * t51 + t43 * t131 - t64 * t130 + t135;
+  const Scalar t137 = Scalar(0.5) * p.l3 * p.m3 * rdot(0) * t29 - Scalar(0.5) * p.l3 * p.m3 * rdot(1) * t29 - Scalar(0.5) * p.l3 * p.m3 * t29 * t51 + t52 * t134 + t65 * t130;
+  const Scalar t138 = t38 * t131;
+  const Scalar t139 = -t61 * t130;
+  const Scalar t140 = rdot(1) * (t119 + t120 + t122 + t126 + t128 - Scalar(0.5) * t18 * t111 * t27 * t54 - Scalar(0.5) * t18 * t111 * t49 * t69 + Scalar(0.5) * t18 * t111 * t67 * t73 - t44 * t117 * t54 + t44 * t27 * t132 - t44 * t129 * t69 - t44 * t49 * t136 + t44 * t114 * t73 + t44 * t67 * t137 + t135 + t138 + t139);
+  const Scalar t141 = Scalar(0.25) * t4 * t18 * t19 * t50 * t48 + Scalar(0.5) * t4 * t44 * t50 * t91 - (Scalar(0.5) * t18 * t111 * t49 + t44 * t129);
+  const Scalar t142 = rddot(0) * (p.m2 * (t57 + t34 * t34) + p.m3 * (t60 + t37 * t37) + p.J2 + p.J3);
+  const Scalar t143 = p.m3 * (t62 + Scalar(0.5) * p.l3 * t29 * t37) + p.J3;
+  const Scalar t144 = rddot(0) * t44 * t49 - Scalar(0.5) * rddot(1) * t4 * t44 * t50 * t48;
+  const Scalar t145 = rddot(0) * t44 * t27 - Scalar(0.5) * rddot(1) * t4 * t44 * t50 * t26;
+  const Scalar t146 = Scalar(0.5) * p.l3 * p.m3 * rddot(1) * t29 - rddot(0) * t38 + t43 * t144 - t52 * t145;
+  const Scalar t147 = rddot(0) * t44 * t67 - Scalar(0.5) * rddot(1) * t4 * t44 * t50 * t66;
+  const Scalar t148 = -t65 * t147;
+  const Scalar t149 = rddot(0) * t61 - rddot(1) * t63 + t43 * t145 - t64 * t144 + t148;
+  const Scalar t150 = Scalar(0.5) * p.l3 * p.m3 * rddot(1) * t58 - rddot(0) * t65 + t52 * t147 + t65 * t144;
+  const Scalar t151 = t44 * t67 * t150;
+  const Scalar t152 = t38 * t145;
+  const Scalar t153 = Scalar(0.5) * p.l3 * p.m3 * t58 * t101;
+  const Scalar t154 = Scalar(-0.5) * p.l3 * p.m3 * t58 * t53;
+  const Scalar t155 = Scalar(-0.5) * p.l3 * p.m3 * t29 * t94;
+  const Scalar t156 = Scalar(-0.5) * p.l3 * p.m3 * t29 * t68;
+  const Scalar t157 = p.m3 * t97 * t51;
+  const Scalar t158 = t63 * t93;
+  const Scalar t159 = Scalar(0.5) * rdot(0) * (t102 + t103 + t107 + t104 + t108 + t109) - Scalar(0.5) * rdot(1) * (t153 + t154 + t155 + t156 + t157 + t158) + Scalar(0.5) * t95 * t53 - Scalar(0.5) * t73 * t101 + Scalar(0.5) * t54 * t94 + Scalar(0.5) * t106 * t68 - Scalar(0.5) * t105 * t51 + Scalar(0.5) * t93 * t69;
+  const Scalar t160 = t110 + t116 - rdot(1) * t54 * t118 + t140 - rdot(1) * t69 * t141 + t142 - rddot(1) * t143 - t44 * t27 * t146 - t44 * t49 * t149 + t151 + t148 + t152 - t61 * t144 - t159;
+  const Scalar t161 = rdot(0) * t54 * t118;
+  const Scalar t162 = t153 + t154 + t155 + t156 + t157 - Scalar(0.25) * t4 * t18 * t19 * t50 * t73 * t66 + Scalar(0.25) * t4 * t18 * t19 * t50 * t54 * t26 + Scalar(0.25) * t4 * t18 * t19 * t50 * t69 * t48 - Scalar(0.5) * t4 * t44 * t85 * t50 * t54 - Scalar(0.5) * t4 * t44 * t99 * t50 * t73 + Scalar(0.5) * t4 * t44 * t50 * t95 * t26 + Scalar(0.5) * t4 * t44 * t50 * t106 * t66 - Scalar(0.5) * t4 * t44 * t50 * t105 * t48 + Scalar(0.5) * t4 * t44 * t50 * t69 * t91 + t158;
+  const Scalar t163 = rdot(0) * t69 * t141;
+  const Scalar t164 = Scalar(0.5) * p.l3 * p.m3 * t58 * t134;
+  const Scalar t165 = Scalar(-0.5) * p.l3 * p.m3 * t29 * t131;
+  const Scalar t166 = -p.m3 * rdot(0) * t125;
+  const Scalar t167 = p.m3 * t133 * t51;
+  const Scalar t168 = t63 * t130;
+  const Scalar t169 = rdot(1) * (t164 + t154 + t165 + t156 + t166 + t167 - Scalar(0.25) * t4 * t18 * t111 * t50 * t73 * t66 + Scalar(0.25) * t4 * t18 * t111 * t50 * t54 * t26 + Scalar(0.25) * t4 * t18 * t111 * t50 * t69 * t48 - Scalar(0.5) * t4 * t44 * t50 * t132 * t26 - Scalar(0.5) * t4 * t44 * t50 * t137 * t66 + Scalar(0.5) * t4 * t44 * t50 * t136 * t48 + t168);
+  const Scalar t170 = p.l3 * p.l3;
+  const Scalar t171 = rddot(1) * (p.m3 * (Scalar(0.25) * t170 * t58 * t58 + Scalar(0.25) * t170 * t29 * t29) + p.J3);
+  const Scalar t172 = t63 * t144;
+  const Scalar t173 = Scalar(0.5) * rdot(0) * (t119 + t120 + t122 + t126 + t128 + t135 + t138 + t139) + Scalar(0.5) * rdot(1) * (t164 + t154 + t165 + t156 + t166 + t167 + t168) + Scalar(0.5) * t132 * t53 + Scalar(0.5) * t137 * t68 + Scalar(0.5) * t73 * t134 - Scalar(0.5) * t54 * t131 - Scalar(0.5) * t136 * t51 - Scalar(0.5) * t130 * t69;
+  const Scalar t174 = Scalar(0.5) * p.l3 * p.m3 * t58 * t147 - Scalar(0.5) * p.l3 * p.m3 * t29 * t145 - rdot(0) * t73 * t115 + t161 - rdot(0) * t162 + t163 + t169 - rddot(0) * t143 + t171 - Scalar(0.5) * t4 * t44 * t50 * t150 * t66 + Scalar(0.5) * t4 * t44 * t50 * t146 * t26 + Scalar(0.5) * t4 * t44 * t50 * t149 * t48 + t172 - t173;
+  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {
+    // The result cancels against its terms: evaluated in the wider type.
+    if (std::max(std::max(Scalar(0), abs(t160)), abs(t174)) < Scalar(0.01) * std::max(std::max(Scalar(0), abs(abs(t110) + abs(t116) + abs(rdot(1) * t54 * t118) + abs(t140) + abs(rdot(1) * t69 * t141) + abs(t142) + abs(rddot(1) * t143) + abs(t44 * t27 * t146) + abs(t44 * t49 * t149) + abs(t151) + abs(t65 * t147) + abs(t152) + abs(t61 * t144) + abs(t159))), abs(Scalar(0.5) * abs(p.l3 * p.m3 * t58 * t147) + Scalar(0.5) * abs(p.l3 * p.m3 * t29 * t145) + abs(rdot(0) * t73 * t115) + abs(t161) + abs(rdot(0) * t162) + abs(t163) + abs(t169) + abs(rddot(0) * t143) + abs(t171) + Scalar(0.5) * abs(t4 * t44 * t50 * t150 * t66) + Scalar(0.5) * abs(t4 * t44 * t50 * t146 * t26) + Scalar(0.5) * abs(t4 * t44 * t50 * t149 * t48) + abs(t172) + abs(t173)))) {
+      using Wide = runtime::WiderScalar<Scalar>;
+      typename Kernels<Wide>::InverseDynamicsType wide;
+      Wide wide_determinant = 0;
+      const runtime::Status status = Kernels<Wide>::InverseDynamics(r.template cast<Wide>(), rdot.template cast<Wide>(), rddot.template cast<Wide>(), p.template Cast<Wide>(), wide,
+          &wide_determinant, static_cast<Wide>(tolerance));
+      out = wide.template cast<Scalar>();
+      if (determinant != nullptr) *determinant = static_cast<Scalar>(wide_determinant);
+      return status;
+    }
+  }
+  out(0) = t160;
+  out(1) = t174;
   if (determinant != nullptr) *determinant = t17;
   return runtime::Status::kOk;
 }
@@ -1856,11 +1942,30 @@ runtime::Status Kernels<Scalar>::KineticEnergy(const Shape& r, const Shape& rdot
   const Scalar t55 = p.m2 * (t53 * t24 + t20) + p.m3 * (t54 * t32 + t28) + p.J2 + p.J3;
   const Scalar t56 = t0 * t41 * t42 - Scalar(2) * t10 * t4 * t11;
   const Scalar t57 = rdot(0) * t36 * (Scalar(0.5) * p.l2 * (t0 * t38 + t4 * t49) + Scalar(0.5) * t40 * t56) - Scalar(0.5) * rdot(1) * t4 * t36 * t45 * t56;
-  const Scalar t58 = p.l3 * p.l3;
-  const Scalar t59 = p.m3 * (t33 + Scalar(0.5) * p.l3 * t30 * t54) + p.J3;
-  const Scalar t60 = p.m1 + p.m2 + p.m3;
-  const Scalar t61 = Scalar(0.25) * p.l1 * p.m1 + p.m2 * t53 + p.m3 * t54;
-  out = Scalar(0.5) * rdot(0) * (rdot(0) * (p.m2 * (t20 + t24 * t24) + p.m3 * (t28 + t32 * t32) + p.J2 + p.J3) - rdot(1) * t34 + t47 + t48 * t51 - t55 * t57) + Scalar(0.5) * rdot(1) * (Scalar(0.5) * p.l3 * p.m3 * t26 * t46 - Scalar(0.5) * p.l3 * p.m3 * t30 * t51 - rdot(0) * t34 + rdot(1) * (p.m3 * (Scalar(0.25) * t58 * t26 * t26 + Scalar(0.25) * t58 * t30 * t30) + p.J3) + t59 * t57) + Scalar(0.5) * (Scalar(0.5) * p.l3 * p.m3 * rdot(1) * t26 - rdot(0) * t35 + t60 * t46 + t35 * t57) * t46 - Scalar(0.5) * (Scalar(0.5) * p.l3 * p.m3 * rdot(1) * t30 - rdot(0) * t48 + t61 * t57 - t60 * t51) * t51 - Scalar(0.5) * t57 * (rdot(0) * t55 - rdot(1) * t59 + t61 * t51 - (Scalar(0.0625) * p.l1 * p.l1 * p.m1 + p.m2 * (t53 * t53 + t20) + p.m3 * (t54 * t54 + t28) + p.J1 + p.J2 + p.J3) * t57 + t47);
+  const Scalar t58 = rdot(0) * (p.m2 * (t20 + t24 * t24) + p.m3 * (t28 + t32 * t32) + p.J2 + p.J3) - rdot(1) * t34 + t47 + t48 * t51 - t55 * t57;
+  const Scalar t59 = p.l3 * p.l3;
+  const Scalar t60 = p.m3 * (t33 + Scalar(0.5) * p.l3 * t30 * t54) + p.J3;
+  const Scalar t61 = Scalar(0.5) * p.l3 * p.m3 * t26 * t46 - Scalar(0.5) * p.l3 * p.m3 * t30 * t51 - rdot(0) * t34 + rdot(1) * (p.m3 * (Scalar(0.25) * t59 * t26 * t26 + Scalar(0.25) * t59 * t30 * t30) + p.J3) + t60 * t57;
+  const Scalar t62 = p.m1 + p.m2 + p.m3;
+  const Scalar t63 = Scalar(0.5) * p.l3 * p.m3 * rdot(1) * t26 - rdot(0) * t35 + t62 * t46 + t35 * t57;
+  const Scalar t64 = Scalar(0.25) * p.l1 * p.m1 + p.m2 * t53 + p.m3 * t54;
+  const Scalar t65 = Scalar(0.5) * p.l3 * p.m3 * rdot(1) * t30 - rdot(0) * t48 + t64 * t57 - t62 * t51;
+  const Scalar t66 = rdot(0) * t55 - rdot(1) * t60 + t64 * t51 - (Scalar(0.0625) * p.l1 * p.l1 * p.m1 + p.m2 * (t53 * t53 + t20) + p.m3 * (t54 * t54 + t28) + p.J1 + p.J2 + p.J3) * t57 + t47;
+  const Scalar t67 = Scalar(0.5) * rdot(0) * t58 + Scalar(0.5) * rdot(1) * t61 + Scalar(0.5) * t63 * t46 - Scalar(0.5) * t65 * t51 - Scalar(0.5) * t57 * t66;
+  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {
+    // The result cancels against its terms: evaluated in the wider type.
+    if (std::max(Scalar(0), abs(t67)) < Scalar(0.01) * std::max(Scalar(0), abs(Scalar(0.5) * abs(rdot(0) * t58) + Scalar(0.5) * abs(rdot(1) * t61) + Scalar(0.5) * abs(t63 * t46) + Scalar(0.5) * abs(t65 * t51) + Scalar(0.5) * abs(t57 * t66)))) {
+      using Wide = runtime::WiderScalar<Scalar>;
+      Wide wide = 0;
+      Wide wide_determinant = 0;
+      const runtime::Status status = Kernels<Wide>::KineticEnergy(r.template cast<Wide>(), rdot.template cast<Wide>(), p.template Cast<Wide>(), wide,
+          &wide_determinant, static_cast<Wide>(tolerance));
+      out = static_cast<Scalar>(wide);
+      if (determinant != nullptr) *determinant = static_cast<Scalar>(wide_determinant);
+      return status;
+    }
+  }
+  out = t67;
   if (determinant != nullptr) *determinant = t17;
   return runtime::Status::kOk;
 }
@@ -1917,13 +2022,32 @@ runtime::Status Kernels<Scalar>::BodyVelocity(const Shape& r, const Shape& rdot,
   const Scalar t24 = t10 + t11;
   const Scalar t25 = Scalar(3) * p.l1 * t12 - Scalar(3) * p.l1 * t13 - Scalar(2) * p.l2;
   const Scalar t26 = Scalar(0.25) * t4 * t19 * t23 * t24 - Scalar(0.25) * t4 * t25;
-  const Scalar t27 = p.l3 + Scalar(2) * p.d3;
-  const Scalar t28 = Scalar(4) * t0 * t10 * t2 * t11 * t6 + t0 * t12 * t3 - t0 * t12 * t7 - t0 * t3 * t13 + t0 * t13 * t7 - Scalar(2) * t10 * t3 * t4 * t11 + Scalar(2) * t10 * t4 * t11 * t7 + Scalar(2) * t12 * t2 * t4 * t6 - Scalar(2) * t2 * t4 * t13 * t6;
-  const Scalar t29 = Scalar(0.25) * t0 * t25 - Scalar(0.5) * t10 * t4 * t11 * t19;
-  const Scalar t30 = t0 * t23 * t24 - Scalar(2) * t10 * t4 * t11;
-  out(0) = -rdot(0) * t18 * (Scalar(0.5) * p.l2 * (Scalar(0.25) * t4 * t19 * t20 - Scalar(0.25) * t4 * t21) + Scalar(0.5) * t22 * t26) + Scalar(0.5) * rdot(1) * t4 * t18 * t27 * t26;
-  out(1) = rdot(0) * t18 * (Scalar(0.5) * p.l2 * (Scalar(0.25) * t0 * t21 + Scalar(0.25) * t4 * t19 * t28) + Scalar(0.5) * t22 * t29) - Scalar(0.5) * rdot(1) * t4 * t18 * t27 * t29;
-  out(2) = rdot(0) * t18 * (Scalar(0.5) * p.l2 * (t0 * t20 + t4 * t28) + Scalar(0.5) * t22 * t30) - Scalar(0.5) * rdot(1) * t4 * t18 * t27 * t30;
+  const Scalar t27 = Scalar(0.5) * p.l2 * (Scalar(0.25) * t4 * t19 * t20 - Scalar(0.25) * t4 * t21) + Scalar(0.5) * t22 * t26;
+  const Scalar t28 = p.l3 + Scalar(2) * p.d3;
+  const Scalar t29 = -rdot(0) * t18 * t27 + Scalar(0.5) * rdot(1) * t4 * t18 * t28 * t26;
+  const Scalar t30 = Scalar(4) * t0 * t10 * t2 * t11 * t6 + t0 * t12 * t3 - t0 * t12 * t7 - t0 * t3 * t13 + t0 * t13 * t7 - Scalar(2) * t10 * t3 * t4 * t11 + Scalar(2) * t10 * t4 * t11 * t7 + Scalar(2) * t12 * t2 * t4 * t6 - Scalar(2) * t2 * t4 * t13 * t6;
+  const Scalar t31 = Scalar(0.25) * t0 * t25 - Scalar(0.5) * t10 * t4 * t11 * t19;
+  const Scalar t32 = rdot(0) * t18 * (Scalar(0.5) * p.l2 * (Scalar(0.25) * t0 * t21 + Scalar(0.25) * t4 * t19 * t30) + Scalar(0.5) * t22 * t31);
+  const Scalar t33 = t32 - Scalar(0.5) * rdot(1) * t4 * t18 * t28 * t31;
+  const Scalar t34 = t0 * t23 * t24 - Scalar(2) * t10 * t4 * t11;
+  const Scalar t35 = rdot(0) * t18 * (Scalar(0.5) * p.l2 * (t0 * t20 + t4 * t30) + Scalar(0.5) * t22 * t34);
+  const Scalar t36 = t35 - Scalar(0.5) * rdot(1) * t4 * t18 * t28 * t34;
+  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {
+    // The result cancels against its terms: evaluated in the wider type.
+    if (std::max(std::max(std::max(Scalar(0), abs(t29)), abs(t33)), abs(t36)) < Scalar(0.01) * std::max(std::max(std::max(Scalar(0), abs(abs(rdot(0) * t18 * t27) + Scalar(0.5) * abs(rdot(1) * t4 * t18 * t28 * t26))), abs(abs(t32) + Scalar(0.5) * abs(rdot(1) * t4 * t18 * t28 * t31))), abs(abs(t35) + Scalar(0.5) * abs(rdot(1) * t4 * t18 * t28 * t34)))) {
+      using Wide = runtime::WiderScalar<Scalar>;
+      typename Kernels<Wide>::BodyVelocityType wide;
+      Wide wide_determinant = 0;
+      const runtime::Status status = Kernels<Wide>::BodyVelocity(r.template cast<Wide>(), rdot.template cast<Wide>(), p.template Cast<Wide>(), wide,
+          &wide_determinant, static_cast<Wide>(tolerance));
+      out = wide.template cast<Scalar>();
+      if (determinant != nullptr) *determinant = static_cast<Scalar>(wide_determinant);
+      return status;
+    }
+  }
+  out(0) = t29;
+  out(1) = t33;
+  out(2) = t36;
   if (determinant != nullptr) *determinant = t17;
   return runtime::Status::kOk;
 }
@@ -1984,38 +2108,65 @@ runtime::Status Kernels<Scalar>::BodyAcceleration(const Shape& r, const Shape& r
   const Scalar t28 = t27 - Scalar(0.5) * t11;
   const Scalar t29 = t27 + Scalar(0.5) * t11;
   const Scalar t30 = Scalar(1.5) * p.l1 * t10 * t4 * t11 + Scalar(0.25) * t4 * t21 * t28 * t22 - Scalar(0.25) * t4 * t21 * t29 * t23;
-  const Scalar t31 = Scalar(2) * p.l1 * t0 * t2 * t4 * t6 - p.l1 * t3 * t8 + p.l1 * t8 * t7 - Scalar(4) * p.l2 * t10 * t2 * t11 * t6 + p.l2 * t12 * t3 - p.l2 * t12 * t7 - p.l2 * t3 * t13 + p.l2 * t13 * t7 + Scalar(4) * p.d1 * t0 * t2 * t4 * t6 - Scalar(2) * p.d1 * t3 * t8 + Scalar(2) * p.d1 * t8 * t7;
-  const Scalar t32 = Scalar(2) * t0 * t10 * t3 * t11 - Scalar(2) * t0 * t10 * t11 * t7 - Scalar(2) * t0 * t12 * t2 * t6 + Scalar(2) * t0 * t2 * t13 * t6 + Scalar(4) * t10 * t2 * t4 * t11 * t6 + t12 * t3 * t4 - t12 * t4 * t7 - t3 * t4 * t13 + t4 * t13 * t7;
-  const Scalar t33 = Scalar(6) * p.l1 * t0 * t10 * t3 * t11 - Scalar(6) * p.l1 * t0 * t10 * t11 * t7 - Scalar(6) * p.l1 * t0 * t12 * t2 * t6 + Scalar(6) * p.l1 * t0 * t2 * t13 * t6 + Scalar(12) * p.l1 * t10 * t2 * t4 * t11 * t6 + Scalar(3) * p.l1 * t12 * t3 * t4 - Scalar(3) * p.l1 * t12 * t4 * t7 - Scalar(3) * p.l1 * t3 * t4 * t13 + Scalar(3) * p.l1 * t4 * t13 * t7 + Scalar(8) * p.l2 * t0 * t2 * t6 - Scalar(4) * p.l2 * t3 * t4 + Scalar(4) * p.l2 * t4 * t7 + Scalar(2) * p.l3 * t4 + Scalar(4) * p.d3 * t4;
-  const Scalar t34 = Scalar(4) * p.l2 * t0 * t2 * t6 - Scalar(2) * p.l2 * t3 * t4 + Scalar(2) * p.l2 * t4 * t7 + p.l3 * t4 + Scalar(2) * p.d3 * t4;
-  const Scalar t35 = Scalar(0.5) * p.l2 * (Scalar(0.25) * t4 * t21 * t32 - Scalar(0.25) * t4 * t33) + Scalar(0.5) * t34 * t25;
-  const Scalar t36 = Scalar(4) * t0 * t10 * t2 * t11 * t6 + t0 * t12 * t3 - t0 * t12 * t7 - t0 * t3 * t13 + t0 * t13 * t7 - Scalar(2) * t10 * t3 * t4 * t11 + Scalar(2) * t10 * t4 * t11 * t7 + Scalar(2) * t12 * t2 * t4 * t6 - Scalar(2) * t2 * t4 * t13 * t6;
-  const Scalar t37 = Scalar(0.25) * t4 * t21 * t36;
-  const Scalar t38 = Scalar(12) * p.l1 * t0 * t10 * t2 * t11 * t6;
-  const Scalar t39 = Scalar(3) * p.l1 * t0 * t12 * t3;
-  const Scalar t40 = Scalar(-3) * p.l1 * t0 * t12 * t7;
-  const Scalar t41 = Scalar(-3) * p.l1 * t0 * t3 * t13;
-  const Scalar t42 = Scalar(3) * p.l1 * t0 * t13 * t7;
-  const Scalar t43 = Scalar(-6) * p.l1 * t10 * t3 * t4 * t11;
-  const Scalar t44 = Scalar(6) * p.l1 * t10 * t4 * t11 * t7;
-  const Scalar t45 = Scalar(6) * p.l1 * t12 * t2 * t4 * t6;
-  const Scalar t46 = Scalar(-6) * p.l1 * t2 * t4 * t13 * t6;
-  const Scalar t47 = t38 + t39 + t40 + t41 + t42 + t43 + t44 + t45 + t46 - Scalar(4) * p.l2 * t0 * t3 + Scalar(4) * p.l2 * t0 * t7 - Scalar(8) * p.l2 * t2 * t4 * t6;
-  const Scalar t48 = Scalar(2) * p.l2 * t0 * t3 - Scalar(2) * p.l2 * t0 * t7 + Scalar(4) * p.l2 * t2 * t4 * t6;
-  const Scalar t49 = rdot(0) * rdot(0);
-  const Scalar t50 = t38 + t39 + t40 + t41 + t42 + t43 + t44 + t45 + t46;
-  const Scalar t51 = rdot(1) * rdot(1);
-  const Scalar t52 = Scalar(0.25) * t0 * t24 - Scalar(0.5) * t10 * t4 * t11 * t21;
-  const Scalar t53 = Scalar(1.5) * p.l1 * t0 * t10 * t11 + Scalar(0.25) * t12 * t4 * t21 - Scalar(0.25) * t4 * t13 * t21;
-  const Scalar t54 = Scalar(0.5) * p.l2 * (Scalar(0.25) * t0 * t33 + t37) + Scalar(0.5) * t34 * t52;
-  const Scalar t55 = Scalar(-0.25) * t4 * t21 * t32;
-  const Scalar t56 = t0 * t22 * t23 - Scalar(2) * t10 * t4 * t11;
-  const Scalar t57 = t0 * t28 * t22 - t0 * t29 * t23 - t12 * t4 + t4 * t13;
-  const Scalar t58 = Scalar(0.5) * p.l2 * (t0 * t32 + t4 * t36) + Scalar(0.5) * t34 * t56;
-  const Scalar t59 = Scalar(0.5) * p.l2 * (t0 * t36 - t4 * t32);
-  out(0) = -rdot(0) * rdot(1) * (Scalar(0.25) * t4 * t18 * t19 * t20 * t25 + Scalar(0.5) * t4 * t26 * t30 * t20) - rdot(0) * rdot(1) * (Scalar(0.5) * t18 * t31 * t35 + t26 * (Scalar(0.5) * p.l2 * (t37 - Scalar(0.25) * t4 * t47) - Scalar(0.5) * t48 * t25)) + t49 * (Scalar(0.5) * t18 * t19 * t35 + t26 * (Scalar(0.5) * p.l2 * (t37 - Scalar(0.25) * t4 * t50) + Scalar(0.5) * t30 * t34)) + Scalar(0.25) * t51 * t4 * t18 * t31 * t20 * t25 - rddot(0) * t26 * t35 + Scalar(0.5) * rddot(1) * t4 * t26 * t20 * t25;
-  out(1) = rdot(0) * rdot(1) * (Scalar(0.25) * t4 * t18 * t19 * t20 * t52 - Scalar(0.5) * t4 * t26 * t53 * t20) + rdot(0) * rdot(1) * (Scalar(0.5) * t18 * t31 * t54 + t26 * (Scalar(0.5) * p.l2 * (Scalar(0.25) * t0 * t47 + t55) - Scalar(0.5) * t48 * t52)) - t49 * (Scalar(0.5) * t18 * t19 * t54 + t26 * (Scalar(0.5) * p.l2 * (Scalar(0.25) * t0 * t50 + t55) - Scalar(0.5) * t53 * t34)) - Scalar(0.25) * t51 * t4 * t18 * t31 * t20 * t52 + rddot(0) * t26 * t54 - Scalar(0.5) * rddot(1) * t4 * t26 * t20 * t52;
-  out(2) = rdot(0) * rdot(1) * (Scalar(0.25) * t4 * t18 * t19 * t20 * t56 + Scalar(0.5) * t4 * t26 * t20 * t57) + rdot(0) * rdot(1) * (Scalar(0.5) * t18 * t31 * t58 + t26 * (t59 - Scalar(0.5) * t48 * t56)) - t49 * (Scalar(0.5) * t18 * t19 * t58 + t26 * (t59 + Scalar(0.5) * t34 * t57)) - Scalar(0.25) * t51 * t4 * t18 * t31 * t20 * t56 + rddot(0) * t26 * t58 - Scalar(0.5) * rddot(1) * t4 * t26 * t20 * t56;
+  const Scalar t31 = Scalar(0.25) * t4 * t18 * t19 * t20 * t25 + Scalar(0.5) * t4 * t26 * t30 * t20;
+  const Scalar t32 = Scalar(2) * p.l1 * t0 * t2 * t4 * t6 - p.l1 * t3 * t8 + p.l1 * t8 * t7 - Scalar(4) * p.l2 * t10 * t2 * t11 * t6 + p.l2 * t12 * t3 - p.l2 * t12 * t7 - p.l2 * t3 * t13 + p.l2 * t13 * t7 + Scalar(4) * p.d1 * t0 * t2 * t4 * t6 - Scalar(2) * p.d1 * t3 * t8 + Scalar(2) * p.d1 * t8 * t7;
+  const Scalar t33 = Scalar(2) * t0 * t10 * t3 * t11 - Scalar(2) * t0 * t10 * t11 * t7 - Scalar(2) * t0 * t12 * t2 * t6 + Scalar(2) * t0 * t2 * t13 * t6 + Scalar(4) * t10 * t2 * t4 * t11 * t6 + t12 * t3 * t4 - t12 * t4 * t7 - t3 * t4 * t13 + t4 * t13 * t7;
+  const Scalar t34 = Scalar(6) * p.l1 * t0 * t10 * t3 * t11 - Scalar(6) * p.l1 * t0 * t10 * t11 * t7 - Scalar(6) * p.l1 * t0 * t12 * t2 * t6 + Scalar(6) * p.l1 * t0 * t2 * t13 * t6 + Scalar(12) * p.l1 * t10 * t2 * t4 * t11 * t6 + Scalar(3) * p.l1 * t12 * t3 * t4 - Scalar(3) * p.l1 * t12 * t4 * t7 - Scalar(3) * p.l1 * t3 * t4 * t13 + Scalar(3) * p.l1 * t4 * t13 * t7 + Scalar(8) * p.l2 * t0 * t2 * t6 - Scalar(4) * p.l2 * t3 * t4 + Scalar(4) * p.l2 * t4 * t7 + Scalar(2) * p.l3 * t4 + Scalar(4) * p.d3 * t4;
+  const Scalar t35 = Scalar(4) * p.l2 * t0 * t2 * t6 - Scalar(2) * p.l2 * t3 * t4 + Scalar(2) * p.l2 * t4 * t7 + p.l3 * t4 + Scalar(2) * p.d3 * t4;
+  const Scalar t36 = Scalar(0.5) * p.l2 * (Scalar(0.25) * t4 * t21 * t33 - Scalar(0.25) * t4 * t34) + Scalar(0.5) * t35 * t25;
+  const Scalar t37 = Scalar(4) * t0 * t10 * t2 * t11 * t6 + t0 * t12 * t3 - t0 * t12 * t7 - t0 * t3 * t13 + t0 * t13 * t7 - Scalar(2) * t10 * t3 * t4 * t11 + Scalar(2) * t10 * t4 * t11 * t7 + Scalar(2) * t12 * t2 * t4 * t6 - Scalar(2) * t2 * t4 * t13 * t6;
+  const Scalar t38 = Scalar(0.25) * t4 * t21 * t37;
+  const Scalar t39 = Scalar(12) * p.l1 * t0 * t10 * t2 * t11 * t6;
+  const Scalar t40 = Scalar(3) * p.l1 * t0 * t12 * t3;
+  const Scalar t41 = Scalar(-3) * p.l1 * t0 * t12 * t7;
+  const Scalar t42 = Scalar(-3) * p.l1 * t0 * t3 * t13;
+  const Scalar t43 = Scalar(3) * p.l1 * t0 * t13 * t7;
+  const Scalar t44 = Scalar(-6) * p.l1 * t10 * t3 * t4 * t11;
+  const Scalar t45 = Scalar(6) * p.l1 * t10 * t4 * t11 * t7;
+  const Scalar t46 = Scalar(6) * p.l1 * t12 * t2 * t4 * t6;
+  const Scalar t47 = Scalar(-6) * p.l1 * t2 * t4 * t13 * t6;
+  const Scalar t48 = t39 + t40 + t41 + t42 + t43 + t44 + t45 + t46 + t47 - Scalar(4) * p.l2 * t0 * t3 + Scalar(4) * p.l2 * t0 * t7 - Scalar(8) * p.l2 * t2 * t4 * t6;
+  const Scalar t49 = Scalar(2) * p.l2 * t0 * t3 - Scalar(2) * p.l2 * t0 * t7 + Scalar(4) * p.l2 * t2 * t4 * t6;
+  const Scalar t50 = Scalar(0.5) * t18 * t32 * t36 + t26 * (Scalar(0.5) * p.l2 * (t38 - Scalar(0.25) * t4 * t48) - Scalar(0.5) * t49 * t25);
+  const Scalar t51 = rdot(0) * rdot(0);
+  const Scalar t52 = t39 + t40 + t41 + t42 + t43 + t44 + t45 + t46 + t47;
+  const Scalar t53 = t51 * (Scalar(0.5) * t18 * t19 * t36 + t26 * (Scalar(0.5) * p.l2 * (t38 - Scalar(0.25) * t4 * t52) + Scalar(0.5) * t30 * t35));
+  const Scalar t54 = rdot(1) * rdot(1);
+  const Scalar t55 = -rdot(0) * rdot(1) * t31 - rdot(0) * rdot(1) * t50 + t53 + Scalar(0.25) * t54 * t4 * t18 * t32 * t20 * t25 - rddot(0) * t26 * t36 + Scalar(0.5) * rddot(1) * t4 * t26 * t20 * t25;
+  const Scalar t56 = Scalar(0.25) * t0 * t24 - Scalar(0.5) * t10 * t4 * t11 * t21;
+  const Scalar t57 = Scalar(1.5) * p.l1 * t0 * t10 * t11 + Scalar(0.25) * t12 * t4 * t21 - Scalar(0.25) * t4 * t13 * t21;
+  const Scalar t58 = rdot(0) * rdot(1) * (Scalar(0.25) * t4 * t18 * t19 * t20 * t56 - Scalar(0.5) * t4 * t26 * t57 * t20);
+  const Scalar t59 = Scalar(0.5) * p.l2 * (Scalar(0.25) * t0 * t34 + t38) + Scalar(0.5) * t35 * t56;
+  const Scalar t60 = Scalar(-0.25) * t4 * t21 * t33;
+  const Scalar t61 = rdot(0) * rdot(1) * (Scalar(0.5) * t18 * t32 * t59 + t26 * (Scalar(0.5) * p.l2 * (Scalar(0.25) * t0 * t48 + t60) - Scalar(0.5) * t49 * t56));
+  const Scalar t62 = Scalar(0.5) * t18 * t19 * t59 + t26 * (Scalar(0.5) * p.l2 * (Scalar(0.25) * t0 * t52 + t60) - Scalar(0.5) * t57 * t35);
+  const Scalar t63 = rddot(0) * t26 * t59;
+  const Scalar t64 = t58 + t61 - t51 * t62 - Scalar(0.25) * t54 * t4 * t18 * t32 * t20 * t56 + t63 - Scalar(0.5) * rddot(1) * t4 * t26 * t20 * t56;
+  const Scalar t65 = t0 * t22 * t23 - Scalar(2) * t10 * t4 * t11;
+  const Scalar t66 = t0 * t28 * t22 - t0 * t29 * t23 - t12 * t4 + t4 * t13;
+  const Scalar t67 = rdot(0) * rdot(1) * (Scalar(0.25) * t4 * t18 * t19 * t20 * t65 + Scalar(0.5) * t4 * t26 * t20 * t66);
+  const Scalar t68 = Scalar(0.5) * p.l2 * (t0 * t33 + t4 * t37) + Scalar(0.5) * t35 * t65;
+  const Scalar t69 = Scalar(0.5) * p.l2 * (t0 * t37 - t4 * t33);
+  const Scalar t70 = rdot(0) * rdot(1) * (Scalar(0.5) * t18 * t32 * t68 + t26 * (t69 - Scalar(0.5) * t49 * t65));
+  const Scalar t71 = Scalar(0.5) * t18 * t19 * t68 + t26 * (t69 + Scalar(0.5) * t35 * t66);
+  const Scalar t72 = rddot(0) * t26 * t68;
+  const Scalar t73 = t67 + t70 - t51 * t71 - Scalar(0.25) * t54 * t4 * t18 * t32 * t20 * t65 + t72 - Scalar(0.5) * rddot(1) * t4 * t26 * t20 * t65;
+  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {
+    // The result cancels against its terms: evaluated in the wider type.
+    if (std::max(std::max(std::max(Scalar(0), abs(t55)), abs(t64)), abs(t73)) < Scalar(0.01) * std::max(std::max(std::max(Scalar(0), abs(abs(rdot(0) * rdot(1) * t31) + abs(rdot(0) * rdot(1) * t50) + abs(t53) + Scalar(0.25) * abs(t54 * t4 * t18 * t32 * t20 * t25) + abs(rddot(0) * t26 * t36) + Scalar(0.5) * abs(rddot(1) * t4 * t26 * t20 * t25))), abs(abs(t58) + abs(t61) + abs(t51 * t62) + Scalar(0.25) * abs(t54 * t4 * t18 * t32 * t20 * t56) + abs(t63) + Scalar(0.5) * abs(rddot(1) * t4 * t26 * t20 * t56))), abs(abs(t67) + abs(t70) + abs(t51 * t71) + Scalar(0.25) * abs(t54 * t4 * t18 * t32 * t20 * t65) + abs(t72) + Scalar(0.5) * abs(rddot(1) * t4 * t26 * t20 * t65)))) {
+      using Wide = runtime::WiderScalar<Scalar>;
+      typename Kernels<Wide>::BodyAccelerationType wide;
+      Wide wide_determinant = 0;
+      const runtime::Status status = Kernels<Wide>::BodyAcceleration(r.template cast<Wide>(), rdot.template cast<Wide>(), rddot.template cast<Wide>(), p.template Cast<Wide>(), wide,
+          &wide_determinant, static_cast<Wide>(tolerance));
+      out = wide.template cast<Scalar>();
+      if (determinant != nullptr) *determinant = static_cast<Scalar>(wide_determinant);
+      return status;
+    }
+  }
+  out(0) = t55;
+  out(1) = t64;
+  out(2) = t73;
   if (determinant != nullptr) *determinant = t17;
   return runtime::Status::kOk;
 }

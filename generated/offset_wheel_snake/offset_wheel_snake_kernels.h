@@ -62,7 +62,8 @@ struct Params {
 /// return runtime::Status::kSingular (outputs zeroed, nothing divided) when a denominator
 /// factor f has |f| <= tolerance * scale(f), and report the constraint determinant.
 /// Kernels that take shape velocities evaluate in the next wider type (runtime::WiderScalar)
-/// where prod |f| / scale(f) over the determinant's factors is below 0.01 (docs/accuracy.md).
+/// where prod |f| / scale(f) over the determinant's factors is below 0.01 or where their
+/// result cancels (docs/accuracy.md, "Wider evaluation").
 template <typename Scalar>
 struct Kernels {
   using Shape = Eigen::Matrix<Scalar, Dims::kShape, 1>;
@@ -172,43 +173,43 @@ struct Kernels {
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// coriolis: Coriolis and centripetal terms C(r, rdot) from the Christoffel symbols of Mt.
-  /// 2 x 1. Ops after CSE: 365 add, 983 mul, 2 div, 8 trig, 16 other.
+  /// 2 x 1. Ops after CSE: 369 add, 984 mul, 2 div, 8 trig, 22 other.
   /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status Coriolis(const Shape& r, const Shape& rdot, const Params<Scalar>& p, Eigen::Ref<CoriolisType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// nonholonomic-term: nonholonomic term N(r, rdot): the momentum dl/dxi paired with the curvature, N_k = sum_j rdot_j <mu, H_kj>; does no work.
-  /// 2 x 1. Ops after CSE: 203 add, 652 mul, 2 div, 8 trig, 16 other.
+  /// 2 x 1. Ops after CSE: 207 add, 658 mul, 2 div, 8 trig, 22 other.
   /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status NonholonomicTerm(const Shape& r, const Shape& rdot, const Params<Scalar>& p, Eigen::Ref<NonholonomicTermType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// forward-dynamics: shape acceleration rddot = Mt^{-1} (tau - C - N), evaluated by the range-space solve of the body-frame multiplier equations.
-  /// 2 x 1. Ops after CSE: 402 add, 1058 mul, 8 div, 10 trig, 51 other.
+  /// 2 x 1. Ops after CSE: 409 add, 1065 mul, 8 div, 10 trig, 60 other.
   /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status ForwardDynamics(const Shape& r, const Shape& rdot, const Shape& tau, const Params<Scalar>& p, Eigen::Ref<ForwardDynamicsType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// inverse-dynamics: joint torques tau = Mt rddot + C + N (computed-torque control).
-  /// 2 x 1. Ops after CSE: 422 add, 1146 mul, 2 div, 8 trig, 16 other.
+  /// 2 x 1. Ops after CSE: 448 add, 1184 mul, 2 div, 8 trig, 44 other.
   /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status InverseDynamics(const Shape& r, const Shape& rdot, const Shape& rddot, const Params<Scalar>& p, Eigen::Ref<InverseDynamicsType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// kinetic-energy: kinetic energy of the constrained motion l_c = 1/2 rdot^T Mt rdot (evaluated as 1/2 v^T M v, v = (K rdot, rdot)).
-  /// 1 x 1. Ops after CSE: 159 add, 441 mul, 1 div, 8 trig, 16 other.
+  /// 1 x 1. Ops after CSE: 163 add, 451 mul, 1 div, 8 trig, 21 other.
   /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status KineticEnergy(const Shape& r, const Shape& rdot, const Params<Scalar>& p, Scalar& out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// body-velocity: body velocity xi = K(r) rdot.
-  /// 3 x 1. Ops after CSE: 82 add, 318 mul, 1 div, 6 trig, 16 other.
+  /// 3 x 1. Ops after CSE: 85 add, 335 mul, 1 div, 6 trig, 22 other.
   /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status BodyVelocity(const Shape& r, const Shape& rdot, const Params<Scalar>& p, Eigen::Ref<BodyVelocityType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// body-acceleration: body acceleration xidot = K rddot + (dK/dt) rdot.
-  /// 3 x 1. Ops after CSE: 164 add, 599 mul, 2 div, 6 trig, 16 other.
+  /// 3 x 1. Ops after CSE: 179 add, 640 mul, 2 div, 6 trig, 34 other.
   /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status BodyAcceleration(const Shape& r, const Shape& rdot, const Shape& rddot, const Params<Scalar>& p, Eigen::Ref<BodyAccelerationType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;

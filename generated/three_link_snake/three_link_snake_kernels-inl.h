@@ -587,24 +587,46 @@ runtime::Status Kernels<Scalar>::Coriolis(const Shape& r, const Shape& rdot, con
   const Scalar t36 = p.L * t19 * t22 - Scalar(0.5) * rdot(0) * t32 + Scalar(0.5) * rdot(1) * t34 - t35 * t23;
   const Scalar t37 = p.L * t16 * t22 - p.L * t19 * t27 + Scalar(0.5) * t29 * p.m1 * rdot(0) * t1 * t2 + t29 * p.m1 * t1 * t2 * t23 - t35 * t26;
   const Scalar t38 = Scalar(-0.5) * t32 * t26;
-  const Scalar t39 = Scalar(0.5) * t4 * t7 * t2 + Scalar(0.5) * t2 * t5 * t12;
-  const Scalar t40 = Scalar(0.25) * p.L * rdot(0) * t4 * t5 * t14 - Scalar(0.25) * p.L * rdot(0) * t9 * t11 * t39 - Scalar(0.25) * p.L * rdot(1) * t15 * t11 * t39;
-  const Scalar t41 = p.L * p.m1 * t1 * t2 * t40;
-  const Scalar t42 = t4 * t4;
-  const Scalar t43 = Scalar(0.5) * rdot(0) * t4 * t5 * t11 * t39 - Scalar(0.25) * rdot(0) * t42 * t14 + Scalar(0.25) * rdot(0) * t9 * t14 + Scalar(0.5) * rdot(1) * t1 * t2 * t11 * t39;
-  const Scalar t44 = Scalar(0.5) * p.m3 * t42 - Scalar(0.5) * p.m3 * t9;
-  const Scalar t45 = Scalar(0.5) * p.L * p.m3 * rdot(1) * t42 - Scalar(0.5) * p.L * p.m3 * rdot(1) * t9 + p.L * t22 * t43 - p.L * t44 * t23 + t40 * t24;
-  const Scalar t46 = p.L * t40 * t22 + p.L * t19 * t44 + Scalar(0.5) * t29 * p.m3 * rdot(1) * t4 * t5 - t29 * p.m3 * t4 * t5 * t23 + t35 * t43;
-  const Scalar t47 = Scalar(0.5) * t32 * t43;
-  const Scalar t48 = p.L * p.m3 * t4 * t5 * t16;
-  const Scalar t49 = Scalar(-0.5) * t34 * t26;
-  const Scalar t50 = p.L * p.m3 * t4 * t5 * t40;
-  const Scalar t51 = Scalar(0.5) * p.L * p.m3 * t42 * t19;
-  const Scalar t52 = Scalar(-0.5) * p.L * p.m3 * t9 * t19;
-  const Scalar t53 = Scalar(-0.5) * t29 * p.m3 * t4 * t5 * t23;
-  const Scalar t54 = Scalar(0.5) * t34 * t43;
-  out(0) = -rdot(0) * (t17 + t20 + t21 + Scalar(0.25) * p.L * t9 * t11 * t25 * t13 - Scalar(0.25) * p.L * t9 * t14 * t28 + t30 + Scalar(0.5) * t4 * t5 * t11 * t36 * t13 + Scalar(0.5) * t4 * t5 * t14 * t37 + t38) + Scalar(0.5) * rdot(0) * (t17 + t20 + t21 + t30 + t38) + rdot(1) * (t41 + Scalar(0.25) * p.L * t4 * t5 * t14 * t25 - Scalar(0.25) * p.L * t9 * t11 * t25 * t39 - Scalar(0.25) * p.L * t9 * t14 * t45 - Scalar(0.5) * t4 * t5 * t11 * t36 * t39 + Scalar(0.5) * t4 * t5 * t14 * t46 + Scalar(0.25) * t42 * t14 * t36 - Scalar(0.25) * t9 * t14 * t36 + t47) - Scalar(0.5) * rdot(1) * (t48 + t49) + Scalar(0.5) * t25 * t16 - Scalar(0.5) * t28 * t19 + Scalar(0.5) * t37 * t23 + Scalar(0.5) * t36 * t26;
-  out(1) = rdot(0) * (t48 + Scalar(0.25) * p.L * t1 * t2 * t14 * t25 - Scalar(0.25) * p.L * t15 * t11 * t25 * t13 + Scalar(0.25) * p.L * t15 * t14 * t28 - Scalar(0.5) * t1 * t2 * t11 * t36 * t13 - Scalar(0.5) * t1 * t2 * t14 * t37 + Scalar(0.25) * t18 * t14 * t36 - Scalar(0.25) * t15 * t14 * t36 + t49) - rdot(1) * (t50 + t51 + t52 + Scalar(0.25) * p.L * t15 * t11 * t25 * t39 + Scalar(0.25) * p.L * t15 * t14 * t45 + t53 + Scalar(0.5) * t1 * t2 * t11 * t36 * t39 - Scalar(0.5) * t1 * t2 * t14 * t46 + t54) - (Scalar(0.5) * rdot(0) * (t41 + t47) - Scalar(0.5) * rdot(1) * (t50 + t51 + t52 + t53 + t54) + Scalar(0.5) * t25 * t40 - Scalar(0.5) * t45 * t19 + Scalar(0.5) * t46 * t23 - Scalar(0.5) * t36 * t43);
+  const Scalar t39 = t17 + t20 + t21 + Scalar(0.25) * p.L * t9 * t11 * t25 * t13 - Scalar(0.25) * p.L * t9 * t14 * t28 + t30 + Scalar(0.5) * t4 * t5 * t11 * t36 * t13 + Scalar(0.5) * t4 * t5 * t14 * t37 + t38;
+  const Scalar t40 = t17 + t20 + t21 + t30 + t38;
+  const Scalar t41 = Scalar(0.5) * t4 * t7 * t2 + Scalar(0.5) * t2 * t5 * t12;
+  const Scalar t42 = Scalar(0.25) * p.L * rdot(0) * t4 * t5 * t14 - Scalar(0.25) * p.L * rdot(0) * t9 * t11 * t41 - Scalar(0.25) * p.L * rdot(1) * t15 * t11 * t41;
+  const Scalar t43 = p.L * p.m1 * t1 * t2 * t42;
+  const Scalar t44 = t4 * t4;
+  const Scalar t45 = Scalar(0.5) * rdot(0) * t4 * t5 * t11 * t41 - Scalar(0.25) * rdot(0) * t44 * t14 + Scalar(0.25) * rdot(0) * t9 * t14 + Scalar(0.5) * rdot(1) * t1 * t2 * t11 * t41;
+  const Scalar t46 = Scalar(0.5) * p.m3 * t44 - Scalar(0.5) * p.m3 * t9;
+  const Scalar t47 = Scalar(0.5) * p.L * p.m3 * rdot(1) * t44 - Scalar(0.5) * p.L * p.m3 * rdot(1) * t9 + p.L * t22 * t45 - p.L * t46 * t23 + t42 * t24;
+  const Scalar t48 = p.L * t42 * t22 + p.L * t19 * t46 + Scalar(0.5) * t29 * p.m3 * rdot(1) * t4 * t5 - t29 * p.m3 * t4 * t5 * t23 + t35 * t45;
+  const Scalar t49 = Scalar(0.5) * t32 * t45;
+  const Scalar t50 = rdot(1) * (t43 + Scalar(0.25) * p.L * t4 * t5 * t14 * t25 - Scalar(0.25) * p.L * t9 * t11 * t25 * t41 - Scalar(0.25) * p.L * t9 * t14 * t47 - Scalar(0.5) * t4 * t5 * t11 * t36 * t41 + Scalar(0.5) * t4 * t5 * t14 * t48 + Scalar(0.25) * t44 * t14 * t36 - Scalar(0.25) * t9 * t14 * t36 + t49);
+  const Scalar t51 = p.L * p.m3 * t4 * t5 * t16;
+  const Scalar t52 = Scalar(-0.5) * t34 * t26;
+  const Scalar t53 = t51 + t52;
+  const Scalar t54 = -rdot(0) * t39 + Scalar(0.5) * rdot(0) * t40 + t50 - Scalar(0.5) * rdot(1) * t53 + Scalar(0.5) * t25 * t16 - Scalar(0.5) * t28 * t19 + Scalar(0.5) * t37 * t23 + Scalar(0.5) * t36 * t26;
+  const Scalar t55 = rdot(0) * (t51 + Scalar(0.25) * p.L * t1 * t2 * t14 * t25 - Scalar(0.25) * p.L * t15 * t11 * t25 * t13 + Scalar(0.25) * p.L * t15 * t14 * t28 - Scalar(0.5) * t1 * t2 * t11 * t36 * t13 - Scalar(0.5) * t1 * t2 * t14 * t37 + Scalar(0.25) * t18 * t14 * t36 - Scalar(0.25) * t15 * t14 * t36 + t52);
+  const Scalar t56 = p.L * p.m3 * t4 * t5 * t42;
+  const Scalar t57 = Scalar(0.5) * p.L * p.m3 * t44 * t19;
+  const Scalar t58 = Scalar(-0.5) * p.L * p.m3 * t9 * t19;
+  const Scalar t59 = Scalar(-0.5) * t29 * p.m3 * t4 * t5 * t23;
+  const Scalar t60 = Scalar(0.5) * t34 * t45;
+  const Scalar t61 = t56 + t57 + t58 + Scalar(0.25) * p.L * t15 * t11 * t25 * t41 + Scalar(0.25) * p.L * t15 * t14 * t47 + t59 + Scalar(0.5) * t1 * t2 * t11 * t36 * t41 - Scalar(0.5) * t1 * t2 * t14 * t48 + t60;
+  const Scalar t62 = Scalar(0.5) * rdot(0) * (t43 + t49) - Scalar(0.5) * rdot(1) * (t56 + t57 + t58 + t59 + t60) + Scalar(0.5) * t25 * t42 - Scalar(0.5) * t47 * t19 + Scalar(0.5) * t48 * t23 - Scalar(0.5) * t36 * t45;
+  const Scalar t63 = t55 - rdot(1) * t61 - t62;
+  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {
+    // The result cancels against its terms: evaluated in the wider type.
+    if (std::max(std::max(Scalar(0), abs(t54)), abs(t63)) < Scalar(0.01) * std::max(std::max(Scalar(0), abs(abs(rdot(0) * t39) + Scalar(0.5) * abs(rdot(0) * t40) + abs(t50) + Scalar(0.5) * abs(rdot(1) * t53) + Scalar(0.5) * abs(t25 * t16) + Scalar(0.5) * abs(t28 * t19) + Scalar(0.5) * abs(t37 * t23) + Scalar(0.5) * abs(t36 * t26))), abs(abs(t55) + abs(rdot(1) * t61) + abs(t62)))) {
+      using Wide = runtime::WiderScalar<Scalar>;
+      typename Kernels<Wide>::CoriolisType wide;
+      Wide wide_determinant = 0;
+      const runtime::Status status = Kernels<Wide>::Coriolis(r.template cast<Wide>(), rdot.template cast<Wide>(), p.template Cast<Wide>(), wide,
+          &wide_determinant, static_cast<Wide>(tolerance));
+      out = wide.template cast<Scalar>();
+      if (determinant != nullptr) *determinant = static_cast<Scalar>(wide_determinant);
+      return status;
+    }
+  }
+  out(0) = t54;
+  out(1) = t63;
   if (determinant != nullptr) *determinant = t8;
   return runtime::Status::kOk;
 }
@@ -658,8 +680,23 @@ runtime::Status Kernels<Scalar>::NonholonomicTerm(const Shape& r, const Shape& r
   const Scalar t19 = t18 * p.m1 * t9;
   const Scalar t20 = t18 * p.m3 * t10;
   const Scalar t21 = p.L * t15 * t14 - Scalar(0.5) * rdot(0) * (t19 + Scalar(2) * p.J1) + Scalar(0.5) * rdot(1) * (t20 + Scalar(2) * p.J3) - (t19 + t20 + p.J1 + p.J2 + p.J3) * t12;
-  out(0) = Scalar(0.125) * p.L * rdot(1) * t6 * t8 * t13 + Scalar(0.25) * p.L * rdot(1) * t2 * t5 * t8 * t16 + Scalar(0.25) * rdot(1) * t17 * t8 * t21;
-  out(1) = -Scalar(0.125) * p.L * rdot(0) * t6 * t8 * t13 - Scalar(0.25) * p.L * rdot(0) * t2 * t5 * t8 * t16 - Scalar(0.25) * rdot(0) * t17 * t8 * t21;
+  const Scalar t22 = Scalar(0.125) * p.L * rdot(1) * t6 * t8 * t13 + Scalar(0.25) * p.L * rdot(1) * t2 * t5 * t8 * t16 + Scalar(0.25) * rdot(1) * t17 * t8 * t21;
+  const Scalar t23 = -Scalar(0.125) * p.L * rdot(0) * t6 * t8 * t13 - Scalar(0.25) * p.L * rdot(0) * t2 * t5 * t8 * t16 - Scalar(0.25) * rdot(0) * t17 * t8 * t21;
+  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {
+    // The result cancels against its terms: evaluated in the wider type.
+    if (std::max(std::max(Scalar(0), abs(t22)), abs(t23)) < Scalar(0.01) * std::max(std::max(Scalar(0), abs(Scalar(0.125) * abs(p.L * rdot(1) * t6 * t8 * t13) + Scalar(0.25) * abs(p.L * rdot(1) * t2 * t5 * t8 * t16) + Scalar(0.25) * abs(rdot(1) * t17 * t8 * t21))), abs(Scalar(0.125) * abs(p.L * rdot(0) * t6 * t8 * t13) + Scalar(0.25) * abs(p.L * rdot(0) * t2 * t5 * t8 * t16) + Scalar(0.25) * abs(rdot(0) * t17 * t8 * t21)))) {
+      using Wide = runtime::WiderScalar<Scalar>;
+      typename Kernels<Wide>::NonholonomicTermType wide;
+      Wide wide_determinant = 0;
+      const runtime::Status status = Kernels<Wide>::NonholonomicTerm(r.template cast<Wide>(), rdot.template cast<Wide>(), p.template Cast<Wide>(), wide,
+          &wide_determinant, static_cast<Wide>(tolerance));
+      out = wide.template cast<Scalar>();
+      if (determinant != nullptr) *determinant = static_cast<Scalar>(wide_determinant);
+      return status;
+    }
+  }
+  out(0) = t22;
+  out(1) = t23;
   if (determinant != nullptr) *determinant = t7;
   return runtime::Status::kOk;
 }
@@ -832,8 +869,25 @@ runtime::Status Kernels<Scalar>::ForwardDynamics(const Shape& r, const Shape& rd
   const Scalar t130 = Scalar(1) / (t96 + Scalar(0.5) * p.L * t80 * t55 + t97 + t98 - t91 * t92 + t99);
   const Scalar t131 = t90 * t92 * t129 * t130 - t128 * t92;
   const Scalar t132 = t127 * t73 - t129 * t89 * t73 * t130 - t71 * t73 * t131;
-  out(0) = t116 + t118 - t129 * t130 * t81 - t56 * t132 + t64 * t131;
-  out(1) = -t80 * t129 * t130 * t55 - t54 * t55 * t132 - t117 * t55 + t63 * t55 * t131;
+  const Scalar t133 = t64 * t131;
+  const Scalar t134 = t116 + t118 - t129 * t130 * t81 - t56 * t132 + t133;
+  const Scalar t135 = t63 * t55 * t131;
+  const Scalar t136 = -t80 * t129 * t130 * t55 - t54 * t55 * t132 - t117 * t55 + t135;
+  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {
+    // The result cancels against its terms: evaluated in the wider type.
+    if (std::max(std::max(Scalar(0), abs(t134)), abs(t136)) < Scalar(0.01) * std::max(std::max(Scalar(0), abs(abs(t116) + abs(t117 * t40 * t42 * t55) + abs(t129 * t130 * t81) + abs(t56 * t132) + abs(t133))), abs(abs(t80 * t129 * t130 * t55) + abs(t54 * t55 * t132) + abs(t117 * t55) + abs(t135)))) {
+      using Wide = runtime::WiderScalar<Scalar>;
+      typename Kernels<Wide>::ForwardDynamicsType wide;
+      Wide wide_determinant = 0;
+      const runtime::Status status = Kernels<Wide>::ForwardDynamics(r.template cast<Wide>(), rdot.template cast<Wide>(), tau.template cast<Wide>(), p.template Cast<Wide>(), wide,
+          &wide_determinant, static_cast<Wide>(tolerance));
+      out = wide.template cast<Scalar>();
+      if (determinant != nullptr) *determinant = static_cast<Scalar>(wide_determinant);
+      return status;
+    }
+  }
+  out(0) = t134;
+  out(1) = t136;
   if (determinant != nullptr) *determinant = t100;
   return runtime::Status::kOk;
 }
@@ -909,26 +963,51 @@ runtime::Status Kernels<Scalar>::InverseDynamics(const Shape& r, const Shape& rd
   const Scalar t41 = p.L * t17 * t16 - Scalar(0.5) * rdot(0) * t37 + Scalar(0.5) * rdot(1) * t39 - t40 * t14;
   const Scalar t42 = p.L * t26 * t16 - p.L * t17 * t32 + Scalar(0.5) * t34 * p.m1 * rdot(0) * t1 * t2 + t34 * p.m1 * t1 * t2 * t14 - t40 * t31;
   const Scalar t43 = Scalar(-0.5) * t37 * t31;
-  const Scalar t44 = runtime::SinOfSum(Scalar(0.5) * (r(0) + r(1)), t1 * t5, t2 * t4);
-  const Scalar t45 = Scalar(0.5) * t4 * t7 * t2 + Scalar(0.5) * t2 * t5 * t24;
-  const Scalar t46 = Scalar(0.25) * p.L * rdot(0) * t4 * t5 * t13 - Scalar(0.25) * p.L * rdot(0) * t11 * t23 * t45 - Scalar(0.25) * p.L * rdot(1) * t10 * t23 * t45;
-  const Scalar t47 = p.L * p.m1 * t1 * t2 * t46;
-  const Scalar t48 = t4 * t4;
-  const Scalar t49 = Scalar(0.5) * rdot(0) * t4 * t5 * t23 * t45 - Scalar(0.25) * rdot(0) * t48 * t13 + Scalar(0.25) * rdot(0) * t11 * t13 + Scalar(0.5) * rdot(1) * t1 * t2 * t23 * t45;
-  const Scalar t50 = Scalar(0.5) * p.m3 * t48 - Scalar(0.5) * p.m3 * t11;
-  const Scalar t51 = Scalar(0.5) * p.L * p.m3 * rdot(1) * t48 - Scalar(0.5) * p.L * p.m3 * rdot(1) * t11 + p.L * t16 * t49 - p.L * t50 * t14 + t46 * t18;
-  const Scalar t52 = p.L * t46 * t16 + p.L * t17 * t50 + Scalar(0.5) * t34 * p.m3 * rdot(1) * t4 * t5 - t34 * p.m3 * t4 * t5 * t14 + t40 * t49;
-  const Scalar t53 = Scalar(0.5) * t37 * t49;
-  const Scalar t54 = p.L * p.m3 * t4 * t5 * t26;
-  const Scalar t55 = Scalar(-0.5) * t39 * t31;
-  const Scalar t56 = p.L * t21 * t16 - Scalar(0.5) * rddot(0) * t37 + Scalar(0.5) * rddot(1) * t39 - t40 * t20;
-  const Scalar t57 = p.L * p.m3 * t4 * t5 * t46;
-  const Scalar t58 = Scalar(0.5) * p.L * p.m3 * t48 * t17;
-  const Scalar t59 = Scalar(-0.5) * p.L * p.m3 * t11 * t17;
-  const Scalar t60 = Scalar(-0.5) * t34 * p.m3 * t4 * t5 * t14;
-  const Scalar t61 = Scalar(0.5) * t39 * t49;
-  out(0) = Scalar(0.125) * p.L * rdot(1) * t7 * t9 * t15 + Scalar(0.25) * p.L * rdot(1) * t2 * t5 * t9 * t19 - Scalar(0.25) * p.L * t11 * t13 * t22 - rdot(0) * (t27 + t29 + t30 + Scalar(0.25) * p.L * t11 * t23 * t19 * t25 - Scalar(0.25) * p.L * t11 * t13 * t33 + t35 + Scalar(0.5) * t4 * t5 * t23 * t41 * t25 + Scalar(0.5) * t4 * t5 * t13 * t42 + t43) + Scalar(0.5) * rdot(0) * (t27 + t29 + t30 + t35 + t43) + Scalar(0.25) * rdot(1) * t44 * t9 * t41 + rdot(1) * (t47 + Scalar(0.25) * p.L * t4 * t5 * t13 * t19 - Scalar(0.25) * p.L * t11 * t23 * t19 * t45 - Scalar(0.25) * p.L * t11 * t13 * t51 - Scalar(0.5) * t4 * t5 * t23 * t41 * t45 + Scalar(0.5) * t4 * t5 * t13 * t52 + Scalar(0.25) * t48 * t13 * t41 - Scalar(0.25) * t11 * t13 * t41 + t53) - Scalar(0.5) * rdot(1) * (t54 + t55) - Scalar(0.5) * t4 * t5 * t13 * t56 + Scalar(0.5) * t19 * t26 - Scalar(0.5) * t33 * t17 - (p.L * p.m1 * t1 * t2 * t21 - Scalar(0.25) * rddot(0) * (t34 * p.m1 + Scalar(4) * p.J1) - Scalar(0.5) * t37 * t20) + Scalar(0.5) * t42 * t14 + Scalar(0.5) * t41 * t31;
-  out(1) = p.L * p.m3 * t4 * t5 * t21 - Scalar(0.125) * p.L * rdot(0) * t7 * t9 * t15 - Scalar(0.25) * p.L * rdot(0) * t2 * t5 * t9 * t19 - Scalar(0.25) * p.L * t10 * t13 * t22 - Scalar(0.25) * rdot(0) * t44 * t9 * t41 + rdot(0) * (t54 + Scalar(0.25) * p.L * t1 * t2 * t13 * t19 - Scalar(0.25) * p.L * t10 * t23 * t19 * t25 + Scalar(0.25) * p.L * t10 * t13 * t33 - Scalar(0.5) * t1 * t2 * t23 * t41 * t25 - Scalar(0.5) * t1 * t2 * t13 * t42 + Scalar(0.25) * t28 * t13 * t41 - Scalar(0.25) * t10 * t13 * t41 + t55) - rdot(1) * (t57 + t58 + t59 + Scalar(0.25) * p.L * t10 * t23 * t19 * t45 + Scalar(0.25) * p.L * t10 * t13 * t51 + t60 + Scalar(0.5) * t1 * t2 * t23 * t41 * t45 - Scalar(0.5) * t1 * t2 * t13 * t52 + t61) + Scalar(0.25) * rddot(1) * (t34 * p.m3 + Scalar(4) * p.J3) - Scalar(0.5) * t1 * t2 * t13 * t56 - Scalar(0.5) * t39 * t20 - (Scalar(0.5) * rdot(0) * (t47 + t53) - Scalar(0.5) * rdot(1) * (t57 + t58 + t59 + t60 + t61) + Scalar(0.5) * t19 * t46 - Scalar(0.5) * t51 * t17 + Scalar(0.5) * t52 * t14 - Scalar(0.5) * t41 * t49);
+  const Scalar t44 = t27 + t29 + t30 + Scalar(0.25) * p.L * t11 * t23 * t19 * t25 - Scalar(0.25) * p.L * t11 * t13 * t33 + t35 + Scalar(0.5) * t4 * t5 * t23 * t41 * t25 + Scalar(0.5) * t4 * t5 * t13 * t42 + t43;
+  const Scalar t45 = t27 + t29 + t30 + t35 + t43;
+  const Scalar t46 = runtime::SinOfSum(Scalar(0.5) * (r(0) + r(1)), t1 * t5, t2 * t4);
+  const Scalar t47 = Scalar(0.5) * t4 * t7 * t2 + Scalar(0.5) * t2 * t5 * t24;
+  const Scalar t48 = Scalar(0.25) * p.L * rdot(0) * t4 * t5 * t13 - Scalar(0.25) * p.L * rdot(0) * t11 * t23 * t47 - Scalar(0.25) * p.L * rdot(1) * t10 * t23 * t47;
+  const Scalar t49 = p.L * p.m1 * t1 * t2 * t48;
+  const Scalar t50 = t4 * t4;
+  const Scalar t51 = Scalar(0.5) * rdot(0) * t4 * t5 * t23 * t47 - Scalar(0.25) * rdot(0) * t50 * t13 + Scalar(0.25) * rdot(0) * t11 * t13 + Scalar(0.5) * rdot(1) * t1 * t2 * t23 * t47;
+  const Scalar t52 = Scalar(0.5) * p.m3 * t50 - Scalar(0.5) * p.m3 * t11;
+  const Scalar t53 = Scalar(0.5) * p.L * p.m3 * rdot(1) * t50 - Scalar(0.5) * p.L * p.m3 * rdot(1) * t11 + p.L * t16 * t51 - p.L * t52 * t14 + t48 * t18;
+  const Scalar t54 = p.L * t48 * t16 + p.L * t17 * t52 + Scalar(0.5) * t34 * p.m3 * rdot(1) * t4 * t5 - t34 * p.m3 * t4 * t5 * t14 + t40 * t51;
+  const Scalar t55 = Scalar(0.5) * t37 * t51;
+  const Scalar t56 = rdot(1) * (t49 + Scalar(0.25) * p.L * t4 * t5 * t13 * t19 - Scalar(0.25) * p.L * t11 * t23 * t19 * t47 - Scalar(0.25) * p.L * t11 * t13 * t53 - Scalar(0.5) * t4 * t5 * t23 * t41 * t47 + Scalar(0.5) * t4 * t5 * t13 * t54 + Scalar(0.25) * t50 * t13 * t41 - Scalar(0.25) * t11 * t13 * t41 + t55);
+  const Scalar t57 = p.L * p.m3 * t4 * t5 * t26;
+  const Scalar t58 = Scalar(-0.5) * t39 * t31;
+  const Scalar t59 = t57 + t58;
+  const Scalar t60 = p.L * t21 * t16 - Scalar(0.5) * rddot(0) * t37 + Scalar(0.5) * rddot(1) * t39 - t40 * t20;
+  const Scalar t61 = p.L * p.m1 * t1 * t2 * t21 - Scalar(0.25) * rddot(0) * (t34 * p.m1 + Scalar(4) * p.J1) - Scalar(0.5) * t37 * t20;
+  const Scalar t62 = Scalar(0.125) * p.L * rdot(1) * t7 * t9 * t15 + Scalar(0.25) * p.L * rdot(1) * t2 * t5 * t9 * t19 - Scalar(0.25) * p.L * t11 * t13 * t22 - rdot(0) * t44 + Scalar(0.5) * rdot(0) * t45 + Scalar(0.25) * rdot(1) * t46 * t9 * t41 + t56 - Scalar(0.5) * rdot(1) * t59 - Scalar(0.5) * t4 * t5 * t13 * t60 + Scalar(0.5) * t19 * t26 - Scalar(0.5) * t33 * t17 - t61 + Scalar(0.5) * t42 * t14 + Scalar(0.5) * t41 * t31;
+  const Scalar t63 = p.L * p.m3 * t4 * t5 * t21;
+  const Scalar t64 = rdot(0) * (t57 + Scalar(0.25) * p.L * t1 * t2 * t13 * t19 - Scalar(0.25) * p.L * t10 * t23 * t19 * t25 + Scalar(0.25) * p.L * t10 * t13 * t33 - Scalar(0.5) * t1 * t2 * t23 * t41 * t25 - Scalar(0.5) * t1 * t2 * t13 * t42 + Scalar(0.25) * t28 * t13 * t41 - Scalar(0.25) * t10 * t13 * t41 + t58);
+  const Scalar t65 = p.L * p.m3 * t4 * t5 * t48;
+  const Scalar t66 = Scalar(0.5) * p.L * p.m3 * t50 * t17;
+  const Scalar t67 = Scalar(-0.5) * p.L * p.m3 * t11 * t17;
+  const Scalar t68 = Scalar(-0.5) * t34 * p.m3 * t4 * t5 * t14;
+  const Scalar t69 = Scalar(0.5) * t39 * t51;
+  const Scalar t70 = t65 + t66 + t67 + Scalar(0.25) * p.L * t10 * t23 * t19 * t47 + Scalar(0.25) * p.L * t10 * t13 * t53 + t68 + Scalar(0.5) * t1 * t2 * t23 * t41 * t47 - Scalar(0.5) * t1 * t2 * t13 * t54 + t69;
+  const Scalar t71 = t34 * p.m3 + Scalar(4) * p.J3;
+  const Scalar t72 = Scalar(0.5) * rdot(0) * (t49 + t55) - Scalar(0.5) * rdot(1) * (t65 + t66 + t67 + t68 + t69) + Scalar(0.5) * t19 * t48 - Scalar(0.5) * t53 * t17 + Scalar(0.5) * t54 * t14 - Scalar(0.5) * t41 * t51;
+  const Scalar t73 = t63 - Scalar(0.125) * p.L * rdot(0) * t7 * t9 * t15 - Scalar(0.25) * p.L * rdot(0) * t2 * t5 * t9 * t19 - Scalar(0.25) * p.L * t10 * t13 * t22 - Scalar(0.25) * rdot(0) * t46 * t9 * t41 + t64 - rdot(1) * t70 + Scalar(0.25) * rddot(1) * t71 - Scalar(0.5) * t1 * t2 * t13 * t60 - Scalar(0.5) * t39 * t20 - t72;
+  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {
+    // The result cancels against its terms: evaluated in the wider type.
+    if (std::max(std::max(Scalar(0), abs(t62)), abs(t73)) < Scalar(0.01) * std::max(std::max(Scalar(0), abs(Scalar(0.125) * abs(p.L * rdot(1) * t7 * t9 * t15) + Scalar(0.25) * abs(p.L * rdot(1) * t2 * t5 * t9 * t19) + Scalar(0.25) * abs(p.L * t11 * t13 * t22) + abs(rdot(0) * t44) + Scalar(0.5) * abs(rdot(0) * t45) + Scalar(0.25) * abs(rdot(1) * t46 * t9 * t41) + abs(t56) + Scalar(0.5) * abs(rdot(1) * t59) + Scalar(0.5) * abs(t4 * t5 * t13 * t60) + Scalar(0.5) * abs(t19 * t26) + Scalar(0.5) * abs(t33 * t17) + Scalar(0.5) * abs(t42 * t14) + Scalar(0.5) * abs(t41 * t31) + abs(t61))), abs(abs(t63) + Scalar(0.125) * abs(p.L * rdot(0) * t7 * t9 * t15) + Scalar(0.25) * abs(p.L * rdot(0) * t2 * t5 * t9 * t19) + Scalar(0.25) * abs(p.L * t10 * t13 * t22) + Scalar(0.25) * abs(rdot(0) * t46 * t9 * t41) + abs(t64) + abs(rdot(1) * t70) + Scalar(0.25) * abs(rddot(1) * t71) + Scalar(0.5) * abs(t1 * t2 * t13 * t60) + Scalar(0.5) * abs(t39 * t20) + abs(t72)))) {
+      using Wide = runtime::WiderScalar<Scalar>;
+      typename Kernels<Wide>::InverseDynamicsType wide;
+      Wide wide_determinant = 0;
+      const runtime::Status status = Kernels<Wide>::InverseDynamics(r.template cast<Wide>(), rdot.template cast<Wide>(), rddot.template cast<Wide>(), p.template Cast<Wide>(), wide,
+          &wide_determinant, static_cast<Wide>(tolerance));
+      out = wide.template cast<Scalar>();
+      if (determinant != nullptr) *determinant = static_cast<Scalar>(wide_determinant);
+      return status;
+    }
+  }
+  out(0) = t62;
+  out(1) = t73;
   if (determinant != nullptr) *determinant = t8;
   return runtime::Status::kOk;
 }
@@ -976,10 +1055,28 @@ runtime::Status Kernels<Scalar>::KineticEnergy(const Shape& r, const Shape& rdot
   const Scalar t13 = t12 * p.m1 * t10;
   const Scalar t14 = t13 + Scalar(2) * p.J1;
   const Scalar t15 = Scalar(0.5) * rdot(0) * t4 * t5 * t9 + Scalar(0.5) * rdot(1) * t1 * t2 * t9;
-  const Scalar t16 = t12 * p.m3 * t8;
-  const Scalar t17 = t16 + Scalar(2) * p.J3;
-  const Scalar t18 = p.m1 * t1 * t2 + p.m3 * t4 * t5;
-  out = -Scalar(0.5) * rdot(0) * (p.L * p.m1 * t1 * t2 * t11 - Scalar(0.25) * rdot(0) * (t12 * p.m1 + Scalar(4) * p.J1) - Scalar(0.5) * t14 * t15) + Scalar(0.5) * rdot(1) * (p.L * p.m3 * t4 * t5 * t11 + Scalar(0.25) * rdot(1) * (t12 * p.m3 + Scalar(4) * p.J3) - Scalar(0.5) * t17 * t15) - Scalar(0.5) * (p.L * p.m1 * rdot(0) * t1 * t2 - p.L * p.m3 * rdot(1) * t4 * t5 + p.L * t18 * t15 - t11 * (p.m1 + p.m2 + p.m3)) * t11 - Scalar(0.5) * (p.L * t11 * t18 - Scalar(0.5) * rdot(0) * t14 + Scalar(0.5) * rdot(1) * t17 - (t13 + t16 + p.J1 + p.J2 + p.J3) * t15) * t15;
+  const Scalar t16 = p.L * p.m1 * t1 * t2 * t11 - Scalar(0.25) * rdot(0) * (t12 * p.m1 + Scalar(4) * p.J1) - Scalar(0.5) * t14 * t15;
+  const Scalar t17 = t12 * p.m3 * t8;
+  const Scalar t18 = t17 + Scalar(2) * p.J3;
+  const Scalar t19 = p.L * p.m3 * t4 * t5 * t11 + Scalar(0.25) * rdot(1) * (t12 * p.m3 + Scalar(4) * p.J3) - Scalar(0.5) * t18 * t15;
+  const Scalar t20 = p.m1 * t1 * t2 + p.m3 * t4 * t5;
+  const Scalar t21 = p.L * p.m1 * rdot(0) * t1 * t2 - p.L * p.m3 * rdot(1) * t4 * t5 + p.L * t20 * t15 - t11 * (p.m1 + p.m2 + p.m3);
+  const Scalar t22 = p.L * t11 * t20 - Scalar(0.5) * rdot(0) * t14 + Scalar(0.5) * rdot(1) * t18 - (t13 + t17 + p.J1 + p.J2 + p.J3) * t15;
+  const Scalar t23 = -Scalar(0.5) * rdot(0) * t16 + Scalar(0.5) * rdot(1) * t19 - Scalar(0.5) * t21 * t11 - Scalar(0.5) * t22 * t15;
+  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {
+    // The result cancels against its terms: evaluated in the wider type.
+    if (std::max(Scalar(0), abs(t23)) < Scalar(0.01) * std::max(Scalar(0), abs(Scalar(0.5) * abs(rdot(0) * t16) + Scalar(0.5) * abs(rdot(1) * t19) + Scalar(0.5) * abs(t21 * t11) + Scalar(0.5) * abs(t22 * t15)))) {
+      using Wide = runtime::WiderScalar<Scalar>;
+      Wide wide = 0;
+      Wide wide_determinant = 0;
+      const runtime::Status status = Kernels<Wide>::KineticEnergy(r.template cast<Wide>(), rdot.template cast<Wide>(), p.template Cast<Wide>(), wide,
+          &wide_determinant, static_cast<Wide>(tolerance));
+      out = static_cast<Scalar>(wide);
+      if (determinant != nullptr) *determinant = static_cast<Scalar>(wide_determinant);
+      return status;
+    }
+  }
+  out = t23;
   if (determinant != nullptr) *determinant = t7;
   return runtime::Status::kOk;
 }
@@ -1019,10 +1116,27 @@ runtime::Status Kernels<Scalar>::BodyVelocity(const Shape& r, const Shape& rdot,
       return status;
     }
   }
-  const Scalar t8 = Scalar(1) / (t6 * t2 * t5);
-  out(0) = Scalar(0.25) * p.L * rdot(0) * t5 * t5 * t8 + Scalar(0.25) * p.L * rdot(1) * t2 * t2 * t8;
+  const Scalar t8 = t5 * t5;
+  const Scalar t9 = Scalar(1) / (t6 * t2 * t5);
+  const Scalar t10 = t2 * t2;
+  const Scalar t11 = Scalar(0.25) * p.L * rdot(0) * t8 * t9 + Scalar(0.25) * p.L * rdot(1) * t10 * t9;
+  const Scalar t12 = Scalar(0.5) * rdot(0) * t4 * t5 * t9 + Scalar(0.5) * rdot(1) * t1 * t2 * t9;
+  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {
+    // The result cancels against its terms: evaluated in the wider type.
+    if (std::max(std::max(std::max(Scalar(0), abs(t11)), abs(Scalar(0))), abs(t12)) < Scalar(0.01) * std::max(std::max(std::max(Scalar(0), abs(Scalar(0.25) * abs(p.L * rdot(0) * t8 * t9) + Scalar(0.25) * abs(p.L * rdot(1) * t10 * t9))), abs(abs(Scalar(0)))), abs(Scalar(0.5) * abs(rdot(0) * t4 * t5 * t9) + Scalar(0.5) * abs(rdot(1) * t1 * t2 * t9)))) {
+      using Wide = runtime::WiderScalar<Scalar>;
+      typename Kernels<Wide>::BodyVelocityType wide;
+      Wide wide_determinant = 0;
+      const runtime::Status status = Kernels<Wide>::BodyVelocity(r.template cast<Wide>(), rdot.template cast<Wide>(), p.template Cast<Wide>(), wide,
+          &wide_determinant, static_cast<Wide>(tolerance));
+      out = wide.template cast<Scalar>();
+      if (determinant != nullptr) *determinant = static_cast<Scalar>(wide_determinant);
+      return status;
+    }
+  }
+  out(0) = t11;
   out(1) = Scalar(0);
-  out(2) = Scalar(0.5) * rdot(0) * t4 * t5 * t8 + Scalar(0.5) * rdot(1) * t1 * t2 * t8;
+  out(2) = t12;
   if (determinant != nullptr) *determinant = t7;
   return runtime::Status::kOk;
 }
@@ -1073,9 +1187,28 @@ runtime::Status Kernels<Scalar>::BodyAcceleration(const Shape& r, const Shape& r
   const Scalar t16 = t2 * t2;
   const Scalar t17 = Scalar(0.5) * t4 * t7 * t2 + Scalar(0.5) * t2 * t5 * t13;
   const Scalar t18 = Scalar(1) / t11;
-  out(0) = Scalar(0.25) * p.L * t9 * t10 * t12 * t14 + Scalar(0.25) * p.L * t15 * t16 * t12 * t17 + Scalar(0.25) * p.L * rddot(0) * t10 * t18 + Scalar(0.25) * p.L * rddot(1) * t16 * t18 - rdot(0) * rdot(1) * (Scalar(0.25) * p.L * t1 * t2 * t18 - Scalar(0.25) * p.L * t16 * t12 * t14) - rdot(0) * rdot(1) * (Scalar(0.25) * p.L * t4 * t5 * t18 - Scalar(0.25) * p.L * t10 * t12 * t17);
+  const Scalar t19 = Scalar(0.25) * p.L * t1 * t2 * t18 - Scalar(0.25) * p.L * t16 * t12 * t14;
+  const Scalar t20 = Scalar(0.25) * p.L * t4 * t5 * t18 - Scalar(0.25) * p.L * t10 * t12 * t17;
+  const Scalar t21 = Scalar(0.25) * p.L * t9 * t10 * t12 * t14 + Scalar(0.25) * p.L * t15 * t16 * t12 * t17 + Scalar(0.25) * p.L * rddot(0) * t10 * t18 + Scalar(0.25) * p.L * rddot(1) * t16 * t18 - rdot(0) * rdot(1) * t19 - rdot(0) * rdot(1) * t20;
+  const Scalar t22 = rdot(0) * rdot(1) * (Scalar(0.5) * t1 * t2 * t12 * t14 - Scalar(0.25) * t1 * t1 * t18 + Scalar(0.25) * t16 * t18);
+  const Scalar t23 = rdot(0) * rdot(1) * (Scalar(0.5) * t4 * t5 * t12 * t17 - Scalar(0.25) * t4 * t4 * t18 + Scalar(0.25) * t10 * t18);
+  const Scalar t24 = t22 + t23 + Scalar(0.5) * t9 * t4 * t5 * t12 * t14 + Scalar(0.5) * t15 * t1 * t2 * t12 * t17 + Scalar(0.5) * rddot(0) * t4 * t5 * t18 + Scalar(0.5) * rddot(1) * t1 * t2 * t18;
+  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {
+    // The result cancels against its terms: evaluated in the wider type.
+    if (std::max(std::max(std::max(Scalar(0), abs(t21)), abs(Scalar(0))), abs(t24)) < Scalar(0.01) * std::max(std::max(std::max(Scalar(0), abs(Scalar(0.25) * abs(p.L * t9 * t10 * t12 * t14) + Scalar(0.25) * abs(p.L * t15 * t16 * t12 * t17) + Scalar(0.25) * abs(p.L * rddot(0) * t10 * t18) + Scalar(0.25) * abs(p.L * rddot(1) * t16 * t18) + abs(rdot(0) * rdot(1) * t19) + abs(rdot(0) * rdot(1) * t20))), abs(abs(Scalar(0)))), abs(abs(t22) + abs(t23) + Scalar(0.5) * abs(t9 * t4 * t5 * t12 * t14) + Scalar(0.5) * abs(t15 * t1 * t2 * t12 * t17) + Scalar(0.5) * abs(rddot(0) * t4 * t5 * t18) + Scalar(0.5) * abs(rddot(1) * t1 * t2 * t18)))) {
+      using Wide = runtime::WiderScalar<Scalar>;
+      typename Kernels<Wide>::BodyAccelerationType wide;
+      Wide wide_determinant = 0;
+      const runtime::Status status = Kernels<Wide>::BodyAcceleration(r.template cast<Wide>(), rdot.template cast<Wide>(), rddot.template cast<Wide>(), p.template Cast<Wide>(), wide,
+          &wide_determinant, static_cast<Wide>(tolerance));
+      out = wide.template cast<Scalar>();
+      if (determinant != nullptr) *determinant = static_cast<Scalar>(wide_determinant);
+      return status;
+    }
+  }
+  out(0) = t21;
   out(1) = Scalar(0);
-  out(2) = rdot(0) * rdot(1) * (Scalar(0.5) * t1 * t2 * t12 * t14 - Scalar(0.25) * t1 * t1 * t18 + Scalar(0.25) * t16 * t18) + rdot(0) * rdot(1) * (Scalar(0.5) * t4 * t5 * t12 * t17 - Scalar(0.25) * t4 * t4 * t18 + Scalar(0.25) * t10 * t18) + Scalar(0.5) * t9 * t4 * t5 * t12 * t14 + Scalar(0.5) * t15 * t1 * t2 * t12 * t17 + Scalar(0.5) * rddot(0) * t4 * t5 * t18 + Scalar(0.5) * rddot(1) * t1 * t2 * t18;
+  out(2) = t24;
   if (determinant != nullptr) *determinant = t8;
   return runtime::Status::kOk;
 }

@@ -54,7 +54,8 @@ struct Params {
 /// return runtime::Status::kSingular (outputs zeroed, nothing divided) when a denominator
 /// factor f has |f| <= tolerance * scale(f), and report the constraint determinant.
 /// Kernels that take shape velocities evaluate in the next wider type (runtime::WiderScalar)
-/// where prod |f| / scale(f) over the determinant's factors is below 0.01 (docs/accuracy.md).
+/// where prod |f| / scale(f) over the determinant's factors is below 0.01 or where their
+/// result cancels (docs/accuracy.md, "Wider evaluation").
 template <typename Scalar>
 struct Kernels {
   using Shape = Eigen::Matrix<Scalar, Dims::kShape, 1>;
@@ -164,43 +165,43 @@ struct Kernels {
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// coriolis: Coriolis and centripetal terms C(r, rdot) from the Christoffel symbols of Mt.
-  /// 2 x 1. Ops after CSE: 122 add, 389 mul, 2 div, 4 trig.
+  /// 2 x 1. Ops after CSE: 131 add, 403 mul, 2 div, 4 trig, 11 other.
   /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
   static runtime::Status Coriolis(const Shape& r, const Shape& rdot, const Params<Scalar>& p, Eigen::Ref<CoriolisType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// nonholonomic-term: nonholonomic term N(r, rdot): the momentum dl/dxi paired with the curvature, N_k = sum_j rdot_j <mu, H_kj>; does no work.
-  /// 2 x 1. Ops after CSE: 47 add, 126 mul, 2 div, 4 trig.
+  /// 2 x 1. Ops after CSE: 51 add, 156 mul, 2 div, 4 trig, 6 other.
   /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
   static runtime::Status NonholonomicTerm(const Shape& r, const Shape& rdot, const Params<Scalar>& p, Eigen::Ref<NonholonomicTermType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// forward-dynamics: shape acceleration rddot = Mt^{-1} (tau - C - N), evaluated by the range-space solve of the body-frame multiplier equations.
-  /// 2 x 1. Ops after CSE: 267 add, 747 mul, 8 div, 4 trig, 31 other.
+  /// 2 x 1. Ops after CSE: 274 add, 759 mul, 8 div, 4 trig, 40 other.
   /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
   static runtime::Status ForwardDynamics(const Shape& r, const Shape& rdot, const Shape& tau, const Params<Scalar>& p, Eigen::Ref<ForwardDynamicsType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// inverse-dynamics: joint torques tau = Mt rddot + C + N (computed-torque control).
-  /// 2 x 1. Ops after CSE: 163 add, 518 mul, 3 div, 4 trig.
+  /// 2 x 1. Ops after CSE: 186 add, 582 mul, 3 div, 4 trig, 25 other.
   /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
   static runtime::Status InverseDynamics(const Shape& r, const Shape& rdot, const Shape& rddot, const Params<Scalar>& p, Eigen::Ref<InverseDynamicsType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// kinetic-energy: kinetic energy of the constrained motion l_c = 1/2 rdot^T Mt rdot (evaluated as 1/2 v^T M v, v = (K rdot, rdot)).
-  /// 1 x 1. Ops after CSE: 36 add, 95 mul, 1 div, 4 trig.
+  /// 1 x 1. Ops after CSE: 39 add, 103 mul, 1 div, 4 trig, 4 other.
   /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
   static runtime::Status KineticEnergy(const Shape& r, const Shape& rdot, const Params<Scalar>& p, Scalar& out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// body-velocity: body velocity xi = K(r) rdot.
-  /// 3 x 1. Ops after CSE: 11 add, 38 mul, 1 div, 4 trig.
+  /// 3 x 1. Ops after CSE: 13 add, 54 mul, 1 div, 4 trig, 5 other.
   /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
   static runtime::Status BodyVelocity(const Shape& r, const Shape& rdot, const Params<Scalar>& p, Eigen::Ref<BodyVelocityType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// body-acceleration: body acceleration xidot = K rddot + (dK/dt) rdot.
-  /// 3 x 1. Ops after CSE: 36 add, 126 mul, 2 div, 4 trig.
+  /// 3 x 1. Ops after CSE: 46 add, 166 mul, 2 div, 4 trig, 13 other.
   /// Singular where the constraint determinant vanishes: alpha1 - alpha2 = 0 (mod 2 pi); alpha1 = pi (mod 2 pi); alpha2 = pi (mod 2 pi);
   static runtime::Status BodyAcceleration(const Shape& r, const Shape& rdot, const Shape& rddot, const Params<Scalar>& p, Eigen::Ref<BodyAccelerationType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;

@@ -540,12 +540,32 @@ runtime::Status Kernels<Scalar>::Coriolis(const Shape& r, const Shape& rdot, con
   const Scalar t19 = Scalar(0.5) * rdot(0) * t4 * t5 * t11 * t16 + Scalar(0.5) * rdot(1) * t1 * t2 * t11 * t16 - Scalar(0.25) * rdot(1) * t18 * t12 + Scalar(0.25) * rdot(1) * t13 * t12;
   const Scalar t20 = Scalar(0.5) * rdot(0) * t4 * t5 * t12 + Scalar(0.5) * rdot(1) * t1 * t2 * t12;
   const Scalar t21 = p.J * rdot(0) + p.J * rdot(1) + Scalar(5) * p.J * t20;
-  const Scalar t22 = Scalar(0.5) * t4 * t7 * t2 + Scalar(0.5) * t2 * t5 * t15;
-  const Scalar t23 = Scalar(0.25) * p.L * rdot(0) * t4 * t5 * t12 - Scalar(0.25) * p.L * rdot(0) * t9 * t11 * t22 - Scalar(0.25) * p.L * rdot(1) * t13 * t11 * t22;
-  const Scalar t24 = t4 * t4;
-  const Scalar t25 = Scalar(0.5) * rdot(0) * t4 * t5 * t11 * t22 - Scalar(0.25) * rdot(0) * t24 * t12 + Scalar(0.25) * rdot(0) * t9 * t12 + Scalar(0.5) * rdot(1) * t1 * t2 * t11 * t22;
-  out(0) = rdot(0) * (Scalar(0.75) * p.L * p.m * t9 * t11 * t14 * t16 + Scalar(0.75) * p.L * p.m * t9 * t12 * t17 + Scalar(2.5) * p.J * t4 * t5 * t12 * t19 + p.J * t19 + Scalar(0.5) * t4 * t5 * t11 * t21 * t16) - rdot(1) * (Scalar(0.75) * p.L * p.m * t4 * t5 * t12 * t14 - Scalar(0.75) * p.L * p.m * t9 * t11 * t14 * t22 + Scalar(0.75) * p.L * p.m * t9 * t12 * t23 - Scalar(2.5) * p.J * t4 * t5 * t12 * t25 - p.J * t25 - Scalar(0.5) * t4 * t5 * t11 * t21 * t22 + Scalar(0.25) * t24 * t12 * t21 - Scalar(0.25) * t9 * t12 * t21) - (Scalar(3) * p.m * t17 * t14 + Scalar(0.5) * p.J * rdot(0) * t19 + Scalar(0.5) * p.J * rdot(1) * t19 + Scalar(2.5) * p.J * t19 * t20 + Scalar(0.5) * t21 * t19);
-  out(1) = Scalar(3) * p.m * t23 * t14 - Scalar(0.5) * p.J * rdot(0) * t25 - Scalar(0.5) * p.J * rdot(1) * t25 - Scalar(2.5) * p.J * t25 * t20 - rdot(0) * (Scalar(0.75) * p.L * p.m * t1 * t2 * t12 * t14 - Scalar(0.75) * p.L * p.m * t13 * t11 * t14 * t16 - Scalar(0.75) * p.L * p.m * t13 * t12 * t17 - Scalar(2.5) * p.J * t1 * t2 * t12 * t19 - p.J * t19 - Scalar(0.5) * t1 * t2 * t11 * t21 * t16 + Scalar(0.25) * t18 * t12 * t21 - Scalar(0.25) * t13 * t12 * t21) + rdot(1) * (Scalar(0.75) * p.L * p.m * t13 * t11 * t14 * t22 - Scalar(0.75) * p.L * p.m * t13 * t12 * t23 + Scalar(2.5) * p.J * t1 * t2 * t12 * t25 + p.J * t25 + Scalar(0.5) * t1 * t2 * t11 * t21 * t22) - Scalar(0.5) * t21 * t25;
+  const Scalar t22 = rdot(0) * (Scalar(0.75) * p.L * p.m * t9 * t11 * t14 * t16 + Scalar(0.75) * p.L * p.m * t9 * t12 * t17 + Scalar(2.5) * p.J * t4 * t5 * t12 * t19 + p.J * t19 + Scalar(0.5) * t4 * t5 * t11 * t21 * t16);
+  const Scalar t23 = Scalar(0.5) * t4 * t7 * t2 + Scalar(0.5) * t2 * t5 * t15;
+  const Scalar t24 = Scalar(0.25) * p.L * rdot(0) * t4 * t5 * t12 - Scalar(0.25) * p.L * rdot(0) * t9 * t11 * t23 - Scalar(0.25) * p.L * rdot(1) * t13 * t11 * t23;
+  const Scalar t25 = t4 * t4;
+  const Scalar t26 = Scalar(0.5) * rdot(0) * t4 * t5 * t11 * t23 - Scalar(0.25) * rdot(0) * t25 * t12 + Scalar(0.25) * rdot(0) * t9 * t12 + Scalar(0.5) * rdot(1) * t1 * t2 * t11 * t23;
+  const Scalar t27 = Scalar(0.75) * p.L * p.m * t4 * t5 * t12 * t14 - Scalar(0.75) * p.L * p.m * t9 * t11 * t14 * t23 + Scalar(0.75) * p.L * p.m * t9 * t12 * t24 - Scalar(2.5) * p.J * t4 * t5 * t12 * t26 - p.J * t26 - Scalar(0.5) * t4 * t5 * t11 * t21 * t23 + Scalar(0.25) * t25 * t12 * t21 - Scalar(0.25) * t9 * t12 * t21;
+  const Scalar t28 = Scalar(3) * p.m * t17 * t14 + Scalar(0.5) * p.J * rdot(0) * t19 + Scalar(0.5) * p.J * rdot(1) * t19 + Scalar(2.5) * p.J * t19 * t20 + Scalar(0.5) * t21 * t19;
+  const Scalar t29 = t22 - rdot(1) * t27 - t28;
+  const Scalar t30 = Scalar(0.75) * p.L * p.m * t1 * t2 * t12 * t14 - Scalar(0.75) * p.L * p.m * t13 * t11 * t14 * t16 - Scalar(0.75) * p.L * p.m * t13 * t12 * t17 - Scalar(2.5) * p.J * t1 * t2 * t12 * t19 - p.J * t19 - Scalar(0.5) * t1 * t2 * t11 * t21 * t16 + Scalar(0.25) * t18 * t12 * t21 - Scalar(0.25) * t13 * t12 * t21;
+  const Scalar t31 = rdot(1) * (Scalar(0.75) * p.L * p.m * t13 * t11 * t14 * t23 - Scalar(0.75) * p.L * p.m * t13 * t12 * t24 + Scalar(2.5) * p.J * t1 * t2 * t12 * t26 + p.J * t26 + Scalar(0.5) * t1 * t2 * t11 * t21 * t23);
+  const Scalar t32 = Scalar(3) * p.m * t24 * t14 - Scalar(0.5) * p.J * rdot(0) * t26 - Scalar(0.5) * p.J * rdot(1) * t26 - Scalar(2.5) * p.J * t26 * t20 - rdot(0) * t30 + t31 - Scalar(0.5) * t21 * t26;
+  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {
+    // The result cancels against its terms: evaluated in the wider type.
+    if (std::max(std::max(Scalar(0), abs(t29)), abs(t32)) < Scalar(0.01) * std::max(std::max(Scalar(0), abs(abs(t22) + abs(rdot(1) * t27) + abs(t28))), abs(Scalar(3) * abs(p.m * t24 * t14) + Scalar(0.5) * abs(p.J * rdot(0) * t26) + Scalar(0.5) * abs(p.J * rdot(1) * t26) + Scalar(2.5) * abs(p.J * t26 * t20) + abs(rdot(0) * t30) + abs(t31) + Scalar(0.5) * abs(t21 * t26)))) {
+      using Wide = runtime::WiderScalar<Scalar>;
+      typename Kernels<Wide>::CoriolisType wide;
+      Wide wide_determinant = 0;
+      const runtime::Status status = Kernels<Wide>::Coriolis(r.template cast<Wide>(), rdot.template cast<Wide>(), p.template Cast<Wide>(), wide,
+          &wide_determinant, static_cast<Wide>(tolerance));
+      out = wide.template cast<Scalar>();
+      if (determinant != nullptr) *determinant = static_cast<Scalar>(wide_determinant);
+      return status;
+    }
+  }
+  out(0) = t29;
+  out(1) = t32;
   if (determinant != nullptr) *determinant = t8;
   return runtime::Status::kOk;
 }
@@ -590,8 +610,23 @@ runtime::Status Kernels<Scalar>::NonholonomicTerm(const Shape& r, const Shape& r
   const Scalar t10 = Scalar(0.25) * p.L * rdot(0) * t5 * t5 * t9 + Scalar(0.25) * p.L * rdot(1) * t2 * t2 * t9;
   const Scalar t11 = runtime::SinOfSum(Scalar(0.5) * (r(0) + r(1)), t1 * t5, t2 * t4);
   const Scalar t12 = p.J * rdot(0) + p.J * rdot(1) + Scalar(5) * p.J * (Scalar(0.5) * rdot(0) * t4 * t5 * t9 + Scalar(0.5) * rdot(1) * t1 * t2 * t9);
-  out(0) = -Scalar(0.75) * p.L * p.m * rdot(1) * t2 * t5 * t8 * t10 - Scalar(0.25) * rdot(1) * t11 * t8 * t12;
-  out(1) = Scalar(0.75) * p.L * p.m * rdot(0) * t2 * t5 * t8 * t10 + Scalar(0.25) * rdot(0) * t11 * t8 * t12;
+  const Scalar t13 = -Scalar(0.75) * p.L * p.m * rdot(1) * t2 * t5 * t8 * t10 - Scalar(0.25) * rdot(1) * t11 * t8 * t12;
+  const Scalar t14 = Scalar(0.75) * p.L * p.m * rdot(0) * t2 * t5 * t8 * t10 + Scalar(0.25) * rdot(0) * t11 * t8 * t12;
+  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {
+    // The result cancels against its terms: evaluated in the wider type.
+    if (std::max(std::max(Scalar(0), abs(t13)), abs(t14)) < Scalar(0.01) * std::max(std::max(Scalar(0), abs(Scalar(0.75) * abs(p.L * p.m * rdot(1) * t2 * t5 * t8 * t10) + Scalar(0.25) * abs(rdot(1) * t11 * t8 * t12))), abs(Scalar(0.75) * abs(p.L * p.m * rdot(0) * t2 * t5 * t8 * t10) + Scalar(0.25) * abs(rdot(0) * t11 * t8 * t12)))) {
+      using Wide = runtime::WiderScalar<Scalar>;
+      typename Kernels<Wide>::NonholonomicTermType wide;
+      Wide wide_determinant = 0;
+      const runtime::Status status = Kernels<Wide>::NonholonomicTerm(r.template cast<Wide>(), rdot.template cast<Wide>(), p.template Cast<Wide>(), wide,
+          &wide_determinant, static_cast<Wide>(tolerance));
+      out = wide.template cast<Scalar>();
+      if (determinant != nullptr) *determinant = static_cast<Scalar>(wide_determinant);
+      return status;
+    }
+  }
+  out(0) = t13;
+  out(1) = t14;
   if (determinant != nullptr) *determinant = t7;
   return runtime::Status::kOk;
 }
@@ -702,8 +737,24 @@ runtime::Status Kernels<Scalar>::ForwardDynamics(const Shape& r, const Shape& rd
   const Scalar t68 = p.L * rdot(1) * t4 * t5 * t62 + p.L * t40 * t64 + Scalar(0.5) * p.L * t26 * t58 - Scalar(3) * p.m * t49 * t30 * t65 * t62 + rdot(1) * t49 * t65 - t66 * t37 * t51 - t67 * t53 * t54;
   const Scalar t69 = Scalar(1) / t56;
   const Scalar t70 = t32 * t30 * t37 * (t68 * t69 * t53 * t54 + t67 * t54) + t66 * t37 - t68 * t37 * t51 * t69;
-  out(0) = t59 + t60 - t44 * t68 * t69 - t27 * t70;
-  out(1) = -t43 * t68 * t69 * t26 - t25 * t26 * t70 + t26 * t58;
+  const Scalar t71 = t59 + t60 - t44 * t68 * t69 - t27 * t70;
+  const Scalar t72 = t26 * t58;
+  const Scalar t73 = -t43 * t68 * t69 * t26 - t25 * t26 * t70 + t72;
+  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {
+    // The result cancels against its terms: evaluated in the wider type.
+    if (std::max(std::max(Scalar(0), abs(t71)), abs(t73)) < Scalar(0.01) * std::max(std::max(Scalar(0), abs(Scalar(5) * abs(t10 * t11 * t19 * t26 * t58) + abs(t60) + abs(t44 * t68 * t69) + abs(t27 * t70))), abs(abs(t43 * t68 * t69 * t26) + abs(t25 * t26 * t70) + abs(t72)))) {
+      using Wide = runtime::WiderScalar<Scalar>;
+      typename Kernels<Wide>::ForwardDynamicsType wide;
+      Wide wide_determinant = 0;
+      const runtime::Status status = Kernels<Wide>::ForwardDynamics(r.template cast<Wide>(), rdot.template cast<Wide>(), tau.template cast<Wide>(), p.template Cast<Wide>(), wide,
+          &wide_determinant, static_cast<Wide>(tolerance));
+      out = wide.template cast<Scalar>();
+      if (determinant != nullptr) *determinant = static_cast<Scalar>(wide_determinant);
+      return status;
+    }
+  }
+  out(0) = t71;
+  out(1) = t73;
   if (determinant != nullptr) *determinant = t57;
   return runtime::Status::kOk;
 }
@@ -762,15 +813,36 @@ runtime::Status Kernels<Scalar>::InverseDynamics(const Shape& r, const Shape& rd
   const Scalar t24 = Scalar(0.5) * rdot(0) * t4 * t5 * t19 * t21 + Scalar(0.5) * rdot(1) * t1 * t2 * t19 * t21 - Scalar(0.25) * rdot(1) * t23 * t12 + Scalar(0.25) * rdot(1) * t13 * t12;
   const Scalar t25 = Scalar(0.5) * rdot(0) * t4 * t5 * t12 + Scalar(0.5) * rdot(1) * t1 * t2 * t12;
   const Scalar t26 = p.J * rdot(0) + p.J * rdot(1) + Scalar(5) * p.J * t25;
-  const Scalar t27 = runtime::SinOfSum(Scalar(0.5) * (r(0) + r(1)), t1 * t5, t2 * t4);
-  const Scalar t28 = Scalar(0.5) * t4 * t7 * t2 + Scalar(0.5) * t2 * t5 * t20;
-  const Scalar t29 = Scalar(0.25) * p.L * rdot(0) * t4 * t5 * t12 - Scalar(0.25) * p.L * rdot(0) * t10 * t19 * t28 - Scalar(0.25) * p.L * rdot(1) * t13 * t19 * t28;
-  const Scalar t30 = t4 * t4;
-  const Scalar t31 = Scalar(0.5) * rdot(0) * t4 * t5 * t19 * t28 - Scalar(0.25) * rdot(0) * t30 * t12 + Scalar(0.25) * rdot(0) * t10 * t12 + Scalar(0.5) * rdot(1) * t1 * t2 * t19 * t28;
-  const Scalar t32 = p.J * rddot(1);
-  const Scalar t33 = t16 + t32 + Scalar(5) * p.J * t17;
-  out(0) = -Scalar(0.75) * p.L * p.m * rdot(1) * t2 * t5 * t9 * t14 + Scalar(0.75) * p.L * p.m * t10 * t12 * t15 + t16 + t18 + rdot(0) * (Scalar(0.75) * p.L * p.m * t10 * t19 * t14 * t21 + Scalar(0.75) * p.L * p.m * t10 * t12 * t22 + Scalar(2.5) * p.J * t4 * t5 * t12 * t24 + p.J * t24 + Scalar(0.5) * t4 * t5 * t19 * t26 * t21) - Scalar(0.25) * rdot(1) * t27 * t9 * t26 - rdot(1) * (Scalar(0.75) * p.L * p.m * t4 * t5 * t12 * t14 - Scalar(0.75) * p.L * p.m * t10 * t19 * t14 * t28 + Scalar(0.75) * p.L * p.m * t10 * t12 * t29 - Scalar(2.5) * p.J * t4 * t5 * t12 * t31 - p.J * t31 - Scalar(0.5) * t4 * t5 * t19 * t26 * t28 + Scalar(0.25) * t30 * t12 * t26 - Scalar(0.25) * t10 * t12 * t26) + Scalar(0.5) * t4 * t5 * t12 * t33 - (Scalar(3) * p.m * t22 * t14 + Scalar(0.5) * p.J * rdot(0) * t24 + Scalar(0.5) * p.J * rdot(1) * t24 + Scalar(2.5) * p.J * t24 * t25 + Scalar(0.5) * t26 * t24);
-  out(1) = Scalar(0.75) * p.L * p.m * rdot(0) * t2 * t5 * t9 * t14 + Scalar(0.75) * p.L * p.m * t13 * t12 * t15 + Scalar(3) * p.m * t29 * t14 - Scalar(0.5) * p.J * rdot(0) * t31 - Scalar(0.5) * p.J * rdot(1) * t31 + t32 - Scalar(2.5) * p.J * t31 * t25 + t18 + Scalar(0.25) * rdot(0) * t27 * t9 * t26 - rdot(0) * (Scalar(0.75) * p.L * p.m * t1 * t2 * t12 * t14 - Scalar(0.75) * p.L * p.m * t13 * t19 * t14 * t21 - Scalar(0.75) * p.L * p.m * t13 * t12 * t22 - Scalar(2.5) * p.J * t1 * t2 * t12 * t24 - p.J * t24 - Scalar(0.5) * t1 * t2 * t19 * t26 * t21 + Scalar(0.25) * t23 * t12 * t26 - Scalar(0.25) * t13 * t12 * t26) + rdot(1) * (Scalar(0.75) * p.L * p.m * t13 * t19 * t14 * t28 - Scalar(0.75) * p.L * p.m * t13 * t12 * t29 + Scalar(2.5) * p.J * t1 * t2 * t12 * t31 + p.J * t31 + Scalar(0.5) * t1 * t2 * t19 * t26 * t28) + Scalar(0.5) * t1 * t2 * t12 * t33 - Scalar(0.5) * t26 * t31;
+  const Scalar t27 = rdot(0) * (Scalar(0.75) * p.L * p.m * t10 * t19 * t14 * t21 + Scalar(0.75) * p.L * p.m * t10 * t12 * t22 + Scalar(2.5) * p.J * t4 * t5 * t12 * t24 + p.J * t24 + Scalar(0.5) * t4 * t5 * t19 * t26 * t21);
+  const Scalar t28 = runtime::SinOfSum(Scalar(0.5) * (r(0) + r(1)), t1 * t5, t2 * t4);
+  const Scalar t29 = Scalar(0.5) * t4 * t7 * t2 + Scalar(0.5) * t2 * t5 * t20;
+  const Scalar t30 = Scalar(0.25) * p.L * rdot(0) * t4 * t5 * t12 - Scalar(0.25) * p.L * rdot(0) * t10 * t19 * t29 - Scalar(0.25) * p.L * rdot(1) * t13 * t19 * t29;
+  const Scalar t31 = t4 * t4;
+  const Scalar t32 = Scalar(0.5) * rdot(0) * t4 * t5 * t19 * t29 - Scalar(0.25) * rdot(0) * t31 * t12 + Scalar(0.25) * rdot(0) * t10 * t12 + Scalar(0.5) * rdot(1) * t1 * t2 * t19 * t29;
+  const Scalar t33 = Scalar(0.75) * p.L * p.m * t4 * t5 * t12 * t14 - Scalar(0.75) * p.L * p.m * t10 * t19 * t14 * t29 + Scalar(0.75) * p.L * p.m * t10 * t12 * t30 - Scalar(2.5) * p.J * t4 * t5 * t12 * t32 - p.J * t32 - Scalar(0.5) * t4 * t5 * t19 * t26 * t29 + Scalar(0.25) * t31 * t12 * t26 - Scalar(0.25) * t10 * t12 * t26;
+  const Scalar t34 = p.J * rddot(1);
+  const Scalar t35 = t16 + t34 + Scalar(5) * p.J * t17;
+  const Scalar t36 = Scalar(3) * p.m * t22 * t14 + Scalar(0.5) * p.J * rdot(0) * t24 + Scalar(0.5) * p.J * rdot(1) * t24 + Scalar(2.5) * p.J * t24 * t25 + Scalar(0.5) * t26 * t24;
+  const Scalar t37 = -Scalar(0.75) * p.L * p.m * rdot(1) * t2 * t5 * t9 * t14 + Scalar(0.75) * p.L * p.m * t10 * t12 * t15 + t16 + t18 + t27 - Scalar(0.25) * rdot(1) * t28 * t9 * t26 - rdot(1) * t33 + Scalar(0.5) * t4 * t5 * t12 * t35 - t36;
+  const Scalar t38 = Scalar(0.75) * p.L * p.m * t1 * t2 * t12 * t14 - Scalar(0.75) * p.L * p.m * t13 * t19 * t14 * t21 - Scalar(0.75) * p.L * p.m * t13 * t12 * t22 - Scalar(2.5) * p.J * t1 * t2 * t12 * t24 - p.J * t24 - Scalar(0.5) * t1 * t2 * t19 * t26 * t21 + Scalar(0.25) * t23 * t12 * t26 - Scalar(0.25) * t13 * t12 * t26;
+  const Scalar t39 = rdot(1) * (Scalar(0.75) * p.L * p.m * t13 * t19 * t14 * t29 - Scalar(0.75) * p.L * p.m * t13 * t12 * t30 + Scalar(2.5) * p.J * t1 * t2 * t12 * t32 + p.J * t32 + Scalar(0.5) * t1 * t2 * t19 * t26 * t29);
+  const Scalar t40 = Scalar(0.75) * p.L * p.m * rdot(0) * t2 * t5 * t9 * t14 + Scalar(0.75) * p.L * p.m * t13 * t12 * t15 + Scalar(3) * p.m * t30 * t14 - Scalar(0.5) * p.J * rdot(0) * t32 - Scalar(0.5) * p.J * rdot(1) * t32 + t34 - Scalar(2.5) * p.J * t32 * t25 + t18 + Scalar(0.25) * rdot(0) * t28 * t9 * t26 - rdot(0) * t38 + t39 + Scalar(0.5) * t1 * t2 * t12 * t35 - Scalar(0.5) * t26 * t32;
+  const Scalar t41 = abs(t18);
+  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {
+    // The result cancels against its terms: evaluated in the wider type.
+    if (std::max(std::max(Scalar(0), abs(t37)), abs(t40)) < Scalar(0.01) * std::max(std::max(Scalar(0), abs(Scalar(0.75) * abs(p.L * p.m * rdot(1) * t2 * t5 * t9 * t14) + Scalar(0.75) * abs(p.L * p.m * t10 * t12 * t15) + abs(t16) + t41 + abs(t27) + Scalar(0.25) * abs(rdot(1) * t28 * t9 * t26) + abs(rdot(1) * t33) + Scalar(0.5) * abs(t4 * t5 * t12 * t35) + abs(t36))), abs(Scalar(0.75) * abs(p.L * p.m * rdot(0) * t2 * t5 * t9 * t14) + Scalar(0.75) * abs(p.L * p.m * t13 * t12 * t15) + Scalar(3) * abs(p.m * t30 * t14) + Scalar(0.5) * abs(p.J * rdot(0) * t32) + Scalar(0.5) * abs(p.J * rdot(1) * t32) + abs(t34) + Scalar(2.5) * abs(p.J * t32 * t25) + t41 + Scalar(0.25) * abs(rdot(0) * t28 * t9 * t26) + abs(rdot(0) * t38) + abs(t39) + Scalar(0.5) * abs(t1 * t2 * t12 * t35) + Scalar(0.5) * abs(t26 * t32)))) {
+      using Wide = runtime::WiderScalar<Scalar>;
+      typename Kernels<Wide>::InverseDynamicsType wide;
+      Wide wide_determinant = 0;
+      const runtime::Status status = Kernels<Wide>::InverseDynamics(r.template cast<Wide>(), rdot.template cast<Wide>(), rddot.template cast<Wide>(), p.template Cast<Wide>(), wide,
+          &wide_determinant, static_cast<Wide>(tolerance));
+      out = wide.template cast<Scalar>();
+      if (determinant != nullptr) *determinant = static_cast<Scalar>(wide_determinant);
+      return status;
+    }
+  }
+  out(0) = t37;
+  out(1) = t40;
   if (determinant != nullptr) *determinant = t8;
   return runtime::Status::kOk;
 }
@@ -812,11 +884,29 @@ runtime::Status Kernels<Scalar>::KineticEnergy(const Shape& r, const Shape& rdot
   }
   const Scalar t8 = Scalar(1) / (t6 * t2 * t5);
   const Scalar t9 = Scalar(0.25) * p.L * rdot(0) * t5 * t5 * t8 + Scalar(0.25) * p.L * rdot(1) * t2 * t2 * t8;
-  const Scalar t10 = p.J * rdot(0);
-  const Scalar t11 = Scalar(0.5) * rdot(0) * t4 * t5 * t8 + Scalar(0.5) * rdot(1) * t1 * t2 * t8;
-  const Scalar t12 = p.J * t11;
-  const Scalar t13 = p.J * rdot(1);
-  out = Scalar(1.5) * p.m * t9 * t9 + Scalar(0.5) * rdot(0) * (t10 + t12) + Scalar(0.5) * rdot(1) * (t13 + t12) + Scalar(0.5) * (t10 + t13 + Scalar(5) * p.J * t11) * t11;
+  const Scalar t10 = t9 * t9;
+  const Scalar t11 = p.J * rdot(0);
+  const Scalar t12 = Scalar(0.5) * rdot(0) * t4 * t5 * t8 + Scalar(0.5) * rdot(1) * t1 * t2 * t8;
+  const Scalar t13 = p.J * t12;
+  const Scalar t14 = t11 + t13;
+  const Scalar t15 = p.J * rdot(1);
+  const Scalar t16 = t15 + t13;
+  const Scalar t17 = t11 + t15 + Scalar(5) * p.J * t12;
+  const Scalar t18 = Scalar(1.5) * p.m * t10 + Scalar(0.5) * rdot(0) * t14 + Scalar(0.5) * rdot(1) * t16 + Scalar(0.5) * t17 * t12;
+  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {
+    // The result cancels against its terms: evaluated in the wider type.
+    if (std::max(Scalar(0), abs(t18)) < Scalar(0.01) * std::max(Scalar(0), abs(Scalar(1.5) * abs(p.m * t10) + Scalar(0.5) * abs(rdot(0) * t14) + Scalar(0.5) * abs(rdot(1) * t16) + Scalar(0.5) * abs(t17 * t12)))) {
+      using Wide = runtime::WiderScalar<Scalar>;
+      Wide wide = 0;
+      Wide wide_determinant = 0;
+      const runtime::Status status = Kernels<Wide>::KineticEnergy(r.template cast<Wide>(), rdot.template cast<Wide>(), p.template Cast<Wide>(), wide,
+          &wide_determinant, static_cast<Wide>(tolerance));
+      out = static_cast<Scalar>(wide);
+      if (determinant != nullptr) *determinant = static_cast<Scalar>(wide_determinant);
+      return status;
+    }
+  }
+  out = t18;
   if (determinant != nullptr) *determinant = t7;
   return runtime::Status::kOk;
 }
@@ -856,10 +946,27 @@ runtime::Status Kernels<Scalar>::BodyVelocity(const Shape& r, const Shape& rdot,
       return status;
     }
   }
-  const Scalar t8 = Scalar(1) / (t6 * t2 * t5);
-  out(0) = Scalar(0.25) * p.L * rdot(0) * t5 * t5 * t8 + Scalar(0.25) * p.L * rdot(1) * t2 * t2 * t8;
+  const Scalar t8 = t5 * t5;
+  const Scalar t9 = Scalar(1) / (t6 * t2 * t5);
+  const Scalar t10 = t2 * t2;
+  const Scalar t11 = Scalar(0.25) * p.L * rdot(0) * t8 * t9 + Scalar(0.25) * p.L * rdot(1) * t10 * t9;
+  const Scalar t12 = Scalar(0.5) * rdot(0) * t4 * t5 * t9 + Scalar(0.5) * rdot(1) * t1 * t2 * t9;
+  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {
+    // The result cancels against its terms: evaluated in the wider type.
+    if (std::max(std::max(std::max(Scalar(0), abs(t11)), abs(Scalar(0))), abs(t12)) < Scalar(0.01) * std::max(std::max(std::max(Scalar(0), abs(Scalar(0.25) * abs(p.L * rdot(0) * t8 * t9) + Scalar(0.25) * abs(p.L * rdot(1) * t10 * t9))), abs(abs(Scalar(0)))), abs(Scalar(0.5) * abs(rdot(0) * t4 * t5 * t9) + Scalar(0.5) * abs(rdot(1) * t1 * t2 * t9)))) {
+      using Wide = runtime::WiderScalar<Scalar>;
+      typename Kernels<Wide>::BodyVelocityType wide;
+      Wide wide_determinant = 0;
+      const runtime::Status status = Kernels<Wide>::BodyVelocity(r.template cast<Wide>(), rdot.template cast<Wide>(), p.template Cast<Wide>(), wide,
+          &wide_determinant, static_cast<Wide>(tolerance));
+      out = wide.template cast<Scalar>();
+      if (determinant != nullptr) *determinant = static_cast<Scalar>(wide_determinant);
+      return status;
+    }
+  }
+  out(0) = t11;
   out(1) = Scalar(0);
-  out(2) = Scalar(0.5) * rdot(0) * t4 * t5 * t8 + Scalar(0.5) * rdot(1) * t1 * t2 * t8;
+  out(2) = t12;
   if (determinant != nullptr) *determinant = t7;
   return runtime::Status::kOk;
 }
@@ -910,9 +1017,28 @@ runtime::Status Kernels<Scalar>::BodyAcceleration(const Shape& r, const Shape& r
   const Scalar t16 = t2 * t2;
   const Scalar t17 = Scalar(0.5) * t4 * t7 * t2 + Scalar(0.5) * t2 * t5 * t13;
   const Scalar t18 = Scalar(1) / t11;
-  out(0) = Scalar(0.25) * p.L * t9 * t10 * t12 * t14 + Scalar(0.25) * p.L * t15 * t16 * t12 * t17 + Scalar(0.25) * p.L * rddot(0) * t10 * t18 + Scalar(0.25) * p.L * rddot(1) * t16 * t18 - rdot(0) * rdot(1) * (Scalar(0.25) * p.L * t1 * t2 * t18 - Scalar(0.25) * p.L * t16 * t12 * t14) - rdot(0) * rdot(1) * (Scalar(0.25) * p.L * t4 * t5 * t18 - Scalar(0.25) * p.L * t10 * t12 * t17);
+  const Scalar t19 = Scalar(0.25) * p.L * t1 * t2 * t18 - Scalar(0.25) * p.L * t16 * t12 * t14;
+  const Scalar t20 = Scalar(0.25) * p.L * t4 * t5 * t18 - Scalar(0.25) * p.L * t10 * t12 * t17;
+  const Scalar t21 = Scalar(0.25) * p.L * t9 * t10 * t12 * t14 + Scalar(0.25) * p.L * t15 * t16 * t12 * t17 + Scalar(0.25) * p.L * rddot(0) * t10 * t18 + Scalar(0.25) * p.L * rddot(1) * t16 * t18 - rdot(0) * rdot(1) * t19 - rdot(0) * rdot(1) * t20;
+  const Scalar t22 = rdot(0) * rdot(1) * (Scalar(0.5) * t1 * t2 * t12 * t14 - Scalar(0.25) * t1 * t1 * t18 + Scalar(0.25) * t16 * t18);
+  const Scalar t23 = rdot(0) * rdot(1) * (Scalar(0.5) * t4 * t5 * t12 * t17 - Scalar(0.25) * t4 * t4 * t18 + Scalar(0.25) * t10 * t18);
+  const Scalar t24 = t22 + t23 + Scalar(0.5) * t9 * t4 * t5 * t12 * t14 + Scalar(0.5) * t15 * t1 * t2 * t12 * t17 + Scalar(0.5) * rddot(0) * t4 * t5 * t18 + Scalar(0.5) * rddot(1) * t1 * t2 * t18;
+  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {
+    // The result cancels against its terms: evaluated in the wider type.
+    if (std::max(std::max(std::max(Scalar(0), abs(t21)), abs(Scalar(0))), abs(t24)) < Scalar(0.01) * std::max(std::max(std::max(Scalar(0), abs(Scalar(0.25) * abs(p.L * t9 * t10 * t12 * t14) + Scalar(0.25) * abs(p.L * t15 * t16 * t12 * t17) + Scalar(0.25) * abs(p.L * rddot(0) * t10 * t18) + Scalar(0.25) * abs(p.L * rddot(1) * t16 * t18) + abs(rdot(0) * rdot(1) * t19) + abs(rdot(0) * rdot(1) * t20))), abs(abs(Scalar(0)))), abs(abs(t22) + abs(t23) + Scalar(0.5) * abs(t9 * t4 * t5 * t12 * t14) + Scalar(0.5) * abs(t15 * t1 * t2 * t12 * t17) + Scalar(0.5) * abs(rddot(0) * t4 * t5 * t18) + Scalar(0.5) * abs(rddot(1) * t1 * t2 * t18)))) {
+      using Wide = runtime::WiderScalar<Scalar>;
+      typename Kernels<Wide>::BodyAccelerationType wide;
+      Wide wide_determinant = 0;
+      const runtime::Status status = Kernels<Wide>::BodyAcceleration(r.template cast<Wide>(), rdot.template cast<Wide>(), rddot.template cast<Wide>(), p.template Cast<Wide>(), wide,
+          &wide_determinant, static_cast<Wide>(tolerance));
+      out = wide.template cast<Scalar>();
+      if (determinant != nullptr) *determinant = static_cast<Scalar>(wide_determinant);
+      return status;
+    }
+  }
+  out(0) = t21;
   out(1) = Scalar(0);
-  out(2) = rdot(0) * rdot(1) * (Scalar(0.5) * t1 * t2 * t12 * t14 - Scalar(0.25) * t1 * t1 * t18 + Scalar(0.25) * t16 * t18) + rdot(0) * rdot(1) * (Scalar(0.5) * t4 * t5 * t12 * t17 - Scalar(0.25) * t4 * t4 * t18 + Scalar(0.25) * t10 * t18) + Scalar(0.5) * t9 * t4 * t5 * t12 * t14 + Scalar(0.5) * t15 * t1 * t2 * t12 * t17 + Scalar(0.5) * rddot(0) * t4 * t5 * t18 + Scalar(0.5) * rddot(1) * t1 * t2 * t18;
+  out(2) = t24;
   if (determinant != nullptr) *determinant = t8;
   return runtime::Status::kOk;
 }

@@ -402,10 +402,13 @@ std::string VarName(const Context& ctx, int v) {
 // (runtime::WiderScalar) where the normalised constraint determinant prod |f| / scale(f) over its
 // configuration-dependent factors is below this: there the body velocity is O(|rdot| / det), the
 // velocity terms are O(1/det^2) and cancel against the constraint forces, and the rounding error
-// of the double form grows like 1/det. Determinants formed on the IR (cofactor expansions) do so
-// where |det| is below this times the product of their columns' 1-norms (docs/accuracy.md,
-// "Wider evaluation").
+// of the double form grows like 1/det. The same kernels also do so after their double evaluation
+// where the result cancels: max_i |out_i| below kEntryCancellationBelow times the largest sum of
+// the absolute values of an output's top-level terms. Determinants formed on the IR (cofactor
+// expansions) do so where |det| is below kCancellationBelow times the product of their columns'
+// 1-norms (docs/accuracy.md, "Wider evaluation").
 constexpr const char* kWiderBelow = "0.01";
+constexpr const char* kEntryCancellationBelow = "0.01";
 constexpr const char* kCancellationBelow = "0.001";
 
 // The factors whose product decides the wider evaluation of `q`; empty if `q` has none.
@@ -452,6 +455,11 @@ KernelBody EmitKernel(DerivedModel& m, const Quantity& q) {
   roots.insert(roots.end(), wider_scales.begin(), wider_scales.end());
   const bool cancels = q.cancellation_bound >= 0 && q.divides() && IsScalar(q);
   if (cancels) roots.push_back(q.cancellation_bound);
+  std::vector<Expr> entry_bounds;
+  if (!wider.empty()) {
+    for (Expr e : q.entries) entry_bounds.push_back(GuardScale(g, Factor{e, 1, false, false}));
+  }
+  roots.insert(roots.end(), entry_bounds.begin(), entry_bounds.end());
   if (q.divides()) roots.push_back(m.determinant_expr);
   roots.insert(roots.end(), q.entries.begin(), q.entries.end());
 
@@ -507,9 +515,25 @@ KernelBody EmitKernel(DerivedModel& m, const Quantity& q) {
   }
   std::vector<std::string> outs;
   if (cancels) em.Force(q.entries[0]);
+  if (!entry_bounds.empty()) {
+    for (Expr e : q.entries) em.Force(e);
+  }
   for (Expr e : q.entries) outs.push_back(em.Root(e));
+  std::vector<std::string> ebounds;
+  for (Expr e : entry_bounds) ebounds.push_back(em.Root(e));
   const std::string bound = cancels ? em.Root(q.cancellation_bound) : "";
   code += Indent(em.TakeLines(), "  ");
+  if (!entry_bounds.empty()) {
+    std::string big = "Scalar(0)", val = "Scalar(0)";
+    for (std::size_t i = 0; i < outs.size(); ++i) {
+      val = "std::max(" + val + ", abs(" + outs[i] + "))";
+      big = "std::max(" + big + ", abs(" + ebounds[i] + "))";
+    }
+    code += "  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {\n"
+            "    // The result cancels against its terms: evaluated in the wider type.\n"
+            "    if (" + val + " < Scalar(" + kEntryCancellationBelow + ") * " + big + ") {\n" + WiderCall(q) +
+            "    }\n  }\n";
+  }
   if (cancels) {
     code += "  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {\n"
             "    // The expansion cancels next to the determinant's zeros: evaluated in the wider type.\n"
@@ -662,7 +686,7 @@ std::string EmitHeader(DerivedModel& m, const EmitOptions& o, const std::vector<
      << "/// factor f has |f| <= tolerance * scale(f), and report the constraint determinant.\n"
      << "/// Kernels that take shape velocities evaluate in the next wider type (runtime::WiderScalar)\n"
      << "/// where prod |f| / scale(f) over the determinant's factors is below " << kWiderBelow
-     << " (docs/accuracy.md).\n"
+     << " or where their\n/// result cancels (docs/accuracy.md, \"Wider evaluation\").\n"
      << "template <typename Scalar>\nstruct Kernels {\n"
      << "  using Shape = Eigen::Matrix<Scalar, Dims::kShape, 1>;\n";
   for (const Quantity& q : m.quantities) {
