@@ -9,6 +9,7 @@
 // ------------------------------------------------------------------------------------------------
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 
 #include "five_link_snake/five_link_snake_kernels.h"

@@ -9,6 +9,7 @@
 // ------------------------------------------------------------------------------------------------
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 
 #include "offset_wheel_snake/offset_wheel_snake_kernels.h"

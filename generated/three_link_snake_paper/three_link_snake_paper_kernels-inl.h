@@ -9,6 +9,7 @@
 // ------------------------------------------------------------------------------------------------
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 
 #include "three_link_snake_paper/three_link_snake_paper_kernels.h"

@@ -439,6 +439,12 @@ std::string WiderCall(const Quantity& q) {
   return code + "      return status;\n";
 }
 
+// `if (condition)`, return the wider evaluation (where the scalar type has a wider one).
+std::string WiderBranch(const Quantity& q, const std::string& comment, const std::string& condition) {
+  return "  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {\n    // " + comment + "\n    if (" +
+         condition + ") {\n" + WiderCall(q) + "    }\n  }\n";
+}
+
 KernelBody EmitKernel(DerivedModel& m, const Quantity& q) {
   ir::Graph& g = m.graph();
   const Context& ctx = *m.ctx;
@@ -507,10 +513,8 @@ KernelBody EmitKernel(DerivedModel& m, const Quantity& q) {
     code += IsScalar(q) ? "    out = Scalar(0);\n" : "    out.setZero();\n";
     code += "    return runtime::Status::kSingular;\n  }\n";
     if (!wider.empty()) {
-      code += "  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {\n"
-              "    // Next to the singular set: evaluated in the wider type (cancelling velocity terms).\n"
-              "    if (abs(" + product + ") < Scalar(" + kWiderBelow + ")" + product_scale + ") {\n" +
-              WiderCall(q) + "    }\n  }\n";
+      code += WiderBranch(q, "Next to the singular set: evaluated in the wider type (cancelling velocity terms).",
+                          "abs(" + product + ") < Scalar(" + kWiderBelow + ")" + product_scale);
     }
   }
   std::vector<std::string> outs;
@@ -529,16 +533,12 @@ KernelBody EmitKernel(DerivedModel& m, const Quantity& q) {
       val = "std::max(" + val + ", abs(" + outs[i] + "))";
       big = "std::max(" + big + ", abs(" + ebounds[i] + "))";
     }
-    code += "  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {\n"
-            "    // The result cancels against its terms: evaluated in the wider type.\n"
-            "    if (" + val + " < Scalar(" + kEntryCancellationBelow + ") * " + big + ") {\n" + WiderCall(q) +
-            "    }\n  }\n";
+    code += WiderBranch(q, "The result cancels against its terms: evaluated in the wider type.",
+                        val + " < Scalar(" + kEntryCancellationBelow + ") * " + big);
   }
   if (cancels) {
-    code += "  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {\n"
-            "    // The expansion cancels next to the determinant's zeros: evaluated in the wider type.\n"
-            "    if (abs(" + outs[0] + ") < Scalar(" + kCancellationBelow + ") * (" + bound + ")) {\n" +
-            WiderCall(q) + "    }\n  }\n";
+    code += WiderBranch(q, "The expansion cancels next to the determinant's zeros: evaluated in the wider type.",
+                        "abs(" + outs[0] + ") < Scalar(" + kCancellationBelow + ") * (" + bound + ")");
   }
   if (q.divides() || !IsScalar(q)) {
     for (std::size_t i = 0; i < outs.size(); ++i) {
@@ -718,7 +718,7 @@ std::string EmitInl(DerivedModel& m, const EmitOptions& o, const std::vector<Ker
   const ModelSpec& spec = *m.spec;
   std::ostringstream os;
   os << Banner(m, o, "kernel definitions (include to instantiate other scalar types)");
-  os << "#pragma once\n\n#include <cmath>\n\n#include \"" << spec.name << "/" << spec.name
+  os << "#pragma once\n\n#include <algorithm>\n#include <cmath>\n\n#include \"" << spec.name << "/" << spec.name
      << "_kernels.h\"\n\nnamespace locogen::models::" << spec.name << " {\n";
   for (std::size_t i = 0; i < m.quantities.size(); ++i) {
     const Quantity& q = m.quantities[i];
