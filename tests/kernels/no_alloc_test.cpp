@@ -1,5 +1,6 @@
 // Kernels must not allocate: a counting global operator new around calls of every quantity of
-// every built-in model (through the registry wrappers and the templated API).
+// every built-in model (through the registry wrappers and the templated API), on their double
+// and on their long double (wider-evaluation) paths.
 #include <atomic>
 #include <cstdlib>
 #include <new>
@@ -28,24 +29,28 @@ namespace locogen {
 namespace {
 
 TEST(NoAllocTest, EveryKernelOfEveryModel) {
-  for (const runtime::ModelInfo* m : models::BuiltinModels()) {
-    std::vector<double> params, shape(static_cast<std::size_t>(m->shape_dim), 0.3), vel(shape.size(), 0.1),
-        out(256), tau(shape.size(), 0.01);
-    for (const auto& p : m->params) params.push_back(p.default_value);
-    for (std::size_t j = 0; j < shape.size(); ++j) shape[j] = 0.3 + 0.17 * static_cast<double>(j);
-    runtime::EvalArgs a;
-    a.shape = shape.data();
-    a.theta = 0.4;
-    a.params = params.data();
-    a.shape_velocity = vel.data();
-    a.shape_acceleration = vel.data();
-    a.torque = tau.data();
-    for (const runtime::QuantityInfo& q : m->quantities) {
-      ASSERT_LE(q.rows * q.cols, 256);
-      double det = 0;
-      const long before = g_allocations.load();
-      q.eval(a, out.data(), &det);
-      EXPECT_EQ(g_allocations.load(), before) << m->name << " " << q.name << " allocated";
+  // Spread joint angles, and nearly equal ones (next to alpha1 = alpha2 for the 3-link snakes: the
+  // kernels that take shape velocities evaluate in long double there).
+  for (const double spread : {0.17, 1e-4}) {
+    for (const runtime::ModelInfo* m : models::BuiltinModels()) {
+      std::vector<double> params, shape(static_cast<std::size_t>(m->shape_dim), 0.3), vel(shape.size(), 0.1),
+          out(256), tau(shape.size(), 0.01);
+      for (const auto& p : m->params) params.push_back(p.default_value);
+      for (std::size_t j = 0; j < shape.size(); ++j) shape[j] = 0.3 + spread * static_cast<double>(j);
+      runtime::EvalArgs a;
+      a.shape = shape.data();
+      a.theta = 0.4;
+      a.params = params.data();
+      a.shape_velocity = vel.data();
+      a.shape_acceleration = vel.data();
+      a.torque = tau.data();
+      for (const runtime::QuantityInfo& q : m->quantities) {
+        ASSERT_LE(q.rows * q.cols, 256);
+        double det = 0;
+        const long before = g_allocations.load();
+        q.eval(a, out.data(), &det);
+        EXPECT_EQ(g_allocations.load(), before) << m->name << " " << q.name << " allocated (spread " << spread << ")";
+      }
     }
   }
   using K = models::three_link_snake::Kernels<double>;
