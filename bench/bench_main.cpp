@@ -73,21 +73,12 @@ namespace {
 
 // ---- the kernels and their variants ---------------------------------------------------------------
 
-template <typename M>
-std::vector<double> RowMajor(const M& m) {
-  std::vector<double> v;
-  for (Eigen::Index i = 0; i < m.rows(); ++i) {
-    for (Eigen::Index j = 0; j < m.cols(); ++j) v.push_back(m(i, j));
-  }
-  return v;
-}
-
 using Eval = std::function<std::vector<double>(const Sample&)>;
 
 struct KernelInfo {
   const char* name;   // BM_<name>/...
   int floor;          // trig calls of the generated kernel ("Ops after CSE" in the header)
-  Eval generated, inverse, lu, naive;
+  Eval generated, naive;  // the numeric variants: NumericKernel(name, ...)
 };
 
 template <int N>
@@ -103,43 +94,27 @@ const std::vector<KernelInfo>& KernelTable() {
   static const std::vector<KernelInfo> table = {
       {"ConstraintDeterminant", 4,
        [](const Sample& s) { return std::vector<double>{Kernels::ConstraintDeterminant(s.r, s.params)}; },
-       [](const Sample& s) { return std::vector<double>{NumConstraintDeterminant<Solve::kInverse>(s.r, s.params)}; },
-       [](const Sample& s) { return std::vector<double>{NumConstraintDeterminant<Solve::kLU>(s.r, s.params)}; },
        NaiveEval<1>(NaiveConstraintDeterminant)},
       {"LocalConnection", 4,
        [](const Sample& s) { Mat32 m; Kernels::LocalConnection(s.r, s.params, m); return RowMajor(m); },
-       [](const Sample& s) { Mat32 m; NumLocalConnection<Solve::kInverse>(s.r, s.params, m); return RowMajor(m); },
-       [](const Sample& s) { Mat32 m; NumLocalConnection<Solve::kLU>(s.r, s.params, m); return RowMajor(m); },
        NaiveEval<6>(NaiveLocalConnection)},
       {"HeightFunction", 4,
        [](const Sample& s) { Row3 m; Kernels::HeightFunction(s.r, s.params, m); return RowMajor(m); },
-       [](const Sample& s) { Row3 m; NumHeightFunction<Solve::kInverse>(s.r, s.params, m); return RowMajor(m); },
-       [](const Sample& s) { Row3 m; NumHeightFunction<Solve::kLU>(s.r, s.params, m); return RowMajor(m); },
        NaiveEval<3>(NaiveHeightFunction)},
       {"LieBracket", 6,
        [](const Sample& s) { Vec5 m; Kernels::LieBracket(s.r, s.theta, s.params, m); return RowMajor(m); },
-       [](const Sample& s) { Vec5 m; NumLieBracket<Solve::kInverse>(s.r, s.theta, s.params, m); return RowMajor(m); },
-       [](const Sample& s) { Vec5 m; NumLieBracket<Solve::kLU>(s.r, s.theta, s.params, m); return RowMajor(m); },
        [](const Sample& s) { std::vector<double> v(5); NaiveLieBracket(s.r.data(), s.theta, s.p.data(), v.data()); return v; }},
       {"LarcDeterminant", 4,
        [](const Sample& s) { double d = 0; Kernels::LarcDeterminant(s.r, s.params, d); return std::vector<double>{d}; },
-       [](const Sample& s) { return std::vector<double>{NumLarcDeterminant<Solve::kInverse>(s.r, s.params)}; },
-       [](const Sample& s) { return std::vector<double>{NumLarcDeterminant<Solve::kLU>(s.r, s.params)}; },
        NaiveEval<1>(NaiveLarcDeterminant)},
       {"MassMatrix", 4,
        [](const Sample& s) { Mat22 m; Kernels::MassMatrix(s.r, s.params, m); return RowMajor(m); },
-       [](const Sample& s) { Mat22 m; NumMassMatrix<Solve::kInverse>(s.r, s.params, m); return RowMajor(m); },
-       [](const Sample& s) { Mat22 m; NumMassMatrix<Solve::kLU>(s.r, s.params, m); return RowMajor(m); },
        NaiveEval<4>(NaiveMassMatrix)},
       {"ForwardDynamics", 4,
        [](const Sample& s) { Vec2 m; Kernels::ForwardDynamics(s.r, s.rdot, s.tau, s.params, m); return RowMajor(m); },
-       [](const Sample& s) { Vec2 m; NumForwardDynamics<Solve::kInverse>(s.r, s.rdot, s.tau, s.params, m); return RowMajor(m); },
-       [](const Sample& s) { Vec2 m; NumForwardDynamics<Solve::kLU>(s.r, s.rdot, s.tau, s.params, m); return RowMajor(m); },
        [](const Sample& s) { std::vector<double> v(2); NaiveForwardDynamics(s.r.data(), s.rdot.data(), s.tau.data(), s.p.data(), v.data()); return v; }},
       {"InverseDynamics", 4,
        [](const Sample& s) { Vec2 m; Kernels::InverseDynamics(s.r, s.rdot, s.rddot, s.params, m); return RowMajor(m); },
-       [](const Sample& s) { Vec2 m; NumInverseDynamics<Solve::kInverse>(s.r, s.rdot, s.rddot, s.params, m); return RowMajor(m); },
-       [](const Sample& s) { Vec2 m; NumInverseDynamics<Solve::kLU>(s.r, s.rdot, s.rddot, s.params, m); return RowMajor(m); },
        [](const Sample& s) { std::vector<double> v(2); NaiveInverseDynamics(s.r.data(), s.rdot.data(), s.rddot.data(), s.p.data(), v.data()); return v; }},
   };
   return table;
@@ -187,8 +162,11 @@ constexpr double kNaiveTolerance = 1e-6;  // the tan(r/2) forms lose digits next
 void VerifyAll() {
   for (const KernelInfo& k : KernelTable()) {
     const std::string base = std::string("BM_") + k.name + "/";
-    Verify(base + "EigenInverse", k.generated, k.inverse, kPoolSize, kNumericTolerance);
-    Verify(base + "EigenLU", k.generated, k.lu, kPoolSize, kNumericTolerance);
+    const std::string name = k.name;
+    Verify(base + "EigenInverse", k.generated, [name](const Sample& s) { return NumericKernel(name, Solve::kInverse, s); },
+           kPoolSize, kNumericTolerance);
+    Verify(base + "EigenLU", k.generated, [name](const Sample& s) { return NumericKernel(name, Solve::kLU, s); },
+           kPoolSize, kNumericTolerance);
     Verify(base + "Naive", k.generated, k.naive, kPoolSize, kNaiveTolerance);
   }
 }

@@ -53,6 +53,20 @@ template <Solve S> void NumMassMatrix(const Vec2& r, const Params& p, Mat22& out
 template <Solve S> void NumForwardDynamics(const Vec2& r, const Vec2& rdot, const Vec2& tau, const Params& p, Vec2& out) noexcept;
 template <Solve S> void NumInverseDynamics(const Vec2& r, const Vec2& rdot, const Vec2& rddot, const Params& p, Vec2& out) noexcept;
 
+/// The baseline of the kernel `name` (the generated function's name, e.g. "ForwardDynamics") at
+/// sample `s`, row-major; empty if the kernel has none.
+std::vector<double> NumericKernel(const std::string& name, Solve solve, const Sample& s);
+
+/// The entries of a matrix, row by row.
+template <typename M>
+std::vector<double> RowMajor(const M& m) {
+  std::vector<double> v;
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    for (Eigen::Index j = 0; j < m.cols(); ++j) v.push_back(m(i, j));
+  }
+  return v;
+}
+
 // ---- floor (floor.cpp) ---------------------------------------------------------------------------
 /// BM_Floor/<n>: the n sin/cos calls of the kernels with n trig calls, on the same arguments
 /// (half angles of r and theta), written to out[0..n). FloorArguments(n) describes them.

@@ -457,4 +457,46 @@ LOCOGEN_BENCH_INSTANTIATE(Solve::kInverse)
 LOCOGEN_BENCH_INSTANTIATE(Solve::kLU)
 #undef LOCOGEN_BENCH_INSTANTIATE
 
+namespace {
+template <Solve S>
+std::vector<double> NumericKernelWith(const std::string& name, const Sample& s) {
+  const Params& p = s.params;
+  if (name == "ConstraintDeterminant") return {NumConstraintDeterminant<S>(s.r, p)};
+  if (name == "LarcDeterminant") return {NumLarcDeterminant<S>(s.r, p)};
+  if (name == "LocalConnection") {
+    Mat32 m;
+    NumLocalConnection<S>(s.r, p, m);
+    return RowMajor(m);
+  }
+  if (name == "HeightFunction") {
+    Row3 m;
+    NumHeightFunction<S>(s.r, p, m);
+    return RowMajor(m);
+  }
+  if (name == "LieBracket") {
+    Vec5 m;
+    NumLieBracket<S>(s.r, s.theta, p, m);
+    return RowMajor(m);
+  }
+  if (name == "MassMatrix") {
+    Mat22 m;
+    NumMassMatrix<S>(s.r, p, m);
+    return RowMajor(m);
+  }
+  Vec2 out;
+  if (name == "ForwardDynamics") {
+    NumForwardDynamics<S>(s.r, s.rdot, s.tau, p, out);
+  } else if (name == "InverseDynamics") {
+    NumInverseDynamics<S>(s.r, s.rdot, s.rddot, p, out);
+  } else {
+    return {};
+  }
+  return RowMajor(out);
+}
+}  // namespace
+
+std::vector<double> NumericKernel(const std::string& name, Solve solve, const Sample& s) {
+  return solve == Solve::kLU ? NumericKernelWith<Solve::kLU>(name, s) : NumericKernelWith<Solve::kInverse>(name, s);
+}
+
 }  // namespace locogen::bench

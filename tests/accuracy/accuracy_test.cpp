@@ -260,76 +260,29 @@ std::vector<Config> MakePoints(const Harness& h, PointSet set, int count, unsign
 // height functions by forward AD of that solve, the dynamics by the full-coordinate
 // Lagrange-multiplier solve. The kinematic ones need only the link length; the dynamics are those
 // of three_link_snake's exact link Lagrangian (its parameters are bench::Params).
-struct NumericVariant {
-  const char* quantity;
-  bool dynamics;  ///< needs three_link_snake's masses and inertias
-  std::vector<double> (*eval)(const Config& c, const bench::Params& p, bench::Solve solve);
-};
-
-template <typename M>
-std::vector<double> RowMajorOf(const M& m) {
-  std::vector<double> out;
-  for (Eigen::Index i = 0; i < m.rows(); ++i) {
-    for (Eigen::Index j = 0; j < m.cols(); ++j) out.push_back(m(i, j));
-  }
-  return out;
+bool IsDynamics(const std::string& function) {
+  return function == "MassMatrix" || function == "ForwardDynamics" || function == "InverseDynamics";
 }
 
-bench::Vec2 Vec(const std::vector<double>& v) { return bench::Vec2(v.at(0), v.at(1)); }
-
-template <bench::Solve S>
-std::vector<double> NumericEval(const char* quantity, const Config& c, const bench::Params& p) {
-  using namespace bench;  // NOLINT(google-build-using-namespace): the baselines' names
-  const Vec2 r = Vec(c.shape);
-  const std::string q = quantity;
-  if (q == "constraint-determinant") return {NumConstraintDeterminant<S>(r, p)};
-  if (q == "local-connection") {
-    Mat32 m;
-    NumLocalConnection<S>(r, p, m);
-    return RowMajorOf(m);
-  }
-  if (q == "height-function") {
-    Row3 m;
-    NumHeightFunction<S>(r, p, m);
-    return RowMajorOf(m);
-  }
-  if (q == "lie-bracket") {
-    Vec5 m;
-    NumLieBracket<S>(r, c.theta, p, m);
-    return RowMajorOf(m);
-  }
-  if (q == "larc-determinant") return {NumLarcDeterminant<S>(r, p)};
-  if (q == "mass-matrix") {
-    Mat22 m;
-    NumMassMatrix<S>(r, p, m);
-    return RowMajorOf(m);
-  }
-  Vec2 out;
-  if (q == "forward-dynamics") NumForwardDynamics<S>(r, Vec(c.rdot), Vec(c.tau), p, out);
-  if (q == "inverse-dynamics") NumInverseDynamics<S>(r, Vec(c.rdot), Vec(c.rddot), p, out);
-  return RowMajorOf(out);
-}
-
-constexpr const char* kNumericQuantities[] = {"constraint-determinant", "local-connection", "height-function",
-                                              "lie-bracket", "larc-determinant", "mass-matrix",
-                                              "forward-dynamics", "inverse-dynamics"};
-bool IsDynamics(const std::string& q) { return q == "mass-matrix" || q.find("dynamics") != std::string::npos; }
-
-// The baselines' parameters for a configuration of `h`'s model, or nullopt if `quantity` has no
-// baseline for it (dynamics of any model but three_link_snake).
-std::optional<bench::Params> NumericParams(const Harness& h, const std::string& quantity, const Config& c) {
+// The baselines' sample for configuration `c` of `h`'s model, or nullopt where kernel `function`
+// has no baseline for this model (any kernel of the larger models, the dynamics of the paper model).
+std::optional<bench::Sample> NumericSample(const Harness& h, const std::string& function, const Config& c) {
   if (!h.three_link) return std::nullopt;
-  if (std::find(std::begin(kNumericQuantities), std::end(kNumericQuantities), quantity) ==
-      std::end(kNumericQuantities)) {
-    return std::nullopt;
-  }
   const bool exact_lagrangian = std::string(h.info->name) == "three_link_snake";
-  if (IsDynamics(quantity) && !exact_lagrangian) return std::nullopt;
-  if (exact_lagrangian) return bench::Params{c.params[0], c.params[1], c.params[2], c.params[3],
-                                             c.params[4], c.params[5], c.params[6]};
-  bench::Params p = bench::Params::Defaults();
-  p.L = c.params.at(static_cast<std::size_t>(runtime::FindParameter(*h.info, "L")));
-  return p;
+  if (IsDynamics(function) && !exact_lagrangian) return std::nullopt;
+  bench::Sample s;
+  s.r << c.shape[0], c.shape[1];
+  s.rdot << c.rdot[0], c.rdot[1];
+  s.rddot << c.rddot[0], c.rddot[1];
+  s.tau << c.tau[0], c.tau[1];
+  s.theta = c.theta;
+  if (exact_lagrangian) {
+    s.params = bench::Params{c.params[0], c.params[1], c.params[2], c.params[3], c.params[4], c.params[5], c.params[6]};
+  } else {
+    s.params = bench::Params::Defaults();
+    s.params.L = c.params.at(static_cast<std::size_t>(runtime::FindParameter(*h.info, "L")));
+  }
+  return s;
 }
 
 // ---- measurement ---------------------------------------------------------------------------------
@@ -423,9 +376,13 @@ Measured Measure(const Harness& h, std::vector<Config> points) {
       }
       const std::vector<DoubleDouble> ref = Reference(q, exact);
       stats.Add(ErrorInEps(out, ref), p);
-      if (const std::optional<bench::Params> np = NumericParams(h, q.rt->name, c)) {
-        m.numeric_lu[q.rt->name].Add(ErrorInEps(NumericEval<bench::Solve::kLU>(q.rt->name, c, *np), ref), p);
-        m.numeric_inverse[q.rt->name].Add(ErrorInEps(NumericEval<bench::Solve::kInverse>(q.rt->name, c, *np), ref), p);
+      if (const std::optional<bench::Sample> ns = NumericSample(h, q.gq->function, c)) {
+        const std::vector<double> lu = bench::NumericKernel(q.gq->function, bench::Solve::kLU, *ns);
+        if (!lu.empty()) {
+          m.numeric_lu[q.rt->name].Add(ErrorInEps(lu, ref), p);
+          m.numeric_inverse[q.rt->name].Add(
+              ErrorInEps(bench::NumericKernel(q.gq->function, bench::Solve::kInverse, *ns), ref), p);
+        }
       }
     }
   }
@@ -441,6 +398,8 @@ std::vector<double> Sensitivities(const Harness& h, const Config& c, unsigned se
   const std::vector<DoubleDouble> exact = ExactRoots(h, vars);
   std::mt19937 rng(seed);
   std::bernoulli_distribution coin(0.5);
+  std::vector<std::vector<DoubleDouble>> refs;
+  for (const KernelQuantity& q : h.quantities) refs.push_back(Reference(q, exact));
   std::vector<double> worst(h.quantities.size(), 0.0);
   for (int trial = 0; trial < 8; ++trial) {
     std::vector<double> perturbed = vars;
@@ -449,11 +408,10 @@ std::vector<double> Sensitivities(const Harness& h, const Config& c, unsigned se
     }
     const std::vector<DoubleDouble> moved = ExactRoots(h, perturbed);
     for (std::size_t k = 0; k < h.quantities.size(); ++k) {
-      const std::vector<DoubleDouble> ref = Reference(h.quantities[k], exact);
       const std::vector<DoubleDouble> now = Reference(h.quantities[k], moved);
       std::vector<double> hi(now.size());
       for (std::size_t i = 0; i < now.size(); ++i) hi[i] = now[i].hi;
-      worst[k] = std::max(worst[k], ErrorInEps(hi, ref));
+      worst[k] = std::max(worst[k], ErrorInEps(hi, refs[k]));
     }
   }
   return worst;

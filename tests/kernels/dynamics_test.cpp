@@ -140,9 +140,11 @@ TEST(WiderEvaluationTest, VelocityKernelsEvaluateWiderNextToTheSingularSet) {
   auto product = [](const Kd::Shape& r) {
     return std::abs(std::sin((r(0) - r(1)) / 2) * std::cos(r(0) / 2) * std::cos(r(1) / 2));
   };
-  for (const double gap : {1e-4, 0.0195, 0.0205, 0.5}) {  // the product is 0.01 at gap ~ 0.02
+  int wider_points = 0, float_points = 0;
+  for (const double gap : {1e-4, 0.0215, 0.0240, 0.5}) {  // the product is 0.01 at gap ~ 0.0228
     const Kd::Shape r(0.7 + gap, 0.7);
     const bool wider = product(r) < 0.01;
+    wider_points += wider ? 1 : 0;
     Kd::ForwardDynamicsType d;
     Kl::ForwardDynamicsType l;
     double det = 0;
@@ -173,6 +175,7 @@ TEST(WiderEvaluationTest, VelocityKernelsEvaluateWiderNextToTheSingularSet) {
     Kf::ForwardDynamicsType f;
     ASSERT_EQ(Kf::ForwardDynamics(rf, rdotf, tauf, pf, f), runtime::Status::kOk);
     if (wider && product(rf.cast<double>()) < 0.005) {
+      ++float_points;
       Kd::ForwardDynamicsType from_double;
       ASSERT_EQ(Kd::ForwardDynamics(rf.cast<double>(), rdotf.cast<double>(), tauf.cast<double>(), pf.Cast<double>(),
                                     from_double),
@@ -180,6 +183,9 @@ TEST(WiderEvaluationTest, VelocityKernelsEvaluateWiderNextToTheSingularSet) {
       EXPECT_EQ(f, from_double.cast<float>()) << "gap " << gap;
     }
   }
+  // Both sides of the switch were exercised (gaps 1e-4 and 0.0215 below it, 0.0240 and 0.5 above).
+  EXPECT_EQ(wider_points, 2);
+  EXPECT_EQ(float_points, 1);
 }
 
 }  // namespace

@@ -20,7 +20,6 @@ namespace locogen::cli {
 
 namespace {
 
-using gen::MarkLoc;
 using gen::SourceLoc;
 using gen::SpecError;
 
@@ -326,16 +325,8 @@ std::unique_ptr<runtime::Gait> ReadGaitText(const std::string& text,
                                             const std::vector<std::string>& shape_names) {
   const gen::YamlSource source =
       gen::LoadYamlSource(text, display_path, "gait file", "a map with keys gait and shape");
-  const SourceLoc root_loc = MarkLoc(source.root.Mark(), display_path);
-  try {
-    return GaitReader(source.text, display_path, shape_names).Read(source.root);
-  } catch (const SpecError&) {
-    throw;
-  } catch (const YAML::Exception& e) {
-    throw SpecError(e.mark.line >= 0 ? MarkLoc(e.mark, display_path) : root_loc, e.msg);
-  } catch (const std::exception& e) {
-    throw SpecError(root_loc, std::string("internal error while reading the gait: ") + e.what());
-  }
+  return gen::ReadYamlRoot(source, display_path, "gait",
+                           [&] { return GaitReader(source.text, display_path, shape_names).Read(source.root); });
 }
 
 std::unique_ptr<runtime::Gait> ReadGaitFile(const std::string& path,

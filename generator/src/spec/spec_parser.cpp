@@ -1781,18 +1781,7 @@ ModelSpec ParseSpecText(const std::string& text, const std::string& display_path
   spec.source_text = text;
   const YamlSource source =
       LoadYamlSource(text, display_path, "spec", "a map with keys model, links, joints and body_frame");
-  const SourceLoc root_loc = MarkLoc(source.root.Mark(), display_path);
-  try {
-    SpecReader(display_path).Read(source.root, spec);
-  } catch (const SpecError&) {
-    throw;
-  } catch (const YAML::Exception& e) {
-    throw SpecError(e.mark.line >= 0 ? MarkLoc(e.mark, display_path) : root_loc, e.msg);
-  } catch (const std::exception& e) {
-    throw SpecError(root_loc, std::string("internal error while reading the spec: ") + e.what());
-  } catch (...) {
-    throw SpecError(root_loc, "internal error while reading the spec");
-  }
+  ReadYamlRoot(source, display_path, "spec", [&] { SpecReader(display_path).Read(source.root, spec); });
   return spec;
 }
 

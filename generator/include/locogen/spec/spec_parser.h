@@ -1,6 +1,7 @@
 // Spec parsing: YAML text -> validated ModelSpec (docs/spec-format.md). Throws SpecError.
 #pragma once
 
+#include <exception>
 #include <map>
 #include <string>
 
@@ -30,11 +31,30 @@ struct YamlSource {
 YamlSource LoadYamlSource(const std::string& text, const std::string& display_path, const std::string& kind,
                           const std::string& expected);
 
-/// The whole file at `path`; SpecError "cannot read KIND" (line 0) if it cannot be read.
-std::string ReadSourceFile(const std::string& path, const std::string& kind);
-
 /// A yaml-cpp mark as a 1-based SourceLoc in `path` (line 1, column 1 when the mark is unset).
 SourceLoc MarkLoc(const YAML::Mark& mark, const std::string& path);
+
+/// Returns read(): SpecErrors pass through, yaml-cpp errors become SpecErrors at their mark (the
+/// root's when unset), anything else an "internal error while reading the WHAT" at the root.
+template <typename Read>
+auto ReadYamlRoot(const YamlSource& source, const std::string& display_path, const std::string& what, Read&& read)
+    -> decltype(read()) {
+  const SourceLoc root_loc = MarkLoc(source.root.Mark(), display_path);
+  try {
+    return read();
+  } catch (const SpecError&) {
+    throw;
+  } catch (const YAML::Exception& e) {
+    throw SpecError(e.mark.line >= 0 ? MarkLoc(e.mark, display_path) : root_loc, e.msg);
+  } catch (const std::exception& e) {
+    throw SpecError(root_loc, "internal error while reading the " + what + ": " + e.what());
+  } catch (...) {
+    throw SpecError(root_loc, "internal error while reading the " + what);
+  }
+}
+
+/// The whole file at `path`; SpecError "cannot read KIND" (line 0) if it cannot be read.
+std::string ReadSourceFile(const std::string& path, const std::string& kind);
 
 /// Parses one expression over `symbols` (name -> GiNaC symbol) with exact decimals, `pi`, and the
 /// functions sin cos tan exp log sqrt. `loc` locates the text for diagnostics (the column is
