@@ -78,88 +78,29 @@ namespace {
 using Eval = std::function<std::vector<double>(const Sample&)>;
 
 struct KernelInfo {
-  const char* name;       // BM_<name>/...
+  std::string name;       // BM_<name>/...
   int floor;              // trig calls of the generated kernel ("Ops after CSE" in the header)
   Eval generated, naive;  // the numeric variants: NumericKernel(name, ...)
 };
 
-template <int N>
-Eval NaiveEval(void (*f)(const double*, const double*, double*)) {
-  return [f](const Sample& s) {
-    std::vector<double> v(N);
-    f(s.r.data(), s.p.data(), v.data());
-    return v;
-  };
+// Filled by RegisterKernel, in registration order.
+std::vector<KernelInfo>& MutableKernelTable() {
+  static std::vector<KernelInfo> table;
+  return table;
 }
 
-const std::vector<KernelInfo>& KernelTable() {
-  static const std::vector<KernelInfo> table = {
-      {"ConstraintDeterminant", 4,
-       [](const Sample& s) { return std::vector<double>{Kernels::ConstraintDeterminant(s.r, s.params)}; },
-       NaiveEval<1>(NaiveConstraintDeterminant)},
-      {"LocalConnection", 4,
-       [](const Sample& s) {
-         Mat32 m;
-         Kernels::LocalConnection(s.r, s.params, m);
-         return RowMajor(m);
-       },
-       NaiveEval<6>(NaiveLocalConnection)},
-      {"HeightFunction", 4,
-       [](const Sample& s) {
-         Row3 m;
-         Kernels::HeightFunction(s.r, s.params, m);
-         return RowMajor(m);
-       },
-       NaiveEval<3>(NaiveHeightFunction)},
-      {"LieBracket", 6,
-       [](const Sample& s) {
-         Vec5 m;
-         Kernels::LieBracket(s.r, s.theta, s.params, m);
-         return RowMajor(m);
-       },
-       [](const Sample& s) {
-         std::vector<double> v(5);
-         NaiveLieBracket(s.r.data(), s.theta, s.p.data(), v.data());
-         return v;
-       }},
-      {"LarcDeterminant", 4,
-       [](const Sample& s) {
-         double d = 0;
-         Kernels::LarcDeterminant(s.r, s.params, d);
-         return std::vector<double>{d};
-       },
-       NaiveEval<1>(NaiveLarcDeterminant)},
-      {"MassMatrix", 4,
-       [](const Sample& s) {
-         Mat22 m;
-         Kernels::MassMatrix(s.r, s.params, m);
-         return RowMajor(m);
-       },
-       NaiveEval<4>(NaiveMassMatrix)},
-      {"ForwardDynamics", 4,
-       [](const Sample& s) {
-         Vec2 m;
-         Kernels::ForwardDynamics(s.r, s.rdot, s.tau, s.params, m);
-         return RowMajor(m);
-       },
-       [](const Sample& s) {
-         std::vector<double> v(2);
-         NaiveForwardDynamics(s.r.data(), s.rdot.data(), s.tau.data(), s.p.data(), v.data());
-         return v;
-       }},
-      {"InverseDynamics", 4,
-       [](const Sample& s) {
-         Vec2 m;
-         Kernels::InverseDynamics(s.r, s.rdot, s.rddot, s.params, m);
-         return RowMajor(m);
-       },
-       [](const Sample& s) {
-         std::vector<double> v(2);
-         NaiveInverseDynamics(s.r.data(), s.rdot.data(), s.rddot.data(), s.p.data(), v.data());
-         return v;
-       }},
-  };
-  return table;
+const std::vector<KernelInfo>& KernelTable() { return MutableKernelTable(); }
+
+// An output's values, row-major.
+template <typename Out>
+std::vector<double> Values(const Out& o) {
+  if constexpr (std::is_same_v<Out, double>) {
+    return {o};
+  } else if constexpr (requires { o.rows(); }) {
+    return RowMajor(o);
+  } else {
+    return std::vector<double>(o.begin(), o.end());
+  }
 }
 
 // ---- verification --------------------------------------------------------------------------------
@@ -281,94 +222,87 @@ using A5 = std::array<double, 5>;
 using A6 = std::array<double, 6>;
 using A8 = std::array<double, 8>;
 
+// The variants of one kernel, as bench/README lists them: `generated(s, o)`, `numeric(s, o, solve)`
+// with solve the std::integral_constant of Solve::kInverse and of Solve::kLU, `naive(s, o)`, and
+// Evalf with a fixed iteration count.
+template <typename Out, typename NaiveOut, typename Generated, typename Numeric, typename Naive>
+void RegisterKernel(const std::string& kernel, int floor, Generated generated, Numeric numeric, Naive naive,
+                    benchmark::IterationCount evalf_iterations) {
+  // What the verification compares, row-major.
+  MutableKernelTable().push_back({kernel, floor,
+                                  [generated](const Sample& s) {
+                                    Out o{};
+                                    generated(s, o);
+                                    return Values(o);
+                                  },
+                                  [naive](const Sample& s) {
+                                    NaiveOut o{};
+                                    naive(s, o);
+                                    return Values(o);
+                                  }});
+  const std::string base = "BM_" + kernel + "/";
+  Register<Out>(base + "Generated", generated);
+  Register<Out>(base + "EigenInverse", [numeric](const Sample& s, Out& o) {
+    numeric(s, o, std::integral_constant<Solve, Solve::kInverse>{});
+  });
+  Register<Out>(base + "EigenLU",
+                [numeric](const Sample& s, Out& o) { numeric(s, o, std::integral_constant<Solve, Solve::kLU>{}); });
+  Register<NaiveOut>(base + "Naive", naive);
+  RegisterEvalf<NaiveOut>(kernel, evalf_iterations);
+}
+
 void RegisterKernels() {
   using benchmark::DoNotOptimize;
-  constexpr auto kInv = Solve::kInverse;
-  constexpr auto kLU = Solve::kLU;
   // Evalf takes microseconds to tens of milliseconds: fixed iteration counts of roughly 0.3 s each.
 
-  Register<double>("BM_ConstraintDeterminant/Generated",
-                   [](const Sample& s, double& o) { o = Kernels::ConstraintDeterminant(s.r, s.params); });
-  Register<double>("BM_ConstraintDeterminant/EigenInverse",
-                   [](const Sample& s, double& o) { o = NumConstraintDeterminant<kInv>(s.r, s.params); });
-  Register<double>("BM_ConstraintDeterminant/EigenLU",
-                   [](const Sample& s, double& o) { o = NumConstraintDeterminant<kLU>(s.r, s.params); });
-  Register<A1>("BM_ConstraintDeterminant/Naive",
-               [](const Sample& s, A1& o) { NaiveConstraintDeterminant(s.r.data(), s.p.data(), o.data()); });
-  RegisterEvalf<A1>("ConstraintDeterminant", 10000);
-
-  Register<Mat32>("BM_LocalConnection/Generated",
-                  [](const Sample& s, Mat32& o) { DoNotOptimize(Kernels::LocalConnection(s.r, s.params, o)); });
-  Register<Mat32>("BM_LocalConnection/EigenInverse",
-                  [](const Sample& s, Mat32& o) { NumLocalConnection<kInv>(s.r, s.params, o); });
-  Register<Mat32>("BM_LocalConnection/EigenLU",
-                  [](const Sample& s, Mat32& o) { NumLocalConnection<kLU>(s.r, s.params, o); });
-  Register<A6>("BM_LocalConnection/Naive",
-               [](const Sample& s, A6& o) { NaiveLocalConnection(s.r.data(), s.p.data(), o.data()); });
-  RegisterEvalf<A6>("LocalConnection", 4000);
-
-  Register<Row3>("BM_HeightFunction/Generated",
-                 [](const Sample& s, Row3& o) { DoNotOptimize(Kernels::HeightFunction(s.r, s.params, o)); });
-  Register<Row3>("BM_HeightFunction/EigenInverse",
-                 [](const Sample& s, Row3& o) { NumHeightFunction<kInv>(s.r, s.params, o); });
-  Register<Row3>("BM_HeightFunction/EigenLU",
-                 [](const Sample& s, Row3& o) { NumHeightFunction<kLU>(s.r, s.params, o); });
-  Register<A3>("BM_HeightFunction/Naive",
-               [](const Sample& s, A3& o) { NaiveHeightFunction(s.r.data(), s.p.data(), o.data()); });
-  RegisterEvalf<A3>("HeightFunction", 2000);
-
-  Register<Vec5>("BM_LieBracket/Generated",
-                 [](const Sample& s, Vec5& o) { DoNotOptimize(Kernels::LieBracket(s.r, s.theta, s.params, o)); });
-  Register<Vec5>("BM_LieBracket/EigenInverse",
-                 [](const Sample& s, Vec5& o) { NumLieBracket<kInv>(s.r, s.theta, s.params, o); });
-  Register<Vec5>("BM_LieBracket/EigenLU",
-                 [](const Sample& s, Vec5& o) { NumLieBracket<kLU>(s.r, s.theta, s.params, o); });
-  Register<A5>("BM_LieBracket/Naive",
-               [](const Sample& s, A5& o) { NaiveLieBracket(s.r.data(), s.theta, s.p.data(), o.data()); });
-  RegisterEvalf<A5>("LieBracket", 1000);
-
-  Register<double>("BM_LarcDeterminant/Generated",
-                   [](const Sample& s, double& o) { DoNotOptimize(Kernels::LarcDeterminant(s.r, s.params, o)); });
-  Register<double>("BM_LarcDeterminant/EigenInverse",
-                   [](const Sample& s, double& o) { o = NumLarcDeterminant<kInv>(s.r, s.params); });
-  Register<double>("BM_LarcDeterminant/EigenLU",
-                   [](const Sample& s, double& o) { o = NumLarcDeterminant<kLU>(s.r, s.params); });
-  Register<A1>("BM_LarcDeterminant/Naive",
-               [](const Sample& s, A1& o) { NaiveLarcDeterminant(s.r.data(), s.p.data(), o.data()); });
-  RegisterEvalf<A1>("LarcDeterminant", 300);
-
-  Register<Mat22>("BM_MassMatrix/Generated",
-                  [](const Sample& s, Mat22& o) { DoNotOptimize(Kernels::MassMatrix(s.r, s.params, o)); });
-  Register<Mat22>("BM_MassMatrix/EigenInverse",
-                  [](const Sample& s, Mat22& o) { NumMassMatrix<kInv>(s.r, s.params, o); });
-  Register<Mat22>("BM_MassMatrix/EigenLU", [](const Sample& s, Mat22& o) { NumMassMatrix<kLU>(s.r, s.params, o); });
-  Register<A4>("BM_MassMatrix/Naive",
-               [](const Sample& s, A4& o) { NaiveMassMatrix(s.r.data(), s.p.data(), o.data()); });
-  RegisterEvalf<A4>("MassMatrix", 300);
-
-  Register<Vec2>("BM_ForwardDynamics/Generated", [](const Sample& s, Vec2& o) {
-    DoNotOptimize(Kernels::ForwardDynamics(s.r, s.rdot, s.tau, s.params, o));
-  });
-  Register<Vec2>("BM_ForwardDynamics/EigenInverse",
-                 [](const Sample& s, Vec2& o) { NumForwardDynamics<kInv>(s.r, s.rdot, s.tau, s.params, o); });
-  Register<Vec2>("BM_ForwardDynamics/EigenLU",
-                 [](const Sample& s, Vec2& o) { NumForwardDynamics<kLU>(s.r, s.rdot, s.tau, s.params, o); });
-  Register<A2>("BM_ForwardDynamics/Naive", [](const Sample& s, A2& o) {
-    NaiveForwardDynamics(s.r.data(), s.rdot.data(), s.tau.data(), s.p.data(), o.data());
-  });
-  RegisterEvalf<A2>("ForwardDynamics", 10);
-
-  Register<Vec2>("BM_InverseDynamics/Generated", [](const Sample& s, Vec2& o) {
-    DoNotOptimize(Kernels::InverseDynamics(s.r, s.rdot, s.rddot, s.params, o));
-  });
-  Register<Vec2>("BM_InverseDynamics/EigenInverse",
-                 [](const Sample& s, Vec2& o) { NumInverseDynamics<kInv>(s.r, s.rdot, s.rddot, s.params, o); });
-  Register<Vec2>("BM_InverseDynamics/EigenLU",
-                 [](const Sample& s, Vec2& o) { NumInverseDynamics<kLU>(s.r, s.rdot, s.rddot, s.params, o); });
-  Register<A2>("BM_InverseDynamics/Naive", [](const Sample& s, A2& o) {
-    NaiveInverseDynamics(s.r.data(), s.rdot.data(), s.rddot.data(), s.p.data(), o.data());
-  });
-  RegisterEvalf<A2>("InverseDynamics", 20);
+  RegisterKernel<double, A1>(
+      "ConstraintDeterminant", 4, [](const Sample& s, double& o) { o = Kernels::ConstraintDeterminant(s.r, s.params); },
+      [](const Sample& s, double& o, auto solve) {
+        o = NumConstraintDeterminant<decltype(solve)::value>(s.r, s.params);
+      },
+      [](const Sample& s, A1& o) { NaiveConstraintDeterminant(s.r.data(), s.p.data(), o.data()); }, 10000);
+  RegisterKernel<Mat32, A6>(
+      "LocalConnection", 4,
+      [](const Sample& s, Mat32& o) { DoNotOptimize(Kernels::LocalConnection(s.r, s.params, o)); },
+      [](const Sample& s, Mat32& o, auto solve) { NumLocalConnection<decltype(solve)::value>(s.r, s.params, o); },
+      [](const Sample& s, A6& o) { NaiveLocalConnection(s.r.data(), s.p.data(), o.data()); }, 4000);
+  RegisterKernel<Row3, A3>(
+      "HeightFunction", 4, [](const Sample& s, Row3& o) { DoNotOptimize(Kernels::HeightFunction(s.r, s.params, o)); },
+      [](const Sample& s, Row3& o, auto solve) { NumHeightFunction<decltype(solve)::value>(s.r, s.params, o); },
+      [](const Sample& s, A3& o) { NaiveHeightFunction(s.r.data(), s.p.data(), o.data()); }, 2000);
+  RegisterKernel<Vec5, A5>(
+      "LieBracket", 6, [](const Sample& s, Vec5& o) { DoNotOptimize(Kernels::LieBracket(s.r, s.theta, s.params, o)); },
+      [](const Sample& s, Vec5& o, auto solve) { NumLieBracket<decltype(solve)::value>(s.r, s.theta, s.params, o); },
+      [](const Sample& s, A5& o) { NaiveLieBracket(s.r.data(), s.theta, s.p.data(), o.data()); }, 1000);
+  RegisterKernel<double, A1>(
+      "LarcDeterminant", 4,
+      [](const Sample& s, double& o) { DoNotOptimize(Kernels::LarcDeterminant(s.r, s.params, o)); },
+      [](const Sample& s, double& o, auto solve) { o = NumLarcDeterminant<decltype(solve)::value>(s.r, s.params); },
+      [](const Sample& s, A1& o) { NaiveLarcDeterminant(s.r.data(), s.p.data(), o.data()); }, 300);
+  RegisterKernel<Mat22, A4>(
+      "MassMatrix", 4, [](const Sample& s, Mat22& o) { DoNotOptimize(Kernels::MassMatrix(s.r, s.params, o)); },
+      [](const Sample& s, Mat22& o, auto solve) { NumMassMatrix<decltype(solve)::value>(s.r, s.params, o); },
+      [](const Sample& s, A4& o) { NaiveMassMatrix(s.r.data(), s.p.data(), o.data()); }, 300);
+  RegisterKernel<Vec2, A2>(
+      "ForwardDynamics", 4,
+      [](const Sample& s, Vec2& o) { DoNotOptimize(Kernels::ForwardDynamics(s.r, s.rdot, s.tau, s.params, o)); },
+      [](const Sample& s, Vec2& o, auto solve) {
+        NumForwardDynamics<decltype(solve)::value>(s.r, s.rdot, s.tau, s.params, o);
+      },
+      [](const Sample& s, A2& o) {
+        NaiveForwardDynamics(s.r.data(), s.rdot.data(), s.tau.data(), s.p.data(), o.data());
+      },
+      10);
+  RegisterKernel<Vec2, A2>(
+      "InverseDynamics", 4,
+      [](const Sample& s, Vec2& o) { DoNotOptimize(Kernels::InverseDynamics(s.r, s.rdot, s.rddot, s.params, o)); },
+      [](const Sample& s, Vec2& o, auto solve) {
+        NumInverseDynamics<decltype(solve)::value>(s.r, s.rdot, s.rddot, s.params, o);
+      },
+      [](const Sample& s, A2& o) {
+        NaiveInverseDynamics(s.r.data(), s.rdot.data(), s.rddot.data(), s.p.data(), o.data());
+      },
+      20);
 
   Register<A8>("BM_Floor/4", [](const Sample& s, A8& o) { FloorN<4>(s.r, s.theta, o.data()); });
   Register<A8>("BM_Floor/6", [](const Sample& s, A8& o) { FloorN<6>(s.r, s.theta, o.data()); });
@@ -462,8 +396,8 @@ int main(int argc, char** argv) {
   benchmark::AddCustomContext("locogen_pool",
                               "1024 random shapes (|sin d|, |cos h1|, |cos h2| > 0.05), parameters x U(0.7, 1.3)");
 
-  VerifyAll();
   RegisterKernels();
+  VerifyAll();
   {
     using S = locogen::runtime::FourierGait::Series;
     // A circle of radius 0.3 about (0.8, -0.8): away from the singular set.
@@ -490,7 +424,7 @@ int main(int argc, char** argv) {
         isatty(fileno(stdout)) ? benchmark::ConsoleReporter::OO_Color : benchmark::ConsoleReporter::OO_None);
   }
   std::vector<KernelRow> rows;
-  for (const KernelInfo& k : KernelTable()) rows.push_back({k.name, k.floor});
+  for (const KernelInfo& k : KernelTable()) rows.push_back({k.name.c_str(), k.floor});
   const std::unique_ptr<benchmark::BenchmarkReporter> reporter = MakeRatioReporter(display.get(), std::move(rows));
   benchmark::RunSpecifiedBenchmarks(reporter.get());
   benchmark::Shutdown();

@@ -21,6 +21,19 @@ function(_locogen_files model dir out_var)
                  ${dir}/${model}/${model}_kernels.cpp ${dir}/${model}/${model}.tex PARENT_SCOPE)
 endfunction()
 
+# The first line of FILE that matches REGEX, rewritten by string(REGEX REPLACE REGEX REPLACEMENT);
+# _LOCOGEN_NO_MATCH if no line matches.
+function(_locogen_first_match file regex replacement out_var)
+  file(STRINGS ${file} lines REGEX "${regex}")
+  if(NOT lines)
+    set(${out_var} _LOCOGEN_NO_MATCH PARENT_SCOPE)
+    return()
+  endif()
+  list(GET lines 0 line)
+  string(REGEX REPLACE "${regex}" "${replacement}" value "${line}")
+  set(${out_var} "${value}" PARENT_SCOPE)
+endfunction()
+
 # The generated files are named after the spec's `model:`, so NAME must be that name: checked at
 # configure time (and again whenever the spec changes), instead of failing at build time with
 # "NAME_kernels.cpp: No such file".
@@ -29,14 +42,10 @@ function(_locogen_check_model_name model spec)
     message(FATAL_ERROR "locogen_add_model(${model}): the spec ${spec} does not exist")
   endif()
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${spec})
-  file(STRINGS ${spec} model_lines REGEX "^model:")
-  list(LENGTH model_lines n)
-  if(n EQUAL 0)
+  _locogen_first_match(${spec} "^model:[ \t]*[\"']?([^\"' \t#]*).*$" "\\1" declared)
+  if(declared STREQUAL "_LOCOGEN_NO_MATCH")
     return()  # not in block style: the generator checks the spec
-  endif()
-  list(GET model_lines 0 line)
-  string(REGEX REPLACE "^model:[ \t]*[\"']?([^\"' \t#]*).*$" "\\1" declared "${line}")
-  if(NOT declared STREQUAL model)
+  elseif(NOT declared STREQUAL model)
     message(FATAL_ERROR "locogen_add_model(${model}): the spec ${spec} declares 'model: ${declared}', but the "
                         "model's files and targets are named after it; call locogen_add_model(${declared} SPEC ...) "
                         "or change the spec's model name to ${model}")
@@ -55,8 +64,7 @@ function(locogen_add_model model)
   if(LOCOGEN_USE_COMMITTED_KERNELS AND ARG_SNAPSHOT_DIR)
     set(gen_root ${ARG_SNAPSHOT_DIR})
     file(SHA256 ${spec} spec_hash)
-    file(STRINGS ${gen_root}/${model}/${model}_kernels.h hash_line REGEX "^// Spec-SHA256: ")
-    string(REGEX REPLACE "^// Spec-SHA256: " "" committed_hash "${hash_line}")
+    _locogen_first_match(${gen_root}/${model}/${model}_kernels.h "^// Spec-SHA256: (.*)$" "\\1" committed_hash)
     if(NOT committed_hash STREQUAL spec_hash)
       message(FATAL_ERROR "locogen: the committed kernels of '${model}' in ${gen_root} were not "
                           "generated from ${spec_display} (hash ${committed_hash} != ${spec_hash}); "

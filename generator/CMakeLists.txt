@@ -1,30 +1,20 @@
 # The generator (GPL-2.0-or-later, as GiNaC): spec parsing, symbolic derivation, emitters.
 # locogen_spec: spec parsing and diagnostics only (small; the parser tests link just this). Its YAML
 # loader (locogen/spec/source_text.h) also serves the gait reader.
-add_library(locogen_spec STATIC
-  src/core/diagnostics.cpp
-  src/spec/source_text.cpp
-  src/spec/names.cpp
-  src/spec/expression_scan.cpp
-  src/spec/expression.cpp
-  src/spec/spec_reader.cpp
-  src/spec/spec_parser.cpp
-  src/spec/shape_variables.cpp
-  src/spec/lagrangian.cpp)
+add_library(locogen_spec STATIC src/core/diagnostics.cpp
+  src/spec/source_text.cpp src/spec/names.cpp src/spec/expression_scan.cpp src/spec/expression.cpp
+  src/spec/spec_reader.cpp src/spec/spec_parser.cpp src/spec/shape_variables.cpp src/spec/lagrangian.cpp)
 target_include_directories(locogen_spec PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(locogen_spec PUBLIC GiNaC::GiNaC yaml-cpp locogen::runtime PRIVATE Eigen3::Eigen)
 locogen_target_warnings(locogen_spec)
 
 # locogen_core: the derivation stages and emitters.
+# One line a folder; the stages in pipeline order (docs/architecture.md).
 add_library(locogen_core STATIC
-  src/core/sha256.cpp
-  src/core/output_sink.cpp
+  src/core/sha256.cpp src/core/output_sink.cpp
   src/catalogue/catalogue.cpp
-  src/ir/expr.cpp
-  src/ir/matrix.cpp
-  src/ir/text.cpp
-  src/symbolic/context.cpp
-  src/symbolic/half_angle.cpp
+  src/ir/expr.cpp src/ir/matrix.cpp src/ir/text.cpp
+  src/symbolic/context.cpp src/symbolic/half_angle.cpp
   src/plan/plan.cpp
   src/model/quantity.cpp
   src/kinematics/kinematics.cpp
@@ -32,28 +22,15 @@ add_library(locogen_core STATIC
   src/inertia/inertia.cpp
   src/connection/connection.cpp
   src/brackets/brackets.cpp
-  src/dynamics/ldl.cpp
-  src/dynamics/dynamics.cpp
-  src/model/derived_model.cpp
-  src/emit/straight_line.cpp
-  src/emit/kernel_body.cpp
-  src/emit/cpp_emitter.cpp
-  src/emit/latex_emitter.cpp
-  # the LaTeX document's printer (emit/latex_emitter.h): forms, closed forms, layout, quantities
-  src/latex/form.cpp
-  src/latex/form_break.cpp
-  src/latex/ir_form.cpp
-  src/latex/readable.cpp
-  src/latex/readable_ring.cpp
-  src/latex/readable_trig.cpp
-  src/latex/layout.cpp
-  src/latex/printer.cpp
-  src/latex/relations.cpp
-  src/latex/paper_appendix.cpp
-  src/latex/escape.cpp
+  src/dynamics/ldl.cpp src/dynamics/dynamics.cpp
+  src/model/derived_model.cpp src/model/pipeline.cpp
+  src/emit/straight_line.cpp src/emit/kernel_body.cpp src/emit/cpp_emitter.cpp src/emit/latex_emitter.cpp
   src/emit/naive_emitter.cpp
-  src/eval/evaluator.cpp
-  src/model/pipeline.cpp)
+  # the LaTeX document's printer (emit/latex_emitter.h): forms, closed forms, layout, quantities
+  src/latex/form.cpp src/latex/form_break.cpp src/latex/ir_form.cpp src/latex/readable.cpp
+  src/latex/readable_ring.cpp src/latex/readable_trig.cpp src/latex/layout.cpp src/latex/printer.cpp
+  src/latex/relations.cpp src/latex/paper_appendix.cpp src/latex/escape.cpp
+  src/eval/evaluator.cpp)
 target_include_directories(locogen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(locogen_core PUBLIC locogen_spec GiNaC::GiNaC locogen::runtime)
 locogen_target_warnings(locogen_core)

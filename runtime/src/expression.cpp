@@ -191,29 +191,22 @@ class ExpressionParser {
     return ExpressionError(pos_, msg);
   }
 
-  // sum := term (('+' | '-') term)*
-  int ParseSum() {
-    int lhs = ParseProduct();
-    for (;;) {
-      SkipSpace();
-      if (AtEnd() || (Peek() != '+' && Peek() != '-')) return lhs;
-      const Op op = Peek() == '+' ? kAdd : kSub;
-      last_op_ = Peek();
-      ++pos_;
-      lhs = Binary(op, lhs, ParseProduct());
-    }
-  }
+  // sum := product (('+' | '-') product)*
+  int ParseSum() { return ParseLeftAssociative('+', kAdd, '-', kSub, &ExpressionParser::ParseProduct); }
 
   // product := unary (('*' | '/') unary)*
-  int ParseProduct() {
-    int lhs = ParseUnary();
+  int ParseProduct() { return ParseLeftAssociative('*', kMul, '/', kDiv, &ExpressionParser::ParseUnary); }
+
+  // operand ((first | second) operand)*, the operators left-associative.
+  int ParseLeftAssociative(char first, Op first_op, char second, Op second_op, int (ExpressionParser::*operand)()) {
+    int lhs = (this->*operand)();
     for (;;) {
       SkipSpace();
-      if (AtEnd() || (Peek() != '*' && Peek() != '/')) return lhs;
-      const Op op = Peek() == '*' ? kMul : kDiv;
+      if (AtEnd() || (Peek() != first && Peek() != second)) return lhs;
+      const Op op = Peek() == first ? first_op : second_op;
       last_op_ = Peek();
       ++pos_;
-      lhs = Binary(op, lhs, ParseUnary());
+      lhs = Binary(op, lhs, (this->*operand)());
     }
   }
 
@@ -245,6 +238,18 @@ class ExpressionParser {
     return Binary(kPow, base, exponent);
   }
 
+  // '(' sum ')', at the '('.
+  int ParseParenthesized() {
+    const std::size_t open = pos_;
+    Enter(open);
+    ++pos_;
+    last_op_ = '(';
+    const int inner = ParseSum();
+    ExpectClose(open);
+    Leave();
+    return inner;
+  }
+
   // primary := NUMBER | 'pi' | VARIABLE | FUNCTION '(' sum ')' | '(' sum ')'
   int ParsePrimary() {
     SkipSpace();
@@ -256,16 +261,7 @@ class ExpressionParser {
       return ParseNumber();
     }
     if (IsIdentStart(c)) return ParseName();
-    if (c == '(') {
-      const std::size_t open = pos_;
-      Enter(open);
-      ++pos_;
-      last_op_ = '(';
-      const int inner = ParseSum();
-      ExpectClose(open);
-      Leave();
-      return inner;
-    }
+    if (c == '(') return ParseParenthesized();
     if (!IsLanguageChar(c)) throw InvalidChar();
     std::string msg = "expected an operand (a number, name or '('), found " + DescribeChar(c);
     if (c == '*' && pos_ > begin_ && s_[pos_ - 1] == '*') {
@@ -367,14 +363,7 @@ class ExpressionParser {
         if (!AtEnd()) msg += ", found " + DescribeChar(Peek());
         throw ExpressionError(pos_, msg);
       }
-      const std::size_t open = pos_;
-      Enter(open);
-      ++pos_;
-      last_op_ = '(';
-      const int arg = ParseSum();
-      ExpectClose(open);
-      Leave();
-      return Unary(f->op, arg);
+      return Unary(f->op, ParseParenthesized());
     }
     int leaf = -1;
     if (name == "pi") {

@@ -111,55 +111,55 @@ T MakeConst(double v) {
   }
 }
 
+/// `op` of the operands `below` and `top` (the reversed ops take them the other way round).
+template <typename T>
+T Binary(Op op, const T& below, const T& top) noexcept {
+  switch (op) {
+    case kAdd: return Add(below, top);
+    case kSub: return Sub(below, top);
+    case kRSub: return Sub(top, below);
+    case kMul: return Mul(below, top);
+    case kDiv: return Div(below, top);
+    case kRDiv: return Div(top, below);
+    case kPow: return Pow(below, top);
+    case kRPow: return Pow(top, below);
+    default: return below;
+  }
+}
+
+/// The function `op` of `u`.
+template <typename T>
+T Unary(Op op, const T& u) noexcept {
+  switch (op) {
+    case kNeg: return Neg(u);
+    case kSin: return Sin(u);
+    case kCos: return Cos(u);
+    case kTan: return Tan(u);
+    case kExp: return Exp(u);
+    case kSqrt: return Sqrt(u);
+    case kAbs: return Abs(u);
+    default: return u;
+  }
+}
+
+constexpr bool IsBinary(Op op) { return op >= kAdd && op <= kRPow; }
+
 /// Runs the program; `var` maps a variable index to its value.
 template <typename T, typename VarFn>
 T Run(const std::vector<Expression::Instr>& code, VarFn var) noexcept {
   T st[Expression::kMaxStack];
   int sp = 0;
   for (const Expression::Instr& in : code) {
-    switch (in.op) {
-      case kConst: st[sp++] = MakeConst<T>(in.value); break;
-      case kVar: st[sp++] = var(in.index); break;
-      case kNeg: st[sp - 1] = Neg(st[sp - 1]); break;
-      case kAdd:
-        --sp;
-        st[sp - 1] = Add(st[sp - 1], st[sp]);
-        break;
-      case kSub:
-        --sp;
-        st[sp - 1] = Sub(st[sp - 1], st[sp]);
-        break;
-      case kRSub:
-        --sp;
-        st[sp - 1] = Sub(st[sp], st[sp - 1]);
-        break;
-      case kMul:
-        --sp;
-        st[sp - 1] = Mul(st[sp - 1], st[sp]);
-        break;
-      case kDiv:
-        --sp;
-        st[sp - 1] = Div(st[sp - 1], st[sp]);
-        break;
-      case kRDiv:
-        --sp;
-        st[sp - 1] = Div(st[sp], st[sp - 1]);
-        break;
-      case kPow:
-        --sp;
-        st[sp - 1] = Pow(st[sp - 1], st[sp]);
-        break;
-      case kRPow:
-        --sp;
-        st[sp - 1] = Pow(st[sp], st[sp - 1]);
-        break;
-      case kSin: st[sp - 1] = Sin(st[sp - 1]); break;
-      case kCos: st[sp - 1] = Cos(st[sp - 1]); break;
-      case kTan: st[sp - 1] = Tan(st[sp - 1]); break;
-      case kExp: st[sp - 1] = Exp(st[sp - 1]); break;
-      case kSqrt: st[sp - 1] = Sqrt(st[sp - 1]); break;
-      case kAbs: st[sp - 1] = Abs(st[sp - 1]); break;
-      default: break;
+    const Op op = static_cast<Op>(in.op);
+    if (op == kConst) {
+      st[sp++] = MakeConst<T>(in.value);
+    } else if (op == kVar) {
+      st[sp++] = var(in.index);
+    } else if (IsBinary(op)) {
+      --sp;
+      st[sp - 1] = Binary(op, st[sp - 1], st[sp]);
+    } else {
+      st[sp - 1] = Unary(op, st[sp - 1]);
     }
   }
   return st[0];

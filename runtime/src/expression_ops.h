@@ -6,6 +6,7 @@
 
 namespace locogen::runtime::expression_ops {
 
+// The binary operations are the contiguous range kAdd .. kRPow (expression_eval.cpp's IsBinary).
 enum Op : std::uint8_t {
   kConst,
   kVar,

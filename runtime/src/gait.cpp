@@ -54,15 +54,20 @@ double GaitClosureGap(const Gait& gait) {
   return gap;
 }
 
-// ---- ExpressionGait -----------------------------------------------------------------------------
-
-ExpressionGait::ExpressionGait(std::vector<Expression> per_variable, std::vector<std::string> names)
-    : expressions_(std::move(per_variable)), names_(std::move(names)) {
-  if (expressions_.size() != names_.size()) {
-    throw std::invalid_argument("ExpressionGait: " + std::to_string(expressions_.size()) + " expressions for " +
+PerVariableGait::PerVariableGait(std::vector<std::string> names, std::size_t definitions, const char* kind,
+                                 const char* what)
+    : names_(std::move(names)) {
+  if (definitions != names_.size()) {
+    throw std::invalid_argument(std::string(kind) + ": " + std::to_string(definitions) + " " + what + " for " +
                                 std::to_string(names_.size()) + " names");
   }
 }
+
+// ---- ExpressionGait -----------------------------------------------------------------------------
+
+ExpressionGait::ExpressionGait(std::vector<Expression> per_variable, std::vector<std::string> names)
+    : PerVariableGait(std::move(names), per_variable.size(), "ExpressionGait", "expressions"),
+      expressions_(std::move(per_variable)) {}
 
 ExpressionGait ExpressionGait::Parse(std::string_view text, const std::vector<std::string>& shape_names) {
   return ExpressionGait(ParseAssignments(text, shape_names, {"t"}), shape_names);
@@ -89,9 +94,9 @@ void ExpressionGait::Evaluate(double t, double* r, double* rdot, double* rddot) 
 
 std::string ExpressionGait::Describe() const {
   std::string out;
-  for (std::size_t j = 0; j < names_.size(); ++j) {
+  for (std::size_t j = 0; j < names().size(); ++j) {
     if (j > 0) out += "; ";
-    out += names_[j] + " = " + expressions_[j].text();
+    out += names()[j] + " = " + expressions_[j].text();
   }
   return out;
 }
@@ -99,17 +104,13 @@ std::string ExpressionGait::Describe() const {
 // ---- FourierGait --------------------------------------------------------------------------------
 
 FourierGait::FourierGait(std::vector<Series> series, std::vector<std::string> names)
-    : series_(std::move(series)), names_(std::move(names)) {
-  if (series_.size() != names_.size()) {
-    throw std::invalid_argument("FourierGait: " + std::to_string(series_.size()) + " series for " +
-                                std::to_string(names_.size()) + " names");
-  }
+    : PerVariableGait(std::move(names), series.size(), "FourierGait", "series"), series_(std::move(series)) {
   for (std::size_t j = 0; j < series_.size(); ++j) {
     const Series& s = series_[j];
     const auto finite = [](double v) { return std::isfinite(v); };
     if (!std::isfinite(s.a0) || !std::all_of(s.cos.begin(), s.cos.end(), finite) ||
         !std::all_of(s.sin.begin(), s.sin.end(), finite)) {
-      throw std::invalid_argument("FourierGait: a coefficient of '" + names_[j] + "' is not finite");
+      throw std::invalid_argument("FourierGait: a coefficient of '" + this->names()[j] + "' is not finite");
     }
   }
 }
@@ -144,7 +145,7 @@ std::string FourierGait::Describe() const {
   for (std::size_t j = 0; j < series_.size(); ++j) {
     const Series& s = series_[j];
     if (j > 0) out += "; ";
-    out += names_[j] + " =";
+    out += names()[j] + " =";
     bool first = true;
     auto term = [&](double coefficient, const std::string& factor) {
       if (coefficient == 0) return;

@@ -17,11 +17,7 @@ using Vec = std::vector<double>;
 class MomentumIntegrator {
  public:
   MomentumIntegrator(const KinematicModel& model, const Gait& gait, const SimulationOptions& options)
-      : model_(model),
-        gait_(gait),
-        options_(options),
-        r_(static_cast<std::size_t>(model.shape_dim)),
-        rdot_(r_.size()) {}
+      : model_(model), gait_(gait), options_(options) {}
 
   SimulationResult Run() {
     long long n = 0;
@@ -95,7 +91,8 @@ class MomentumIntegrator {
   const KinematicModel& model_;
   const Gait& gait_;
   const SimulationOptions& options_;
-  std::vector<double> r_, rdot_;
+  Vec r_ = Vec(static_cast<std::size_t>(model_.shape_dim));
+  Vec rdot_ = Vec(r_.size());
   double min_abs_det_ = std::numeric_limits<double>::infinity();
   std::optional<SingularEvent> event_;
 };

@@ -2,8 +2,12 @@
 // Exit codes: 0 success (also --help); 2 bad input (unknown names, malformed or non-finite
 // numbers, a command line the argument parser rejects, unusable output paths, bad spec, gait or
 // torque); 3 singular configuration; 1 internal error or a missing tool.
+#include <functional>
 #include <iostream>
+#include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -18,21 +22,22 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.allow_extras(false);
 
-  app.add_subcommand("models", "list the built-in models as JSON");
-  locogen::gen::DeriveCommandArgs derive_args;
-  locogen::gen::AddDeriveCommand(app, derive_args);
-  cli::EvalArgs ev;
-  cli::AddEvalCommand(app, ev);
-  cli::SimulateArgs sim;
-  cli::AddSimulateCommand(app, sim);
-  cli::ReportArgs rep;
-  cli::AddReportCommand(app, rep);
-  cli::DrawArgs draw;
-  cli::AddDrawCommand(app, draw);
-  cli::OptimizeGaitArgs opt;
-  cli::AddOptimizeGaitCommand(app, opt);
-  cli::LatexArgs latex;
-  cli::AddLatexCommand(app, latex);
+  // Each command: its arguments, filled by the parser, and what runs it.
+  std::vector<std::pair<CLI::App*, std::function<int()>>> commands;
+  const auto add = [&]<class Args>(CLI::App* (*add_command)(CLI::App&, Args&), int (*run)(const Args&)) {
+    auto args = std::make_shared<Args>();
+    commands.emplace_back(add_command(app, *args), [args, run] { return run(*args); });
+  };
+  commands.emplace_back(app.add_subcommand("models", "list the built-in models as JSON"), cli::RunModels);
+  add(
+      locogen::gen::AddDeriveCommand,
+      +[](const locogen::gen::DeriveCommandArgs& a) { return locogen::gen::RunDeriveCommand(a, "locogen"); });
+  add(cli::AddEvalCommand, cli::RunEval);
+  add(cli::AddSimulateCommand, cli::RunSimulate);
+  add(cli::AddReportCommand, cli::RunReport);
+  add(cli::AddDrawCommand, cli::RunDraw);
+  add(cli::AddOptimizeGaitCommand, cli::RunOptimizeGait);
+  add(cli::AddLatexCommand, cli::RunLatex);
 
   try {
     app.parse(argc, argv);
@@ -42,14 +47,9 @@ int main(int argc, char** argv) {
     return cli::kExitBadInput;
   }
   try {
-    if (app.got_subcommand("models")) return cli::RunModels();
-    if (app.got_subcommand("derive")) return locogen::gen::RunDeriveCommand(derive_args, "locogen");
-    if (app.got_subcommand("eval")) return cli::RunEval(ev);
-    if (app.got_subcommand("simulate")) return cli::RunSimulate(sim);
-    if (app.got_subcommand("report")) return cli::RunReport(rep);
-    if (app.got_subcommand("draw")) return cli::RunDraw(draw);
-    if (app.got_subcommand("optimize-gait")) return cli::RunOptimizeGait(opt);
-    if (app.got_subcommand("latex")) return cli::RunLatex(latex);
+    for (const auto& [command, run] : commands) {
+      if (command->parsed()) return run();
+    }
   } catch (const locogen::gen::SpecError& e) {
     std::cerr << e.what() << "\n";
     return cli::kExitBadInput;

@@ -23,6 +23,30 @@ RingVec3 Column(const Connection& conn, int j) {
   return {c[0], c[1], c[2]};
 }
 
+/// The brackets of the fields X_j with body parts column(j), on either representation: `diff(v, j)`
+/// is d v / d r_j, `combine(a, b, sign)` a + sign b and `bracket(u, v)` the se(2) bracket. Fills
+/// `out`'s pairs, exterior, bracket_term, height and (depth 2) second.
+template <class Out, class ColumnFn, class DiffFn, class CombineFn, class BracketFn>
+void BracketsOf(int s, int depth, ColumnFn column, DiffFn diff, CombineFn combine, BracketFn bracket, Out& out) {
+  out.depth = depth;
+  for (int i = 0; i < s; ++i) {
+    for (int j = i + 1; j < s; ++j) {
+      const auto e = combine(diff(column(j), i), diff(column(i), j), -1);
+      const auto q = bracket(column(i), column(j));
+      out.pairs.push_back({i, j});
+      out.exterior.push_back(e);
+      out.bracket_term.push_back(q);
+      out.height.push_back(combine(e, q, +1));
+    }
+  }
+  if (depth >= 2) {
+    // [X_k, Z] for Z = (R B, 0): d_k B + [K_k, B].
+    for (int k = 0; k < s; ++k) {
+      for (const auto& h : out.height) out.second.push_back(combine(diff(h, k), bracket(column(k), h), +1));
+    }
+  }
+}
+
 }  // namespace
 
 RingVec3 Se2Bracket(const RingVec3& u, const RingVec3& v) {
@@ -35,28 +59,10 @@ GiNaC::ex Det3Columns(const RingVec3& a, const RingVec3& b, const RingVec3& c) {
 }
 
 Brackets ComputeBrackets(Context& ctx, const Connection& conn, int depth) {
-  const int s = ctx.shape_dim();
   Brackets b;
-  b.depth = depth;
-  for (int i = 0; i < s; ++i) {
-    for (int j = i + 1; j < s; ++j) {
-      const RingVec3 ki = Column(conn, i), kj = Column(conn, j);
-      const RingVec3 e = Combine(Derivative(ctx, kj, i), Derivative(ctx, ki, j), -1);
-      const RingVec3 q = Se2Bracket(ki, kj);
-      b.pairs.push_back({i, j});
-      b.exterior.push_back(e);
-      b.bracket_term.push_back(q);
-      b.height.push_back(Combine(e, q, +1));
-    }
-  }
-  if (depth >= 2) {
-    // [X_k, Z] for Z = (R B, 0): d_k B + [K_k, B].
-    for (int k = 0; k < s; ++k) {
-      for (const RingVec3& h : b.height) {
-        b.second.push_back(Combine(Derivative(ctx, h, k), Se2Bracket(Column(conn, k), h), +1));
-      }
-    }
-  }
+  BracketsOf(
+      ctx.shape_dim(), depth, [&](int j) { return Column(conn, j); },
+      [&](const RingVec3& v, int j) { return Derivative(ctx, v, j); }, Combine, Se2Bracket, b);
   return b;
 }
 
@@ -79,25 +85,9 @@ BracketsIR ComputeBracketsIR(Context& ctx, const std::vector<ir::Expr>& k, int d
     return ir::Vec3{g.Add(a[0], g.Mul(g.Int(sign), b[0])), g.Add(a[1], g.Mul(g.Int(sign), b[1])),
                     g.Add(a[2], g.Mul(g.Int(sign), b[2]))};
   };
+  auto bracket = [&](const ir::Vec3& u, const ir::Vec3& v) { return Se2BracketIR(g, u, v); };
   BracketsIR b;
-  b.depth = depth;
-  for (int i = 0; i < s; ++i) {
-    for (int j = i + 1; j < s; ++j) {
-      const ir::Vec3 e = add(diff(column(j), i), diff(column(i), j), -1);
-      const ir::Vec3 q = Se2BracketIR(g, column(i), column(j));
-      b.pairs.push_back({i, j});
-      b.exterior.push_back(e);
-      b.bracket_term.push_back(q);
-      b.height.push_back(add(e, q, +1));
-    }
-  }
-  if (depth >= 2) {
-    for (int kk = 0; kk < s; ++kk) {
-      for (const ir::Vec3& h : b.height) {
-        b.second.push_back(add(diff(h, kk), Se2BracketIR(g, column(kk), h), +1));
-      }
-    }
-  }
+  BracketsOf(s, depth, column, diff, add, bracket, b);
   return b;
 }
 

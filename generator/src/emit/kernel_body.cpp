@@ -122,12 +122,7 @@ constexpr const char* kCancellationBelow = "0.001";
 // float overloads are found for float arguments).
 std::string MathUsings(const ir::Graph& g, const std::vector<Expr>& roots) {
   bool sqrt = false, pow = false, exp = false, log = false, tan = false;
-  std::set<Expr> seen;
-  std::vector<Expr> stack(roots.begin(), roots.end());
-  while (!stack.empty()) {
-    const Expr e = stack.back();
-    stack.pop_back();
-    if (!seen.insert(e).second) continue;
+  for (Expr e : g.Reachable(roots)) {
     const ir::Node& n = g.node(e);
     if (n.op == Op::kPow && !n.value.is_integer()) {
       const bool square_root = n.value == GiNaC::numeric(1, 2) || n.value == GiNaC::numeric(-1, 2);
@@ -137,7 +132,6 @@ std::string MathUsings(const ir::Graph& g, const std::vector<Expr>& roots) {
     exp = exp || n.op == Op::kExp;
     log = log || n.op == Op::kLog;
     tan = tan || n.op == Op::kTan;
-    for (Expr a : n.args) stack.push_back(a);
   }
   std::string out;
   if (exp) out += "  using std::exp;\n";

@@ -15,6 +15,10 @@ namespace {
 using latex::Escape;
 using latex::Printer;
 
+#define LOCOGEN_PROSE(name, text) constexpr const char* name = text;
+#include "latex_prose.def"
+#undef LOCOGEN_PROSE
+
 // "\section{<title>}" of a catalogue section.
 std::string Heading(Section section) { return std::string("\\section{") + SectionTitle(section) + "}\n"; }
 
@@ -160,38 +164,23 @@ void Document(const DerivedModel& m, const EmitOptions& o, Printer& printer, std
   }
 
   if (m.Find("lie-bracket")) {
-    os << Heading(Section::kBrackets)
-       << "On $Q$ with coordinates $(x, y, \\theta, r)$ the control vector fields are "
-          "$X_i = (W_i, e_i)$, $W_i$ the $i$-th column of $W$. Bracket convention "
-          "$[X, Y] = (DY)\\,X - (DX)\\,Y$. Every bracket is $\\theta$-independent in the body frame: "
-          "$[X_i, X_j] = (\\mathrm{blkdiag}(R(\\theta), 1)\\, H_{ij}(r), 0)$ with the height functions "
-          "$H_{ij}$ (section ``"
-       << SectionTitle(Section::kCurvature) << "''). World coordinates of $[X_1, X_2]$:\n";
+    os << Heading(Section::kBrackets) << kBracketsIntro << "$H_{ij}$ (section ``" << SectionTitle(Section::kCurvature)
+       << "''). World coordinates of $[X_1, X_2]$:\n";
     print("lie-bracket");
     if (m.Find("larc-determinant")) {
-      os << "Lie algebra rank condition on $Q$: "
-            "$\\det[X_1, X_2, [X_1,X_2], [X_1,[X_1,X_2]], [X_2,[X_1,X_2]]]$ equals the determinant of "
-            "the body group parts of the three brackets:\n";
+      os << kLarcDeterminantLead;
       print("larc-determinant");
       os << "Fiber controllability (group parts of $X_1$, $X_2$, $[X_1, X_2]$; the paper's eq. (14)):\n";
       print("fiber-controllability-determinant");
     }
     if (m.Find("larc-matrix")) {
-      os << "The body group parts of the brackets (columns $H_{ij}$, $i < j$, then "
-            "$\\partial_k H_{ij} + [K_k, H_{ij}]$), which span $\\mathfrak{se}(2)$ iff the rank condition holds, "
-            "and their singular values:\n";
+      os << kLarcMatrixLead;
       print("larc-matrix");
       print("larc-singular-values");
     }
   }
   if (m.Find("height-function")) {
-    os << Heading(Section::kCurvature)
-       << "For each pair $i < j$ (rows, lexicographic), $H_{ij} = \\mathrm{d}K(i,j) + [K_i, K_j]$ with "
-          "$\\mathrm{d}K(i,j) = \\partial_i K_j - \\partial_j K_i$ and the $\\mathfrak{se}(2)$ bracket "
-          "$[U, V] = (-U_\\theta V_y + V_\\theta U_y,\\ U_\\theta V_x - V_\\theta U_x,\\ 0)$. A small "
-          "counter-clockwise loop of area $S$ in the $(r_i, r_j)$ plane displaces the body by "
-          "$H_{ij} S$ to first order (body frame at the start). With $\\mathbb{A} = -K$: "
-          "$H = -(\\mathrm{d}\\mathbb{A} - [\\mathbb{A}_i, \\mathbb{A}_j])$.\n";
+    os << Heading(Section::kCurvature) << kHeightFunctions;
     // The parts first: the height functions may be printed in their terms.
     os << "The exterior-derivative part:\n";
     print("height-function-exterior-derivative");
@@ -207,31 +196,18 @@ void Document(const DerivedModel& m, const EmitOptions& o, Printer& printer, std
     print("lagrangian-matrix");
   }
   if (momentum) {
-    os << "Momentum equation, with $\\mu = \\partial l / \\partial \\xi = M_{\\xi\\xi}\\xi + M_{\\xi r}\\dot r$: "
-          "$\\dot p_i = \\langle \\mu, [\\xi, e_i] + \\sum_a \\partial_a e_i\\, \\dot r_a \\rangle$, quadratic in "
-          "$(\\dot r, p)$:\n";
+    os << kMomentumEquationLead;
     print("momentum-equation");
     if (m.Find("scaled-momentum-factor")) {
-      os << "Its term linear in $p$ is exact, $\\sigma_{rp} = \\mathrm{d}f$: the scaled momentum "
-            "$\\tilde p = e^{-f} p$ obeys $\\dot{\\tilde p} = e^{-f} (\\dot r^T \\sigma_{rr} \\dot r + \\sigma_{pp} "
-            "p^2)$ with\n";
+      os << kScaledMomentumLead;
       print("scaled-momentum-factor");
     }
   }
   if (m.Find("mass-matrix")) {
     if (momentum) {
-      os << "Shape dynamics: $\\tilde M\\,\\ddot r + C + N = \\tau$ with $\\tilde M = S^T M S$, "
-            "$S = [K; I]$, $C$ from its Christoffel symbols and $N(r, \\dot r, p)$ the curvature term "
-            "$\\sum_j \\dot r_j \\langle \\mu_0, H_{kj}\\rangle$ ($\\mu_0$ the momentum of the $p = 0$ "
-            "motion) plus the terms linear and quadratic in $p$ (no $\\dot p$ term: $S$ is "
-            "$M$-orthogonal to the momentum directions).\n";
+      os << kShapeDynamicsWithMomentum;
     } else {
-      os << "With $\\xi = K \\dot r$ (Lagrange--d'Alembert, $\\delta\\xi = \\dot\\eta + [\\xi, \\eta]$, "
-            "$\\eta = K\\,\\delta r$) the shape dynamics are\n"
-            "\\[ \\tilde M(r)\\,\\ddot r + C(r, \\dot r) + N(r, \\dot r) = \\tau, \\qquad "
-            "\\tilde M = \\begin{bmatrix} K \\\\ I \\end{bmatrix}^T M \\begin{bmatrix} K \\\\ I \\end{bmatrix}, \\]\n"
-            "$C$ from the Christoffel symbols of $\\tilde M$ and $N$ the nonholonomic term, which does no work "
-            "($\\dot r \\cdot N = 0$).\n";
+      os << kShapeDynamics;
     }
     print("mass-matrix");
     print("mass-matrix-jacobian");

@@ -28,20 +28,9 @@ class LineEmitter {
       : g_(g), var_name_(var_name), prefix_(prefix) {}
 
   void CountUses(const std::vector<ir::Expr>& roots) {
-    std::set<ir::Expr> visited;
-    std::vector<ir::Expr> stack;
-    for (ir::Expr r : roots) {
-      ++uses_[r];
-      stack.push_back(r);
-    }
-    while (!stack.empty()) {
-      const ir::Expr e = stack.back();
-      stack.pop_back();
-      if (!visited.insert(e).second) continue;
-      for (ir::Expr c : g_.node(e).args) {
-        ++uses_[c];
-        stack.push_back(c);
-      }
+    for (ir::Expr r : roots) ++uses_[r];
+    for (ir::Expr e : g_.Reachable(roots)) {
+      for (ir::Expr c : g_.node(e).args) ++uses_[c];
     }
   }
 

@@ -82,26 +82,36 @@ Expr Graph::Intern(Node n) {
   return id;
 }
 
+Expr Graph::Make(Op op, std::vector<Expr> args, int var, const GiNaC::numeric& value) {
+  Node n;
+  n.op = op;
+  n.var = var;
+  n.value = value;
+  n.args = std::move(args);
+  return Intern(std::move(n));
+}
+
+std::vector<Expr> Graph::Flatten(Op op, const std::vector<Expr>& args) const {
+  std::vector<Expr> flat;
+  for (Expr a : args) {
+    const Node& n = node(a);
+    if (n.op == op) {
+      flat.insert(flat.end(), n.args.begin(), n.args.end());
+    } else {
+      flat.push_back(a);
+    }
+  }
+  return flat;
+}
+
 Expr Graph::Const(const GiNaC::numeric& v) {
   if (!v.is_rational()) throw std::logic_error("ir::Graph::Const: not a rational number");
-  Node n;
-  n.op = Op::kConst;
-  n.value = v;
-  return Intern(std::move(n));
+  return Make(Op::kConst, {}, -1, v);
 }
 
-Expr Graph::Var(int index) {
-  Node n;
-  n.op = Op::kVar;
-  n.var = index;
-  return Intern(std::move(n));
-}
+Expr Graph::Var(int index) { return Make(Op::kVar, {}, index); }
 
-Expr Graph::Pi() {
-  Node n;
-  n.op = Op::kPi;
-  return Intern(std::move(n));
-}
+Expr Graph::Pi() { return Make(Op::kPi, {}); }
 
 std::pair<GiNaC::numeric, Expr> Graph::SplitCoefficient(Expr e) {
   const Node& n = node(e);
@@ -110,24 +120,13 @@ std::pair<GiNaC::numeric, Expr> Graph::SplitCoefficient(Expr e) {
     GiNaC::numeric c = node(n.args[0]).value;
     if (n.args.size() == 2) return {c, n.args[1]};
     // The remaining factors are already canonical: intern them directly.
-    Node rest;
-    rest.op = Op::kMul;
-    rest.args.assign(n.args.begin() + 1, n.args.end());
-    return {c, Intern(std::move(rest))};
+    return {c, Make(Op::kMul, std::vector<Expr>(n.args.begin() + 1, n.args.end()))};
   }
   return {1, e};
 }
 
 Expr Graph::Add(std::vector<Expr> terms) {
-  std::vector<Expr> flat;
-  for (Expr t : terms) {
-    const Node& n = node(t);
-    if (n.op == Op::kAdd) {
-      flat.insert(flat.end(), n.args.begin(), n.args.end());
-    } else {
-      flat.push_back(t);
-    }
-  }
+  const std::vector<Expr> flat = Flatten(Op::kAdd, terms);
   GiNaC::numeric constant = 0;
   std::map<Expr, GiNaC::numeric> grouped;
   for (Expr t : flat) {
@@ -147,22 +146,11 @@ Expr Graph::Add(std::vector<Expr> terms) {
   if (!constant.is_zero()) out.insert(out.begin(), Const(constant));
   if (out.empty()) return Int(0);
   if (out.size() == 1) return out[0];
-  Node n;
-  n.op = Op::kAdd;
-  n.args = std::move(out);
-  return Intern(std::move(n));
+  return Make(Op::kAdd, std::move(out));
 }
 
 Expr Graph::Mul(std::vector<Expr> factors) {
-  std::vector<Expr> flat;
-  for (Expr f : factors) {
-    const Node& n = node(f);
-    if (n.op == Op::kMul) {
-      flat.insert(flat.end(), n.args.begin(), n.args.end());
-    } else {
-      flat.push_back(f);
-    }
-  }
+  const std::vector<Expr> flat = Flatten(Op::kMul, factors);
   GiNaC::numeric coefficient = 1;
   std::map<Expr, GiNaC::numeric> powers;
   for (Expr f : flat) {
@@ -199,10 +187,7 @@ Expr Graph::Mul(std::vector<Expr> factors) {
   if (out.empty()) return Const(coefficient);
   if (coefficient == 1 && out.size() == 1) return out[0];
   if (coefficient != 1) out.insert(out.begin(), Const(coefficient));
-  Node n;
-  n.op = Op::kMul;
-  n.args = std::move(out);
-  return Intern(std::move(n));
+  return Make(Op::kMul, std::move(out));
 }
 
 Expr Graph::Pow(Expr base, const GiNaC::numeric& exponent) {
@@ -217,11 +202,7 @@ Expr Graph::Pow(Expr base, const GiNaC::numeric& exponent) {
   if (b.op == Op::kPow && exponent.is_integer()) {
     return Pow(b.args[0], b.value * exponent);
   }
-  Node n;
-  n.op = Op::kPow;
-  n.value = exponent;
-  n.args = {base};
-  return Intern(std::move(n));
+  return Make(Op::kPow, {base}, -1, exponent);
 }
 
 int Graph::LeadSign(Expr e) const {
@@ -255,10 +236,7 @@ Expr Graph::Call(Op fn, Expr arg) {
     }
   }
   if (fn == Op::kSign && IsConst(arg)) return Int(node(arg).value > 0 ? 1 : (node(arg).value < 0 ? -1 : 0));
-  Node n;
-  n.op = fn;
-  n.args = {arg};
-  return Intern(std::move(n));
+  return Make(fn, {arg});
 }
 
 void Graph::Factors(Expr e, std::vector<Expr>* out) const {
@@ -329,18 +307,25 @@ int Graph::CompareBase(Expr a, Expr b) const {
   }
 }
 
-std::vector<int> Graph::Variables(Expr e) const {
-  std::vector<int> vars;
+std::vector<Expr> Graph::Reachable(const std::vector<Expr>& roots, std::size_t limit) const {
+  std::vector<Expr> out;
   std::vector<char> seen(nodes_.size(), 0);
-  std::vector<Expr> stack{e};
-  while (!stack.empty()) {
+  std::vector<Expr> stack(roots.begin(), roots.end());
+  while (!stack.empty() && out.size() <= limit) {
     const Expr x = stack.back();
     stack.pop_back();
     if (seen[static_cast<std::size_t>(x)]) continue;
     seen[static_cast<std::size_t>(x)] = 1;
-    const Node& n = node(x);
-    if (n.op == Op::kVar) vars.push_back(n.var);
-    for (Expr c : n.args) stack.push_back(c);
+    out.push_back(x);
+    for (Expr c : node(x).args) stack.push_back(c);
+  }
+  return out;
+}
+
+std::vector<int> Graph::Variables(Expr e) const {
+  std::vector<int> vars;
+  for (Expr x : Reachable({e})) {
+    if (node(x).op == Op::kVar) vars.push_back(node(x).var);
   }
   std::sort(vars.begin(), vars.end());
   vars.erase(std::unique(vars.begin(), vars.end()), vars.end());

@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <map>
-#include <set>
 #include <string>
 #include <utility>
 
@@ -152,17 +151,7 @@ std::optional<Readable> ReadableForms::Impl::Of(const std::vector<Expr>& entries
 
 std::optional<Readable> ReadableForms::Impl::Run(const std::vector<Expr>& entries, const std::vector<Factor>& guard,
                                                  bool allow_det) {
-  {
-    std::set<Expr> seen;
-    std::vector<Expr> stack(entries.begin(), entries.end());
-    while (!stack.empty()) {
-      const Expr e = stack.back();
-      stack.pop_back();
-      if (!seen.insert(e).second) continue;
-      if (seen.size() > kMaxNodes) return std::nullopt;
-      for (Expr a : g.node(e).args) stack.push_back(a);
-    }
-  }
+  if (g.Reachable(entries, kMaxNodes).size() > kMaxNodes) return std::nullopt;
   for (const Factor& f : guard) AddAtom(f.expr, 0);
   struct Entry {
     RV value;

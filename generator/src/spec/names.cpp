@@ -1,5 +1,5 @@
-// Names in a spec (names.h): the reserved-name tables, the rules for identifiers and the default
-// TeX names.
+// Names in a spec (names.h): the rules for identifiers, the reserved names (the word lists are in
+// names.def) and the default TeX names.
 #include "names.h"
 
 #include <algorithm>
@@ -17,61 +17,9 @@ namespace {
 
 constexpr std::size_t kMaxNameLength = 64;
 
-// clang-format off
-constexpr auto kCppKeywords = std::to_array<std::string_view>({
-    "alignas", "alignof", "and", "and_eq", "asm", "auto", "bitand",
-    "bitor", "bool", "break", "case", "catch", "char", "char8_t",
-    "char16_t", "char32_t", "class", "compl", "concept", "const", "consteval",
-    "constexpr", "constinit", "const_cast", "continue", "co_await", "co_return", "co_yield",
-    "decltype", "default", "delete", "do", "double", "dynamic_cast", "else",
-    "enum", "explicit", "export", "extern", "false", "float", "for",
-    "friend", "goto", "if", "inline", "int", "long", "mutable",
-    "namespace", "new", "noexcept", "not", "not_eq", "nullptr", "operator",
-    "or", "or_eq", "private", "protected", "public", "register", "reinterpret_cast",
-    "requires", "return", "short", "signed", "sizeof", "static", "static_assert",
-    "static_cast", "struct", "switch", "template", "this", "thread_local", "throw",
-    "true", "try", "typedef", "typeid", "typename", "union", "unsigned",
-    "using", "virtual", "void", "volatile", "wchar_t", "while", "xor",
-    "xor_eq"});
-
-// Names that cannot be parameters or shape variables. Euler and Catalan are GiNaC constants that
-// GiNaC's parser resolves before the symbol table, so a symbol of that name could never be used.
-constexpr auto kReservedNames = std::to_array<std::string_view>({
-    "theta", "x", "y", "t", "pi", "Pi", "I", "e", "sin", "cos",
-    "tan", "exp", "log", "sqrt", "Euler", "Catalan"});
-
-constexpr auto kFunctions = std::to_array<std::string_view>({
-    "sin", "cos", "tan", "exp", "log", "sqrt"});
-
-// Names the generated C++ cannot use: macros of the headers the kernels include (<cmath>,
-// <cstdlib>, <cerrno>, <climits>, <cfloat>) and of GNU dialects.
-constexpr auto kMacroNames = std::to_array<std::string_view>({
-    "NAN", "INFINITY", "HUGE_VAL", "HUGE_VALF", "HUGE_VALL", "errno", "EOF", "EDOM", "ERANGE",
-    "EILSEQ", "EXIT_SUCCESS", "EXIT_FAILURE", "RAND_MAX", "MB_CUR_MAX", "BUFSIZ", "FILENAME_MAX",
-    "FOPEN_MAX", "TMP_MAX", "L_tmpnam", "SEEK_SET", "SEEK_CUR", "SEEK_END", "CHAR_BIT",
-    "CHAR_MIN", "CHAR_MAX", "SCHAR_MIN", "SCHAR_MAX", "UCHAR_MAX", "SHRT_MIN", "SHRT_MAX",
-    "USHRT_MAX", "INT_MIN", "INT_MAX", "UINT_MAX", "LONG_MIN", "LONG_MAX", "ULONG_MAX",
-    "LLONG_MIN", "LLONG_MAX", "ULLONG_MAX", "MATH_ERRNO", "MATH_ERREXCEPT", "math_errhandling",
-    "assert", "offsetof", "setjmp", "va_arg", "va_start", "va_end", "va_copy", "stdin", "stdout",
-    "stderr", "linux", "unix", "i386"});
-// Prefixes of macro families (M_PI, FP_NAN, DBL_MAX, INT32_MAX, EIGEN_..., LOCOGEN_...).
-constexpr auto kMacroPrefixes = std::to_array<std::string_view>({
-    "M_", "FP_", "DBL_", "FLT_", "LDBL_", "INT8_", "INT16_", "INT32_", "INT64_", "UINT8_",
-    "UINT16_", "UINT32_", "UINT64_", "INTMAX_", "UINTMAX_", "INTPTR_", "UINTPTR_", "SIZE_",
-    "PTRDIFF_", "WCHAR_", "EIGEN_", "LOCOGEN_"});
-// Parameters are members of the generated Params<Scalar> struct ...
-constexpr auto kReservedParameterNames = std::to_array<std::string_view>({
-    "Scalar", "Params", "Defaults"});
-// ... and the model is a namespace inside locogen::models and a CMake target locogen::NAME.
-constexpr auto kReservedModelNames = std::to_array<std::string_view>({
-    "std", "runtime", "Eigen", "builtin_models", "gen"});
-
-constexpr auto kGreekLetters = std::to_array<std::string_view>({
-    "alpha", "beta", "gamma", "delta", "epsilon", "zeta", "eta", "theta", "iota",
-    "kappa", "lambda", "mu", "nu", "xi", "pi", "rho", "sigma", "tau",
-    "upsilon", "phi", "chi", "psi", "omega", "Gamma", "Delta", "Theta", "Lambda",
-    "Xi", "Pi", "Sigma", "Upsilon", "Phi", "Psi", "Omega"});
-// clang-format on
+#define LOCOGEN_NAMES(table, ...) constexpr auto table = std::to_array<std::string_view>({__VA_ARGS__});
+#include "names.def"
+#undef LOCOGEN_NAMES
 
 template <std::size_t N>
 bool Contains(const std::array<std::string_view, N>& list, std::string_view s) {

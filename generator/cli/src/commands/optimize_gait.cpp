@@ -380,19 +380,24 @@ int RunOptimizeGait(const OptimizeGaitArgs& a) {
 CLI::App* AddOptimizeGaitCommand(CLI::App& app, OptimizeGaitArgs& a) {
   CLI::App* c = app.add_subcommand("optimize-gait", "the Fourier gait of best displacement or efficiency (JSON)");
   AddModelOptions(c, a.model, a.spec);
-  c->add_option("--objective", a.objective, "displacement | efficiency")->required();
-  c->add_option("--direction", a.direction, "x | y | theta, optionally signed: -x")->required();
-  c->add_option("--metric", a.metric, "cost metric: mass (Mt, default) | identity");
-  c->add_option("--order", a.order, "harmonics per shape variable (default 2)");
-  c->add_option("--bound", a.bound, "|r_i| <= B [rad] (default 2.5)");
-  c->add_option("--min-det", a.min_det, "normalized determinant kept above this along the gait (default 0.05)");
-  c->add_option("--initial", a.initial, "a first start: 'alpha1 = EXPR; alpha2 = EXPR' (projected on --order)");
-  c->add_option("--initial-file", a.initial_file, "a first start from a gait file");
-  c->add_option("--starts", a.starts, "starts (default 8; deterministic for --seed)");
-  c->add_option("--seed", a.seed, "seed of the random starts: 0 .. 2^64 - 1 (default 0)");
-  c->add_option("--steps", a.steps, "RKMK4 steps per period (default 1000, as simulate)");
-  c->add_option("--max-evaluations", a.max_evaluations, "objective evaluations per start (default 1000)");
-  c->add_option("--sweep-bound", a.sweep_bound, "B1,B2,...: one optimum per bound (a family)");
+  // Under their headings in --help: what is optimised, over which gaits, from where, how long.
+  const std::string objective = "Objective", gaits = "Gaits searched", starts = "Starts", budget = "Budget";
+  c->add_option("--objective", a.objective, "displacement | efficiency")->required()->group(objective);
+  c->add_option("--direction", a.direction, "x | y | theta, optionally signed: -x")->required()->group(objective);
+  c->add_option("--metric", a.metric, "cost metric: mass (Mt, default) | identity")->group(objective);
+  c->add_option("--order", a.order, "harmonics per shape variable (default 2)")->group(gaits);
+  c->add_option("--bound", a.bound, "|r_i| <= B [rad] (default 2.5)")->group(gaits);
+  c->add_option("--min-det", a.min_det, "normalized determinant kept above this along the gait (default 0.05)")
+      ->group(gaits);
+  c->add_option("--sweep-bound", a.sweep_bound, "B1,B2,...: one optimum per bound (a family)")->group(gaits);
+  c->add_option("--initial", a.initial, "a first start: 'alpha1 = EXPR; alpha2 = EXPR' (projected on --order)")
+      ->group(starts);
+  c->add_option("--initial-file", a.initial_file, "a first start from a gait file")->group(starts);
+  c->add_option("--starts", a.starts, "starts (default 8; deterministic for --seed)")->group(starts);
+  c->add_option("--seed", a.seed, "seed of the random starts: 0 .. 2^64 - 1 (default 0)")->group(starts);
+  c->add_option("--steps", a.steps, "RKMK4 steps per period (default 1000, as simulate)")->group(budget);
+  c->add_option("--max-evaluations", a.max_evaluations, "objective evaluations per start (default 1000)")
+      ->group(budget);
   AddParamOption(c, a.params);
   c->add_option("--out", a.out, "write the optimal gait file here (a sweep: FILE-1.yaml, FILE-2.yaml, ...)");
   return c;

@@ -12,6 +12,7 @@
 // - sin/cos of a negated argument are normalised (sin(-u) = -sin(u), cos(-u) = cos(u)).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <deque>
 #include <string>
@@ -94,6 +95,10 @@ class Graph {
   /// Splits e into (rational coefficient, rest) with e = coefficient * rest.
   std::pair<GiNaC::numeric, Expr> SplitCoefficient(Expr e);
 
+  /// The nodes reachable from `roots` (themselves included), each once, in depth-first order;
+  /// the walk stops as soon as it has found more than `limit`.
+  std::vector<Expr> Reachable(const std::vector<Expr>& roots, std::size_t limit = SIZE_MAX) const;
+
   /// Variables appearing in e (sorted, unique).
   std::vector<int> Variables(Expr e) const;
 
@@ -107,6 +112,10 @@ class Graph {
 
  private:
   Expr Intern(Node n);
+  /// The interned node (op, args, var, value), as it is: no canonicalisation.
+  Expr Make(Op op, std::vector<Expr> args, int var = -1, const GiNaC::numeric& value = 0);
+  /// `args` with the operands of every `op` node among them spliced in (one level).
+  std::vector<Expr> Flatten(Op op, const std::vector<Expr>& args) const;
   int CompareBase(Expr a, Expr b) const;
   int CompareTerms(Expr a, Expr b) const;
   void Factors(Expr e, std::vector<Expr>* out) const;

@@ -4,6 +4,7 @@
 // t in [0, 2 pi); evaluation is noexcept and allocation-free.
 #pragma once
 
+#include <cstddef>
 #include <numbers>
 #include <string>
 #include <string_view>
@@ -43,9 +44,24 @@ std::string GaitUndefinedAt(const Gait& gait, double t, const std::vector<std::s
 /// Allocates (a buffer of shape_dim values).
 double GaitClosureGap(const Gait& gait);
 
+/// A gait given by one definition per shape variable: the variables' names, in shape order.
+class PerVariableGait : public Gait {
+ public:
+  int shape_dim() const noexcept override { return static_cast<int>(names_.size()); }
+  const std::vector<std::string>& names() const noexcept { return names_; }
+
+ protected:
+  /// Throws std::invalid_argument ("<kind>: <definitions> <what> for <n> names") unless there is
+  /// one definition per name.
+  PerVariableGait(std::vector<std::string> names, std::size_t definitions, const char* kind, const char* what);
+
+ private:
+  std::vector<std::string> names_;
+};
+
 /// r_j(t) = expression_j(t). The expressions are evaluated at t as given (no reduction modulo
 /// 2 pi): 2 pi-periodic expressions give a periodic gait; see GaitClosureGap.
-class ExpressionGait : public Gait {
+class ExpressionGait : public PerVariableGait {
  public:
   /// One expression per shape variable, in the order of `names` (the sizes must agree, else
   /// std::invalid_argument). Variable 0 of each expression is t; further variables are taken as 0.
@@ -55,22 +71,19 @@ class ExpressionGait : public Gait {
   /// variable must be assigned exactly once. Throws ExpressionError with offsets into `text`.
   static ExpressionGait Parse(std::string_view text, const std::vector<std::string>& shape_names);
 
-  int shape_dim() const noexcept override { return static_cast<int>(expressions_.size()); }
   void Evaluate(double t, double* r, double* rdot, double* rddot) const noexcept override;
   /// "alpha1 = EXPR; alpha2 = EXPR" with the expression texts as given.
   std::string Describe() const override;
 
   const std::vector<Expression>& expressions() const noexcept { return expressions_; }
-  const std::vector<std::string>& names() const noexcept { return names_; }
 
  private:
   std::vector<Expression> expressions_;
-  std::vector<std::string> names_;
 };
 
 /// r_j(t) = a0_j + sum_{k=1..} (a_jk cos(k t) + b_jk sin(k t)), with a_jk = cos[k-1] and
 /// b_jk = sin[k-1] of series j.
-class FourierGait : public Gait {
+class FourierGait : public PerVariableGait {
  public:
   struct Series {
     double a0 = 0;
@@ -83,7 +96,6 @@ class FourierGait : public Gait {
   /// length (missing coefficients are 0).
   FourierGait(std::vector<Series> series, std::vector<std::string> names);
 
-  int shape_dim() const noexcept override { return static_cast<int>(series_.size()); }
   void Evaluate(double t, double* r, double* rdot, double* rddot) const noexcept override;
   /// The series in the expression language, e.g. "alpha1 = 0.6*sin(t); alpha2 = 0.6*cos(t)"
   /// (shortest round-trip decimals, zero terms omitted): ExpressionGait::Parse of it gives the
@@ -91,11 +103,9 @@ class FourierGait : public Gait {
   std::string Describe() const override;
 
   const std::vector<Series>& series() const noexcept { return series_; }
-  const std::vector<std::string>& names() const noexcept { return names_; }
 
  private:
   std::vector<Series> series_;
-  std::vector<std::string> names_;
 };
 
 }  // namespace locogen::runtime
