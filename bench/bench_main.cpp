@@ -251,6 +251,28 @@ void RegisterKernel(const std::string& kernel, int floor, Generated generated, N
   RegisterEvalf<NaiveOut>(kernel, evalf_iterations);
 }
 
+// The dynamics kernels: the generated one, its two numeric variants and Naive all take
+// (r, rdot, u, params, out), u the torques (forward dynamics) or the shape accelerations (inverse).
+// The functions are template arguments, so every call is as direct as in the other rows.
+template <Vec2 Sample::*U, auto Generated, auto NumericInverse, auto NumericLU, auto Naive>
+void RegisterDynamics(const std::string& kernel, benchmark::IterationCount evalf_iterations) {
+  RegisterKernel<Vec2, A2>(
+      kernel, 4,
+      [](const Sample& s, Vec2& o) {
+        benchmark::DoNotOptimize(
+            Generated(s.r, s.rdot, s.*U, s.params, o, nullptr, runtime::DefaultTolerance<double>()));
+      },
+      [](const Sample& s, Vec2& o, auto solve) {
+        if constexpr (decltype(solve)::value == Solve::kInverse) {
+          NumericInverse(s.r, s.rdot, s.*U, s.params, o);
+        } else {
+          NumericLU(s.r, s.rdot, s.*U, s.params, o);
+        }
+      },
+      [](const Sample& s, A2& o) { Naive(s.r.data(), s.rdot.data(), (s.*U).data(), s.p.data(), o.data()); },
+      evalf_iterations);
+}
+
 void RegisterKernels() {
   using benchmark::DoNotOptimize;
   // Evalf takes microseconds to tens of milliseconds: fixed iteration counts of roughly 0.3 s each.
@@ -283,26 +305,10 @@ void RegisterKernels() {
       "MassMatrix", 4, [](const Sample& s, Mat22& o) { DoNotOptimize(Kernels::MassMatrix(s.r, s.params, o)); },
       [](const Sample& s, Mat22& o, auto solve) { NumMassMatrix<decltype(solve)::value>(s.r, s.params, o); },
       [](const Sample& s, A4& o) { NaiveMassMatrix(s.r.data(), s.p.data(), o.data()); }, 300);
-  RegisterKernel<Vec2, A2>(
-      "ForwardDynamics", 4,
-      [](const Sample& s, Vec2& o) { DoNotOptimize(Kernels::ForwardDynamics(s.r, s.rdot, s.tau, s.params, o)); },
-      [](const Sample& s, Vec2& o, auto solve) {
-        NumForwardDynamics<decltype(solve)::value>(s.r, s.rdot, s.tau, s.params, o);
-      },
-      [](const Sample& s, A2& o) {
-        NaiveForwardDynamics(s.r.data(), s.rdot.data(), s.tau.data(), s.p.data(), o.data());
-      },
-      10);
-  RegisterKernel<Vec2, A2>(
-      "InverseDynamics", 4,
-      [](const Sample& s, Vec2& o) { DoNotOptimize(Kernels::InverseDynamics(s.r, s.rdot, s.rddot, s.params, o)); },
-      [](const Sample& s, Vec2& o, auto solve) {
-        NumInverseDynamics<decltype(solve)::value>(s.r, s.rdot, s.rddot, s.params, o);
-      },
-      [](const Sample& s, A2& o) {
-        NaiveInverseDynamics(s.r.data(), s.rdot.data(), s.rddot.data(), s.p.data(), o.data());
-      },
-      20);
+  RegisterDynamics<&Sample::tau, &Kernels::ForwardDynamics, &NumForwardDynamics<Solve::kInverse>,
+                   &NumForwardDynamics<Solve::kLU>, &NaiveForwardDynamics>("ForwardDynamics", 10);
+  RegisterDynamics<&Sample::rddot, &Kernels::InverseDynamics, &NumInverseDynamics<Solve::kInverse>,
+                   &NumInverseDynamics<Solve::kLU>, &NaiveInverseDynamics>("InverseDynamics", 20);
 
   Register<A8>("BM_Floor/4", [](const Sample& s, A8& o) { FloorN<4>(s.r, s.theta, o.data()); });
   Register<A8>("BM_Floor/6", [](const Sample& s, A8& o) { FloorN<6>(s.r, s.theta, o.data()); });

@@ -17,6 +17,7 @@
 #include "locogen/constraints/constraints.h"
 #include "locogen/inertia/inertia.h"
 #include "locogen/kinematics/kinematics.h"
+#include "locogen/model/derived_model.h"
 #include "locogen/plan/plan.h"
 #include "locogen/spec/model_spec.h"
 #include "locogen/symbolic/context.h"
@@ -31,13 +32,7 @@ std::string SourcePath(const std::string& relative);
 std::string ExpectedDiagnostic(const std::string& relative);
 
 /// A parsed spec and its derivation context, and the exact stages as far as they ran.
-struct StageRun {
-  std::unique_ptr<ModelSpec> spec;
-  std::unique_ptr<Context> ctx;
-  Kinematics kinematics;
-  Constraints constraints;
-  Lagrangian lagrangian;
-  Connection connection;
+struct StageRun : ExactStages {
   std::unique_ptr<HalfAngleForms> forms;
   Plan plan;
 };

@@ -23,15 +23,20 @@
 
 namespace locogen::gen {
 
-struct DerivedModel {
+/// A parsed spec, its derivation context and the exact (ring) results of the stages before the
+/// plan, as Derive() keeps them (for tests and the benchmarks' naive baseline; the stage tests run
+/// them one at a time).
+struct ExactStages {
   std::unique_ptr<ModelSpec> spec;
   std::unique_ptr<Context> ctx;
-  Plan plan;
-  // The exact (ring) results of the stages, for tests and the benchmarks' naive baseline.
   Kinematics kinematics;
   Constraints constraints;
   Lagrangian lagrangian;
   Connection connection;
+};
+
+struct DerivedModel : ExactStages {
+  Plan plan;
   Brackets brackets;  ///< closed-form brackets (empty for structured plans)
   // What the kernels are emitted from.
   Factored determinant;
