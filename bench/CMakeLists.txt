@@ -26,9 +26,21 @@ add_custom_command(OUTPUT ${naive_header}
   VERBATIM)
 
 add_executable(locogen_bench
-  bench_main.cpp ratio_reporter.cpp numeric_baselines.cpp floor.cpp naive_kernels.cpp evalf_baseline.cpp mixed_bench.cpp ${naive_header}
-  # the tests' independent reference implementation: the baseline of the systems with momentum
-  ${PROJECT_SOURCE_DIR}/tests/reference/reference.cpp ${PROJECT_SOURCE_DIR}/tests/reference/reference_dynamics.cpp)
+  bench_main.cpp ratio_reporter.cpp floor.cpp naive_kernels.cpp evalf_baseline.cpp mixed_bench.cpp ${naive_header})
+# The numeric baselines, and the tests' independent reference implementation (the baseline of the
+# systems with momentum): the tests' libraries when the tests are built (each compiled once, with
+# the same flags), compiled here otherwise.
+if(TARGET locogen_numeric_baselines)
+  target_link_libraries(locogen_bench PRIVATE locogen_numeric_baselines)
+else()
+  target_sources(locogen_bench PRIVATE numeric_baselines.cpp)
+endif()
+if(TARGET locogen_reference)
+  target_link_libraries(locogen_bench PRIVATE locogen_reference)
+else()
+  target_sources(locogen_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/reference/reference.cpp
+                                       ${PROJECT_SOURCE_DIR}/tests/reference/reference_dynamics.cpp)
+endif()
 # ${PROJECT_SOURCE_DIR}/tests: the numeric baselines differentiate with reference/dual.h; the mixed
 # benchmarks use the reference and the models' hand-written chains (kernels/model_chains.h).
 target_include_directories(locogen_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}
