@@ -1,9 +1,7 @@
 #include "locogen/emit/cpp_emitter.h"
 
-#include <array>
 #include <cstdio>
 #include <sstream>
-#include <string_view>
 
 #include <ginac/version.h>
 
@@ -51,12 +49,13 @@ std::string Banner(const DerivedModel& m, const EmitOptions& o, const std::strin
   return os.str();
 }
 
-// The C++ enumerators of runtime::ParamDomain, in declaration order.
-constexpr std::array<std::string_view, 3> kDomainEnumerators = {"kPositive", "kNonnegative", "kReal"};
-static_assert(static_cast<std::size_t>(ParamDomain::kReal) + 1 == kDomainEnumerators.size());
-
-std::string DomainName(ParamDomain d) {
-  return "runtime::ParamDomain::" + std::string(kDomainEnumerators[static_cast<std::size_t>(d)]);
+const char* DomainName(ParamDomain d) {
+  switch (d) {
+    case ParamDomain::kPositive: return "runtime::ParamDomain::kPositive";
+    case ParamDomain::kNonnegative: return "runtime::ParamDomain::kNonnegative";
+    case ParamDomain::kReal: return "runtime::ParamDomain::kReal";
+  }
+  return "";
 }
 
 std::string EmitHeader(const DerivedModel& m, const EmitOptions& o, const std::vector<KernelBody>& bodies) {
