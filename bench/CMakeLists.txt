@@ -1,5 +1,6 @@
 # Benchmarks (Google Benchmark): build/bin/locogen_bench and build/bin/locogen_optimize_bench. See
-# bench/README.md.
+# bench/README.md. Not built by default: `cmake --build build --target bench` builds both.
+add_custom_target(bench)
 
 # Gait design (the runtime's optimizer on the compiled kernels; no generator needed).
 if(TARGET locogen_gait_optimization)
@@ -7,6 +8,7 @@ if(TARGET locogen_gait_optimization)
   target_link_libraries(locogen_optimize_bench PRIVATE locogen::gait_optimization locogen::builtin_models
                         benchmark::benchmark)
   locogen_target_warnings(locogen_optimize_bench)
+  add_dependencies(bench locogen_optimize_bench)
 endif()
 
 # The Naive and Evalf baselines need the generator (GiNaC): the suite is built only with it.
@@ -16,12 +18,20 @@ if(NOT TARGET locogen_gen OR NOT TARGET locogen_core)
 endif()
 find_package(OpenMP COMPONENTS CXX)
 
-# The naive baseline: the unsimplified expressions printed by GiNaC's C printer.
+# The naive baseline: the unsimplified expressions printed by GiNaC's C printer (naive_emitter.h),
+# written by the bench's own tool and, for the evalf baseline, built into the benchmark.
+add_library(locogen_naive STATIC naive_emitter.cpp)
+target_include_directories(locogen_naive PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(locogen_naive PUBLIC locogen_core)
+locogen_target_warnings(locogen_naive)
+add_executable(locogen_naive_gen naive_main.cpp)
+target_link_libraries(locogen_naive_gen PRIVATE locogen_naive CLI11::CLI11)
+locogen_target_warnings(locogen_naive_gen)
 set(naive_header ${CMAKE_CURRENT_BINARY_DIR}/naive_three_link_snake.h)
 add_custom_command(OUTPUT ${naive_header}
-  COMMAND $<TARGET_FILE:locogen_gen> naive ${PROJECT_SOURCE_DIR}/models/three_link_snake.yaml
+  COMMAND $<TARGET_FILE:locogen_naive_gen> ${PROJECT_SOURCE_DIR}/models/three_link_snake.yaml
           --out ${naive_header} --display-path models/three_link_snake.yaml
-  DEPENDS locogen_gen ${PROJECT_SOURCE_DIR}/models/three_link_snake.yaml
+  DEPENDS locogen_naive_gen ${PROJECT_SOURCE_DIR}/models/three_link_snake.yaml
   COMMENT "locogen: naive (GiNaC-printed, unsimplified) expressions of three_link_snake"
   VERBATIM)
 
@@ -45,12 +55,13 @@ endif()
 # benchmarks use the reference and the models' hand-written chains (kernels/model_chains.h).
 target_include_directories(locogen_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}
                            ${PROJECT_SOURCE_DIR}/tests)
-target_link_libraries(locogen_bench PRIVATE locogen::three_link_snake locogen::builtin_models locogen_core
+target_link_libraries(locogen_bench PRIVATE locogen::three_link_snake locogen::builtin_models locogen_naive
                       benchmark::benchmark)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(locogen_bench PRIVATE OpenMP::OpenMP_CXX)
 endif()
 locogen_target_warnings(locogen_bench)
+add_dependencies(bench locogen_bench)
 # The printed GiNaC expressions are not ours to keep warning-free.
 set_source_files_properties(naive_kernels.cpp PROPERTIES COMPILE_OPTIONS "-w")
 

@@ -4,7 +4,7 @@
 //   BM_<Kernel>/EigenInverse  numeric: constraint matrix + Eigen fixed-size inverse() (AD for brackets,
 //                             range-space Lagrange-multiplier solve for the dynamics)
 //   BM_<Kernel>/EigenLU       numeric: the same with partialPivLu() (8x8 KKT solve for the dynamics)
-//   BM_<Kernel>/Naive         GiNaC's C printer on the unsimplified expressions (locogen_gen naive)
+//   BM_<Kernel>/Naive         GiNaC's C printer on the unsimplified expressions (locogen_naive_gen)
 //   BM_<Kernel>/Evalf         GiNaC subs() + evalf() of the same expressions (interpretive)
 //   BM_Floor/<n>              only the n sin/cos values a kernel with n trig cannot avoid, plus a sink
 //   BM_SimulateKinematic/...  RKMK4 steps per second (runtime::SimulateKinematic via the registry)

@@ -3,7 +3,7 @@
 // into the model library): no variant is inlined into the benchmark loop.
 //   numeric_baselines.cpp  EigenInverse / EigenLU: what a user writes without locogen
 //   floor.cpp              the trigonometric floor of each kernel
-//   naive_kernels.cpp      GiNaC's C printer on the unsimplified expressions (locogen_gen naive)
+//   naive_kernels.cpp      GiNaC's C printer on the unsimplified expressions (locogen_naive_gen)
 //   evalf_baseline.cpp     GiNaC evalf of the same expressions (links the generator)
 //   mixed_bench.cpp        the systems with momentum against the tests' reference implementation
 #pragma once
@@ -83,7 +83,7 @@ template <int N>
 void FloorN(const Vec2& r, double theta, double* out) noexcept;
 const char* FloorArguments(int n);
 
-// ---- naive (naive_kernels.cpp): out-of-line wrappers around the header locogen_gen naive writes
+// ---- naive (naive_kernels.cpp): out-of-line wrappers around the header locogen_naive_gen writes
 void NaiveConstraintDeterminant(const double* r, const double* p, double* out) noexcept;
 void NaiveLocalConnection(const double* r, const double* p, double* out) noexcept;
 void NaiveHeightFunction(const double* r, const double* p, double* out) noexcept;

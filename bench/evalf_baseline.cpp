@@ -1,6 +1,6 @@
 // The interpretive baseline: GiNaC evaluating the symbolic expressions numerically. The model
 // is derived in-process once (from the spec text in the registry), the naive expressions are
-// built from it (the same ones `locogen_gen naive` prints), and every evaluation substitutes
+// built from it (the same ones `locogen_naive_gen` prints), and every evaluation substitutes
 // GiNaC::numeric values for the inputs and calls evalf().
 #include <cstdio>
 #include <cstdlib>
@@ -9,7 +9,7 @@
 #include <ginac/ginac.h>
 
 #include "bench_variants.h"
-#include "locogen/emit/naive_emitter.h"
+#include "naive_emitter.h"
 #include "locogen/model/derived_model.h"
 #include "locogen/spec/spec_parser.h"
 

@@ -1,4 +1,4 @@
-// Out-of-line wrappers around the header `locogen_gen naive` writes (GiNaC's C printer on the
+// Out-of-line wrappers around the header `locogen_naive_gen` writes (GiNaC's C printer on the
 // unsimplified expressions, build/bench/naive_three_link_snake.h): the calls from the benchmark
 // loop cost what a call of a generated kernel costs.
 #include "bench_variants.h"

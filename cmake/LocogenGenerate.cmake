@@ -1,24 +1,29 @@
 # locogen_add_model(<model> SPEC <spec.yaml> [SNAPSHOT_DIR <dir>])
 # (<model> must be the spec's `model:` name; checked at configure time.)
 #
-# Runs the locogen generator on SPEC at build time (re-running when the spec or the generator
-# changes) and compiles the emitted kernels into the static library locogen_model_<model>, alias
-# locogen::<model>. Include the kernels as <model>/<model>_kernels.h. With
-# LOCOGEN_USE_COMMITTED_KERNELS=ON and SNAPSHOT_DIR given, the committed snapshot in
-# SNAPSHOT_DIR/<model>/ is compiled instead (no GiNaC needed) after checking that it was
-# generated from this very spec (its Spec-SHA256 line).
+# Compiles the model's kernels into the static library locogen_model_<model>, alias
+# locogen::<model>; include them as <model>/<model>_kernels.h. One scalar type per translation
+# unit (<model>_kernels.cpp: double and the registry entry; <model>_kernels_float.cpp: float).
+# With SNAPSHOT_DIR and LOCOGEN_USE_COMMITTED_KERNELS=ON (the default for the built-in models) the
+# committed snapshot SNAPSHOT_DIR/<model>/ is compiled, no generator runs during the build
+# (SymForce's split: its CMake compiles the committed gen/ tree), after checking that the snapshot
+# was generated from this very spec (its Spec-SHA256 line). Otherwise (a user's model, or
+# LOCOGEN_USE_COMMITTED_KERNELS=OFF) the generator derives SPEC at build time, re-running when the
+# spec or the generator changes.
 #
-# locogen_add_snapshot_test(<model> SNAPSHOT_DIR <dir>): adds ctest tests
-# snapshot.<model>.<file> comparing the build's output with the committed snapshot, a test
-# determinism.<model> that regenerates several times in fresh processes, and adds the files to
-# the `update_generated` target.
+# locogen_add_snapshot_test(<model> SNAPSHOT_DIR <dir>): adds the ctest test snapshot.<model>
+# (label generator-process): the generator derives the model RUNS times in fresh processes into a
+# temporary directory; the first run must equal the committed snapshot file by file (stale
+# snapshot), the later runs the first (non-determinism). Adds the model to the `update_generated`
+# target, which derives it into SNAPSHOT_DIR.
 include_guard(GLOBAL)
 
 set(_LOCOGEN_CMAKE_DIR ${CMAKE_CURRENT_LIST_DIR} CACHE INTERNAL "")
 
 function(_locogen_files model dir out_var)
   set(${out_var} ${dir}/${model}/${model}_kernels.h ${dir}/${model}/${model}_kernels-inl.h
-                 ${dir}/${model}/${model}_kernels.cpp ${dir}/${model}/${model}.tex PARENT_SCOPE)
+                 ${dir}/${model}/${model}_kernels.cpp ${dir}/${model}/${model}_kernels_float.cpp
+                 ${dir}/${model}/${model}.tex PARENT_SCOPE)
 endfunction()
 
 # The first line of FILE that matches REGEX, rewritten by string(REGEX REPLACE REGEX REPLACEMENT);
@@ -82,7 +87,8 @@ function(locogen_add_model model)
       COMMENT "locogen: deriving ${model} from ${spec_display}"
       VERBATIM)
   endif()
-  add_library(locogen_model_${model} STATIC ${gen_root}/${model}/${model}_kernels.cpp)
+  add_library(locogen_model_${model} STATIC ${gen_root}/${model}/${model}_kernels.cpp
+                                            ${gen_root}/${model}/${model}_kernels_float.cpp)
   add_library(locogen::${model} ALIAS locogen_model_${model})
   target_include_directories(locogen_model_${model} PUBLIC $<BUILD_INTERFACE:${gen_root}>)
   target_link_libraries(locogen_model_${model} PUBLIC locogen::runtime)
@@ -100,31 +106,22 @@ endfunction()
 
 function(locogen_add_snapshot_test model)
   cmake_parse_arguments(ARG "" "SNAPSHOT_DIR" "" ${ARGN})
-  get_target_property(built locogen_model_${model} LOCOGEN_GENERATED_FILES)
   get_target_property(spec locogen_model_${model} LOCOGEN_SPEC)
-  _locogen_files(${model} ${ARG_SNAPSHOT_DIR} committed)
-  list(LENGTH built n)
-  math(EXPR last "${n} - 1")
-  foreach(i RANGE ${last})
-    list(GET built ${i} actual)
-    list(GET committed ${i} expected)
-    get_filename_component(name ${expected} NAME)
-    add_test(NAME snapshot.${model}.${name}
-      COMMAND ${CMAKE_COMMAND} -DACTUAL=${actual} -DEXPECTED=${expected}
-              -P ${_LOCOGEN_CMAKE_DIR}/LocogenCompare.cmake)
-  endforeach()
   file(RELATIVE_PATH spec_display ${PROJECT_SOURCE_DIR} ${spec})
-  add_test(NAME determinism.${model}
-    COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:locogen::gen> -DSPEC=${spec}
-            -DDISPLAY=${spec_display} -DMODEL=${model} -DRUNS=4
-            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/determinism/${model}
-            -P ${_LOCOGEN_CMAKE_DIR}/LocogenDeterminism.cmake)
+  _locogen_files(${model} "" files)
+  list(TRANSFORM files REPLACE "^/${model}/" "")
+  string(REPLACE ";" "|" files "${files}")
+  add_test(NAME snapshot.${model}
+    COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:locogen::gen> -DSPEC=${spec} -DDISPLAY=${spec_display}
+            -DFILES=${files} -DSNAPSHOT=${ARG_SNAPSHOT_DIR}/${model} -DRUNS=3
+            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/snapshot/${model}
+            -P ${_LOCOGEN_CMAKE_DIR}/LocogenSnapshot.cmake)
+  set_tests_properties(snapshot.${model} PROPERTIES LABELS generator-process TIMEOUT 600)
   if(NOT TARGET update_generated)
-    add_custom_target(update_generated COMMENT "copying generated kernels into the snapshot directory")
+    add_custom_target(update_generated COMMENT "deriving the built-in models into their snapshot directory")
   endif()
   add_custom_command(TARGET update_generated POST_BUILD
-    COMMAND ${CMAKE_COMMAND} -E make_directory ${ARG_SNAPSHOT_DIR}/${model}
-    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${built} ${ARG_SNAPSHOT_DIR}/${model}/
+    COMMAND locogen::gen derive ${spec} --out ${ARG_SNAPSHOT_DIR}/${model} --display-path ${spec_display} --quiet
     VERBATIM)
-  add_dependencies(update_generated locogen_model_${model})
+  add_dependencies(update_generated locogen::gen)
 endfunction()

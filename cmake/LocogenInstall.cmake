@@ -23,5 +23,5 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/locogenConfigVersio
   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/locogenConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/locogenConfigVersion.cmake
-              cmake/LocogenGenerate.cmake cmake/LocogenCompare.cmake cmake/LocogenDeterminism.cmake
+              cmake/LocogenGenerate.cmake cmake/LocogenSnapshot.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/locogen)

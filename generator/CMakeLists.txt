@@ -25,7 +25,6 @@ add_library(locogen_core STATIC
   src/dynamics/ldl.cpp src/dynamics/dynamics.cpp
   src/model/derived_model.cpp src/model/pipeline.cpp
   src/emit/straight_line.cpp src/emit/kernel_body.cpp src/emit/cpp_emitter.cpp src/emit/latex_emitter.cpp
-  src/emit/naive_emitter.cpp
   # the LaTeX document's printer (emit/latex_emitter.h): forms, closed forms, layout, quantities
   src/latex/form.cpp src/latex/form_break.cpp src/latex/ir_form.cpp src/latex/readable.cpp
   src/latex/readable_ring.cpp src/latex/readable_trig.cpp src/latex/layout.cpp src/latex/printer.cpp

@@ -1,5 +1,6 @@
-# The built-in models: derived at build time (or taken from generated/ with
-# LOCOGEN_USE_COMMITTED_KERNELS), compiled, and listed in the registry locogen::builtin_models.
+# The built-in models: compiled from their committed snapshots in generated/ (or derived at build
+# time with LOCOGEN_USE_COMMITTED_KERNELS=OFF) and listed in the registry locogen::builtin_models.
+# The snapshot.<model> tests regenerate them and compare (cmake/LocogenGenerate.cmake).
 set(LOCOGEN_BUILTIN_MODELS three_link_snake three_link_snake_paper offset_wheel_snake five_link_snake
     two_wheel_snake roller_racer snakeboard chaplygin_sleigh floating_snake
     CACHE INTERNAL "")
@@ -23,7 +24,12 @@ endforeach()
 locogen_target_warnings(locogen_builtin_models)
 locogen_target_sanitizers(locogen_builtin_models)
 
-if(LOCOGEN_BUILD_TESTS AND NOT LOCOGEN_USE_COMMITTED_KERNELS)
+# The models' documents: the committed ones, or the build's where the build derives the models.
+set(LOCOGEN_BUILTIN_TEX_DIR ${PROJECT_SOURCE_DIR}/generated CACHE INTERNAL "")
+if(NOT LOCOGEN_USE_COMMITTED_KERNELS)
+  set(LOCOGEN_BUILTIN_TEX_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated CACHE INTERNAL "")
+endif()
+if(LOCOGEN_BUILD_TESTS AND TARGET locogen::gen)
   find_program(LOCOGEN_PDFLATEX pdflatex)
   if(NOT LOCOGEN_PDFLATEX)
     message(WARNING "pdflatex not found: the latex.* tests are not added (install texlive-latex-base)")
@@ -33,9 +39,10 @@ if(LOCOGEN_BUILD_TESTS AND NOT LOCOGEN_USE_COMMITTED_KERNELS)
     if(LOCOGEN_PDFLATEX)
       add_test(NAME latex.${model}
         COMMAND ${CMAKE_COMMAND} -DPDFLATEX=${LOCOGEN_PDFLATEX}
-                -DTEX=${CMAKE_CURRENT_BINARY_DIR}/generated/${model}/${model}.tex
+                -DTEX=${LOCOGEN_BUILTIN_TEX_DIR}/${model}/${model}.tex
                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/latex/${model}
                 -P ${PROJECT_SOURCE_DIR}/cmake/LocogenLatex.cmake)
+      set_tests_properties(latex.${model} PROPERTIES LABELS pdflatex)
     endif()
   endforeach()
 endif()

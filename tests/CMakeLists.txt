@@ -1,627 +1,121 @@
-# Tests: GoogleTest executables, one per directory, plus CLI-level diagnostics tests.
+# Tests: one CMakeLists.txt per test folder (added below), the helpers they share, and the labels
+# that select tiers (docs/building.md):
+#   quick              the edit loop (`ctest --preset quick`, under a minute): the in-process unit
+#                      tests of every folder of generator/src and runtime/src
+#   cli                the CLI's contract, one process per case (tests/cli, tests/optimize)
+#   generator-process  tests that run locogen_gen or cmake as a process (snapshots, determinism)
+#   accuracy           the kernels against 50-digit CLN values (tests/accuracy)
+#   pdflatex           the LaTeX documents compiled (models/, tests/generator)
+#   slow               the long end-to-end runs (the installed package, gait design through the CLI)
+#   fuzz               the fuzz targets' seeds (the fuzz preset)
+# The asan preset leaves out accuracy and generator-process (uninstrumented code only).
 include(GoogleTest)
 
-if(LOCOGEN_BUILD_GENERATOR)
-  # ---- spec parser (links only the parser library) ---------------------------------------------
-  add_executable(spec_parser_test generator/spec_parser_test.cpp generator/spec_error_test.cpp
-                                  generator/spec_shape_test.cpp)
-  target_link_libraries(spec_parser_test PRIVATE locogen_spec GTest::gtest_main)
-  target_compile_definitions(spec_parser_test PRIVATE
-    LOCOGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  locogen_target_warnings(spec_parser_test)
-  locogen_target_sanitizers(spec_parser_test)
-  gtest_discover_tests(spec_parser_test DISCOVERY_TIMEOUT 60)
-
-  # The -D definitions of the output checks both scripts read, from the caller's ARG_* variables.
-  function(_locogen_output_checks out_var exit_code)
-    set(defs -DEXIT_CODE=${exit_code})
-    foreach(check STDOUT STDERR NOT_STDOUT)
-      if(DEFINED ARG_${check})
-        string(REGEX REPLACE "^NOT_(.*)" "\\1_NOT" var ${check})
-        list(APPEND defs "-D${var}_REGEX=${ARG_${check}}")
-      endif()
-    endforeach()
-    set(${out_var} ${defs} PARENT_SCOPE)
-  endfunction()
-
-  # locogen_cli_test(NAME EXIT_CODE [STDOUT re] [STDERR re] [NOT_STDOUT re] ARGS ...): runs the CLI
-  # from the source directory and checks exit code and output. The regexes must not contain
-  # square brackets (CMake list syntax); match them with '.'. In ARGS, <SEMI> is ';' and <EMPTY> an
-  # empty argument.
-  function(locogen_cli_test name exit_code)
-    cmake_parse_arguments(ARG "" "STDOUT;STDERR;NOT_STDOUT;TOOL" "ARGS" ${ARGN})
-    set(tool $<TARGET_FILE:locogen>)
-    if(ARG_TOOL)
-      set(tool ${ARG_TOOL})
-    endif()
-    _locogen_output_checks(defs ${exit_code})
-    add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} ${defs}
-                                  -P ${PROJECT_SOURCE_DIR}/cmake/LocogenRunCheck.cmake ${tool} ${ARG_ARGS}
-             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  endfunction()
-
-  # locogen_cli_scenario(NAME EXIT_CODE [STDOUT re] [STDERR re] [NOT_STDOUT re] [USER_FILES f...]
-  #                      [BEFORE arg...] [EXISTS f...] [ABSENT f...] [UNCHANGED f...] [CHANGED f...]
-  #                      [MATCH_FILE f MATCH_REGEX re] ARGS ...): a CLI test in a fresh directory
-  # <WORK> (build/tests/scenario/NAME) holding the user's files USER_FILES; BEFORE (locogen's
-  # arguments) runs first; afterwards the files are checked (tests/cli/scenario.cmake). <WORK> in
-  # the arguments is that directory.
-  function(locogen_cli_scenario name exit_code)
-    cmake_parse_arguments(ARG "" "STDOUT;STDERR;NOT_STDOUT;MATCH_FILE;MATCH_REGEX"
-                          "USER_FILES;BEFORE;EXISTS;ABSENT;UNCHANGED;CHANGED;ARGS" ${ARGN})
-    _locogen_output_checks(defs ${exit_code})
-    list(APPEND defs -DWORK=${CMAKE_CURRENT_BINARY_DIR}/scenario/${name} -DPROGRAM=$<TARGET_FILE:locogen>)
-    foreach(kind ARGS USER_FILES BEFORE EXISTS ABSENT UNCHANGED CHANGED MATCH_FILE MATCH_REGEX)
-      if(DEFINED ARG_${kind})
-        string(REPLACE ";" "|" joined "${ARG_${kind}}")
-        list(APPEND defs "-D${kind}=${joined}")
-      endif()
-    endforeach()
-    add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/scenario.cmake
-             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  endfunction()
-
-  # ---- bad specs: tests/specs/{bad,unsupported}/NAME.yaml start with "# expect: REGEX" ---------
-  # bad/: rejected by the parser (or by the derivation where the second line says "# rejected by the
-  # derivation", as for 4 wheels); unsupported/: parse, but the derivation rejects the system
-  # (classification). `locogen_gen derive` and `locogen eval --spec` must both exit 2 with the
-  # diagnostic.
-  file(GLOB bad_specs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/specs/bad/*.yaml
-                                        ${CMAKE_CURRENT_SOURCE_DIR}/specs/unsupported/*.yaml)
-  foreach(spec ${bad_specs})
-    get_filename_component(name ${spec} NAME_WE)
-    get_filename_component(dir ${spec} DIRECTORY)
-    get_filename_component(dir ${dir} NAME)
-    file(STRINGS ${spec} expect_line LIMIT_COUNT 1 REGEX "^# expect: ")
-    string(REGEX REPLACE "^# expect: " "" expect "${expect_line}")
-    locogen_cli_test(badspec.${name} 2 STDERR "${expect}" TOOL $<TARGET_FILE:locogen_gen>
-                     ARGS derive tests/specs/${dir}/${name}.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/bad_out)
-    if(TARGET locogen)
-      locogen_cli_test(badspec.cli.${name} 2 STDERR "${expect}"
-                       ARGS eval --spec tests/specs/${dir}/${name}.yaml --quantity constraint-matrix --shape 0,0)
-    endif()
-  endforeach()
-endif()
-
-# ---- reference self-tests ------------------------------------------------------------------------
-add_library(locogen_reference STATIC reference/reference.cpp reference/reference_dynamics.cpp)
-target_include_directories(locogen_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(locogen_reference PUBLIC Eigen3::Eigen)
-locogen_target_warnings(locogen_reference)
-locogen_target_sanitizers(locogen_reference)
-add_executable(reference_test reference/reference_test.cpp reference/reference_mixed_test.cpp)
-target_link_libraries(reference_test PRIVATE locogen_reference GTest::gtest_main)
-locogen_target_warnings(reference_test)
-locogen_target_sanitizers(reference_test)
-gtest_discover_tests(reference_test DISCOVERY_TIMEOUT 60)
-
-# ---- compiled kernels (runtime + generated code only, no GiNaC) ------------------------------
-add_executable(kernels_test kernels/kinematics_test.cpp kernels/brackets_test.cpp kernels/simulate_test.cpp
-                            kernels/dynamics_test.cpp)
-target_link_libraries(kernels_test PRIVATE locogen::builtin_models locogen_reference GTest::gtest_main)
-locogen_target_warnings(kernels_test)
-locogen_target_sanitizers(kernels_test)
-gtest_discover_tests(kernels_test DISCOVERY_TIMEOUT 60)
-
-add_executable(no_alloc_test kernels/no_alloc_test.cpp)
-target_link_libraries(no_alloc_test PRIVATE locogen::builtin_models GTest::gtest_main)
-locogen_target_warnings(no_alloc_test)
-locogen_target_sanitizers(no_alloc_test)
-gtest_discover_tests(no_alloc_test DISCOVERY_TIMEOUT 60)
-
-# ---- generator (GiNaC) -----------------------------------------------------------------------
-if(LOCOGEN_BUILD_GENERATOR)
-  add_executable(generator_test generator/derivation_test.cpp generator/emit_test.cpp generator/catalogue_test.cpp
-                               generator/plan_test.cpp generator/kinematics_test.cpp generator/constraints_test.cpp
-                               generator/inertia_test.cpp generator/connection_test.cpp generator/brackets_test.cpp
-                               generator/dynamics_test.cpp generator/snakeboard_test.cpp generator/long_chain_test.cpp
-                               generator/stage_support.cpp)
-  target_link_libraries(generator_test PRIVATE locogen_core locogen::builtin_models locogen_reference GTest::gtest_main)
-  target_compile_definitions(generator_test PRIVATE LOCOGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  locogen_target_warnings(generator_test)
-  locogen_target_sanitizers(generator_test)
-  gtest_discover_tests(generator_test DISCOVERY_TIMEOUT 120)
-
-  # The LaTeX document against the kernels (twins parsed back), and its printer's pieces.
-  find_program(LOCOGEN_PDFLATEX pdflatex)
-  add_executable(latex_test generator/latex_test.cpp)
-  target_link_libraries(latex_test PRIVATE locogen_core GTest::gtest_main)
-  target_compile_definitions(latex_test PRIVATE LOCOGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    LOCOGEN_PDFLATEX="$<$<BOOL:${LOCOGEN_PDFLATEX}>:${LOCOGEN_PDFLATEX}>"
-    LOCOGEN_TEST_WORK="${CMAKE_CURRENT_BINARY_DIR}/latex_quantities")
-  locogen_target_warnings(latex_test)
-  locogen_target_sanitizers(latex_test)
-  gtest_discover_tests(latex_test DISCOVERY_TIMEOUT 120)
-
-  # Layout: every shipped model's document and a 6-link chain's compile with pdflatex, nothing
-  # runs off the page, nothing is withheld; the paper's snake in at most 8 pages.
-  if(LOCOGEN_PDFLATEX AND NOT LOCOGEN_USE_COMMITTED_KERNELS)
-    foreach(model ${LOCOGEN_BUILTIN_MODELS})
-      set(pages "")
-      if(model STREQUAL "three_link_snake")
-        set(pages -DMAX_PAGES=8)
-      endif()
-      add_test(NAME latex.layout.${model}
-        COMMAND ${CMAKE_COMMAND} -DPDFLATEX=${LOCOGEN_PDFLATEX} ${pages}
-                -DTEX=${PROJECT_BINARY_DIR}/models/generated/${model}/${model}.tex
-                -DWORK=${CMAKE_CURRENT_BINARY_DIR}/latex_layout/${model}
-                -P ${CMAKE_CURRENT_SOURCE_DIR}/generator/latex_layout.cmake)
-    endforeach()
-    add_test(NAME latex.layout.chain6
-      COMMAND ${CMAKE_COMMAND} -DPDFLATEX=${LOCOGEN_PDFLATEX} -DGEN=$<TARGET_FILE:locogen_gen>
-              -DSPEC=${CMAKE_CURRENT_SOURCE_DIR}/generator/latex_chain6.yaml
-              -DWORK=${CMAKE_CURRENT_BINARY_DIR}/latex_layout/chain6
-              -P ${CMAKE_CURRENT_SOURCE_DIR}/generator/latex_layout.cmake)
+# locogen_gtest(NAME SOURCES src... [LIBS lib...] [LABEL label] [PREFIX prefix] [TIMEOUT s]
+#               [DEFINITIONS def...]): a GoogleTest executable and its discovered tests, with the
+# project's warnings and sanitizers and LOCOGEN_SOURCE_DIR. Test code is compiled with -O1 in
+# optimized builds: it calls the kernels and libraries compiled with the build's own flags, and
+# -O1 halves the compile time of the big test files without changing a floating-point result
+# (no -ffast-math, no FMA contraction on x86-64 without -march).
+function(locogen_gtest name)
+  cmake_parse_arguments(ARG "" "LABEL;PREFIX;TIMEOUT" "SOURCES;LIBS;DEFINITIONS" ${ARGN})
+  if(NOT ARG_LABEL)
+    set(ARG_LABEL quick)
   endif()
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 300)
+  endif()
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE LOCOGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ${ARG_DEFINITIONS})
+  target_compile_options(${name} PRIVATE $<$<CONFIG:Release,RelWithDebInfo,MinSizeRel>:-O1>)
+  locogen_target_warnings(${name})
+  locogen_target_sanitizers(${name})
+  gtest_discover_tests(${name} TEST_PREFIX "${ARG_PREFIX}" DISCOVERY_TIMEOUT 120
+                       PROPERTIES LABELS "${ARG_LABEL}" TIMEOUT ${ARG_TIMEOUT})
+endfunction()
 
-  add_executable(sha256_test generator/sha256_test.cpp)
-  target_link_libraries(sha256_test PRIVATE locogen_core GTest::gtest_main)
-  locogen_target_warnings(sha256_test)
-  locogen_target_sanitizers(sha256_test)
-  gtest_discover_tests(sha256_test DISCOVERY_TIMEOUT 60)
-endif()
-
-# ---- CLI contract ----------------------------------------------------------------------------
-if(TARGET locogen)
-  locogen_cli_test(cli.models 0 STDOUT "\"name\":\"three_link_snake\",\"shape\":.\"alpha1\",\"alpha2\".,\"parameters\":..\"name\":\"L\",\"default\":0.16"
-                   ARGS models)
-  locogen_cli_test(cli.eval.matrix 0
-                   STDOUT "^.\"model\":\"three_link_snake\",\"quantity\":\"local-connection\",\"shape\":.0.29999999999999999,-0.69999999999999996.,\"theta\":0,\"value\":..-0.079264917590829"
-                   ARGS eval --model three_link_snake --quantity local-connection --shape 0.3,-0.7)
-  locogen_cli_test(cli.eval.scalar 0 STDOUT "\"theta\":0.5,\"value\":-0.14249671"
-                   ARGS eval --model three_link_snake --quantity constraint-determinant --shape 0.3,-0.7 --theta 0.5)
-  locogen_cli_test(cli.eval.param 0 STDOUT "\"value\":-0.17812"
-                   ARGS eval --model three_link_snake --quantity constraint-determinant --shape 0.3,-0.7 --param L=0.2)
-  locogen_cli_test(cli.eval.spec 0 STDOUT "\"value\":..-0.079264917590829"
-                   ARGS eval --spec models/three_link_snake.yaml --quantity local-connection --shape 0.3,-0.7)
-  locogen_cli_test(cli.eval.singular 3 STDERR "singular configuration" NOT_STDOUT "nan|inf"
-                   ARGS eval --model three_link_snake --quantity local-connection --shape 0.4,0.4)
-  locogen_cli_test(cli.eval.singular_pi 3 STDERR "singular configuration"
-                   ARGS eval --model three_link_snake --quantity body-velocity-matrix --shape 3.141592653589793,0.2)
-  locogen_cli_test(cli.eval.singular_spec 3 STDERR "singular configuration"
-                   ARGS eval --spec models/three_link_snake.yaml --quantity world-velocity-matrix --shape 0.4,0.4)
-  # `locogen latex`: one quantity or entry, as the document prints it (issue 14).
-  locogen_cli_test(cli.latex.quantity 0 STDOUT "K = .frac.1...det.omega_g. .begin.bmatrix. -.frac.L..2...4. .left.1 . .cos .alpha_.2..right."
-                   ARGS latex --model three_link_snake --quantity body-velocity-matrix)
-  locogen_cli_test(cli.latex.entry 0 STDOUT "K_.32. &= -.frac.L .sin .alpha_.1...2 .det.omega_g."
-                   ARGS latex --model three_link_snake --quantity body-velocity-matrix --entry 3,2)
-  locogen_cli_test(cli.latex.spec 0 STDOUT "C_k = .sum_.i,j. .Gamma_.kij.*Gamma_.111. &="
-                   ARGS latex --spec models/three_link_snake.yaml --quantity coriolis)
-  locogen_cli_test(cli.latex.unknown_quantity 2 STDERR "locogen: error: unknown quantity 'curl' for model three_link_snake"
-                   ARGS latex --model three_link_snake --quantity curl)
-  locogen_cli_test(cli.latex.bad_entry 2 STDERR "locogen: error: quantity 'body-velocity-matrix' is 3 x 2: it has no entry 4,1"
-                   ARGS latex --model three_link_snake --quantity body-velocity-matrix --entry 4,1)
-  locogen_cli_test(cli.latex.malformed_entry 2 STDERR "locogen: error: --entry expects ROW,COL"
-                   ARGS latex --model three_link_snake --quantity body-velocity-matrix --entry 1,2,3)
-  locogen_cli_test(cli.latex.unknown_model 2 STDERR "locogen: error: unknown model 'nope'"
-                   ARGS latex --model nope --quantity coriolis)
-  locogen_cli_test(cli.eval.unknown_model 2 STDERR "unknown model 'nope'"
-                   ARGS eval --model nope --quantity local-connection --shape 0,0)
-  locogen_cli_test(cli.eval.unknown_quantity 2 STDERR "unknown quantity 'curl'"
-                   ARGS eval --model three_link_snake --quantity curl --shape 0,0)
-  locogen_cli_test(cli.eval.unknown_param 2 STDERR "unknown parameter 'Q'"
-                   ARGS eval --model three_link_snake --quantity local-connection --shape 0.1,0.2 --param Q=1)
-  locogen_cli_test(cli.eval.bad_param 2 STDERR "parameter 'L' must be > 0"
-                   ARGS eval --model three_link_snake --quantity local-connection --shape 0.1,0.2 --param L=0)
-  locogen_cli_test(cli.eval.shape_length 2 STDERR "has 2 shape variables"
-                   ARGS eval --model three_link_snake --quantity local-connection --shape 0.1,0.2,0.3)
-  locogen_cli_test(cli.eval.nan 2 STDERR "not a finite number"
-                   ARGS eval --model three_link_snake --quantity local-connection --shape 0.1,nan)
-  locogen_cli_test(cli.eval.inf_theta 2 STDERR "not a finite number"
-                   ARGS eval --model three_link_snake --quantity constraint-matrix --shape 0.1,0.2 --theta inf)
-  locogen_cli_test(cli.eval.garbage 2 STDERR "is not a number"
-                   ARGS eval --model three_link_snake --quantity local-connection --shape 0.1,abc)
-  locogen_cli_test(cli.eval.missing_spec 2 STDERR "nope.yaml: error: cannot read spec file"
-                   ARGS eval --spec nope.yaml --quantity local-connection --shape 0.1,0.2)
-  # Hostile numbers: never NaN or inf on stdout; overflow is bad input (2), not a singularity (3).
-  locogen_cli_test(cli.eval.overflow_param 2 STDERR "is not finite here: the inputs" NOT_STDOUT "nan|inf"
-                   ARGS eval --model three_link_snake --quantity local-connection --shape 0.1,0.2 --param L=1e308)
-  locogen_cli_test(cli.eval.overflow_velocity 2 STDERR "is not finite here" NOT_STDOUT "nan|inf"
-                   ARGS eval --model three_link_snake --quantity kinetic-energy --shape 0.1,0.2 --shape-velocity 1e200,1e200)
-  locogen_cli_test(cli.eval.overflow_spec 2 STDERR "is not finite here" NOT_STDOUT "nan|inf"
-                   ARGS eval --spec models/three_link_snake.yaml --quantity forward-dynamics --shape 0.1,0.2
-                        --shape-velocity 0,0 --torque 1e308,1e308)
-  locogen_cli_test(cli.eval.subnormal 2 STDERR "'1e-320' is below the normal double range"
-                   ARGS eval --model three_link_snake --quantity local-connection --shape 1e-320,0.5)
-  locogen_cli_test(cli.eval.huge_literal 2 STDERR "'1e999' is not a finite number"
-                   ARGS eval --model three_link_snake --quantity local-connection --shape 0.1,0.2 --theta 1e999)
-  locogen_cli_test(cli.eval.spaces 0 STDOUT "\"value\":..-0.079264917590829"
-                   ARGS eval --model three_link_snake --quantity local-connection "--shape= 0.3, -0.7")
-  locogen_cli_test(cli.eval.tolerance_range 2 STDERR "--tolerance must be in .0, 1."
-                   ARGS eval --model three_link_snake --quantity local-connection --shape 0.1,0.2 --tolerance 1)
-  locogen_cli_test(cli.eval.duplicate_param 2 STDERR "--param L is given more than once"
-                   ARGS eval --model three_link_snake --quantity local-connection --shape 0.1,0.2 --param L=1 --param L=2)
-  locogen_cli_test(cli.eval.zero_tolerance_singular 3 STDERR "singular configuration" NOT_STDOUT "nan|inf"
-                   ARGS eval --model three_link_snake --quantity local-connection --shape 0.4,0.4 --tolerance 0)
-  locogen_cli_test(cli.derive 0 STDOUT "singular configurations:.*alpha1 - alpha2 = 0"
-                   ARGS derive models/three_link_snake.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/derive_out)
-endif()
-
-# ---- CLI: every user mistake exits 2 with "locogen: error: ..." (issue 12) ---------------------
-if(LOCOGEN_BUILD_GENERATOR AND TARGET locogen)
-  # The argument parser's errors in locogen's words; stray arguments summarised, not echoed.
-  locogen_cli_test(cli.parse.not_an_integer 2 STDERR "^locogen: error: --steps: 'abc' is not a whole number"
-                   ARGS simulate --model three_link_snake --gait "alpha1 = sin(t)<SEMI> alpha2 = 0" --steps abc)
-  locogen_cli_test(cli.parse.stray_arguments 2
-                   STDERR "^locogen: error: unexpected argument 'a' .and 4 more.. see locogen --help.$"
-                   ARGS eval --model three_link_snake --quantity local-connection --shape 0.3,-0.7 a b c d e)
-  string(REPEAT "x<SEMI>" 1000 strays)  # a thousand stray arguments: one line of error
-  string(REPLACE "<SEMI>" ";" strays "${strays}")
-  locogen_cli_test(cli.parse.many_stray_arguments 2
-                   STDERR "^locogen: error: unexpected argument 'x' .and 999 more.. see locogen --help.$"
-                   ARGS models ${strays})
-  locogen_cli_test(cli.parse.unknown_option 2 STDERR "^locogen: error: unexpected argument '--bogus'"
-                   ARGS eval --model three_link_snake --bogus)
-  locogen_cli_test(cli.parse.missing_value 2 STDERR "^locogen: error: --out needs a value\n$"
-                   ARGS derive models/three_link_snake.yaml --out)
-  locogen_cli_test(cli.parse.missing_option 2 STDERR "^locogen: error: --quantity is required"
-                   ARGS eval --model three_link_snake)
-  locogen_cli_test(cli.parse.unknown_command 2 STDERR "^locogen: error: unknown command 'bogus' .commands: models, derive, eval"
-                   ARGS bogus)
-  locogen_cli_test(cli.parse.no_command 2 STDERR "^locogen: error: give a command .commands: models, derive")
-  locogen_cli_test(cli.parse.out_of_range 2 STDERR "^locogen: error: --bracket-depth: Value 5 not in range 0 to 2"
-                   ARGS derive models/three_link_snake.yaml --bracket-depth 5 --out ${CMAKE_CURRENT_BINARY_DIR}/derive_out)
-  # derive --out: checked before the spec is read (the bad spec's error does not appear).
-  locogen_cli_scenario(cli.derive.out_file 2 STDERR "^locogen: error: --out: '.*/out' exists and is not a directory\n$"
-                       USER_FILES out UNCHANGED out ARGS derive tests/specs/bad/body_frame_scalar.yaml --out <WORK>/out)
-  locogen_cli_test(cli.derive.out_readonly 2 STDERR "^locogen: error: --out: cannot create '/sys/locogen-derive' in /sys"
-                   ARGS derive models/three_link_snake.yaml --out /sys/locogen-derive)
-  locogen_cli_test(cli.derive.out_empty 2 STDERR "^locogen: error: --out: the output directory is an empty path"
-                   ARGS derive models/three_link_snake.yaml --out <EMPTY>)
-  locogen_cli_scenario(cli.derive.out_new 0 EXISTS new/dir/three_link_snake_kernels.h new/dir/three_link_snake.tex
-                       ARGS derive models/three_link_snake.yaml --quiet --out <WORK>/new/dir)
-
-  # locogen draw: the robot as specified (wheels at the links' rear ends here), its geometry as JSON.
-  locogen_cli_scenario(cli.draw.svg 0
-                       STDOUT "\"link\":\"middle\",\"contact\":.-0.080000000000000002,0.,\"rolling_direction\":0.*\"center_of_mass\""
-                       EXISTS robot.svg MATCH_FILE robot.svg MATCH_REGEX "<svg"
-                       ARGS draw --spec tests/cli/specs/rear_wheel_snake.yaml --shape 0.3,-0.5 --out <WORK>/robot.svg)
-  locogen_cli_scenario(cli.draw.png 0 STDOUT "\"rolling_direction\":-0.29999999999999999.*\"rotors\":..\"link\":\"board\""
-                       EXISTS robot.png ARGS draw --model snakeboard --shape 0.3,1 --out <WORK>/robot.png)
-  locogen_cli_scenario(cli.draw.no_shape 0 STDOUT "\"wheels\":..\"link\":\"body\",\"contact\":.0,0."
-                       EXISTS sleigh.svg ARGS draw --model chaplygin_sleigh --out <WORK>/sleigh.svg)
-  locogen_cli_scenario(cli.draw.no_wheels 0 STDOUT "\"wheels\":.."
-                       EXISTS robot.svg ARGS draw --model floating_snake --shape 0.3,1 --out <WORK>/robot.svg)
-  locogen_cli_test(cli.draw.extension 2 STDERR "^locogen: error: --out: 'robot.pdf' must end in .svg or .png"
-                   ARGS draw --model three_link_snake --shape 0,0 --out robot.pdf)
-  locogen_cli_scenario(cli.draw.out_directory 2 STDERR "^locogen: error: --out: '.*/robot.svg' is a directory"
-                       USER_FILES robot.svg/keep ARGS draw --model three_link_snake --shape 0,0 --out <WORK>/robot.svg)
-  locogen_cli_test(cli.draw.out_readonly 2 STDERR "^locogen: error: --out: cannot write into '/sys'"
-                   ARGS draw --model three_link_snake --shape 0,0 --out /sys/robot.svg)
-  locogen_cli_test(cli.draw.out_empty 2 STDERR "^locogen: error: --out: give FILE.svg or FILE.png"
-                   ARGS draw --model three_link_snake --shape 0,0 --out <EMPTY>)
-  locogen_cli_test(cli.draw.shape_length 2 STDERR "^locogen: error: --shape: model three_link_snake has 2 shape variables"
-                   ARGS draw --model three_link_snake --shape 0.3 --out robot.svg)
-  locogen_cli_test(cli.draw.bad_spec 2 STDERR "body_frame_scalar.yaml:[0-9]+:[0-9]+: error:"
-                   ARGS draw --spec tests/specs/bad/body_frame_scalar.yaml --shape 0,0 --out ${CMAKE_CURRENT_BINARY_DIR}/robot.svg)
-
-  # eval --shapes-file: one JSON line (or CSV row) per configuration; errors name their line.
-  add_executable(eval_test cli/eval_test.cpp)
-  target_link_libraries(eval_test PRIVATE locogen_cli_commands GTest::gtest_main)
-  target_compile_definitions(eval_test PRIVATE LOCOGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  locogen_target_warnings(eval_test)
-  locogen_target_sanitizers(eval_test)
-  gtest_discover_tests(eval_test TEST_PREFIX cli. DISCOVERY_TIMEOUT 60)
-  set(shapes tests/cli/shapes)
-  locogen_cli_test(cli.eval.batch 0
-                   STDOUT "^.\"line\":5,\"model\":\"three_link_snake\",\"quantity\":\"constraint-determinant\",\"shape\":.0.29999999999999999,-0.69999999999999996.,\"theta\":0.5,\"value\":-0.14249671.*\n.\"line\":6,.*\n.\"line\":8,"
-                   ARGS eval --model three_link_snake --quantity constraint-determinant --shapes-file ${shapes}/three_link.csv)
-  locogen_cli_test(cli.eval.batch_csv 3 STDOUT "^line,alpha2,alpha1,theta,value1_1,.*,status\n5,-0.7,0.3,0.5,.*,ok\n.*\n8,0.4,0.4,0,,,,,,,singular\n$"
-                   ARGS eval --model three_link_snake --quantity local-connection --shapes-file ${shapes}/three_link.csv --format csv)
-  locogen_cli_test(cli.eval.batch_bad_number 2 STDERR "^locogen: error: tests/cli/shapes/bad_number.csv:3: alpha2: 'abc' is not a number"
-                   ARGS eval --model three_link_snake --quantity local-connection --shapes-file ${shapes}/bad_number.csv)
-  locogen_cli_test(cli.eval.batch_field_count 2 STDERR "field_count.csv:3: 3 fields, the header has 2"
-                   ARGS eval --model three_link_snake --quantity local-connection --shapes-file ${shapes}/field_count.csv)
-  locogen_cli_test(cli.eval.batch_unknown_column 2 STDERR "unknown_column.csv:1: unknown column 'beta' .columns of model three_link_snake: theta, alpha1, alpha2"
-                   ARGS eval --model three_link_snake --quantity local-connection --shapes-file ${shapes}/unknown_column.csv)
-  locogen_cli_test(cli.eval.batch_missing_column 2 STDERR "missing_column.csv:1: the shape columns must all be given or none: missing alpha2"
-                   ARGS eval --model three_link_snake --quantity local-connection --shapes-file ${shapes}/missing_column.csv)
-  locogen_cli_test(cli.eval.batch_needs_velocity 2 STDERR "three_link.csv:3: quantity body-velocity needs the shape velocity: columns alpha1_dot, alpha2_dot .or --shape-velocity"
-                   ARGS eval --model three_link_snake --quantity body-velocity --shapes-file ${shapes}/three_link.csv)
-  locogen_cli_test(cli.eval.batch_theta_twice 2 STDERR "three_link.csv:3: a theta column and --theta: give one of them"
-                   ARGS eval --model three_link_snake --quantity local-connection --theta 1 --shapes-file ${shapes}/three_link.csv)
-  locogen_cli_test(cli.eval.batch_no_header 2 STDERR "no_header.csv: no header line"
-                   ARGS eval --model three_link_snake --quantity local-connection --shapes-file ${shapes}/no_header.csv)
-  locogen_cli_test(cli.eval.batch_missing_file 2 STDERR "^locogen: error: --shapes-file: cannot read 'nope.csv'"
-                   ARGS eval --model three_link_snake --quantity local-connection --shapes-file nope.csv)
-  locogen_cli_test(cli.eval.batch_and_shape 2 STDERR "give either --shape or --shapes-file, not both"
-                   ARGS eval --model three_link_snake --quantity local-connection --shape 0,0 --shapes-file ${shapes}/three_link.csv)
-  locogen_cli_test(cli.eval.batch_format 2 STDERR "--format must be json or csv"
-                   ARGS eval --model three_link_snake --quantity local-connection --format xml --shapes-file ${shapes}/three_link.csv)
-  locogen_cli_test(cli.eval.format_without_batch 2 STDERR "--format applies to --shapes-file only"
-                   ARGS eval --model three_link_snake --quantity local-connection --shape 0,0 --format csv)
-
-  # Systems with momentum (issue 11): --momentum, and the reason a quantity does not apply.
-  locogen_cli_test(cli.models.mixed 0 STDOUT "\"name\":\"two_wheel_snake\".*\"system\":\"mixed\",\"momentum\":1"
-                   ARGS models)
-  locogen_cli_test(cli.eval.momentum 0 STDOUT "\"quantity\":\"momentum-equation\".*\"value\":-?0\\.[0-9]"
-                   ARGS eval --model two_wheel_snake --quantity momentum-equation --shape 0.3,-0.7
-                        --shape-velocity 0.1,0.2 --momentum 0.5)
-  locogen_cli_test(cli.eval.momentum_missing 2 STDERR "^locogen: error: quantity momentum-equation needs --momentum p1,...,p1 .the nonholonomic momentum."
-                   ARGS eval --model two_wheel_snake --quantity momentum-equation --shape 0.3,-0.7 --shape-velocity 0.1,0.2)
-  locogen_cli_test(cli.eval.momentum_length 2 STDERR "^locogen: error: --momentum: model two_wheel_snake has 1 momentum component, got 2 values"
-                   ARGS eval --model two_wheel_snake --quantity body-velocity --shape 0.3,-0.7 --shape-velocity 0,0 --momentum 1,2)
-  locogen_cli_test(cli.eval.momentum_kinematic 2 STDERR "^locogen: error: --momentum: model three_link_snake is principally kinematic"
-                   ARGS eval --model three_link_snake --quantity body-velocity --shape 0.3,-0.7 --shape-velocity 0,0 --momentum 1)
-  locogen_cli_test(cli.eval.larc_mixed 2 STDERR "quantity larc-determinant is not applicable to model two_wheel_snake: a system with momentum has a drift"
-                   ARGS eval --model two_wheel_snake --quantity larc-determinant --shape 0.3,-0.7)
-  locogen_cli_test(cli.eval.height_one_shape 2 STDERR "quantity height-function is not applicable to model roller_racer: height functions need two shape variables"
-                   ARGS eval --model roller_racer --quantity height-function --shape 0.3)
-  locogen_cli_test(cli.eval.no_wheels 2 STDERR "quantity constraint-matrix is not applicable to model floating_snake: model floating_snake has no wheels"
-                   ARGS eval --model floating_snake --quantity constraint-matrix --shape 0.3,-0.7)
-  locogen_cli_test(cli.eval.no_momentum 2 STDERR "quantity momentum-connection is not applicable to model three_link_snake: model three_link_snake is principally kinematic"
-                   ARGS eval --model three_link_snake --quantity momentum-connection --shape 0.3,-0.7)
-  locogen_cli_test(cli.eval.larc_identically_zero 0 STDOUT "\"value\":0,\"remark\":\"rank < 5 at every configuration at depth 2"
-                   ARGS eval --spec tests/cli/specs/rear_wheel_snake.yaml --quantity larc-determinant --shape 0.3,-0.7)
-  locogen_cli_test(cli.eval.underflow 2 STDERR "underflows double precision here"
-                   ARGS eval --model three_link_snake --quantity larc-determinant --shape 0.3,-0.7 --param L=1e-290)
-
-  # locogen_add_model(NAME ...) checks the spec's model name at configure time.
-  foreach(case wrong_name right_name)
-    set(name three_link_snake)
-    set(expect "locogen_add_model.three_link_snake.:[ \n]+the[ \n]+generator[ \n]+.locogen::gen.[ \n]+is[ \n]+not.*available")
-    if(case STREQUAL wrong_name)
-      set(name my_snake)
-      # (CMake wraps the message at any space, depending on the paths' lengths)
-      set(expect "locogen_add_model.my_snake.:[ \n]+the[ \n]+spec.*three_link_snake.yaml[ \n]+declares[ \n]+'model:[ \n]+three_link_snake',[ \n]+but")
+# The -D definitions of the output checks both scripts read, from the caller's ARG_* variables.
+function(_locogen_output_checks out_var exit_code)
+  set(defs -DEXIT_CODE=${exit_code})
+  foreach(check STDOUT STDERR NOT_STDOUT)
+    if(DEFINED ARG_${check})
+      string(REGEX REPLACE "^NOT_(.*)" "\\1_NOT" var ${check})
+      list(APPEND defs "-D${var}_REGEX=${ARG_${check}}")
     endif()
-    locogen_cli_test(cli.add_model.${case} 1 STDERR "${expect}" TOOL ${CMAKE_COMMAND}
-                     ARGS -S tests/cli/add_model_project -B ${CMAKE_CURRENT_BINARY_DIR}/add_model_${case}
-                          -DLOCOGEN_CMAKE_DIR=${PROJECT_SOURCE_DIR}/cmake -DMODEL=${name}
-                          -DSPEC=${PROJECT_SOURCE_DIR}/models/three_link_snake.yaml)
   endforeach()
+  set(${out_var} ${defs} PARENT_SCOPE)
+endfunction()
+
+# locogen_cli_test(NAME EXIT_CODE [STDOUT re] [STDERR re] [NOT_STDOUT re] ARGS ...): runs the CLI
+# from the source directory and checks exit code and output. The regexes must not contain
+# square brackets (CMake list syntax); match them with '.'. In ARGS, <SEMI> is ';' and <EMPTY> an
+# empty argument.
+# Label: cli (the CLI's process-level contract), or generator-process when TOOL is another
+# program (locogen_gen, cmake); LABELS replaces it (quick: the edit loop's few process-level cases).
+function(locogen_cli_test name exit_code)
+  cmake_parse_arguments(ARG "" "STDOUT;STDERR;NOT_STDOUT;TOOL" "ARGS;LABELS" ${ARGN})
+  set(tool $<TARGET_FILE:locogen>)
+  set(label cli)
+  if(ARG_TOOL)
+    set(tool ${ARG_TOOL})
+    set(label generator-process)
+  endif()
+  if(ARG_LABELS)
+    set(label ${ARG_LABELS})
+  endif()
+  _locogen_output_checks(defs ${exit_code})
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} ${defs}
+                                -P ${PROJECT_SOURCE_DIR}/cmake/LocogenRunCheck.cmake ${tool} ${ARG_ARGS}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(${name} PROPERTIES LABELS "${label}")
+endfunction()
+
+# locogen_cli_scenario(NAME EXIT_CODE [STDOUT re] [STDERR re] [NOT_STDOUT re] [USER_FILES f...]
+#                      [BEFORE arg...] [EXISTS f...] [ABSENT f...] [UNCHANGED f...] [CHANGED f...]
+#                      [MATCH_FILE f MATCH_REGEX re] ARGS ...): a CLI test in a fresh directory
+# <WORK> (build/tests/scenario/NAME) holding the user's files USER_FILES; BEFORE (locogen's
+# arguments) runs first; afterwards the files are checked (tests/cli/scenario.cmake). <WORK> in
+# the arguments is that directory.
+function(locogen_cli_scenario name exit_code)
+  cmake_parse_arguments(ARG "" "STDOUT;STDERR;NOT_STDOUT;MATCH_FILE;MATCH_REGEX"
+                        "USER_FILES;BEFORE;EXISTS;ABSENT;UNCHANGED;CHANGED;ARGS" ${ARGN})
+  _locogen_output_checks(defs ${exit_code})
+  list(APPEND defs -DWORK=${PROJECT_BINARY_DIR}/tests/scenario/${name} -DPROGRAM=$<TARGET_FILE:locogen>)
+  foreach(kind ARGS USER_FILES BEFORE EXISTS ABSENT UNCHANGED CHANGED MATCH_FILE MATCH_REGEX)
+    if(DEFINED ARG_${kind})
+      string(REPLACE ";" "|" joined "${ARG_${kind}}")
+      list(APPEND defs "-D${kind}=${joined}")
+    endif()
+  endforeach()
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${PROJECT_SOURCE_DIR}/tests/cli/scenario.cmake
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(${name} PROPERTIES LABELS cli)
+endfunction()
+
+add_subdirectory(reference)
+add_subdirectory(runtime)
+add_subdirectory(kernels)
+if(LOCOGEN_BUILD_GENERATOR)
+  add_subdirectory(generator)
+  add_subdirectory(cli)
 endif()
+add_subdirectory(optimize)
+# The accuracy tests link the uninstrumented generator and are not run under the sanitizers: the
+# asan preset does not build them.
+option(LOCOGEN_BUILD_ACCURACY_TESTS "Build the accuracy tests against CLN (label accuracy)" ON)
+if(LOCOGEN_BUILD_GENERATOR AND LOCOGEN_BUILD_ACCURACY_TESTS)
+  add_subdirectory(accuracy)
+endif()
+add_subdirectory(fuzz)
 
 # ---- the installed package, used out of tree (examples/custom_model) -------------------------
 if(LOCOGEN_BUILD_GENERATOR)
   add_test(NAME example.custom_model
     COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
             -DWORK=${CMAKE_CURRENT_BINARY_DIR}/example -P ${PROJECT_SOURCE_DIR}/cmake/LocogenExample.cmake)
-  set_tests_properties(example.custom_model PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+  set_tests_properties(example.custom_model PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE LABELS slow)
 endif()
-
-# ---- runtime -------------------------------------------------------------------------------------
-add_executable(runtime_test runtime/se2_test.cpp)
-target_link_libraries(runtime_test PRIVATE locogen::runtime GTest::gtest_main)
-locogen_target_warnings(runtime_test)
-locogen_target_sanitizers(runtime_test)
-gtest_discover_tests(runtime_test DISCOVERY_TIMEOUT 60)
-
-add_executable(expression_test runtime/expression_test.cpp)
-target_link_libraries(expression_test PRIVATE locogen::runtime GTest::gtest_main)
-locogen_target_warnings(expression_test)
-locogen_target_sanitizers(expression_test)
-gtest_discover_tests(expression_test DISCOVERY_TIMEOUT 60)
-
-add_executable(gait_test runtime/gait_test.cpp)  # counts allocations: its own binary
-target_link_libraries(gait_test PRIVATE locogen::runtime GTest::gtest_main)
-locogen_target_warnings(gait_test)
-locogen_target_sanitizers(gait_test)
-gtest_discover_tests(gait_test DISCOVERY_TIMEOUT 60)
-
-if(LOCOGEN_BUILD_GENERATOR)
-  add_executable(gait_file_test cli/gait_file_test.cpp ${PROJECT_SOURCE_DIR}/generator/cli/src/gait_file.cpp)
-  target_include_directories(gait_file_test PRIVATE ${PROJECT_SOURCE_DIR}/generator/cli/src)
-  target_link_libraries(gait_file_test PRIVATE locogen_spec locogen::runtime yaml-cpp GTest::gtest_main)
-  target_compile_definitions(gait_file_test PRIVATE LOCOGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  locogen_target_warnings(gait_file_test)
-  locogen_target_sanitizers(gait_file_test)
-  gtest_discover_tests(gait_file_test DISCOVERY_TIMEOUT 60)
-endif()
-
-# The runtime and the generated kernels must link without GiNaC or CLN.
-add_test(NAME runtime.no_ginac_symbols
-  COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} "-DLIBS=$<TARGET_FILE:locogen_runtime>;$<TARGET_FILE:locogen_model_three_link_snake>;$<TARGET_FILE:locogen_builtin_models>"
-          -P ${PROJECT_SOURCE_DIR}/cmake/LocogenNoGinac.cmake)
-
-# ---- simulate (kinematic) -------------------------------------------------------------------
-if(TARGET locogen)
-  file(GLOB bad_gaits CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gaits/bad/*.yaml)
-  foreach(gait ${bad_gaits})
-    get_filename_component(name ${gait} NAME_WE)
-    file(STRINGS ${gait} expect_line LIMIT_COUNT 1 REGEX "^# expect: ")
-    string(REGEX REPLACE "^# expect: " "" expect "${expect_line}")
-    locogen_cli_test(badgait.${name} 2 STDERR "${expect}"
-                     ARGS simulate --model three_link_snake --gait-file tests/gaits/bad/${name}.yaml)
-  endforeach()
-  locogen_cli_test(cli.simulate 0
-                   STDOUT "\"net_displacement_body\":.-0.4620831624.*\"net_displacement_world\":.*\"com_displacement\":.*\"path_length\":0.4921166937.*\"min_abs_determinant\":"
-                   ARGS simulate --model three_link_snake --gait "alpha1 = 0.5*sin(t)<SEMI> alpha2 = 0.5*cos(t)")
-  locogen_cli_test(cli.simulate.file 0 STDOUT "\"periods\":2,\"steps\":500"
-                   ARGS simulate --model three_link_snake --gait-file tests/gaits/circle_fourier.yaml --periods 2 --steps 500
-                        --out ${CMAKE_CURRENT_BINARY_DIR}/circle.csv)
-  locogen_cli_test(cli.simulate.spec 0 STDOUT "\"net_displacement_body\":.-0.00343195918987"
-                   ARGS simulate --spec models/three_link_snake.yaml --steps 100
-                        --gait "alpha1 = 0.8 + 0.1*cos(t)<SEMI> alpha2 = -0.5 + 0.1*sin(t)")
-  locogen_cli_test(cli.simulate.stokes 0 STDOUT "\"stokes_prediction_body\":.-0.0034579014"
-                   ARGS simulate --model three_link_snake --gait "alpha1 = 0.8 + 0.1*cos(t)<SEMI> alpha2 = -0.5 + 0.1*sin(t)")
-  locogen_cli_test(cli.simulate.singular 3 STDERR "crosses the singular set at t = 0, r = .0.3, 3.14159265" NOT_STDOUT "nan"
-                   ARGS simulate --model three_link_snake --gait "alpha1 = 0.3<SEMI> alpha2 = 3.141592653589793 + 0.4*sin(t)")
-  locogen_cli_test(cli.simulate.bad_gait 2 STDERR "unknown name 'x'"
-                   ARGS simulate --model three_link_snake --gait "alpha1 = x<SEMI> alpha2 = 0")
-  locogen_cli_test(cli.simulate.missing_variable 2 STDERR "alpha2"
-                   ARGS simulate --model three_link_snake --gait "alpha1 = sin(t)")
-  # Hostile gaits and step counts: a message and exit 2, never NaN/inf, never a hang.
-  locogen_cli_test(cli.simulate.gait_division_by_zero 2 STDERR "the gait is not finite at t = 0" NOT_STDOUT "nan|inf"
-                   ARGS simulate --model three_link_snake --gait "alpha1 = 1/0<SEMI> alpha2 = 0")
-  # A finite gait whose derivative is undefined says so (not "not finite").
-  locogen_cli_test(cli.simulate.gait_derivative_undefined 2
-                   STDERR "the gait's derivative is undefined at t = 0 .dalpha1/dt"
-                   ARGS simulate --model three_link_snake --gait "alpha1 = 0.8 + abs(sin(t))<SEMI> alpha2 = -0.5")
-  locogen_cli_test(cli.simulate.gait_sqrt_negative 2 STDERR "the gait is not finite" NOT_STDOUT "nan|inf"
-                   ARGS simulate --model three_link_snake --gait "alpha1 = sqrt(t - 1)<SEMI> alpha2 = 0")
-  locogen_cli_test(cli.simulate.gait_literal_overflow 2 STDERR "number '1e400' is too large for a double"
-                   ARGS simulate --model three_link_snake --gait "alpha1 = 1e400<SEMI> alpha2 = 0")
-  locogen_cli_test(cli.simulate.overflow_param 2 STDERR "the body velocity is not finite" NOT_STDOUT "nan|inf"
-                   ARGS simulate --model three_link_snake --param L=1e308
-                        --gait "alpha1 = 0.8 + 0.1*cos(t)<SEMI> alpha2 = -0.5 + 0.1*sin(t)")
-  locogen_cli_test(cli.simulate.overflow_result 2 STDERR "is not finite: the inputs" NOT_STDOUT "nan|inf"
-                   ARGS simulate --model three_link_snake --param L=1e200
-                        --gait "alpha1 = 0.8 + 0.1*cos(t)<SEMI> alpha2 = -0.5 + 0.1*sin(t)")
-  locogen_cli_test(cli.simulate.total_steps 2 STDERR "--periods x --steps is 4300000000 steps. at most 100000000"
-                   ARGS simulate --model three_link_snake --gait "alpha1 = 0.5*sin(t)<SEMI> alpha2 = 0.5*cos(t)"
-                        --periods 430 --steps 10000000)
-  locogen_cli_test(cli.simulate.periods_zero 2 STDERR "--periods must be in"
-                   ARGS simulate --model three_link_snake --gait "alpha1 = 0.5*sin(t)<SEMI> alpha2 = 0.5*cos(t)" --periods 0)
-  locogen_cli_test(cli.simulate.steps_negative 2 STDERR "--steps must be in"
-                   ARGS simulate --model three_link_snake --gait "alpha1 = 0.5*sin(t)<SEMI> alpha2 = 0.5*cos(t)" --steps=-5)
-  locogen_cli_test(cli.simulate.steps_huge 2 STDERR "steps"
-                   ARGS simulate --model three_link_snake --gait "alpha1 = 0.5*sin(t)<SEMI> alpha2 = 0.5*cos(t)" --steps 99999999999)
-  locogen_cli_test(cli.simulate.steps_not_integer 2 STDERR "steps"
-                   ARGS simulate --model three_link_snake --gait "alpha1 = 0.5*sin(t)<SEMI> alpha2 = 0.5*cos(t)" --steps 1e3)
-  locogen_cli_test(cli.simulate.torque_option_with_gait 2 STDERR "apply to --torque only"
-                   ARGS simulate --model three_link_snake --gait "alpha1 = 0.5*sin(t)<SEMI> alpha2 = 0.5*cos(t)" --duration 3)
-endif()
-
-# ---- report ------------------------------------------------------------------------------------
-if(LOCOGEN_BUILD_GENERATOR AND TARGET locogen)
-  add_executable(report_test cli/report_test.cpp cli/report_drawing_test.cpp cli/report_out_dir_test.cpp
-                             cli/report_mixed_test.cpp cli/report_formulas_test.cpp)
-  target_link_libraries(report_test PRIVATE locogen_cli_commands GTest::gtest_main)
-  target_compile_definitions(report_test PRIVATE LOCOGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  locogen_target_warnings(report_test)
-  locogen_target_sanitizers(report_test)
-  gtest_discover_tests(report_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
-  set(gait "alpha1 = 0.8 + 0.3*cos(t)<SEMI> alpha2 = -0.5 + 0.3*sin(t)")
-  locogen_cli_scenario(cli.report 0 STDOUT "\"files\":.*index.html" EXISTS index.html trajectory.png .locogen-report
-                       ARGS report --model three_link_snake --gait ${gait} --out <WORK>)
-  # Hostile report inputs fail before anything is written (gnuplot used to fail on NaN or empty data).
-  locogen_cli_test(cli.report.bad_gait 2 STDERR "the gait is not finite at t = 0"
-                   ARGS report --model three_link_snake --gait "alpha1 = sqrt(t - 1)<SEMI> alpha2 = 0"
-                        --out ${CMAKE_CURRENT_BINARY_DIR}/report_bad_gait)
-  locogen_cli_test(cli.report.gait_derivative_undefined 2
-                   STDERR "locogen: error: the gait's derivative is undefined at t = 0 .dalpha1/dt"
-                   ARGS report --model three_link_snake --gait "alpha1 = 0.8 + abs(sin(t))<SEMI> alpha2 = 0.3"
-                        --out ${CMAKE_CURRENT_BINARY_DIR}/report_bad_gait)
-  locogen_cli_test(cli.report.gait_without_shape 2 STDERR "model chaplygin_sleigh has no shape variables: a gait does not apply"
-                   ARGS report --model chaplygin_sleigh --gait "x = 1" --out ${CMAKE_CURRENT_BINARY_DIR}/report_bad_gait)
-  locogen_cli_test(cli.report.overflow_param 2 STDERR "the parameters are too large for double precision"
-                   ARGS report --model three_link_snake --param L=1e308 --out ${CMAKE_CURRENT_BINARY_DIR}/report_overflow)
-  # periods x steps: one limit (the whole trajectory is kept), the same in the check and the report.
-  locogen_cli_test(cli.report.total_steps 2 STDERR "--periods x --steps is 3000000 steps. a report records at most 2000000"
-                   ARGS report --model three_link_snake --gait "alpha1 = 0.5*sin(t)<SEMI> alpha2 = 0.5*cos(t)"
-                        --periods 3 --steps 1000000 --out ${CMAKE_CURRENT_BINARY_DIR}/report_steps)
-  locogen_cli_test(cli.report.steps_too_few 2 STDERR "--steps must be in 10..1000000"
-                   ARGS report --model three_link_snake --gait "alpha1 = 0.5*sin(t)<SEMI> alpha2 = 0.5*cos(t)"
-                        --steps 1 --out ${CMAKE_CURRENT_BINARY_DIR}/report_steps)
-  locogen_cli_scenario(cli.report.coarse_steps 0
-                       MATCH_FILE summary.json MATCH_REGEX "\"accuracy_warning\": \"10 steps per period are too coarse"
-                       ARGS report --model three_link_snake --gait "alpha1 = 0.5*sin(t)<SEMI> alpha2 = 0.5*cos(t)"
-                            --steps 10 --grid 5 --out <WORK>)
-  # The output directory: checked before any work (a bad spec is not even read), the user's files
-  # kept unless --force, the previous report's files (its manifest) replaced.
-  locogen_cli_scenario(cli.report.out_file 2 STDERR "locogen: error: --out: '.*/out' exists and is not a directory"
-                       USER_FILES out UNCHANGED out
-                       ARGS report --spec tests/specs/bad/body_frame_scalar.yaml --out <WORK>/out)
-  locogen_cli_scenario(cli.report.out_under_file 2 STDERR "--out: cannot create '.*/out/report': .*/out is not a directory"
-                       USER_FILES out ARGS report --model three_link_snake --out <WORK>/out/report)
-  locogen_cli_test(cli.report.out_readonly 2 STDERR "locogen: error: --out: cannot create '/sys/locogen-report' in /sys"
-                   ARGS report --model three_link_snake --out /sys/locogen-report)
-  locogen_cli_test(cli.report.out_empty 2 STDERR "locogen: error: --out: the output directory is an empty path"
-                   ARGS report --model three_link_snake --out <EMPTY>)
-  locogen_cli_scenario(cli.report.users_files 2
-                       STDERR "locogen: error: --out .* holds 1 file that this report would overwrite and that no earlier report wrote: index.html. .*--force"
-                       USER_FILES index.html notes.txt UNCHANGED index.html notes.txt ABSENT summary.json .locogen-report
-                       ARGS report --model three_link_snake --grid 5 --out <WORK>)
-  locogen_cli_scenario(cli.report.directory_in_the_way 2
-                       STDERR "locogen: error: --out .* holds a directory index.html where the report writes a file"
-                       USER_FILES index.html/keep UNCHANGED index.html/keep
-                       ARGS report --model three_link_snake --grid 5 --force --out <WORK>)
-  locogen_cli_scenario(cli.report.force 0 USER_FILES index.html notes.txt CHANGED index.html UNCHANGED notes.txt
-                       EXISTS summary.json .locogen-report
-                       ARGS report --model three_link_snake --grid 5 --force --out <WORK>)
-  locogen_cli_scenario(cli.report.stale 0 USER_FILES notes.txt
-                       BEFORE report --model three_link_snake --gait ${gait} --grid 5 --out <WORK>
-                       ABSENT trajectory.png trajectory.dat gait.png connection_x_zoom.png UNCHANGED notes.txt
-                       EXISTS connection_x.png index.html
-                       ARGS report --model three_link_snake --grid 5 --out <WORK>)
-  # Free text of the spec in LaTeX: UTF-8 letters typeset (the PDF is built where pdflatex is).
-  find_program(LOCOGEN_PDFLATEX pdflatex)
-  set(utf8_files utf8_description.tex index.html)
-  if(LOCOGEN_PDFLATEX)
-    list(APPEND utf8_files utf8_description.pdf)
-  endif()
-  locogen_cli_scenario(cli.report.utf8 0 EXISTS ${utf8_files}
-                       ARGS report --spec tests/cli/specs/utf8_description.yaml --grid 5 --out <WORK>)
-  # Systems with momentum: the momentum plot, no LARC.
-  locogen_cli_scenario(cli.report.mixed 0 EXISTS momentum.png dynamics.dat trajectory.png ABSENT larc.png
-                       ARGS report --model snakeboard --gait "phi = 0.3*sin(t)<SEMI> psi = sin(t)" --grid 5 --out <WORK>)
-endif()
-
-# ---- simulate (torque-driven) -----------------------------------------------------------------
-if(TARGET locogen)
-  locogen_cli_test(cli.simulate.torque 0
-                   STDOUT "\"energy_initial\":.*\"energy_final\":.*\"work\":0"
-                   ARGS simulate --model three_link_snake --torque "tau1 = 0<SEMI> tau2 = 0"
-                        --initial-shape=1.0,-1.0 --initial-shape-velocity=0.1,-0.1 --duration 10 --steps 10000)
-  locogen_cli_test(cli.simulate.torque_spec 0 STDOUT "\"work\":"
-                   ARGS simulate --spec models/three_link_snake_paper.yaml --torque "tau1 = 0.0001*sin(t)<SEMI> tau2 = 0"
-                        --initial-shape=1.0,-1.0 --duration 1 --steps 100)
-  locogen_cli_test(cli.simulate.torque_no_dynamics 2 STDERR "has no dynamics"
-                   ARGS simulate --spec tests/specs/good/massless.yaml --torque "tau1 = 0<SEMI> tau2 = 0" --duration 1)
-  locogen_cli_test(cli.simulate.torque_bad 2 STDERR "--duration"
-                   ARGS simulate --model three_link_snake --torque "tau1 = 0<SEMI> tau2 = 0" --duration -1)
-  # Hostile torque runs: --steps 0 printed inf, 2e9 steps hung, a diverging run claimed the singular set.
-  locogen_cli_test(cli.simulate.torque_steps_zero 2 STDERR "--steps must be in 1..10000000" NOT_STDOUT "nan|inf"
-                   ARGS simulate --model three_link_snake --torque "tau1 = 0<SEMI> tau2 = 0" --duration 1
-                        --initial-shape=1,-1 --steps 0)
-  locogen_cli_test(cli.simulate.torque_steps_negative 2 STDERR "--steps must be in"
-                   ARGS simulate --model three_link_snake --torque "tau1 = 0<SEMI> tau2 = 0" --duration 1
-                        --initial-shape=1,-1 --steps=-1)
-  locogen_cli_test(cli.simulate.torque_steps_huge 2 STDERR "--steps must be in"
-                   ARGS simulate --model three_link_snake --torque "tau1 = 0<SEMI> tau2 = 0" --duration 1
-                        --initial-shape=1,-1 --steps 2000000000)
-  locogen_cli_test(cli.simulate.torque_periods 2 STDERR "--periods applies to --gait only"
-                   ARGS simulate --model three_link_snake --torque "tau1 = 0<SEMI> tau2 = 0" --duration 1
-                        --initial-shape=1,-1 --periods 3)
-  locogen_cli_test(cli.simulate.torque_not_finite 2 STDERR "the torque law is not finite at t = 0"
-                   ARGS simulate --model three_link_snake --torque "tau1 = 1/0<SEMI> tau2 = 0" --duration 1
-                        --initial-shape=1,-1)
-  # Long derivations report their progress on stderr (stage and elapsed time); --quiet silences it.
-  locogen_cli_test(cli.derive.progress 0 STDERR "locogen_gen: derive: 0.0 s: "
-                   TOOL $<TARGET_FILE:locogen_gen>
-                   ARGS derive models/three_link_snake.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/derive_progress
-                        --progress-after 0)
-  locogen_cli_test(cli.derive.quiet 0 STDERR "^$"
-                   TOOL $<TARGET_FILE:locogen_gen>
-                   ARGS derive models/three_link_snake.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/derive_quiet
-                        --progress-after 0 --quiet)
-  # A blowing-up torque hits the work bound (the time reached and why), not minutes of step halving.
-  locogen_cli_test(cli.simulate.torque_diverges 2
-                   STDERR "stiff or blowing-up input: [0-9]+ evaluations reached at t = .*--max-evaluations"
-                   NOT_STDOUT "nan|inf"
-                   ARGS simulate --model three_link_snake --torque "tau1 = 1e10<SEMI> tau2 = 0" --duration 1
-                        --initial-shape=1,-1 --max-evaluations 20000)
-  locogen_cli_test(cli.simulate.torque_exp_cubed 2 STDERR "evaluations reached at t = "
-                   ARGS simulate --model three_link_snake --torque "tau1 = exp(t^3)<SEMI> tau2 = 0" --duration 3
-                        --initial-shape=1,-1 --max-evaluations 50000)
-  locogen_cli_test(cli.simulate.torque_work_reported 0 STDOUT "\"steps_taken\":[1-9][0-9]*,\"evaluations\":[1-9][0-9]*,\"max_error_estimate\":"
-                   ARGS simulate --model three_link_snake --torque "tau1 = 0.001*sin(t)<SEMI> tau2 = 0" --duration 1
-                        --initial-shape=1,-1)
-  locogen_cli_test(cli.simulate.max_evaluations_bad 2 STDERR "locogen: error: .*--max-evaluations"
-                   ARGS simulate --model three_link_snake --torque "tau1 = 0<SEMI> tau2 = 0" --duration 1
-                        --initial-shape=1,-1 --max-evaluations 0)
-  # Too few gait steps: a warning on stderr and in the JSON, with the estimate.
-  locogen_cli_test(cli.simulate.coarse_steps 0 STDERR "warning: 2 steps per period are too coarse"
-                   STDOUT "\"accuracy_warning\":\"2 steps per period are too coarse"
-                   ARGS simulate --model three_link_snake --steps 2
-                        --gait "alpha1 = 0.8 + 0.3*cos(t)<SEMI> alpha2 = -0.5 + 0.3*sin(t)")
-  locogen_cli_test(cli.simulate.torque_overflow_velocity 2 STDERR "not finite" NOT_STDOUT "nan|inf"
-                   ARGS simulate --model three_link_snake --torque "tau1 = 0<SEMI> tau2 = 0" --duration 1
-                        --initial-shape=1,-1 --initial-shape-velocity=1e200,0)
-  locogen_cli_test(cli.simulate.torque_nan_initial 2 STDERR "--initial-shape: 'nan' is not a finite number"
-                   ARGS simulate --model three_link_snake --torque "tau1 = 0<SEMI> tau2 = 0" --duration 1
-                        --initial-shape=nan,0)
-endif()
-
-# ---- gait design (its own CMakeLists) -------------------------------------------------------------
-add_subdirectory(optimize)
-
-# ---- accuracy against CLN and fuzzing (their own CMakeLists) -------------------------------------
-if(LOCOGEN_BUILD_GENERATOR)
-  add_subdirectory(accuracy)
-endif()
-add_subdirectory(fuzz)
 
 # ---- in-tree examples -------------------------------------------------------------------------
 add_subdirectory(${PROJECT_SOURCE_DIR}/examples/computed_torque ${CMAKE_CURRENT_BINARY_DIR}/computed_torque)

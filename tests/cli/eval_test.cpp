@@ -163,6 +163,28 @@ TEST(EvalTest, InputErrorsNameTheirLine) {
   }
 }
 
+// A file without an end of line (a device) stops at the line bound instead of reading until
+// killed; a UTF-8 byte order mark before the header is not part of the first column's name.
+TEST(EvalTest, ALineWithoutAnEndIsBoundedAndAByteOrderMarkIsSkipped) {
+  EvalArgs a = Args("snakeboard", "local-connection");
+  a.shapes_file = "/dev/zero";
+  try {
+    Eval(a);
+    ADD_FAILURE() << "no error";
+  } catch (const UsageError& e) {
+    EXPECT_EQ(std::string(e.what()), "/dev/zero:1: the line is longer than 65536 bytes (not a shapes file?)");
+  }
+  TempCsv bom("\xEF\xBB\xBF" "alpha1,alpha2\n0.3,-0.7\n");
+  EvalArgs b = Args("three_link_snake", "local-connection");
+  b.shapes_file = bom.path.string();
+  const Output r = Eval(b);
+  EXPECT_EQ(r.code, 0);
+  ASSERT_EQ(r.lines.size(), 1u);
+  const nlohmann::json row = nlohmann::json::parse(r.lines[0]);
+  nlohmann::json single = Single(Args("three_link_snake", "local-connection"), "0.3,-0.7");
+  EXPECT_EQ(row["value"], single["value"]);
+}
+
 // xi = K(r) rdot + Gamma(r) p (docs/mixed-systems.md): linear in p, with Gamma from
 // momentum-connection; for rows of a file as for single evaluations.
 TEST(EvalTest, TheMomentumEntersTheBodyVelocityAsGammaP) {

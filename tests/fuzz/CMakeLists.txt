@@ -68,6 +68,7 @@ foreach(target spec_parser expression gait_file)
     set(seeds ${fuzz_gait_seeds})
   endif()
   add_test(NAME fuzz.seeds.${target} COMMAND fuzz_${target} ${seeds})
+  set_tests_properties(fuzz.seeds.${target} PROPERTIES LABELS fuzz)
   set_tests_properties(fuzz.seeds.${target} PROPERTIES ENVIRONMENT
     "LSAN_OPTIONS=suppressions=${src}/tests/sanitizers/lsan.supp;ASAN_OPTIONS=detect_leaks=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
 endforeach()

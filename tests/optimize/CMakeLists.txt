@@ -4,13 +4,9 @@ if(NOT TARGET locogen_gait_optimization)
   return()
 endif()
 
-add_executable(gait_optimization_test gait_optimization_test.cpp)
 # NLopt directly too: the order-1 check refines a brute-force grid with derivative-free COBYLA.
-target_link_libraries(gait_optimization_test PRIVATE locogen::gait_optimization locogen::builtin_models
-                      NLopt::nlopt GTest::gtest_main)
-locogen_target_warnings(gait_optimization_test)
-locogen_target_sanitizers(gait_optimization_test)
-gtest_discover_tests(gait_optimization_test TEST_PREFIX "optimize." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+locogen_gtest(gait_optimization_test SOURCES gait_optimization_test.cpp PREFIX "optimize."
+              LIBS locogen::gait_optimization locogen::builtin_models NLopt::nlopt)
 
 if(LOCOGEN_BUILD_GENERATOR)
   # Links the generator (GiNaC/CLN): not instrumented by LOCOGEN_SANITIZE (as tests/accuracy).
@@ -21,17 +17,14 @@ if(LOCOGEN_BUILD_GENERATOR)
   if(LOCOGEN_SANITIZE)
     target_link_options(jacobian_cln_test PRIVATE -fsanitize=${LOCOGEN_SANITIZE})
   endif()
-  gtest_discover_tests(jacobian_cln_test TEST_PREFIX "optimize." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  gtest_discover_tests(jacobian_cln_test TEST_PREFIX "optimize." DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT 300 LABELS quick)
 endif()
 
 if(NOT TARGET locogen)
   return()
 endif()
-add_executable(optimization_plots_test optimization_plots_test.cpp)
-target_link_libraries(optimization_plots_test PRIVATE locogen_cli_commands GTest::gtest_main)
-locogen_target_warnings(optimization_plots_test)
-locogen_target_sanitizers(optimization_plots_test)
-gtest_discover_tests(optimization_plots_test TEST_PREFIX "optimize." DISCOVERY_TIMEOUT 60)
+locogen_gtest(optimization_plots_test SOURCES optimization_plots_test.cpp PREFIX "optimize." LIBS locogen_cli_commands)
 
 # The paper's snake, efficiency along x, mass metric, order 2, 8 starts (the issue's acceptance run),
 # and the report of its gait file and JSON.
@@ -50,7 +43,7 @@ add_test(NAME optimize.cli.seed COMMAND ${CMAKE_COMMAND} -DLOCOGEN=$<TARGET_FILE
 add_test(NAME optimize.cli.sweep_report COMMAND ${CMAKE_COMMAND} -DLOCOGEN=$<TARGET_FILE:locogen>
          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/sweep -P ${CMAKE_CURRENT_SOURCE_DIR}/sweep_report.cmake)
 set_tests_properties(optimize.cli.paper_snake_vs_simulate optimize.cli.five_link_vs_simulate optimize.cli.seed
-                     optimize.cli.sweep_report PROPERTIES TIMEOUT 300)
+                     optimize.cli.sweep_report PROPERTIES TIMEOUT 300 LABELS "cli;slow")
 set(snake --model three_link_snake --objective efficiency --direction x)
 locogen_cli_test(optimize.cli.initial 0 STDOUT "\"converged\":true"
                  ARGS optimize-gait ${snake} --order 1 --starts 1 --steps 100

@@ -144,8 +144,8 @@ int RunDeriveCommand(const DeriveCommandArgs& args, const std::string& program) 
     DerivedModel m = DeriveSpecFile(args.spec, options);
     DiskSink sink(args.out);
     EmitModel(m, args.display_path.empty() ? args.spec : args.display_path, sink);
-    std::cout << Summary(m) << "  wrote " << m.spec->name << "_kernels.{h,-inl.h,cpp} and " << m.spec->name
-              << ".tex to " << args.out << "\n";
+    std::cout << Summary(m) << "  wrote " << m.spec->name << "_kernels{.h,-inl.h,.cpp,_float.cpp} and "
+              << m.spec->name << ".tex to " << args.out << "\n";
     return 0;
   } catch (const SpecError& e) {
     std::cerr << e.what() << "\n";

@@ -157,11 +157,11 @@ std::string EmitSource(const DerivedModel& m, ir::Graph& g, const EmitOptions& o
   const int s = spec.shape_dim();
   const Context& ctx = *m.ctx;
   std::ostringstream os;
-  os << Banner(m, o, "explicit instantiations and the registry entry");
+  os << Banner(m, o, "the double instantiation and the registry entry");
   os << "#include <cmath>\n\n#include <locogen/runtime/linalg.h>\n\n#include \"" << spec.name << "/" << spec.name
      << "_kernels-inl.h\"\n\n"
      << "namespace locogen::models::" << spec.name << " {\n\n"
-     << "template struct Kernels<double>;\ntemplate struct Kernels<float>;\n\nnamespace {\n\n"
+     << "template struct Kernels<double>;\n\nnamespace {\n\n"
      << "using K = Kernels<double>;\n\n";
   os << "Params<double> ToParams(const double* v) noexcept {\n  Params<double> p{};\n";
   for (std::size_t k = 0; k < spec.parameters.size(); ++k) {
@@ -300,6 +300,18 @@ std::string EmitSource(const DerivedModel& m, ir::Graph& g, const EmitOptions& o
   return os.str();
 }
 
+// One scalar type per translation unit (Drake's once-per-scalar phases): the float kernels compile
+// in parallel with the double ones and the registry.
+std::string EmitFloatSource(const DerivedModel& m, const EmitOptions& o) {
+  const std::string& name = m.spec->name;
+  std::ostringstream os;
+  os << Banner(m, o, "the float instantiation");
+  os << "#include \"" << name << "/" << name << "_kernels-inl.h\"\n\n"
+     << "namespace locogen::models::" << name << " {\n\ntemplate struct Kernels<float>;\n\n"
+     << "}  // namespace locogen::models::" << name << "\n";
+  return os.str();
+}
+
 }  // namespace
 
 std::vector<GeneratedFile> EmitCpp(const DerivedModel& m, const EmitOptions& o) {
@@ -309,7 +321,8 @@ std::vector<GeneratedFile> EmitCpp(const DerivedModel& m, const EmitOptions& o) 
   const std::string base = m.spec->name + "_kernels";
   return {{base + ".h", EmitHeader(m, o, bodies)},
           {base + "-inl.h", EmitInl(m, o, bodies)},
-          {base + ".cpp", EmitSource(m, scratch, o)}};
+          {base + ".cpp", EmitSource(m, scratch, o)},
+          {base + "_float.cpp", EmitFloatSource(m, o)}};
 }
 
 }  // namespace locogen::gen

@@ -54,14 +54,38 @@ struct Table {
   std::vector<std::pair<int, std::vector<std::string>>> rows;
 };
 
+/// The bounds of a shapes file: a line (a device such as /dev/zero has no end of line) and the
+/// configurations of one run.
+constexpr std::size_t kMaxLineBytes = 1 << 16;
+constexpr std::size_t kMaxRows = 1000000;
+
+/// std::getline with a bound: false at the end of the input; throws past kMaxLineBytes.
+bool ReadLine(std::istream& in, std::string& line, const std::string& path, int n) {
+  line.clear();
+  for (int c = in.get(); c != std::char_traits<char>::eof(); c = in.get()) {
+    if (c == '\n') return true;
+    if (line.size() == kMaxLineBytes) {
+      throw UsageError(path + ":" + std::to_string(n) + ": the line is longer than " + std::to_string(kMaxLineBytes) +
+                       " bytes (not a shapes file?)");
+    }
+    line.push_back(static_cast<char>(c));
+  }
+  return !line.empty();
+}
+
 Table ReadTable(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
   if (!f) throw UsageError("--shapes-file: cannot read '" + path + "'");
   Table t;
   std::string line;
   int n = 0;
-  while (std::getline(f, line)) {
+  while (ReadLine(f, line, path, n + 1)) {
     ++n;
+    if (n == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // a UTF-8 byte order mark
+    if (t.rows.size() == kMaxRows) {
+      throw UsageError(path + ":" + std::to_string(n) + ": more than " + std::to_string(kMaxRows) +
+                       " configurations in one file: split it");
+    }
     const std::string trimmed = Trim(line);
     if (trimmed.empty() || trimmed[0] == '#') continue;
     if (t.header.empty()) {

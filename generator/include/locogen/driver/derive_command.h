@@ -34,8 +34,8 @@ CLI::App* AddDeriveCommand(CLI::App& app, DeriveCommandArgs& args);
 /// probe file). Creates nothing else.
 std::string OutputDirectoryProblem(const std::string& dir);
 
-/// Derives args.spec and writes <model>_kernels.h, <model>_kernels-inl.h, <model>_kernels.cpp
-/// and <model>.tex to args.out (files whose contents are unchanged are not rewritten), then
+/// Derives args.spec and writes <model>_kernels.h, <model>_kernels-inl.h, <model>_kernels.cpp,
+/// <model>_kernels_float.cpp and <model>.tex to args.out (files whose contents are unchanged are not rewritten), then
 /// prints a summary of the model to stdout. Diagnostics go to stderr, an internal error as
 /// "<program>: internal error: ...". Returns the exit code (see above).
 int RunDeriveCommand(const DeriveCommandArgs& args, const std::string& program);

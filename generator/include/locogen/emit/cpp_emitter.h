@@ -21,7 +21,8 @@ struct GeneratedFile {
   std::string contents;
 };
 
-/// <model>_kernels.h, <model>_kernels-inl.h, <model>_kernels.cpp
+/// <model>_kernels.h, <model>_kernels-inl.h, <model>_kernels.cpp (double, the registry entry),
+/// <model>_kernels_float.cpp (float): one scalar type per translation unit.
 std::vector<GeneratedFile> EmitCpp(const DerivedModel& model, const EmitOptions& options);
 
 }  // namespace locogen::gen

@@ -11,7 +11,8 @@ namespace locogen::gen {
 /// Parses and derives the spec at `spec_path` (diagnostics name it as given).
 DerivedModel DeriveSpecFile(const std::string& spec_path, const DeriveOptions& options = {});
 
-/// Writes <model>_kernels.h, <model>_kernels-inl.h, <model>_kernels.cpp and <model>.tex.
+/// Writes <model>_kernels.h, <model>_kernels-inl.h, <model>_kernels.cpp, <model>_kernels_float.cpp
+/// and <model>.tex.
 /// `display_path` is the spec path printed in the files' headers.
 void EmitModel(const DerivedModel& model, const std::string& display_path, OutputSink& sink);
 

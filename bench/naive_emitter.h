@@ -12,7 +12,7 @@
 // only for models with a Lagrangian. C and N are formed as in dynamics.h, differentiating the
 // unsimplified Mt with GiNaC::diff.
 //
-// Used by `locogen_gen naive SPEC --out FILE.h` and, for the interpretive (evalf) baseline, by
+// Used by `locogen_naive_gen SPEC --out FILE.h` and, for the interpretive (evalf) baseline, by
 // the benchmark binary itself.
 #pragma once
 
@@ -53,7 +53,7 @@ struct NaiveModel {
 /// ring has derived parameter variables (axle angles, non-rational parameter expressions): not supported here.
 NaiveModel BuildNaiveModel(const DerivedModel& model);
 
-/// The header `locogen_gen naive` writes: namespace locogen::naive::<model>, one inline function
+/// The header `locogen_naive_gen` writes: namespace locogen::naive::<model>, one inline function
 /// per quantity, e.g. `void LocalConnection(const double* r, const double* p, double* out)`;
 /// argument order r, theta, rdot, rddot, tau, p, out (only those the quantity uses).
 std::string EmitNaiveHeader(const NaiveModel& naive, const std::string& display_path);
