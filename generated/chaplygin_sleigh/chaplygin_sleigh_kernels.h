@@ -32,12 +32,12 @@ struct Dims {
 template <typename Scalar>
 struct Params {
   Scalar l;  ///< [m] half-length of the body (default 0.5)
-  Scalar a;  ///< [m] centre of mass ahead of the knife edge (default 0.20000000000000001)
+  Scalar a;  ///< [m] centre of mass ahead of the knife edge (default 0.2)
   Scalar m;  ///< [kg] mass (default 1.0)
-  Scalar Jc;  ///< [kg m^2] inertia about the centre of mass (default 0.10000000000000001)
+  Scalar Jc;  ///< [kg m^2] inertia about the centre of mass (default 0.1)
 
   static constexpr Params Defaults() noexcept {
-    return Params{Scalar(0.5), Scalar(0.20000000000000001), Scalar(1.0), Scalar(0.10000000000000001)};
+    return Params{Scalar(0.5), Scalar(0.2), Scalar(1.0), Scalar(0.1)};
   }
 
   /// The same values in another scalar type.

@@ -292,12 +292,12 @@ const char* CheckParams(const double* v) noexcept {
 constexpr const char* kShapeNames[] = {"q1", "q2", "q3", "q4"};
 
 constexpr runtime::ParameterInfo kParameters[] = {
-    {"L", "m", "length of the wheeled links", 0.10000000000000001, runtime::ParamDomain::kPositive},
-    {"l", "m", "length of the free links", 0.059999999999999998, runtime::ParamDomain::kPositive},
-    {"m", "kg", "mass of each wheeled link", 0.050000000000000003, runtime::ParamDomain::kPositive},
+    {"L", "m", "length of the wheeled links", 0.1, runtime::ParamDomain::kPositive},
+    {"l", "m", "length of the free links", 0.06, runtime::ParamDomain::kPositive},
+    {"m", "kg", "mass of each wheeled link", 0.05, runtime::ParamDomain::kPositive},
     {"mf", "kg", "mass of each free link", 0.02, runtime::ParamDomain::kPositive},
-    {"J", "kg m^2", "inertia of each wheeled link", 4.0000000000000003e-05, runtime::ParamDomain::kPositive},
-    {"Jf", "kg m^2", "inertia of each free link", 6.0000000000000002e-06, runtime::ParamDomain::kPositive},
+    {"J", "kg m^2", "inertia of each wheeled link", 4e-05, runtime::ParamDomain::kPositive},
+    {"Jf", "kg m^2", "inertia of each free link", 6e-06, runtime::ParamDomain::kPositive},
 };
 
 constexpr const char* kSpecText = "# A five-link chain with wheels on links 1, 3 and 5 only (links 2 and 4 ride free), body frame\n# at the centre of the middle link: four shape variables.\nmodel: five_link_snake\ndescription: Five links, wheels on links 1, 3 and 5, body frame on the middle link\nparameters:\n  - {name: L, default: 0.1, unit: m, description: length of the wheeled links}\n  - {name: l, default: 0.06, unit: m, description: length of the free links}\n  - {name: m, default: 0.05, unit: kg, description: mass of each wheeled link}\n  - {name: mf, default: 0.02, unit: kg, description: mass of each free link}\n  - {name: J, default: 0.00004, unit: kg m^2, description: inertia of each wheeled link}\n  - {name: Jf, default: 0.000006, unit: kg m^2, description: inertia of each free link}\nlinks:\n  - {name: head, length: L, mass: m, inertia: J, wheel: {}}\n  - {name: neck, length: l, mass: mf, inertia: Jf}\n  - {name: body, length: L, mass: m, inertia: J, wheel: {}}\n  - {name: hip, length: l, mass: mf, inertia: Jf}\n  - {name: tail, length: L, mass: m, inertia: J, wheel: {}}\njoints:\n  - {name: q1}\n  - {name: q2}\n  - {name: q3}\n  - {name: q4}\nbody_frame: {link: body}\n";

@@ -30,15 +30,15 @@ struct Dims {
 /// Model parameters, passed at run time (the kernels keep them symbolic).
 template <typename Scalar>
 struct Params {
-  Scalar L;  ///< [m] length of the wheeled links (default 0.10000000000000001)
-  Scalar l;  ///< [m] length of the free links (default 0.059999999999999998)
-  Scalar m;  ///< [kg] mass of each wheeled link (default 0.050000000000000003)
+  Scalar L;  ///< [m] length of the wheeled links (default 0.1)
+  Scalar l;  ///< [m] length of the free links (default 0.06)
+  Scalar m;  ///< [kg] mass of each wheeled link (default 0.05)
   Scalar mf;  ///< [kg] mass of each free link (default 0.02)
-  Scalar J;  ///< [kg m^2] inertia of each wheeled link (default 4.0000000000000003e-05)
-  Scalar Jf;  ///< [kg m^2] inertia of each free link (default 6.0000000000000002e-06)
+  Scalar J;  ///< [kg m^2] inertia of each wheeled link (default 4e-05)
+  Scalar Jf;  ///< [kg m^2] inertia of each free link (default 6e-06)
 
   static constexpr Params Defaults() noexcept {
-    return Params{Scalar(0.10000000000000001), Scalar(0.059999999999999998), Scalar(0.050000000000000003), Scalar(0.02), Scalar(4.0000000000000003e-05), Scalar(6.0000000000000002e-06)};
+    return Params{Scalar(0.1), Scalar(0.06), Scalar(0.05), Scalar(0.02), Scalar(4e-05), Scalar(6e-06)};
   }
 
   /// The same values in another scalar type.

@@ -32,15 +32,15 @@ struct Dims {
 template <typename Scalar>
 struct Params {
   Scalar L;  ///< [m] link length (default 0.16)
-  Scalar m1;  ///< [kg] mass of the front link (default 0.052249999999999998)
-  Scalar m2;  ///< [kg] mass of the middle link (default 0.052249999999999998)
-  Scalar m3;  ///< [kg] mass of the back link (default 0.052249999999999998)
+  Scalar m1;  ///< [kg] mass of the front link (default 0.05225)
+  Scalar m2;  ///< [kg] mass of the middle link (default 0.05225)
+  Scalar m3;  ///< [kg] mass of the back link (default 0.05225)
   Scalar J1;  ///< [kg m^2] inertia of the front link about its centre (default 7.487727e-05)
   Scalar J2;  ///< [kg m^2] inertia of the middle link about its centre (default 7.487727e-05)
   Scalar J3;  ///< [kg m^2] inertia of the back link about its centre (default 7.487727e-05)
 
   static constexpr Params Defaults() noexcept {
-    return Params{Scalar(0.16), Scalar(0.052249999999999998), Scalar(0.052249999999999998), Scalar(0.052249999999999998), Scalar(7.487727e-05), Scalar(7.487727e-05), Scalar(7.487727e-05)};
+    return Params{Scalar(0.16), Scalar(0.05225), Scalar(0.05225), Scalar(0.05225), Scalar(7.487727e-05), Scalar(7.487727e-05), Scalar(7.487727e-05)};
   }
 
   /// The same values in another scalar type.
@@ -86,25 +86,25 @@ struct Kernels {
 
   /// body-velocity-matrix: K(r) = -A(r), the p = 0 part of the reconstruction equation: xi = K(r) rdot + Gamma(r) p.
   /// 3 x 2. Ops after CSE: 143 add, 483 mul, 1 div, 4 trig, 15 other.
-  /// Singular where the constraint determinant vanishes:
+  /// Singular where the constraint determinant vanishes: nowhere (its factors have no zero for admissible parameters)
   static runtime::Status BodyVelocityMatrix(const Shape& r, const Params<Scalar>& p, Eigen::Ref<BodyVelocityMatrixType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// world-velocity-matrix: reconstruction equation in the world frame: gdot = blkdiag(R(theta), 1) K(r) rdot.
   /// 3 x 2. Ops after CSE: 149 add, 503 mul, 1 div, 6 trig, 15 other.
-  /// Singular where the constraint determinant vanishes:
+  /// Singular where the constraint determinant vanishes: nowhere (its factors have no zero for admissible parameters)
   static runtime::Status WorldVelocityMatrix(const Shape& r, Scalar theta, const Params<Scalar>& p, Eigen::Ref<WorldVelocityMatrixType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// local-connection: local connection A(r) = Omega^{-1} [omega_r; E^T M_xir], Omega = [omega_xi; E^T M_xixi]: xi = -A(r) rdot + Gamma(r) p.
   /// 3 x 2. Ops after CSE: 143 add, 483 mul, 1 div, 4 trig, 15 other.
-  /// Singular where the constraint determinant vanishes:
+  /// Singular where the constraint determinant vanishes: nowhere (its factors have no zero for admissible parameters)
   static runtime::Status LocalConnection(const Shape& r, const Params<Scalar>& p, Eigen::Ref<LocalConnectionType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// body-velocity-matrix-jacobian: derivatives d K / d r_i of the body velocity matrix, stacked: row 3 i + a, column j holds d K_aj / d r_i ((3 s) x s).
   /// 6 x 2. Ops after CSE: 365 add, 1390 mul, 2 div, 4 trig, 15 other.
-  /// Singular where the constraint determinant vanishes:
+  /// Singular where the constraint determinant vanishes: nowhere (its factors have no zero for admissible parameters)
   static runtime::Status BodyVelocityMatrixJacobian(const Shape& r, const Params<Scalar>& p, Eigen::Ref<BodyVelocityMatrixJacobianType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
@@ -114,7 +114,7 @@ struct Kernels {
 
   /// momentum-connection: momentum part Gamma(r) = E (E^T M_xixi E)^{-1} (3 x m) of the reconstruction equation xi = -A(r) rdot + Gamma(r) p.
   /// 3 x 3. Ops after CSE: 64 add, 86 mul, 1 div, 4 trig, 15 other.
-  /// Singular where the constraint determinant vanishes:
+  /// Singular where the constraint determinant vanishes: nowhere (its factors have no zero for admissible parameters)
   static runtime::Status MomentumConnection(const Shape& r, const Params<Scalar>& p, Eigen::Ref<MomentumConnectionType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
@@ -128,19 +128,19 @@ struct Kernels {
 
   /// height-function: height functions H_ij = dK(i,j) + [K_i, K_j], one row [H_x, H_y, H_theta] per pair i < j (body frame): a small CCW loop of area S displaces the body by H S.
   /// 1 x 3. Ops after CSE: 241 add, 929 mul, 2 div, 4 trig, 15 other.
-  /// Singular where the constraint determinant vanishes:
+  /// Singular where the constraint determinant vanishes: nowhere (its factors have no zero for admissible parameters)
   static runtime::Status HeightFunction(const Shape& r, const Params<Scalar>& p, Eigen::Ref<HeightFunctionType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// height-function-exterior-derivative: exterior derivative part dK(i,j) = d_i K_j - d_j K_i of the height functions, one row per pair.
   /// 1 x 3. Ops after CSE: 237 add, 909 mul, 2 div, 4 trig, 15 other.
-  /// Singular where the constraint determinant vanishes:
+  /// Singular where the constraint determinant vanishes: nowhere (its factors have no zero for admissible parameters)
   static runtime::Status HeightFunctionExteriorDerivative(const Shape& r, const Params<Scalar>& p, Eigen::Ref<HeightFunctionExteriorDerivativeType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// height-function-bracket-term: se(2) bracket part [K_i, K_j] of the height functions, one row per pair.
   /// 1 x 3. Ops after CSE: 147 add, 486 mul, 1 div, 4 trig, 15 other.
-  /// Singular where the constraint determinant vanishes:
+  /// Singular where the constraint determinant vanishes: nowhere (its factors have no zero for admissible parameters)
   static runtime::Status HeightFunctionBracketTerm(const Shape& r, const Params<Scalar>& p, Eigen::Ref<HeightFunctionBracketTermType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
@@ -150,61 +150,61 @@ struct Kernels {
 
   /// momentum-equation: momentum equation pdot_i = <mu, [xi, e_i] + sum_a d_a e_i rdot_a>, mu = dl/dxi: quadratic in (rdot, p).
   /// 3 x 1. Ops after CSE: 213 add, 584 mul, 1 div, 4 trig, 15 other.
-  /// Singular where the constraint determinant vanishes:
+  /// Singular where the constraint determinant vanishes: nowhere (its factors have no zero for admissible parameters)
   static runtime::Status MomentumEquation(const Shape& r, const Shape& rdot, const Momentum& momentum, const Params<Scalar>& p, Eigen::Ref<MomentumEquationType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// mass-matrix: constrained reduced mass matrix Mt(r) = [K; I]^T M [K; I]: l_c = 1/2 rdot^T Mt rdot.
   /// 2 x 2. Ops after CSE: 201 add, 658 mul, 2 div, 4 trig, 15 other.
-  /// Singular where the constraint determinant vanishes:
+  /// Singular where the constraint determinant vanishes: nowhere (its factors have no zero for admissible parameters)
   static runtime::Status MassMatrix(const Shape& r, const Params<Scalar>& p, Eigen::Ref<MassMatrixType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// mass-matrix-jacobian: derivatives d Mt / d r_i of the constrained mass matrix, stacked: row s i + a, column b holds d Mt_ab / d r_i ((s s) x s).
   /// 4 x 2. Ops after CSE: 564 add, 2400 mul, 3 div, 4 trig, 15 other.
-  /// Singular where the constraint determinant vanishes:
+  /// Singular where the constraint determinant vanishes: nowhere (its factors have no zero for admissible parameters)
   static runtime::Status MassMatrixJacobian(const Shape& r, const Params<Scalar>& p, Eigen::Ref<MassMatrixJacobianType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// coriolis: Coriolis and centripetal terms C(r, rdot) from the Christoffel symbols of Mt.
   /// 2 x 1. Ops after CSE: 535 add, 1895 mul, 2 div, 4 trig, 15 other.
-  /// Singular where the constraint determinant vanishes:
+  /// Singular where the constraint determinant vanishes: nowhere (its factors have no zero for admissible parameters)
   static runtime::Status Coriolis(const Shape& r, const Shape& rdot, const Params<Scalar>& p, Eigen::Ref<CoriolisType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// nonholonomic-term: nonholonomic term N(r, rdot, p): the curvature term sum_j rdot_j <mu_0, H_kj> plus the terms linear and quadratic in the momentum p (docs/mixed-systems.md).
   /// 2 x 1. Ops after CSE: 531 add, 1812 mul, 2 div, 4 trig, 15 other.
-  /// Singular where the constraint determinant vanishes:
+  /// Singular where the constraint determinant vanishes: nowhere (its factors have no zero for admissible parameters)
   static runtime::Status NonholonomicTerm(const Shape& r, const Shape& rdot, const Momentum& momentum, const Params<Scalar>& p, Eigen::Ref<NonholonomicTermType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// forward-dynamics: shape acceleration rddot = Mt^{-1} (tau - C - N), evaluated by the range-space solve of the body-frame multiplier equations.
   /// 2 x 1. Ops after CSE: 312 add, 868 mul, 5 div, 4 trig, 34 other.
-  /// Singular where the constraint determinant vanishes:
+  /// Singular where the constraint determinant vanishes: nowhere (its factors have no zero for admissible parameters)
   static runtime::Status ForwardDynamics(const Shape& r, const Shape& rdot, const Shape& tau, const Momentum& momentum, const Params<Scalar>& p, Eigen::Ref<ForwardDynamicsType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// inverse-dynamics: joint torques tau = Mt rddot + C + N (computed-torque control).
   /// 2 x 1. Ops after CSE: 692 add, 2397 mul, 2 div, 4 trig, 15 other.
-  /// Singular where the constraint determinant vanishes:
+  /// Singular where the constraint determinant vanishes: nowhere (its factors have no zero for admissible parameters)
   static runtime::Status InverseDynamics(const Shape& r, const Shape& rdot, const Shape& rddot, const Momentum& momentum, const Params<Scalar>& p, Eigen::Ref<InverseDynamicsType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// kinetic-energy: kinetic energy 1/2 v^T M v, v = (K rdot + Gamma p, rdot).
   /// 1 x 1. Ops after CSE: 234 add, 633 mul, 1 div, 4 trig, 15 other.
-  /// Singular where the constraint determinant vanishes:
+  /// Singular where the constraint determinant vanishes: nowhere (its factors have no zero for admissible parameters)
   static runtime::Status KineticEnergy(const Shape& r, const Shape& rdot, const Momentum& momentum, const Params<Scalar>& p, Scalar& out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// body-velocity: body velocity xi = K(r) rdot + Gamma(r) p.
   /// 3 x 1. Ops after CSE: 187 add, 536 mul, 1 div, 4 trig, 15 other.
-  /// Singular where the constraint determinant vanishes:
+  /// Singular where the constraint determinant vanishes: nowhere (its factors have no zero for admissible parameters)
   static runtime::Status BodyVelocity(const Shape& r, const Shape& rdot, const Momentum& momentum, const Params<Scalar>& p, Eigen::Ref<BodyVelocityType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// body-acceleration: body acceleration xidot = K rddot + (dK/dt) rdot + (dGamma/dt) p + Gamma pdot.
   /// 3 x 1. Ops after CSE: 504 add, 1741 mul, 2 div, 4 trig, 15 other.
-  /// Singular where the constraint determinant vanishes:
+  /// Singular where the constraint determinant vanishes: nowhere (its factors have no zero for admissible parameters)
   static runtime::Status BodyAcceleration(const Shape& r, const Shape& rdot, const Shape& rddot, const Momentum& momentum, const Params<Scalar>& p, Eigen::Ref<BodyAccelerationType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 

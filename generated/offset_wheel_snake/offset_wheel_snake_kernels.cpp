@@ -325,18 +325,18 @@ constexpr const char* kShapeNames[] = {"a1", "a2"};
 
 constexpr runtime::ParameterInfo kParameters[] = {
     {"l1", "m", "front link length", 0.12, runtime::ParamDomain::kPositive},
-    {"l2", "m", "middle link length", 0.17999999999999999, runtime::ParamDomain::kPositive},
-    {"l3", "m", "back link length", 0.14999999999999999, runtime::ParamDomain::kPositive},
+    {"l2", "m", "middle link length", 0.18, runtime::ParamDomain::kPositive},
+    {"l3", "m", "back link length", 0.15, runtime::ParamDomain::kPositive},
     {"d1", "m", "front wheel offset towards the head", 0.02, runtime::ParamDomain::kPositive},
-    {"d3", "m", "back wheel offset towards the tail", 0.029999999999999999, runtime::ParamDomain::kPositive},
+    {"d3", "m", "back wheel offset towards the tail", 0.03, runtime::ParamDomain::kPositive},
     {"w2", "m", "lateral offset of the middle wheel", 0.01, runtime::ParamDomain::kReal},
-    {"beta", "rad", "toe angle of the outer axles", 0.20000000000000001, runtime::ParamDomain::kReal},
-    {"m1", "kg", "", 0.040000000000000001, runtime::ParamDomain::kPositive},
-    {"m2", "kg", "", 0.059999999999999998, runtime::ParamDomain::kPositive},
-    {"m3", "kg", "", 0.050000000000000003, runtime::ParamDomain::kPositive},
-    {"J1", "kg m^2", "", 5.0000000000000002e-05, runtime::ParamDomain::kPositive},
-    {"J2", "kg m^2", "", 0.00016000000000000001, runtime::ParamDomain::kPositive},
-    {"J3", "kg m^2", "", 0.0001, runtime::ParamDomain::kPositive},
+    {"beta", "rad", "toe angle of the outer axles", 0.2, runtime::ParamDomain::kReal},
+    {"m1", "kg", "", 0.04, runtime::ParamDomain::kPositive},
+    {"m2", "kg", "", 0.06, runtime::ParamDomain::kPositive},
+    {"m3", "kg", "", 0.05, runtime::ParamDomain::kPositive},
+    {"J1", "kg m^2", "", 5e-05, runtime::ParamDomain::kPositive},
+    {"J2", "kg m^2", "", 0.00016, runtime::ParamDomain::kPositive},
+    {"J3", "kg m^2", "", 1e-04, runtime::ParamDomain::kPositive},
 };
 
 constexpr const char* kSpecText = "# A three-link snake with unequal links, wheels off the link centres (one of them lateral) and\n# toed-in axles on the outer links; the body frame sits on the front link, ahead of its centre.\nmodel: offset_wheel_snake\ndescription: Unequal links, offset wheels with toed axles, body frame on the front link\nparameters:\n  - {name: l1, default: 0.12, unit: m, description: front link length}\n  - {name: l2, default: 0.18, unit: m, description: middle link length}\n  - {name: l3, default: 0.15, unit: m, description: back link length}\n  - {name: d1, default: 0.02, unit: m, description: front wheel offset towards the head}\n  - {name: d3, default: 0.03, unit: m, description: back wheel offset towards the tail}\n  - {name: w2, default: 0.01, unit: m, domain: real, description: lateral offset of the middle wheel}\n  - {name: beta, default: 0.2, unit: rad, domain: real, description: toe angle of the outer axles}\n  - {name: m1, default: 0.04, unit: kg}\n  - {name: m2, default: 0.06, unit: kg}\n  - {name: m3, default: 0.05, unit: kg}\n  - {name: J1, default: 0.00005, unit: kg m^2}\n  - {name: J2, default: 0.00016, unit: kg m^2}\n  - {name: J3, default: 0.0001, unit: kg m^2}\nlinks:\n  - name: front\n    length: l1\n    mass: m1\n    inertia: J1\n    wheel: {position: d1, axle_angle: beta}\n  - name: middle\n    length: l2\n    mass: m2\n    inertia: J2\n    com: 0.01\n    wheel: {lateral: w2}\n  - name: back\n    length: l3\n    mass: m3\n    inertia: J3\n    wheel: {position: -d3, axle_angle: -beta}\njoints:\n  - {name: a1, sign: 1, latex: 'a_{1}'}\n  - {name: a2, sign: -1, latex: 'a_{2}'}   # opposite convention: a2 = phi_back - phi_middle\nbody_frame: {link: front, position: l1/4}\n";

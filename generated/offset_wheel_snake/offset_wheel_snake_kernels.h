@@ -31,21 +31,21 @@ struct Dims {
 template <typename Scalar>
 struct Params {
   Scalar l1;  ///< [m] front link length (default 0.12)
-  Scalar l2;  ///< [m] middle link length (default 0.17999999999999999)
-  Scalar l3;  ///< [m] back link length (default 0.14999999999999999)
+  Scalar l2;  ///< [m] middle link length (default 0.18)
+  Scalar l3;  ///< [m] back link length (default 0.15)
   Scalar d1;  ///< [m] front wheel offset towards the head (default 0.02)
-  Scalar d3;  ///< [m] back wheel offset towards the tail (default 0.029999999999999999)
+  Scalar d3;  ///< [m] back wheel offset towards the tail (default 0.03)
   Scalar w2;  ///< [m] lateral offset of the middle wheel (default 0.01)
-  Scalar beta;  ///< [rad] toe angle of the outer axles (default 0.20000000000000001)
-  Scalar m1;  ///< [kg] (default 0.040000000000000001)
-  Scalar m2;  ///< [kg] (default 0.059999999999999998)
-  Scalar m3;  ///< [kg] (default 0.050000000000000003)
-  Scalar J1;  ///< [kg m^2] (default 5.0000000000000002e-05)
-  Scalar J2;  ///< [kg m^2] (default 0.00016000000000000001)
-  Scalar J3;  ///< [kg m^2] (default 0.0001)
+  Scalar beta;  ///< [rad] toe angle of the outer axles (default 0.2)
+  Scalar m1;  ///< [kg] (default 0.04)
+  Scalar m2;  ///< [kg] (default 0.06)
+  Scalar m3;  ///< [kg] (default 0.05)
+  Scalar J1;  ///< [kg m^2] (default 5e-05)
+  Scalar J2;  ///< [kg m^2] (default 0.00016)
+  Scalar J3;  ///< [kg m^2] (default 1e-04)
 
   static constexpr Params Defaults() noexcept {
-    return Params{Scalar(0.12), Scalar(0.17999999999999999), Scalar(0.14999999999999999), Scalar(0.02), Scalar(0.029999999999999999), Scalar(0.01), Scalar(0.20000000000000001), Scalar(0.040000000000000001), Scalar(0.059999999999999998), Scalar(0.050000000000000003), Scalar(5.0000000000000002e-05), Scalar(0.00016000000000000001), Scalar(0.0001)};
+    return Params{Scalar(0.12), Scalar(0.18), Scalar(0.15), Scalar(0.02), Scalar(0.03), Scalar(0.01), Scalar(0.2), Scalar(0.04), Scalar(0.06), Scalar(0.05), Scalar(5e-05), Scalar(0.00016), Scalar(1e-04)};
   }
 
   /// The same values in another scalar type.

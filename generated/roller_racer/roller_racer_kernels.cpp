@@ -234,12 +234,12 @@ const char* CheckParams(const double* v) noexcept {
 constexpr const char* kShapeNames[] = {"phi"};
 
 constexpr runtime::ParameterInfo kParameters[] = {
-    {"d1", "m", "front axle to joint", 0.29999999999999999, runtime::ParamDomain::kPositive},
+    {"d1", "m", "front axle to joint", 0.3, runtime::ParamDomain::kPositive},
     {"d2", "m", "joint to rear axle", 0.5, runtime::ParamDomain::kPositive},
     {"m1", "kg", "mass of the front body", 1.0, runtime::ParamDomain::kPositive},
     {"m2", "kg", "mass of the rear body", 2.0, runtime::ParamDomain::kPositive},
-    {"J1", "kg m^2", "inertia of the front body about its centre of mass", 0.050000000000000003, runtime::ParamDomain::kPositive},
-    {"J2", "kg m^2", "inertia of the rear body about its centre of mass", 0.20000000000000001, runtime::ParamDomain::kPositive},
+    {"J1", "kg m^2", "inertia of the front body about its centre of mass", 0.05, runtime::ParamDomain::kPositive},
+    {"J2", "kg m^2", "inertia of the rear body about its centre of mass", 0.2, runtime::ParamDomain::kPositive},
 };
 
 constexpr const char* kSpecText = "# The roller racer (Tsakiris and Krishnaprasad): two bodies joined by a revolute joint, each on\n# one axle. The front axle is d1 ahead of the joint, the rear axle d2 behind it; each body's\n# centre of mass is on its axle. Two no-slip constraints on SE(2) x 1 shape variable leave one\n# momentum component: a mixed system, propelled by oscillating the joint (docs/mixed-systems.md).\nmodel: roller_racer\ndescription: Roller racer, two bodies on two axles joined by a steering joint (mixed system)\nparameters:\n  - {name: d1, default: 0.3, unit: m, description: front axle to joint}\n  - {name: d2, default: 0.5, unit: m, description: joint to rear axle}\n  - {name: m1, default: 1.0, unit: kg, description: mass of the front body}\n  - {name: m2, default: 2.0, unit: kg, description: mass of the rear body}\n  - {name: J1, default: 0.05, unit: kg m^2, description: inertia of the front body about its centre of mass}\n  - {name: J2, default: 0.2, unit: kg m^2, description: inertia of the rear body about its centre of mass}\nlinks:\n  - {name: front, length: 2*d1, mass: m1, inertia: J1, wheel: {}}\n  - {name: rear, length: 2*d2, mass: m2, inertia: J2, wheel: {}}\njoints:\n  - {name: phi, latex: '\\phi', sign: 1}   # phi = heading of the front body - heading of the rear body\nbody_frame: {link: rear, position: 0}\n";

@@ -31,15 +31,15 @@ struct Dims {
 /// Model parameters, passed at run time (the kernels keep them symbolic).
 template <typename Scalar>
 struct Params {
-  Scalar d1;  ///< [m] front axle to joint (default 0.29999999999999999)
+  Scalar d1;  ///< [m] front axle to joint (default 0.3)
   Scalar d2;  ///< [m] joint to rear axle (default 0.5)
   Scalar m1;  ///< [kg] mass of the front body (default 1.0)
   Scalar m2;  ///< [kg] mass of the rear body (default 2.0)
-  Scalar J1;  ///< [kg m^2] inertia of the front body about its centre of mass (default 0.050000000000000003)
-  Scalar J2;  ///< [kg m^2] inertia of the rear body about its centre of mass (default 0.20000000000000001)
+  Scalar J1;  ///< [kg m^2] inertia of the front body about its centre of mass (default 0.05)
+  Scalar J2;  ///< [kg m^2] inertia of the rear body about its centre of mass (default 0.2)
 
   static constexpr Params Defaults() noexcept {
-    return Params{Scalar(0.29999999999999999), Scalar(0.5), Scalar(1.0), Scalar(2.0), Scalar(0.050000000000000003), Scalar(0.20000000000000001)};
+    return Params{Scalar(0.3), Scalar(0.5), Scalar(1.0), Scalar(2.0), Scalar(0.05), Scalar(0.2)};
   }
 
   /// The same values in another scalar type.

@@ -59,21 +59,21 @@ runtime::Status Kernels<Scalar>::BodyVelocityMatrix(const Shape& r, const Params
   const Scalar t6 = t3 * t3;
   const Scalar t7 = t5 * t5;
   const Scalar t8 = Scalar(2) * t0 * p.m * t3 * t5 - t0 * p.m * t6 - t0 * p.m * t7 - Scalar(4) * p.J * t3 * t5 - Scalar(4) * p.Jr * t3 * t5 - Scalar(8) * p.Jw * t3 * t5;
-  const Scalar t9 = runtime::CosOfSum(r(0), t4 * t4, -t2 * t2);
-  const Scalar t10 = Scalar(-4) * t9 * t9 * (Scalar(2) * t0 * t3 * t5 - t0 * t6 - t0 * t7 - Scalar(4) * t3 * t5);
+  const Scalar t9 = Scalar(-4) * (Scalar(2) * t0 * t3 * t5 - t0 * t6 - t0 * t7 - Scalar(4) * t3 * t5);
   if (!(abs(t8) > tolerance * (Scalar(2) * abs(t0 * p.m * t3 * t5) + abs(t0 * p.m * t6) + abs(t0 * p.m * t7) + Scalar(4) * abs(p.J * t3 * t5) + Scalar(4) * abs(p.Jr * t3 * t5) + Scalar(8) * abs(p.Jw * t3 * t5)))) {
-    if (determinant != nullptr) *determinant = t10;
+    if (determinant != nullptr) *determinant = t9;
     out.setZero();
     return runtime::Status::kSingular;
   }
+  const Scalar t10 = runtime::CosOfSum(r(0), t4 * t4, -t2 * t2);
   const Scalar t11 = Scalar(1) / t8;
   out(0, 0) = Scalar(0);
-  out(0, 1) = Scalar(2) * p.l * p.Jr * t2 * t9 * t4 * t11;
+  out(0, 1) = Scalar(2) * p.l * p.Jr * t2 * t10 * t4 * t11;
   out(1, 0) = Scalar(0);
   out(1, 1) = Scalar(0);
   out(2, 0) = Scalar(0);
   out(2, 1) = Scalar(4) * p.Jr * t3 * t5 * t11;
-  if (determinant != nullptr) *determinant = t10;
+  if (determinant != nullptr) *determinant = t9;
   return runtime::Status::kOk;
 }
 
@@ -93,23 +93,23 @@ runtime::Status Kernels<Scalar>::WorldVelocityMatrix(const Shape& r, Scalar thet
   const Scalar t6 = t3 * t3;
   const Scalar t7 = t5 * t5;
   const Scalar t8 = Scalar(2) * t0 * p.m * t3 * t5 - t0 * p.m * t6 - t0 * p.m * t7 - Scalar(4) * p.J * t3 * t5 - Scalar(4) * p.Jr * t3 * t5 - Scalar(8) * p.Jw * t3 * t5;
-  const Scalar t9 = runtime::CosOfSum(r(0), t4 * t4, -t2 * t2);
-  const Scalar t10 = Scalar(-4) * t9 * t9 * (Scalar(2) * t0 * t3 * t5 - t0 * t6 - t0 * t7 - Scalar(4) * t3 * t5);
+  const Scalar t9 = Scalar(-4) * (Scalar(2) * t0 * t3 * t5 - t0 * t6 - t0 * t7 - Scalar(4) * t3 * t5);
   if (!(abs(t8) > tolerance * (Scalar(2) * abs(t0 * p.m * t3 * t5) + abs(t0 * p.m * t6) + abs(t0 * p.m * t7) + Scalar(4) * abs(p.J * t3 * t5) + Scalar(4) * abs(p.Jr * t3 * t5) + Scalar(8) * abs(p.Jw * t3 * t5)))) {
-    if (determinant != nullptr) *determinant = t10;
+    if (determinant != nullptr) *determinant = t9;
     out.setZero();
     return runtime::Status::kSingular;
   }
-  const Scalar t11 = cos(theta);
+  const Scalar t10 = cos(theta);
+  const Scalar t11 = runtime::CosOfSum(r(0), t4 * t4, -t2 * t2);
   const Scalar t12 = Scalar(1) / t8;
   const Scalar t13 = sin(theta);
   out(0, 0) = Scalar(0);
-  out(0, 1) = Scalar(2) * p.l * p.Jr * t2 * t11 * t9 * t4 * t12;
+  out(0, 1) = Scalar(2) * p.l * p.Jr * t2 * t10 * t11 * t4 * t12;
   out(1, 0) = Scalar(0);
-  out(1, 1) = Scalar(2) * p.l * p.Jr * t13 * t2 * t9 * t4 * t12;
+  out(1, 1) = Scalar(2) * p.l * p.Jr * t13 * t2 * t11 * t4 * t12;
   out(2, 0) = Scalar(0);
   out(2, 1) = Scalar(4) * p.Jr * t3 * t5 * t12;
-  if (determinant != nullptr) *determinant = t10;
+  if (determinant != nullptr) *determinant = t9;
   return runtime::Status::kOk;
 }
 
@@ -129,21 +129,21 @@ runtime::Status Kernels<Scalar>::LocalConnection(const Shape& r, const Params<Sc
   const Scalar t6 = t3 * t3;
   const Scalar t7 = t5 * t5;
   const Scalar t8 = Scalar(2) * t0 * p.m * t3 * t5 - t0 * p.m * t6 - t0 * p.m * t7 - Scalar(4) * p.J * t3 * t5 - Scalar(4) * p.Jr * t3 * t5 - Scalar(8) * p.Jw * t3 * t5;
-  const Scalar t9 = runtime::CosOfSum(r(0), t4 * t4, -t2 * t2);
-  const Scalar t10 = Scalar(-4) * t9 * t9 * (Scalar(2) * t0 * t3 * t5 - t0 * t6 - t0 * t7 - Scalar(4) * t3 * t5);
+  const Scalar t9 = Scalar(-4) * (Scalar(2) * t0 * t3 * t5 - t0 * t6 - t0 * t7 - Scalar(4) * t3 * t5);
   if (!(abs(t8) > tolerance * (Scalar(2) * abs(t0 * p.m * t3 * t5) + abs(t0 * p.m * t6) + abs(t0 * p.m * t7) + Scalar(4) * abs(p.J * t3 * t5) + Scalar(4) * abs(p.Jr * t3 * t5) + Scalar(8) * abs(p.Jw * t3 * t5)))) {
-    if (determinant != nullptr) *determinant = t10;
+    if (determinant != nullptr) *determinant = t9;
     out.setZero();
     return runtime::Status::kSingular;
   }
+  const Scalar t10 = runtime::CosOfSum(r(0), t4 * t4, -t2 * t2);
   const Scalar t11 = Scalar(1) / t8;
   out(0, 0) = Scalar(0);
-  out(0, 1) = Scalar(-2) * p.l * p.Jr * t2 * t9 * t4 * t11;
+  out(0, 1) = Scalar(-2) * p.l * p.Jr * t2 * t10 * t4 * t11;
   out(1, 0) = Scalar(0);
   out(1, 1) = Scalar(0);
   out(2, 0) = Scalar(0);
   out(2, 1) = Scalar(-4) * p.Jr * t3 * t5 * t11;
-  if (determinant != nullptr) *determinant = t10;
+  if (determinant != nullptr) *determinant = t9;
   return runtime::Status::kOk;
 }
 
@@ -163,32 +163,32 @@ runtime::Status Kernels<Scalar>::BodyVelocityMatrixJacobian(const Shape& r, cons
   const Scalar t6 = t3 * t3;
   const Scalar t7 = t5 * t5;
   const Scalar t8 = Scalar(2) * t0 * p.m * t3 * t5 - t0 * p.m * t6 - t0 * p.m * t7 - Scalar(4) * p.J * t3 * t5 - Scalar(4) * p.Jr * t3 * t5 - Scalar(8) * p.Jw * t3 * t5;
-  const Scalar t9 = runtime::CosOfSum(r(0), t4 * t4, -t2 * t2);
-  const Scalar t10 = Scalar(-4) * t9 * t9 * (Scalar(2) * t0 * t3 * t5 - t0 * t6 - t0 * t7 - Scalar(4) * t3 * t5);
+  const Scalar t9 = Scalar(-4) * (Scalar(2) * t0 * t3 * t5 - t0 * t6 - t0 * t7 - Scalar(4) * t3 * t5);
   if (!(abs(t8) > tolerance * (Scalar(2) * abs(t0 * p.m * t3 * t5) + abs(t0 * p.m * t6) + abs(t0 * p.m * t7) + Scalar(4) * abs(p.J * t3 * t5) + Scalar(4) * abs(p.Jr * t3 * t5) + Scalar(8) * abs(p.Jw * t3 * t5)))) {
-    if (determinant != nullptr) *determinant = t10;
+    if (determinant != nullptr) *determinant = t9;
     out.setZero();
     return runtime::Status::kSingular;
   }
-  const Scalar t11 = runtime::SinOfSum(r(0), t2 * t4, t4 * t2);
-  const Scalar t12 = Scalar(1) / t8;
+  const Scalar t10 = runtime::SinOfSum(r(0), t2 * t4, t4 * t2);
+  const Scalar t11 = Scalar(1) / t8;
+  const Scalar t12 = runtime::CosOfSum(r(0), t4 * t4, -t2 * t2);
   const Scalar t13 = t4 * t4 * t4;
   const Scalar t14 = t2 * t2 * t2;
   const Scalar t15 = Scalar(4) * t0 * p.m * t2 * t13 - Scalar(4) * t0 * p.m * t14 * t4 - Scalar(4) * p.J * t2 * t13 + Scalar(4) * p.J * t14 * t4 - Scalar(4) * p.Jr * t2 * t13 + Scalar(4) * p.Jr * t14 * t4 - Scalar(8) * p.Jw * t2 * t13 + Scalar(8) * p.Jw * t14 * t4;
   const Scalar t16 = Scalar(1) / (t8 * t8);
   out(0, 0) = Scalar(0);
-  out(0, 1) = -Scalar(2) * p.l * p.Jr * t11 * t2 * t4 * t12 - Scalar(2) * p.l * p.Jr * t2 * t9 * t4 * t15 * t16 - p.l * p.Jr * t3 * t9 * t12 + p.l * p.Jr * t9 * t5 * t12;
+  out(0, 1) = -Scalar(2) * p.l * p.Jr * t10 * t2 * t4 * t11 - Scalar(2) * p.l * p.Jr * t2 * t12 * t4 * t15 * t16 - p.l * p.Jr * t3 * t12 * t11 + p.l * p.Jr * t12 * t5 * t11;
   out(1, 0) = Scalar(0);
   out(1, 1) = Scalar(0);
   out(2, 0) = Scalar(0);
-  out(2, 1) = Scalar(4) * p.Jr * t2 * t13 * t12 - Scalar(4) * p.Jr * t3 * t5 * t15 * t16 - Scalar(4) * p.Jr * t14 * t4 * t12;
+  out(2, 1) = Scalar(4) * p.Jr * t2 * t13 * t11 - Scalar(4) * p.Jr * t3 * t5 * t15 * t16 - Scalar(4) * p.Jr * t14 * t4 * t11;
   out(3, 0) = Scalar(0);
   out(3, 1) = Scalar(0);
   out(4, 0) = Scalar(0);
   out(4, 1) = Scalar(0);
   out(5, 0) = Scalar(0);
   out(5, 1) = Scalar(0);
-  if (determinant != nullptr) *determinant = t10;
+  if (determinant != nullptr) *determinant = t9;
   return runtime::Status::kOk;
 }
 
@@ -202,9 +202,9 @@ void Kernels<Scalar>::MomentumBasis(const Shape& r, const Params<Scalar>& p, Eig
   const Scalar t1 = sin(t0);
   const Scalar t2 = cos(t0);
   const Scalar t3 = runtime::CosOfSum(r(0), t2 * t2, -t1 * t1);
-  out(0) = Scalar(-2) * p.l * t3 * t3;
+  out(0) = Scalar(2) * p.l * t3;
   out(1) = Scalar(0);
-  out(2) = Scalar(-4) * t1 * t3 * t2;
+  out(2) = Scalar(4) * t1 * t2;
 }
 
 // momentum-connection
@@ -214,28 +214,27 @@ runtime::Status Kernels<Scalar>::MomentumConnection(const Shape& r, const Params
   using std::abs;
   using std::cos;
   using std::sin;
-  const Scalar t0 = Scalar(0.5) * r(0);
-  const Scalar t1 = sin(t0);
-  const Scalar t2 = cos(t0);
-  const Scalar t3 = runtime::CosOfSum(r(0), t2 * t2, -t1 * t1);
-  const Scalar t4 = p.l * p.l;
-  const Scalar t5 = t1 * t1;
-  const Scalar t6 = t2 * t2;
+  const Scalar t0 = p.l * p.l;
+  const Scalar t1 = Scalar(0.5) * r(0);
+  const Scalar t2 = sin(t1);
+  const Scalar t3 = t2 * t2;
+  const Scalar t4 = cos(t1);
+  const Scalar t5 = t4 * t4;
+  const Scalar t6 = t3 * t3;
   const Scalar t7 = t5 * t5;
-  const Scalar t8 = t6 * t6;
-  const Scalar t9 = Scalar(2) * t4 * p.m * t5 * t6 - t4 * p.m * t7 - t4 * p.m * t8 - Scalar(4) * p.J * t5 * t6 - Scalar(4) * p.Jr * t5 * t6 - Scalar(8) * p.Jw * t5 * t6;
-  const Scalar t10 = Scalar(-4) * t3 * t3 * (Scalar(2) * t4 * t5 * t6 - t4 * t7 - t4 * t8 - Scalar(4) * t5 * t6);
-  if (!(abs(t3) > tolerance) ||
-      !(abs(t9) > tolerance * (Scalar(2) * abs(t4 * p.m * t5 * t6) + abs(t4 * p.m * t7) + abs(t4 * p.m * t8) + Scalar(4) * abs(p.J * t5 * t6) + Scalar(4) * abs(p.Jr * t5 * t6) + Scalar(8) * abs(p.Jw * t5 * t6)))) {
-    if (determinant != nullptr) *determinant = t10;
+  const Scalar t8 = Scalar(2) * t0 * p.m * t3 * t5 - t0 * p.m * t6 - t0 * p.m * t7 - Scalar(4) * p.J * t3 * t5 - Scalar(4) * p.Jr * t3 * t5 - Scalar(8) * p.Jw * t3 * t5;
+  const Scalar t9 = Scalar(-4) * (Scalar(2) * t0 * t3 * t5 - t0 * t6 - t0 * t7 - Scalar(4) * t3 * t5);
+  if (!(abs(t8) > tolerance * (Scalar(2) * abs(t0 * p.m * t3 * t5) + abs(t0 * p.m * t6) + abs(t0 * p.m * t7) + Scalar(4) * abs(p.J * t3 * t5) + Scalar(4) * abs(p.Jr * t3 * t5) + Scalar(8) * abs(p.Jw * t3 * t5)))) {
+    if (determinant != nullptr) *determinant = t9;
     out.setZero();
     return runtime::Status::kSingular;
   }
-  const Scalar t11 = Scalar(1) / (t3 * t9);
-  out(0) = Scalar(0.5) * p.l * t3 * t11;
+  const Scalar t10 = runtime::CosOfSum(r(0), t4 * t4, -t2 * t2);
+  const Scalar t11 = Scalar(1) / t8;
+  out(0) = Scalar(-0.5) * p.l * t10 * t11;
   out(1) = Scalar(0);
-  out(2) = t1 * t2 * t11;
-  if (determinant != nullptr) *determinant = t10;
+  out(2) = -t2 * t4 * t11;
+  if (determinant != nullptr) *determinant = t9;
   return runtime::Status::kOk;
 }
 
@@ -245,14 +244,13 @@ Scalar Kernels<Scalar>::ConstraintDeterminant(const Shape& r, const Params<Scala
   using std::abs;
   using std::cos;
   using std::sin;
-  const Scalar t0 = Scalar(0.5) * r(0);
-  const Scalar t1 = sin(t0);
-  const Scalar t2 = cos(t0);
-  const Scalar t3 = runtime::CosOfSum(r(0), t2 * t2, -t1 * t1);
-  const Scalar t4 = p.l * p.l;
-  const Scalar t5 = t1 * t1;
-  const Scalar t6 = t2 * t2;
-  return Scalar(-4) * t3 * t3 * (Scalar(2) * t4 * t5 * t6 - t4 * t5 * t5 - t4 * t6 * t6 - Scalar(4) * t5 * t6);
+  const Scalar t0 = p.l * p.l;
+  const Scalar t1 = Scalar(0.5) * r(0);
+  const Scalar t2 = sin(t1);
+  const Scalar t3 = t2 * t2;
+  const Scalar t4 = cos(t1);
+  const Scalar t5 = t4 * t4;
+  return Scalar(-4) * (Scalar(2) * t0 * t3 * t5 - t0 * t3 * t3 - t0 * t5 * t5 - Scalar(4) * t3 * t5);
 }
 
 // normalized-determinant
@@ -261,11 +259,9 @@ Scalar Kernels<Scalar>::NormalizedDeterminant(const Shape& r, const Params<Scala
   using std::abs;
   using std::cos;
   using std::sin;
+  static_cast<void>(r);
   static_cast<void>(p);
-  const Scalar t0 = sin(Scalar(0.5) * r(0));
-  const Scalar t1 = cos(Scalar(0.5) * r(0));
-  const Scalar t2 = runtime::CosOfSum(r(0), t1 * t1, -t0 * t0);
-  return abs(t2);
+  return Scalar(1);
 }
 
 // normalized-determinant-gradient
@@ -274,12 +270,9 @@ void Kernels<Scalar>::NormalizedDeterminantGradient(const Shape& r, const Params
   using std::abs;
   using std::cos;
   using std::sin;
+  static_cast<void>(r);
   static_cast<void>(p);
-  const Scalar t0 = sin(Scalar(0.5) * r(0));
-  const Scalar t1 = cos(Scalar(0.5) * r(0));
-  const Scalar t2 = runtime::SinOfSum(r(0), t0 * t1, t1 * t0);
-  const Scalar t3 = runtime::CosOfSum(r(0), t1 * t1, -t0 * t0);
-  out(0) = -t2 * runtime::Sign(t3);
+  out(0) = Scalar(0);
   out(1) = Scalar(0);
 }
 
@@ -302,18 +295,18 @@ runtime::Status Kernels<Scalar>::HeightFunction(const Shape& r, const Params<Sca
   const Scalar t9 = t5 * t5;
   const Scalar t10 = -t0 * p.m * t9;
   const Scalar t11 = t6 + t8 + t10 - Scalar(4) * p.J * t3 * t5 - Scalar(4) * p.Jr * t3 * t5 - Scalar(8) * p.Jw * t3 * t5;
-  const Scalar t12 = runtime::CosOfSum(r(0), t4 * t4, -t2 * t2);
-  const Scalar t13 = Scalar(-4) * t12 * t12 * (Scalar(2) * t0 * t3 * t5 - t0 * t7 - t0 * t9 - Scalar(4) * t3 * t5);
+  const Scalar t12 = Scalar(-4) * (Scalar(2) * t0 * t3 * t5 - t0 * t7 - t0 * t9 - Scalar(4) * t3 * t5);
   if (!(abs(t11) > tolerance * (Scalar(2) * abs(t0 * p.m * t3 * t5) + abs(t0 * p.m * t7) + abs(t0 * p.m * t9) + Scalar(4) * abs(p.J * t3 * t5) + Scalar(4) * abs(p.Jr * t3 * t5) + Scalar(8) * abs(p.Jw * t3 * t5)))) {
-    if (determinant != nullptr) *determinant = t13;
+    if (determinant != nullptr) *determinant = t12;
     out.setZero();
     return runtime::Status::kSingular;
   }
-  const Scalar t14 = Scalar(1) / (t11 * t11);
-  out(0) = p.l * p.Jr * t14 * (t6 + t8 + t10 + Scalar(4) * p.J * t3 * t5 + Scalar(4) * p.Jr * t3 * t5 + Scalar(8) * p.Jw * t3 * t5);
+  const Scalar t13 = Scalar(1) / (t11 * t11);
+  const Scalar t14 = runtime::CosOfSum(r(0), t4 * t4, -t2 * t2);
+  out(0) = p.l * p.Jr * t13 * (t6 + t8 + t10 + Scalar(4) * p.J * t3 * t5 + Scalar(4) * p.Jr * t3 * t5 + Scalar(8) * p.Jw * t3 * t5);
   out(1) = Scalar(0);
-  out(2) = Scalar(-4) * t0 * p.m * p.Jr * t2 * t12 * t4 * t14;
-  if (determinant != nullptr) *determinant = t13;
+  out(2) = Scalar(-4) * t0 * p.m * p.Jr * t2 * t14 * t4 * t13;
+  if (determinant != nullptr) *determinant = t12;
   return runtime::Status::kOk;
 }
 
@@ -336,18 +329,18 @@ runtime::Status Kernels<Scalar>::HeightFunctionExteriorDerivative(const Shape& r
   const Scalar t9 = t5 * t5;
   const Scalar t10 = -t0 * p.m * t9;
   const Scalar t11 = t6 + t8 + t10 - Scalar(4) * p.J * t3 * t5 - Scalar(4) * p.Jr * t3 * t5 - Scalar(8) * p.Jw * t3 * t5;
-  const Scalar t12 = runtime::CosOfSum(r(0), t4 * t4, -t2 * t2);
-  const Scalar t13 = Scalar(-4) * t12 * t12 * (Scalar(2) * t0 * t3 * t5 - t0 * t7 - t0 * t9 - Scalar(4) * t3 * t5);
+  const Scalar t12 = Scalar(-4) * (Scalar(2) * t0 * t3 * t5 - t0 * t7 - t0 * t9 - Scalar(4) * t3 * t5);
   if (!(abs(t11) > tolerance * (Scalar(2) * abs(t0 * p.m * t3 * t5) + abs(t0 * p.m * t7) + abs(t0 * p.m * t9) + Scalar(4) * abs(p.J * t3 * t5) + Scalar(4) * abs(p.Jr * t3 * t5) + Scalar(8) * abs(p.Jw * t3 * t5)))) {
-    if (determinant != nullptr) *determinant = t13;
+    if (determinant != nullptr) *determinant = t12;
     out.setZero();
     return runtime::Status::kSingular;
   }
-  const Scalar t14 = Scalar(1) / (t11 * t11);
-  out(0) = p.l * p.Jr * t14 * (t6 + t8 + t10 + Scalar(4) * p.J * t3 * t5 + Scalar(4) * p.Jr * t3 * t5 + Scalar(8) * p.Jw * t3 * t5);
+  const Scalar t13 = Scalar(1) / (t11 * t11);
+  const Scalar t14 = runtime::CosOfSum(r(0), t4 * t4, -t2 * t2);
+  out(0) = p.l * p.Jr * t13 * (t6 + t8 + t10 + Scalar(4) * p.J * t3 * t5 + Scalar(4) * p.Jr * t3 * t5 + Scalar(8) * p.Jw * t3 * t5);
   out(1) = Scalar(0);
-  out(2) = Scalar(-4) * t0 * p.m * p.Jr * t2 * t12 * t4 * t14;
-  if (determinant != nullptr) *determinant = t13;
+  out(2) = Scalar(-4) * t0 * p.m * p.Jr * t2 * t14 * t4 * t13;
+  if (determinant != nullptr) *determinant = t12;
   return runtime::Status::kOk;
 }
 
@@ -415,48 +408,17 @@ runtime::Status Kernels<Scalar>::MomentumEquation(const Shape& r, const Shape& r
   const Scalar t6 = t3 * t3;
   const Scalar t7 = t5 * t5;
   const Scalar t8 = Scalar(2) * t0 * p.m * t3 * t5 - t0 * p.m * t6 - t0 * p.m * t7 - Scalar(4) * p.J * t3 * t5 - Scalar(4) * p.Jr * t3 * t5 - Scalar(8) * p.Jw * t3 * t5;
-  const Scalar t9 = runtime::CosOfSum(r(0), t4 * t4, -t2 * t2);
-  const Scalar t10 = Scalar(-4) * t9 * t9 * (Scalar(2) * t0 * t3 * t5 - t0 * t6 - t0 * t7 - Scalar(4) * t3 * t5);
-  if (!(abs(t8) > tolerance * (Scalar(2) * abs(t0 * p.m * t3 * t5) + abs(t0 * p.m * t6) + abs(t0 * p.m * t7) + Scalar(4) * abs(p.J * t3 * t5) + Scalar(4) * abs(p.Jr * t3 * t5) + Scalar(8) * abs(p.Jw * t3 * t5))) ||
-      !(abs(t9) > tolerance)) {
-    if (determinant != nullptr) *determinant = t10;
+  const Scalar t9 = Scalar(-4) * (Scalar(2) * t0 * t3 * t5 - t0 * t6 - t0 * t7 - Scalar(4) * t3 * t5);
+  if (!(abs(t8) > tolerance * (Scalar(2) * abs(t0 * p.m * t3 * t5) + abs(t0 * p.m * t6) + abs(t0 * p.m * t7) + Scalar(4) * abs(p.J * t3 * t5) + Scalar(4) * abs(p.Jr * t3 * t5) + Scalar(8) * abs(p.Jw * t3 * t5)))) {
+    if (determinant != nullptr) *determinant = t9;
     out = Scalar(0);
     return runtime::Status::kSingular;
   }
-  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {
-    // Next to the singular set: evaluated in the wider type (cancelling velocity terms).
-    if (abs(t9) < Scalar(0.01)) {
-      using Wide = runtime::WiderScalar<Scalar>;
-      Wide wide = 0;
-      Wide wide_determinant = 0;
-      const runtime::Status status = Kernels<Wide>::MomentumEquation(r.template cast<Wide>(), rdot.template cast<Wide>(), momentum.template cast<Wide>(), p.template Cast<Wide>(), wide,
-          &wide_determinant, static_cast<Wide>(tolerance));
-      out = static_cast<Scalar>(wide);
-      if (determinant != nullptr) *determinant = static_cast<Scalar>(wide_determinant);
-      return status;
-    }
-  }
-  const Scalar t11 = runtime::SinOfSum(r(0), t2 * t4, t4 * t2);
+  const Scalar t10 = runtime::SinOfSum(r(0), t2 * t4, t4 * t2);
+  const Scalar t11 = runtime::CosOfSum(r(0), t4 * t4, -t2 * t2);
   const Scalar t12 = Scalar(1) / t8;
-  const Scalar t13 = Scalar(1) / (t9 * t8);
-  const Scalar t14 = Scalar(2) * p.l * p.Jr * rdot(1) * t2 * t9 * t4 * t12 + Scalar(0.5) * p.l * momentum(0) * t9 * t13;
-  const Scalar t15 = rdot(0) * (p.Jr * rdot(1) + (p.J + p.Jr + Scalar(2) * p.Jw) * (Scalar(4) * p.Jr * rdot(1) * t3 * t5 * t12 + momentum(0) * t2 * t4 * t13)) * (Scalar(4) * t11 * t2 * t4 + Scalar(2) * t3 * t9 - Scalar(2) * t9 * t5);
-  const Scalar t16 = Scalar(4) * p.l * p.m * rdot(0) * t11 * t9 * t14 + t15;
-  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {
-    // The result cancels against its terms: evaluated in the wider type.
-    if (std::max(Scalar(0), abs(t16)) < Scalar(0.01) * std::max(Scalar(0), abs(Scalar(4) * abs(p.l * p.m * rdot(0) * t11 * t9 * t14) + abs(t15)))) {
-      using Wide = runtime::WiderScalar<Scalar>;
-      Wide wide = 0;
-      Wide wide_determinant = 0;
-      const runtime::Status status = Kernels<Wide>::MomentumEquation(r.template cast<Wide>(), rdot.template cast<Wide>(), momentum.template cast<Wide>(), p.template Cast<Wide>(), wide,
-          &wide_determinant, static_cast<Wide>(tolerance));
-      out = static_cast<Scalar>(wide);
-      if (determinant != nullptr) *determinant = static_cast<Scalar>(wide_determinant);
-      return status;
-    }
-  }
-  out = t16;
-  if (determinant != nullptr) *determinant = t10;
+  out = -Scalar(2) * p.l * p.m * rdot(0) * t10 * (Scalar(2) * p.l * p.Jr * rdot(1) * t2 * t11 * t4 * t12 - Scalar(0.5) * p.l * momentum(0) * t11 * t12) - rdot(0) * (p.Jr * rdot(1) + (p.J + p.Jr + Scalar(2) * p.Jw) * (Scalar(4) * p.Jr * rdot(1) * t3 * t5 * t12 - momentum(0) * t2 * t4 * t12)) * (Scalar(2) * t3 - Scalar(2) * t5);
+  if (determinant != nullptr) *determinant = t9;
   return runtime::Status::kOk;
 }
 
@@ -468,28 +430,25 @@ runtime::Status Kernels<Scalar>::ScaledMomentumFactor(const Shape& r, const Para
   using std::cos;
   using std::sin;
   using std::sqrt;
-  const Scalar t0 = Scalar(0.5) * r(0);
-  const Scalar t1 = sin(t0);
-  const Scalar t2 = cos(t0);
-  const Scalar t3 = runtime::CosOfSum(r(0), t2 * t2, -t1 * t1);
-  const Scalar t4 = p.l * p.l;
-  const Scalar t5 = t1 * t1;
-  const Scalar t6 = t2 * t2;
+  const Scalar t0 = p.l * p.l;
+  const Scalar t1 = Scalar(0.5) * r(0);
+  const Scalar t2 = sin(t1);
+  const Scalar t3 = t2 * t2;
+  const Scalar t4 = cos(t1);
+  const Scalar t5 = t4 * t4;
+  const Scalar t6 = t3 * t3;
   const Scalar t7 = t5 * t5;
-  const Scalar t8 = t6 * t6;
-  const Scalar t9 = Scalar(2) * t4 * p.m * t5 * t6 - t4 * p.m * t7 - t4 * p.m * t8 - Scalar(4) * p.J * t5 * t6 - Scalar(4) * p.Jr * t5 * t6 - Scalar(8) * p.Jw * t5 * t6;
-  const Scalar t10 = t3 * t3;
-  const Scalar t11 = Scalar(-4) * t10 * (Scalar(2) * t4 * t5 * t6 - t4 * t7 - t4 * t8 - Scalar(4) * t5 * t6);
-  if (!(abs(t3) > tolerance) ||
-      !(abs(t9) > tolerance * (Scalar(2) * abs(t4 * p.m * t5 * t6) + abs(t4 * p.m * t7) + abs(t4 * p.m * t8) + Scalar(4) * abs(p.J * t5 * t6) + Scalar(4) * abs(p.Jr * t5 * t6) + Scalar(8) * abs(p.Jw * t5 * t6)))) {
-    if (determinant != nullptr) *determinant = t11;
+  const Scalar t8 = Scalar(2) * t0 * p.m * t3 * t5 - t0 * p.m * t6 - t0 * p.m * t7 - Scalar(4) * p.J * t3 * t5 - Scalar(4) * p.Jr * t3 * t5 - Scalar(8) * p.Jw * t3 * t5;
+  const Scalar t9 = Scalar(-4) * (Scalar(2) * t0 * t3 * t5 - t0 * t6 - t0 * t7 - Scalar(4) * t3 * t5);
+  if (!(abs(t8) > tolerance * (Scalar(2) * abs(t0 * p.m * t3 * t5) + abs(t0 * p.m * t6) + abs(t0 * p.m * t7) + Scalar(4) * abs(p.J * t3 * t5) + Scalar(4) * abs(p.Jr * t3 * t5) + Scalar(8) * abs(p.Jw * t3 * t5)))) {
+    if (determinant != nullptr) *determinant = t9;
     out = Scalar(0);
     return runtime::Status::kSingular;
   }
-  const Scalar t12 = Scalar(1) / (t10 * t9);
-  const Scalar t13 = sqrt(abs(-t12));
-  out = t13;
-  if (determinant != nullptr) *determinant = t11;
+  const Scalar t10 = Scalar(1) / t8;
+  const Scalar t11 = sqrt(abs(-t10));
+  out = t11;
+  if (determinant != nullptr) *determinant = t9;
   return runtime::Status::kOk;
 }
 
@@ -509,24 +468,22 @@ runtime::Status Kernels<Scalar>::MassMatrix(const Shape& r, const Params<Scalar>
   const Scalar t6 = t3 * t3;
   const Scalar t7 = t5 * t5;
   const Scalar t8 = Scalar(2) * t0 * p.m * t3 * t5 - t0 * p.m * t6 - t0 * p.m * t7 - Scalar(4) * p.J * t3 * t5 - Scalar(4) * p.Jr * t3 * t5 - Scalar(8) * p.Jw * t3 * t5;
-  const Scalar t9 = runtime::CosOfSum(r(0), t4 * t4, -t2 * t2);
-  const Scalar t10 = t9 * t9;
-  const Scalar t11 = Scalar(-4) * t10 * (Scalar(2) * t0 * t3 * t5 - t0 * t6 - t0 * t7 - Scalar(4) * t3 * t5);
-  if (!(abs(t8) > tolerance * (Scalar(2) * abs(t0 * p.m * t3 * t5) + abs(t0 * p.m * t6) + abs(t0 * p.m * t7) + Scalar(4) * abs(p.J * t3 * t5) + Scalar(4) * abs(p.Jr * t3 * t5) + Scalar(8) * abs(p.Jw * t3 * t5))) ||
-      !(abs(t9) > tolerance)) {
-    if (determinant != nullptr) *determinant = t11;
+  const Scalar t9 = Scalar(-4) * (Scalar(2) * t0 * t3 * t5 - t0 * t6 - t0 * t7 - Scalar(4) * t3 * t5);
+  if (!(abs(t8) > tolerance * (Scalar(2) * abs(t0 * p.m * t3 * t5) + abs(t0 * p.m * t6) + abs(t0 * p.m * t7) + Scalar(4) * abs(p.J * t3 * t5) + Scalar(4) * abs(p.Jr * t3 * t5) + Scalar(8) * abs(p.Jw * t3 * t5)))) {
+    if (determinant != nullptr) *determinant = t9;
     out.setZero();
     return runtime::Status::kSingular;
   }
-  const Scalar t12 = Scalar(2) * p.Jw;
-  const Scalar t13 = p.Jr * p.Jr;
-  const Scalar t14 = Scalar(1) / (t8 * t8);
-  const Scalar t15 = Scalar(1) / t8;
-  out(0, 0) = t12;
+  const Scalar t10 = Scalar(2) * p.Jw;
+  const Scalar t11 = p.Jr * p.Jr;
+  const Scalar t12 = runtime::CosOfSum(r(0), t4 * t4, -t2 * t2);
+  const Scalar t13 = Scalar(1) / (t8 * t8);
+  const Scalar t14 = Scalar(1) / t8;
+  out(0, 0) = t10;
   out(0, 1) = Scalar(0);
   out(1, 0) = Scalar(0);
-  out(1, 1) = Scalar(4) * t0 * p.m * t13 * t3 * t10 * t5 * t14 + p.Jr + Scalar(8) * t13 * t3 * t5 * t15 + Scalar(16) * t13 * t6 * t7 * t14 * (p.J + p.Jr + t12);
-  if (determinant != nullptr) *determinant = t11;
+  out(1, 1) = Scalar(4) * t0 * p.m * t11 * t3 * t12 * t12 * t5 * t13 + p.Jr + Scalar(8) * t11 * t3 * t5 * t14 + Scalar(16) * t11 * t6 * t7 * t13 * (p.J + p.Jr + t10);
+  if (determinant != nullptr) *determinant = t9;
   return runtime::Status::kOk;
 }
 
@@ -546,18 +503,17 @@ runtime::Status Kernels<Scalar>::MassMatrixJacobian(const Shape& r, const Params
   const Scalar t6 = t3 * t3;
   const Scalar t7 = t5 * t5;
   const Scalar t8 = Scalar(2) * t0 * p.m * t3 * t5 - t0 * p.m * t6 - t0 * p.m * t7 - Scalar(4) * p.J * t3 * t5 - Scalar(4) * p.Jr * t3 * t5 - Scalar(8) * p.Jw * t3 * t5;
-  const Scalar t9 = runtime::CosOfSum(r(0), t4 * t4, -t2 * t2);
-  const Scalar t10 = t9 * t9;
-  const Scalar t11 = Scalar(-4) * t10 * (Scalar(2) * t0 * t3 * t5 - t0 * t6 - t0 * t7 - Scalar(4) * t3 * t5);
-  if (!(abs(t8) > tolerance * (Scalar(2) * abs(t0 * p.m * t3 * t5) + abs(t0 * p.m * t6) + abs(t0 * p.m * t7) + Scalar(4) * abs(p.J * t3 * t5) + Scalar(4) * abs(p.Jr * t3 * t5) + Scalar(8) * abs(p.Jw * t3 * t5))) ||
-      !(abs(t9) > tolerance)) {
-    if (determinant != nullptr) *determinant = t11;
+  const Scalar t9 = Scalar(-4) * (Scalar(2) * t0 * t3 * t5 - t0 * t6 - t0 * t7 - Scalar(4) * t3 * t5);
+  if (!(abs(t8) > tolerance * (Scalar(2) * abs(t0 * p.m * t3 * t5) + abs(t0 * p.m * t6) + abs(t0 * p.m * t7) + Scalar(4) * abs(p.J * t3 * t5) + Scalar(4) * abs(p.Jr * t3 * t5) + Scalar(8) * abs(p.Jw * t3 * t5)))) {
+    if (determinant != nullptr) *determinant = t9;
     out.setZero();
     return runtime::Status::kSingular;
   }
-  const Scalar t12 = p.Jr * p.Jr;
-  const Scalar t13 = runtime::SinOfSum(r(0), t2 * t4, t4 * t2);
-  const Scalar t14 = Scalar(1) / (t8 * t8);
+  const Scalar t10 = p.Jr * p.Jr;
+  const Scalar t11 = runtime::SinOfSum(r(0), t2 * t4, t4 * t2);
+  const Scalar t12 = runtime::CosOfSum(r(0), t4 * t4, -t2 * t2);
+  const Scalar t13 = Scalar(1) / (t8 * t8);
+  const Scalar t14 = t12 * t12;
   const Scalar t15 = t4 * t4 * t4;
   const Scalar t16 = t2 * t2 * t2;
   const Scalar t17 = Scalar(4) * t0 * p.m * t2 * t15 - Scalar(4) * t0 * p.m * t16 * t4 - Scalar(4) * p.J * t2 * t15 + Scalar(4) * p.J * t16 * t4 - Scalar(4) * p.Jr * t2 * t15 + Scalar(4) * p.Jr * t16 * t4 - Scalar(8) * p.Jw * t2 * t15 + Scalar(8) * p.Jw * t16 * t4;
@@ -567,12 +523,12 @@ runtime::Status Kernels<Scalar>::MassMatrixJacobian(const Shape& r, const Params
   out(0, 0) = Scalar(0);
   out(0, 1) = Scalar(0);
   out(1, 0) = Scalar(0);
-  out(1, 1) = -Scalar(8) * t0 * p.m * t12 * t13 * t3 * t9 * t5 * t14 + Scalar(4) * t0 * p.m * t12 * t2 * t10 * t15 * t14 - Scalar(8) * t0 * p.m * t12 * t3 * t10 * t5 * t17 * t18 - Scalar(4) * t0 * p.m * t12 * t16 * t10 * t4 * t14 + Scalar(8) * t12 * t2 * t15 * t19 - Scalar(8) * t12 * t3 * t5 * t17 * t14 - Scalar(8) * t12 * t16 * t4 * t19 + Scalar(32) * t12 * t16 * t5 * t5 * t4 * t14 * t20 - Scalar(32) * t12 * t6 * t7 * t17 * t18 * t20 - Scalar(32) * t12 * t3 * t3 * t2 * t15 * t14 * t20;
+  out(1, 1) = -Scalar(8) * t0 * p.m * t10 * t11 * t3 * t12 * t5 * t13 + Scalar(4) * t0 * p.m * t10 * t2 * t14 * t15 * t13 - Scalar(8) * t0 * p.m * t10 * t3 * t14 * t5 * t17 * t18 - Scalar(4) * t0 * p.m * t10 * t16 * t14 * t4 * t13 + Scalar(8) * t10 * t2 * t15 * t19 - Scalar(8) * t10 * t3 * t5 * t17 * t13 - Scalar(8) * t10 * t16 * t4 * t19 + Scalar(32) * t10 * t16 * t5 * t5 * t4 * t13 * t20 - Scalar(32) * t10 * t6 * t7 * t17 * t18 * t20 - Scalar(32) * t10 * t3 * t3 * t2 * t15 * t13 * t20;
   out(2, 0) = Scalar(0);
   out(2, 1) = Scalar(0);
   out(3, 0) = Scalar(0);
   out(3, 1) = Scalar(0);
-  if (determinant != nullptr) *determinant = t11;
+  if (determinant != nullptr) *determinant = t9;
   return runtime::Status::kOk;
 }
 
@@ -592,32 +548,18 @@ runtime::Status Kernels<Scalar>::Coriolis(const Shape& r, const Shape& rdot, con
   const Scalar t6 = t3 * t3;
   const Scalar t7 = t5 * t5;
   const Scalar t8 = Scalar(2) * t0 * p.m * t3 * t5 - t0 * p.m * t6 - t0 * p.m * t7 - Scalar(4) * p.J * t3 * t5 - Scalar(4) * p.Jr * t3 * t5 - Scalar(8) * p.Jw * t3 * t5;
-  const Scalar t9 = runtime::CosOfSum(r(0), t4 * t4, -t2 * t2);
-  const Scalar t10 = t9 * t9;
-  const Scalar t11 = Scalar(-4) * t10 * (Scalar(2) * t0 * t3 * t5 - t0 * t6 - t0 * t7 - Scalar(4) * t3 * t5);
-  if (!(abs(t8) > tolerance * (Scalar(2) * abs(t0 * p.m * t3 * t5) + abs(t0 * p.m * t6) + abs(t0 * p.m * t7) + Scalar(4) * abs(p.J * t3 * t5) + Scalar(4) * abs(p.Jr * t3 * t5) + Scalar(8) * abs(p.Jw * t3 * t5))) ||
-      !(abs(t9) > tolerance)) {
-    if (determinant != nullptr) *determinant = t11;
+  const Scalar t9 = Scalar(-4) * (Scalar(2) * t0 * t3 * t5 - t0 * t6 - t0 * t7 - Scalar(4) * t3 * t5);
+  if (!(abs(t8) > tolerance * (Scalar(2) * abs(t0 * p.m * t3 * t5) + abs(t0 * p.m * t6) + abs(t0 * p.m * t7) + Scalar(4) * abs(p.J * t3 * t5) + Scalar(4) * abs(p.Jr * t3 * t5) + Scalar(8) * abs(p.Jw * t3 * t5)))) {
+    if (determinant != nullptr) *determinant = t9;
     out.setZero();
     return runtime::Status::kSingular;
   }
-  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {
-    // Next to the singular set: evaluated in the wider type (cancelling velocity terms).
-    if (abs(t9) < Scalar(0.01)) {
-      using Wide = runtime::WiderScalar<Scalar>;
-      typename Kernels<Wide>::CoriolisType wide;
-      Wide wide_determinant = 0;
-      const runtime::Status status = Kernels<Wide>::Coriolis(r.template cast<Wide>(), rdot.template cast<Wide>(), p.template Cast<Wide>(), wide,
-          &wide_determinant, static_cast<Wide>(tolerance));
-      out = wide.template cast<Scalar>();
-      if (determinant != nullptr) *determinant = static_cast<Scalar>(wide_determinant);
-      return status;
-    }
-  }
-  const Scalar t12 = p.Jr * p.Jr;
-  const Scalar t13 = rdot(1) * rdot(1);
-  const Scalar t14 = runtime::SinOfSum(r(0), t2 * t4, t4 * t2);
-  const Scalar t15 = Scalar(1) / (t8 * t8);
+  const Scalar t10 = p.Jr * p.Jr;
+  const Scalar t11 = rdot(1) * rdot(1);
+  const Scalar t12 = runtime::SinOfSum(r(0), t2 * t4, t4 * t2);
+  const Scalar t13 = runtime::CosOfSum(r(0), t4 * t4, -t2 * t2);
+  const Scalar t14 = Scalar(1) / (t8 * t8);
+  const Scalar t15 = t13 * t13;
   const Scalar t16 = t4 * t4 * t4;
   const Scalar t17 = t2 * t2 * t2;
   const Scalar t18 = Scalar(4) * t0 * p.m * t2 * t16 - Scalar(4) * t0 * p.m * t17 * t4 - Scalar(4) * p.J * t2 * t16 + Scalar(4) * p.J * t17 * t4 - Scalar(4) * p.Jr * t2 * t16 + Scalar(4) * p.Jr * t17 * t4 - Scalar(8) * p.Jw * t2 * t16 + Scalar(8) * p.Jw * t17 * t4;
@@ -625,26 +567,10 @@ runtime::Status Kernels<Scalar>::Coriolis(const Shape& r, const Shape& rdot, con
   const Scalar t20 = Scalar(1) / t8;
   const Scalar t21 = p.J + p.Jr + Scalar(2) * p.Jw;
   const Scalar t22 = p.Jr * rdot(1) + Scalar(4) * p.Jr * rdot(1) * t3 * t5 * t20 * t21;
-  const Scalar t23 = Scalar(4) * p.Jr * rdot(1) * t2 * t16 * t20 * t21 - Scalar(4) * p.Jr * rdot(1) * t3 * t5 * t18 * t15 * t21 - Scalar(4) * p.Jr * rdot(1) * t17 * t4 * t20 * t21;
-  const Scalar t24 = Scalar(4) * t12 * rdot(1) * t2 * t16 * t20 - Scalar(4) * t12 * rdot(1) * t3 * t5 * t18 * t15 - Scalar(4) * t12 * rdot(1) * t17 * t4 * t20;
-  const Scalar t25 = Scalar(4) * t0 * p.m * t12 * t13 * t14 * t3 * t9 * t5 * t15 - Scalar(2) * t0 * p.m * t12 * t13 * t2 * t10 * t16 * t15 + Scalar(4) * t0 * p.m * t12 * t13 * t3 * t10 * t5 * t18 * t19 + Scalar(2) * t0 * p.m * t12 * t13 * t17 * t10 * t4 * t15 - Scalar(2) * p.Jr * rdot(1) * t2 * t16 * t20 * t22 + Scalar(2) * p.Jr * rdot(1) * t3 * t5 * t18 * t15 * t22 - Scalar(2) * p.Jr * rdot(1) * t3 * t5 * t20 * t23 + Scalar(2) * p.Jr * rdot(1) * t17 * t4 * t20 * t22 - Scalar(0.5) * rdot(1) * t24;
-  const Scalar t26 = -rdot(0) * (Scalar(8) * t0 * p.m * t12 * rdot(1) * t14 * t3 * t9 * t5 * t15 - Scalar(4) * t0 * p.m * t12 * rdot(1) * t2 * t10 * t16 * t15 + Scalar(8) * t0 * p.m * t12 * rdot(1) * t3 * t10 * t5 * t18 * t19 + Scalar(4) * t0 * p.m * t12 * rdot(1) * t17 * t10 * t4 * t15 - Scalar(4) * p.Jr * t2 * t16 * t20 * t22 + Scalar(4) * p.Jr * t3 * t5 * t18 * t15 * t22 - Scalar(4) * p.Jr * t3 * t5 * t20 * t23 + Scalar(4) * p.Jr * t17 * t4 * t20 * t22 - Scalar(4) * t12 * rdot(1) * t2 * t16 * t20 + Scalar(4) * t12 * rdot(1) * t3 * t5 * t18 * t15 + Scalar(4) * t12 * rdot(1) * t17 * t4 * t20);
-  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {
-    // The result cancels against its terms: evaluated in the wider type.
-    if (std::max(std::max(Scalar(0), abs(t25)), abs(t26)) < Scalar(0.01) * std::max(std::max(Scalar(0), abs(Scalar(4) * abs(t0 * p.m * t12 * t13 * t14 * t3 * t9 * t5 * t15) + Scalar(2) * abs(t0 * p.m * t12 * t13 * t2 * t10 * t16 * t15) + Scalar(4) * abs(t0 * p.m * t12 * t13 * t3 * t10 * t5 * t18 * t19) + Scalar(2) * abs(t0 * p.m * t12 * t13 * t17 * t10 * t4 * t15) + Scalar(2) * abs(p.Jr * rdot(1) * t2 * t16 * t20 * t22) + Scalar(2) * abs(p.Jr * rdot(1) * t3 * t5 * t18 * t15 * t22) + Scalar(2) * abs(p.Jr * rdot(1) * t3 * t5 * t20 * t23) + Scalar(2) * abs(p.Jr * rdot(1) * t17 * t4 * t20 * t22) + Scalar(0.5) * abs(rdot(1) * t24))), abs(abs(t26)))) {
-      using Wide = runtime::WiderScalar<Scalar>;
-      typename Kernels<Wide>::CoriolisType wide;
-      Wide wide_determinant = 0;
-      const runtime::Status status = Kernels<Wide>::Coriolis(r.template cast<Wide>(), rdot.template cast<Wide>(), p.template Cast<Wide>(), wide,
-          &wide_determinant, static_cast<Wide>(tolerance));
-      out = wide.template cast<Scalar>();
-      if (determinant != nullptr) *determinant = static_cast<Scalar>(wide_determinant);
-      return status;
-    }
-  }
-  out(0) = t25;
-  out(1) = t26;
-  if (determinant != nullptr) *determinant = t11;
+  const Scalar t23 = Scalar(4) * p.Jr * rdot(1) * t2 * t16 * t20 * t21 - Scalar(4) * p.Jr * rdot(1) * t3 * t5 * t18 * t14 * t21 - Scalar(4) * p.Jr * rdot(1) * t17 * t4 * t20 * t21;
+  out(0) = Scalar(4) * t0 * p.m * t10 * t11 * t12 * t3 * t13 * t5 * t14 - Scalar(2) * t0 * p.m * t10 * t11 * t2 * t15 * t16 * t14 + Scalar(4) * t0 * p.m * t10 * t11 * t3 * t15 * t5 * t18 * t19 + Scalar(2) * t0 * p.m * t10 * t11 * t17 * t15 * t4 * t14 - Scalar(2) * p.Jr * rdot(1) * t2 * t16 * t20 * t22 + Scalar(2) * p.Jr * rdot(1) * t3 * t5 * t18 * t14 * t22 - Scalar(2) * p.Jr * rdot(1) * t3 * t5 * t20 * t23 + Scalar(2) * p.Jr * rdot(1) * t17 * t4 * t20 * t22 - Scalar(0.5) * rdot(1) * (Scalar(4) * t10 * rdot(1) * t2 * t16 * t20 - Scalar(4) * t10 * rdot(1) * t3 * t5 * t18 * t14 - Scalar(4) * t10 * rdot(1) * t17 * t4 * t20);
+  out(1) = -rdot(0) * (Scalar(8) * t0 * p.m * t10 * rdot(1) * t12 * t3 * t13 * t5 * t14 - Scalar(4) * t0 * p.m * t10 * rdot(1) * t2 * t15 * t16 * t14 + Scalar(8) * t0 * p.m * t10 * rdot(1) * t3 * t15 * t5 * t18 * t19 + Scalar(4) * t0 * p.m * t10 * rdot(1) * t17 * t15 * t4 * t14 - Scalar(4) * p.Jr * t2 * t16 * t20 * t22 + Scalar(4) * p.Jr * t3 * t5 * t18 * t14 * t22 - Scalar(4) * p.Jr * t3 * t5 * t20 * t23 + Scalar(4) * p.Jr * t17 * t4 * t20 * t22 - Scalar(4) * t10 * rdot(1) * t2 * t16 * t20 + Scalar(4) * t10 * rdot(1) * t3 * t5 * t18 * t14 + Scalar(4) * t10 * rdot(1) * t17 * t4 * t20);
+  if (determinant != nullptr) *determinant = t9;
   return runtime::Status::kOk;
 }
 
@@ -667,60 +593,27 @@ runtime::Status Kernels<Scalar>::NonholonomicTerm(const Shape& r, const Shape& r
   const Scalar t9 = t5 * t5;
   const Scalar t10 = -t0 * p.m * t9;
   const Scalar t11 = t6 + t8 + t10 - Scalar(4) * p.J * t3 * t5 - Scalar(4) * p.Jr * t3 * t5 - Scalar(8) * p.Jw * t3 * t5;
-  const Scalar t12 = runtime::CosOfSum(r(0), t4 * t4, -t2 * t2);
-  const Scalar t13 = Scalar(-4) * t12 * t12 * (Scalar(2) * t0 * t3 * t5 - t0 * t7 - t0 * t9 - Scalar(4) * t3 * t5);
-  if (!(abs(t11) > tolerance * (Scalar(2) * abs(t0 * p.m * t3 * t5) + abs(t0 * p.m * t7) + abs(t0 * p.m * t9) + Scalar(4) * abs(p.J * t3 * t5) + Scalar(4) * abs(p.Jr * t3 * t5) + Scalar(8) * abs(p.Jw * t3 * t5))) ||
-      !(abs(t12) > tolerance)) {
-    if (determinant != nullptr) *determinant = t13;
+  const Scalar t12 = Scalar(-4) * (Scalar(2) * t0 * t3 * t5 - t0 * t7 - t0 * t9 - Scalar(4) * t3 * t5);
+  if (!(abs(t11) > tolerance * (Scalar(2) * abs(t0 * p.m * t3 * t5) + abs(t0 * p.m * t7) + abs(t0 * p.m * t9) + Scalar(4) * abs(p.J * t3 * t5) + Scalar(4) * abs(p.Jr * t3 * t5) + Scalar(8) * abs(p.Jw * t3 * t5)))) {
+    if (determinant != nullptr) *determinant = t12;
     out.setZero();
     return runtime::Status::kSingular;
   }
-  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {
-    // Next to the singular set: evaluated in the wider type (cancelling velocity terms).
-    if (abs(t12) < Scalar(0.01)) {
-      using Wide = runtime::WiderScalar<Scalar>;
-      typename Kernels<Wide>::NonholonomicTermType wide;
-      Wide wide_determinant = 0;
-      const runtime::Status status = Kernels<Wide>::NonholonomicTerm(r.template cast<Wide>(), rdot.template cast<Wide>(), momentum.template cast<Wide>(), p.template Cast<Wide>(), wide,
-          &wide_determinant, static_cast<Wide>(tolerance));
-      out = wide.template cast<Scalar>();
-      if (determinant != nullptr) *determinant = static_cast<Scalar>(wide_determinant);
-      return status;
-    }
-  }
+  const Scalar t13 = runtime::CosOfSum(r(0), t4 * t4, -t2 * t2);
   const Scalar t14 = Scalar(1) / (t11 * t11);
   const Scalar t15 = Scalar(1) / t11;
   const Scalar t16 = p.J + p.Jr + Scalar(2) * p.Jw;
   const Scalar t17 = p.Jr * rdot(1) + Scalar(4) * p.Jr * rdot(1) * t3 * t5 * t15 * t16;
   const Scalar t18 = p.Jr * p.Jr;
-  const Scalar t19 = rdot(1) * rdot(1);
-  const Scalar t20 = Scalar(1) / (t11 * t11 * t11);
-  const Scalar t21 = t6 + t8 + t10 + Scalar(4) * p.J * t3 * t5 + Scalar(4) * p.Jr * t3 * t5 + Scalar(8) * p.Jw * t3 * t5;
-  const Scalar t22 = -Scalar(4) * t0 * p.m * p.Jr * rdot(1) * t2 * t12 * t4 * t14 * t17 + Scalar(2) * t0 * p.m * t18 * t19 * t2 * t12 * t4 * t20 * t21;
-  const Scalar t23 = Scalar(1) / (t12 * t11);
-  const Scalar t24 = runtime::SinOfSum(r(0), t2 * t4, t4 * t2);
-  const Scalar t25 = t4 * t4 * t4;
-  const Scalar t26 = t2 * t2 * t2;
-  const Scalar t27 = Scalar(4) * t0 * p.m * t2 * t25 - Scalar(4) * t0 * p.m * t26 * t4 - Scalar(4) * p.J * t2 * t25 + Scalar(4) * p.J * t26 * t4 - Scalar(4) * p.Jr * t2 * t25 + Scalar(4) * p.Jr * t26 * t4 - Scalar(8) * p.Jw * t2 * t25 + Scalar(8) * p.Jw * t26 * t4;
-  const Scalar t28 = Scalar(2) * p.l * p.Jr * t24 * t2 * t4 * t15 + Scalar(2) * p.l * p.Jr * t2 * t12 * t4 * t27 * t14 + p.l * p.Jr * t3 * t12 * t15 - p.l * p.Jr * t12 * t5 * t15;
-  const Scalar t29 = Scalar(4) * p.Jr * t2 * t25 * t15 - Scalar(4) * p.Jr * t3 * t5 * t27 * t14 - Scalar(4) * p.Jr * t26 * t4 * t15;
-  const Scalar t30 = Scalar(0.5) * p.l * p.m * rdot(0) * momentum(0) * t12 * t23 * t28 + Scalar(4) * t0 * p.m * p.Jr * rdot(0) * t2 * t12 * t4 * t14 * t17 - Scalar(2) * t0 * p.m * t18 * rdot(0) * rdot(1) * t2 * t12 * t4 * t20 * t21 - rdot(0) * momentum(0) * t2 * t4 * t23 * t16 * t29;
-  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {
-    // The result cancels against its terms: evaluated in the wider type.
-    if (std::max(std::max(Scalar(0), abs(t22)), abs(t30)) < Scalar(0.01) * std::max(std::max(Scalar(0), abs(Scalar(4) * abs(t0 * p.m * p.Jr * rdot(1) * t2 * t12 * t4 * t14 * t17) + Scalar(2) * abs(t0 * p.m * t18 * t19 * t2 * t12 * t4 * t20 * t21))), abs(Scalar(0.5) * abs(p.l * p.m * rdot(0) * momentum(0) * t12 * t23 * t28) + Scalar(4) * abs(t0 * p.m * p.Jr * rdot(0) * t2 * t12 * t4 * t14 * t17) + Scalar(2) * abs(t0 * p.m * t18 * rdot(0) * rdot(1) * t2 * t12 * t4 * t20 * t21) + abs(rdot(0) * momentum(0) * t2 * t4 * t23 * t16 * t29)))) {
-      using Wide = runtime::WiderScalar<Scalar>;
-      typename Kernels<Wide>::NonholonomicTermType wide;
-      Wide wide_determinant = 0;
-      const runtime::Status status = Kernels<Wide>::NonholonomicTerm(r.template cast<Wide>(), rdot.template cast<Wide>(), momentum.template cast<Wide>(), p.template Cast<Wide>(), wide,
-          &wide_determinant, static_cast<Wide>(tolerance));
-      out = wide.template cast<Scalar>();
-      if (determinant != nullptr) *determinant = static_cast<Scalar>(wide_determinant);
-      return status;
-    }
-  }
-  out(0) = t22;
-  out(1) = t30;
-  if (determinant != nullptr) *determinant = t13;
+  const Scalar t19 = Scalar(1) / (t11 * t11 * t11);
+  const Scalar t20 = t6 + t8 + t10 + Scalar(4) * p.J * t3 * t5 + Scalar(4) * p.Jr * t3 * t5 + Scalar(8) * p.Jw * t3 * t5;
+  const Scalar t21 = runtime::SinOfSum(r(0), t2 * t4, t4 * t2);
+  const Scalar t22 = t4 * t4 * t4;
+  const Scalar t23 = t2 * t2 * t2;
+  const Scalar t24 = Scalar(4) * t0 * p.m * t2 * t22 - Scalar(4) * t0 * p.m * t23 * t4 - Scalar(4) * p.J * t2 * t22 + Scalar(4) * p.J * t23 * t4 - Scalar(4) * p.Jr * t2 * t22 + Scalar(4) * p.Jr * t23 * t4 - Scalar(8) * p.Jw * t2 * t22 + Scalar(8) * p.Jw * t23 * t4;
+  out(0) = -Scalar(4) * t0 * p.m * p.Jr * rdot(1) * t2 * t13 * t4 * t14 * t17 + Scalar(2) * t0 * p.m * t18 * rdot(1) * rdot(1) * t2 * t13 * t4 * t19 * t20;
+  out(1) = -Scalar(0.5) * p.l * p.m * rdot(0) * momentum(0) * t13 * (Scalar(2) * p.l * p.Jr * t21 * t2 * t4 * t15 + Scalar(2) * p.l * p.Jr * t2 * t13 * t4 * t24 * t14 + p.l * p.Jr * t3 * t13 * t15 - p.l * p.Jr * t13 * t5 * t15) * t15 + Scalar(4) * t0 * p.m * p.Jr * rdot(0) * t2 * t13 * t4 * t14 * t17 - Scalar(2) * t0 * p.m * t18 * rdot(0) * rdot(1) * t2 * t13 * t4 * t19 * t20 + rdot(0) * momentum(0) * t2 * t4 * t15 * t16 * (Scalar(4) * p.Jr * t2 * t22 * t15 - Scalar(4) * p.Jr * t3 * t5 * t24 * t14 - Scalar(4) * p.Jr * t23 * t4 * t15);
+  if (determinant != nullptr) *determinant = t12;
   return runtime::Status::kOk;
 }
 
@@ -740,21 +633,21 @@ runtime::Status Kernels<Scalar>::ForwardDynamics(const Shape& r, const Shape& rd
   const Scalar t6 = t3 * t3;
   const Scalar t7 = t5 * t5;
   const Scalar t8 = Scalar(2) * t0 * p.m * t3 * t5 - t0 * p.m * t6 - t0 * p.m * t7 - Scalar(4) * p.J * t3 * t5 - Scalar(4) * p.Jr * t3 * t5 - Scalar(8) * p.Jw * t3 * t5;
-  const Scalar t9 = runtime::CosOfSum(r(0), t4 * t4, -t2 * t2);
-  const Scalar t10 = abs(p.m);
-  const Scalar t11 = Scalar(2) * p.Jw;
-  const Scalar t12 = p.J + p.Jr + t11;
-  const Scalar t13 = abs(p.Jr);
-  const Scalar t14 = p.Jr * p.Jr;
-  const Scalar t15 = Scalar(1) / t12;
-  const Scalar t16 = p.Jr - t14 * t15;
-  const Scalar t17 = Scalar(1) / (t12 * t12);
-  const Scalar t18 = Scalar(1) / t16;
-  const Scalar t19 = p.l * t9 * (p.l * t14 * t9 * t17 * t18 + p.l * t9 * t15);
+  const Scalar t9 = abs(p.m);
+  const Scalar t10 = Scalar(2) * p.Jw;
+  const Scalar t11 = p.J + p.Jr + t10;
+  const Scalar t12 = abs(p.Jr);
+  const Scalar t13 = p.Jr * p.Jr;
+  const Scalar t14 = Scalar(1) / t11;
+  const Scalar t15 = p.Jr - t13 * t14;
+  const Scalar t16 = runtime::CosOfSum(r(0), t4 * t4, -t2 * t2);
+  const Scalar t17 = Scalar(1) / (t11 * t11);
+  const Scalar t18 = Scalar(1) / t15;
+  const Scalar t19 = p.l * t16 * (p.l * t13 * t16 * t17 * t18 + p.l * t16 * t14);
   const Scalar t20 = Scalar(1) / p.m;
   const Scalar t21 = runtime::SinOfSum(r(0), t2 * t4, t4 * t2);
   const Scalar t22 = t20 * t21 * t21;
-  const Scalar t23 = t9 * t9;
+  const Scalar t23 = t16 * t16;
   const Scalar t24 = t20 * t23;
   const Scalar t25 = t19 + t22 + t24;
   const Scalar t26 = abs(t19);
@@ -764,63 +657,31 @@ runtime::Status Kernels<Scalar>::ForwardDynamics(const Shape& r, const Shape& rd
   const Scalar t30 = t29 * t29;
   const Scalar t31 = Scalar(1) / t25;
   const Scalar t32 = t19 + t22 + t24 - t30 * t31;
-  const Scalar t33 = Scalar(-4) * t23 * (Scalar(2) * t0 * t3 * t5 - t0 * t6 - t0 * t7 - Scalar(4) * t3 * t5);
+  const Scalar t33 = Scalar(-4) * (Scalar(2) * t0 * t3 * t5 - t0 * t6 - t0 * t7 - Scalar(4) * t3 * t5);
   if (!(abs(t8) > tolerance * (Scalar(2) * abs(t0 * p.m * t3 * t5) + abs(t0 * p.m * t6) + abs(t0 * p.m * t7) + Scalar(4) * abs(p.J * t3 * t5) + Scalar(4) * abs(p.Jr * t3 * t5) + Scalar(8) * abs(p.Jw * t3 * t5))) ||
-      !(abs(t9) > tolerance) ||
-      !(abs(p.m) > tolerance * (t10)) ||
-      !(abs(p.m) > tolerance * (t10)) ||
-      !(abs(t12) > tolerance * (abs(p.J) + t13 + Scalar(2) * abs(p.Jw))) ||
-      !(abs(t11) > tolerance * (abs(t11))) ||
-      !(abs(t16) > tolerance * (t13 + abs(t14 * t15))) ||
+      !(abs(p.m) > tolerance * (t9)) ||
+      !(abs(p.m) > tolerance * (t9)) ||
+      !(abs(t11) > tolerance * (abs(p.J) + t12 + Scalar(2) * abs(p.Jw))) ||
+      !(abs(t10) > tolerance * (abs(t10))) ||
+      !(abs(t15) > tolerance * (t12 + abs(t13 * t14))) ||
       !(abs(t25) > tolerance * (t26 + t27 + t28)) ||
       !(abs(t32) > tolerance * (t26 + t27 + t28 + abs(t30 * t31)))) {
     if (determinant != nullptr) *determinant = t33;
     out.setZero();
     return runtime::Status::kSingular;
   }
-  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {
-    // Next to the singular set: evaluated in the wider type (cancelling velocity terms).
-    if (abs(t9) < Scalar(0.01)) {
-      using Wide = runtime::WiderScalar<Scalar>;
-      typename Kernels<Wide>::ForwardDynamicsType wide;
-      Wide wide_determinant = 0;
-      const runtime::Status status = Kernels<Wide>::ForwardDynamics(r.template cast<Wide>(), rdot.template cast<Wide>(), tau.template cast<Wide>(), momentum.template cast<Wide>(), p.template Cast<Wide>(), wide,
-          &wide_determinant, static_cast<Wide>(tolerance));
-      out = wide.template cast<Scalar>();
-      if (determinant != nullptr) *determinant = static_cast<Scalar>(wide_determinant);
-      return status;
-    }
-  }
-  const Scalar t34 = Scalar(1) / t11;
-  const Scalar t35 = tau(0) * t34;
-  const Scalar t36 = p.l * p.Jr * tau(1) * t9 * t15 * t18;
-  const Scalar t37 = Scalar(1) / t8;
-  const Scalar t38 = Scalar(1) / (t9 * t8);
-  const Scalar t39 = Scalar(4) * p.Jr * rdot(1) * t3 * t5 * t37 + momentum(0) * t2 * t4 * t38;
-  const Scalar t40 = p.l * rdot(0) * t21 * t39;
-  const Scalar t41 = Scalar(2) * p.l * p.Jr * rdot(1) * t2 * t9 * t4 * t37 + Scalar(0.5) * p.l * momentum(0) * t9 * t38;
-  const Scalar t42 = rdot(0) * t9 * t41;
-  const Scalar t43 = t36 + t40 + t42 + t9 * t41 * t39;
-  const Scalar t44 = t36 + t40 + t42 - t9 * t41 * t39 - t43 * t29 * t31;
-  const Scalar t45 = Scalar(1) / t32;
-  const Scalar t46 = p.l * p.Jr * t9 * t15 * t18 * (t44 * t29 * t31 * t45 - t43 * t31);
-  const Scalar t47 = tau(1) * t18;
-  const Scalar t48 = -p.l * p.Jr * t9 * t44 * t45 * t15 * t18 + t46 + t47;
-  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {
-    // The result cancels against its terms: evaluated in the wider type.
-    if (std::max(std::max(Scalar(0), abs(t35)), abs(t48)) < Scalar(0.01) * std::max(std::max(Scalar(0), abs(abs(t35))), abs(abs(p.l * p.Jr * t9 * t44 * t45 * t15 * t18) + abs(t46) + abs(t47)))) {
-      using Wide = runtime::WiderScalar<Scalar>;
-      typename Kernels<Wide>::ForwardDynamicsType wide;
-      Wide wide_determinant = 0;
-      const runtime::Status status = Kernels<Wide>::ForwardDynamics(r.template cast<Wide>(), rdot.template cast<Wide>(), tau.template cast<Wide>(), momentum.template cast<Wide>(), p.template Cast<Wide>(), wide,
-          &wide_determinant, static_cast<Wide>(tolerance));
-      out = wide.template cast<Scalar>();
-      if (determinant != nullptr) *determinant = static_cast<Scalar>(wide_determinant);
-      return status;
-    }
-  }
-  out(0) = t35;
-  out(1) = t48;
+  const Scalar t34 = Scalar(1) / t10;
+  const Scalar t35 = p.l * p.Jr * tau(1) * t16 * t14 * t18;
+  const Scalar t36 = Scalar(1) / t8;
+  const Scalar t37 = Scalar(4) * p.Jr * rdot(1) * t3 * t5 * t36 - momentum(0) * t2 * t4 * t36;
+  const Scalar t38 = p.l * rdot(0) * t21 * t37;
+  const Scalar t39 = Scalar(2) * p.l * p.Jr * rdot(1) * t2 * t16 * t4 * t36 - Scalar(0.5) * p.l * momentum(0) * t16 * t36;
+  const Scalar t40 = rdot(0) * t16 * t39;
+  const Scalar t41 = t35 + t38 + t40 + t16 * t39 * t37;
+  const Scalar t42 = t35 + t38 + t40 - t16 * t39 * t37 - t41 * t29 * t31;
+  const Scalar t43 = Scalar(1) / t32;
+  out(0) = tau(0) * t34;
+  out(1) = -p.l * p.Jr * t16 * t42 * t43 * t14 * t18 + p.l * p.Jr * t16 * t14 * t18 * (t42 * t29 * t31 * t43 - t41 * t31) + tau(1) * t18;
   if (determinant != nullptr) *determinant = t33;
   return runtime::Status::kOk;
 }
@@ -844,66 +705,31 @@ runtime::Status Kernels<Scalar>::InverseDynamics(const Shape& r, const Shape& rd
   const Scalar t9 = t5 * t5;
   const Scalar t10 = -t0 * p.m * t9;
   const Scalar t11 = t6 + t8 + t10 - Scalar(4) * p.J * t3 * t5 - Scalar(4) * p.Jr * t3 * t5 - Scalar(8) * p.Jw * t3 * t5;
-  const Scalar t12 = runtime::CosOfSum(r(0), t4 * t4, -t2 * t2);
-  const Scalar t13 = t12 * t12;
-  const Scalar t14 = Scalar(-4) * t13 * (Scalar(2) * t0 * t3 * t5 - t0 * t7 - t0 * t9 - Scalar(4) * t3 * t5);
-  if (!(abs(t11) > tolerance * (Scalar(2) * abs(t0 * p.m * t3 * t5) + abs(t0 * p.m * t7) + abs(t0 * p.m * t9) + Scalar(4) * abs(p.J * t3 * t5) + Scalar(4) * abs(p.Jr * t3 * t5) + Scalar(8) * abs(p.Jw * t3 * t5))) ||
-      !(abs(t12) > tolerance)) {
-    if (determinant != nullptr) *determinant = t14;
+  const Scalar t12 = Scalar(-4) * (Scalar(2) * t0 * t3 * t5 - t0 * t7 - t0 * t9 - Scalar(4) * t3 * t5);
+  if (!(abs(t11) > tolerance * (Scalar(2) * abs(t0 * p.m * t3 * t5) + abs(t0 * p.m * t7) + abs(t0 * p.m * t9) + Scalar(4) * abs(p.J * t3 * t5) + Scalar(4) * abs(p.Jr * t3 * t5) + Scalar(8) * abs(p.Jw * t3 * t5)))) {
+    if (determinant != nullptr) *determinant = t12;
     out.setZero();
     return runtime::Status::kSingular;
   }
-  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {
-    // Next to the singular set: evaluated in the wider type (cancelling velocity terms).
-    if (abs(t12) < Scalar(0.01)) {
-      using Wide = runtime::WiderScalar<Scalar>;
-      typename Kernels<Wide>::InverseDynamicsType wide;
-      Wide wide_determinant = 0;
-      const runtime::Status status = Kernels<Wide>::InverseDynamics(r.template cast<Wide>(), rdot.template cast<Wide>(), rddot.template cast<Wide>(), momentum.template cast<Wide>(), p.template Cast<Wide>(), wide,
-          &wide_determinant, static_cast<Wide>(tolerance));
-      out = wide.template cast<Scalar>();
-      if (determinant != nullptr) *determinant = static_cast<Scalar>(wide_determinant);
-      return status;
-    }
-  }
-  const Scalar t15 = Scalar(1) / (t11 * t11);
-  const Scalar t16 = Scalar(1) / t11;
-  const Scalar t17 = p.J + p.Jr + Scalar(2) * p.Jw;
-  const Scalar t18 = p.Jr * rdot(1) + Scalar(4) * p.Jr * rdot(1) * t3 * t5 * t16 * t17;
-  const Scalar t19 = p.Jr * p.Jr;
-  const Scalar t20 = rdot(1) * rdot(1);
-  const Scalar t21 = runtime::SinOfSum(r(0), t2 * t4, t4 * t2);
-  const Scalar t22 = Scalar(1) / (t11 * t11 * t11);
-  const Scalar t23 = t6 + t8 + t10 + Scalar(4) * p.J * t3 * t5 + Scalar(4) * p.Jr * t3 * t5 + Scalar(8) * p.Jw * t3 * t5;
+  const Scalar t13 = runtime::CosOfSum(r(0), t4 * t4, -t2 * t2);
+  const Scalar t14 = Scalar(1) / (t11 * t11);
+  const Scalar t15 = Scalar(1) / t11;
+  const Scalar t16 = p.J + p.Jr + Scalar(2) * p.Jw;
+  const Scalar t17 = p.Jr * rdot(1) + Scalar(4) * p.Jr * rdot(1) * t3 * t5 * t15 * t16;
+  const Scalar t18 = p.Jr * p.Jr;
+  const Scalar t19 = rdot(1) * rdot(1);
+  const Scalar t20 = runtime::SinOfSum(r(0), t2 * t4, t4 * t2);
+  const Scalar t21 = Scalar(1) / (t11 * t11 * t11);
+  const Scalar t22 = t6 + t8 + t10 + Scalar(4) * p.J * t3 * t5 + Scalar(4) * p.Jr * t3 * t5 + Scalar(8) * p.Jw * t3 * t5;
+  const Scalar t23 = t13 * t13;
   const Scalar t24 = t4 * t4 * t4;
   const Scalar t25 = t2 * t2 * t2;
   const Scalar t26 = Scalar(4) * t0 * p.m * t2 * t24 - Scalar(4) * t0 * p.m * t25 * t4 - Scalar(4) * p.J * t2 * t24 + Scalar(4) * p.J * t25 * t4 - Scalar(4) * p.Jr * t2 * t24 + Scalar(4) * p.Jr * t25 * t4 - Scalar(8) * p.Jw * t2 * t24 + Scalar(8) * p.Jw * t25 * t4;
-  const Scalar t27 = Scalar(4) * p.Jr * rdot(1) * t2 * t24 * t16 * t17 - Scalar(4) * p.Jr * rdot(1) * t3 * t5 * t26 * t15 * t17 - Scalar(4) * p.Jr * rdot(1) * t25 * t4 * t16 * t17;
-  const Scalar t28 = Scalar(4) * t19 * rdot(1) * t2 * t24 * t16 - Scalar(4) * t19 * rdot(1) * t3 * t5 * t26 * t15 - Scalar(4) * t19 * rdot(1) * t25 * t4 * t16;
-  const Scalar t29 = -Scalar(4) * t0 * p.m * p.Jr * rdot(1) * t2 * t12 * t4 * t15 * t18 + Scalar(4) * t0 * p.m * t19 * t20 * t21 * t3 * t12 * t5 * t15 + Scalar(2) * t0 * p.m * t19 * t20 * t2 * t12 * t4 * t22 * t23 - Scalar(2) * t0 * p.m * t19 * t20 * t2 * t13 * t24 * t15 + Scalar(4) * t0 * p.m * t19 * t20 * t3 * t13 * t5 * t26 * t22 + Scalar(2) * t0 * p.m * t19 * t20 * t25 * t13 * t4 * t15 - Scalar(2) * p.Jr * rdot(1) * t2 * t24 * t16 * t18 + Scalar(2) * p.Jr * rdot(1) * t3 * t5 * t26 * t15 * t18 - Scalar(2) * p.Jr * rdot(1) * t3 * t5 * t16 * t27 + Scalar(2) * p.Jr * rdot(1) * t25 * t4 * t16 * t18 + Scalar(2) * p.Jw * rddot(0) - Scalar(0.5) * rdot(1) * t28;
-  const Scalar t30 = Scalar(1) / (t12 * t11);
-  const Scalar t31 = Scalar(2) * p.l * p.Jr * t21 * t2 * t4 * t16 + Scalar(2) * p.l * p.Jr * t2 * t12 * t4 * t26 * t15 + p.l * p.Jr * t3 * t12 * t16 - p.l * p.Jr * t12 * t5 * t16;
-  const Scalar t32 = p.Jr * rddot(1);
-  const Scalar t33 = t32 + Scalar(4) * p.Jr * rddot(1) * t3 * t5 * t16 * t17;
-  const Scalar t34 = Scalar(4) * p.Jr * t2 * t24 * t16 - Scalar(4) * p.Jr * t3 * t5 * t26 * t15 - Scalar(4) * p.Jr * t25 * t4 * t16;
-  const Scalar t35 = Scalar(8) * t0 * p.m * t19 * rdot(1) * t21 * t3 * t12 * t5 * t15 - Scalar(4) * t0 * p.m * t19 * rdot(1) * t2 * t13 * t24 * t15 + Scalar(8) * t0 * p.m * t19 * rdot(1) * t3 * t13 * t5 * t26 * t22 + Scalar(4) * t0 * p.m * t19 * rdot(1) * t25 * t13 * t4 * t15 - Scalar(4) * p.Jr * t2 * t24 * t16 * t18 + Scalar(4) * p.Jr * t3 * t5 * t26 * t15 * t18 - Scalar(4) * p.Jr * t3 * t5 * t16 * t27 + Scalar(4) * p.Jr * t25 * t4 * t16 * t18 - Scalar(4) * t19 * rdot(1) * t2 * t24 * t16 + Scalar(4) * t19 * rdot(1) * t3 * t5 * t26 * t15 + Scalar(4) * t19 * rdot(1) * t25 * t4 * t16;
-  const Scalar t36 = Scalar(0.5) * p.l * p.m * rdot(0) * momentum(0) * t12 * t30 * t31 + Scalar(4) * t0 * p.m * p.Jr * rdot(0) * t2 * t12 * t4 * t15 * t18 - Scalar(2) * t0 * p.m * t19 * rdot(0) * rdot(1) * t2 * t12 * t4 * t22 * t23 + Scalar(4) * t0 * p.m * t19 * rddot(1) * t3 * t13 * t5 * t15 + t32 + Scalar(4) * p.Jr * t3 * t5 * t16 * t33 + Scalar(4) * t19 * rddot(1) * t3 * t5 * t16 - rdot(0) * momentum(0) * t2 * t4 * t30 * t17 * t34 - rdot(0) * t35;
-  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {
-    // The result cancels against its terms: evaluated in the wider type.
-    if (std::max(std::max(Scalar(0), abs(t29)), abs(t36)) < Scalar(0.01) * std::max(std::max(Scalar(0), abs(Scalar(4) * abs(t0 * p.m * p.Jr * rdot(1) * t2 * t12 * t4 * t15 * t18) + Scalar(4) * abs(t0 * p.m * t19 * t20 * t21 * t3 * t12 * t5 * t15) + Scalar(2) * abs(t0 * p.m * t19 * t20 * t2 * t12 * t4 * t22 * t23) + Scalar(2) * abs(t0 * p.m * t19 * t20 * t2 * t13 * t24 * t15) + Scalar(4) * abs(t0 * p.m * t19 * t20 * t3 * t13 * t5 * t26 * t22) + Scalar(2) * abs(t0 * p.m * t19 * t20 * t25 * t13 * t4 * t15) + Scalar(2) * abs(p.Jr * rdot(1) * t2 * t24 * t16 * t18) + Scalar(2) * abs(p.Jr * rdot(1) * t3 * t5 * t26 * t15 * t18) + Scalar(2) * abs(p.Jr * rdot(1) * t3 * t5 * t16 * t27) + Scalar(2) * abs(p.Jr * rdot(1) * t25 * t4 * t16 * t18) + Scalar(2) * abs(p.Jw * rddot(0)) + Scalar(0.5) * abs(rdot(1) * t28))), abs(Scalar(0.5) * abs(p.l * p.m * rdot(0) * momentum(0) * t12 * t30 * t31) + Scalar(4) * abs(t0 * p.m * p.Jr * rdot(0) * t2 * t12 * t4 * t15 * t18) + Scalar(2) * abs(t0 * p.m * t19 * rdot(0) * rdot(1) * t2 * t12 * t4 * t22 * t23) + Scalar(4) * abs(t0 * p.m * t19 * rddot(1) * t3 * t13 * t5 * t15) + abs(t32) + Scalar(4) * abs(p.Jr * t3 * t5 * t16 * t33) + Scalar(4) * abs(t19 * rddot(1) * t3 * t5 * t16) + abs(rdot(0) * momentum(0) * t2 * t4 * t30 * t17 * t34) + abs(rdot(0) * t35)))) {
-      using Wide = runtime::WiderScalar<Scalar>;
-      typename Kernels<Wide>::InverseDynamicsType wide;
-      Wide wide_determinant = 0;
-      const runtime::Status status = Kernels<Wide>::InverseDynamics(r.template cast<Wide>(), rdot.template cast<Wide>(), rddot.template cast<Wide>(), momentum.template cast<Wide>(), p.template Cast<Wide>(), wide,
-          &wide_determinant, static_cast<Wide>(tolerance));
-      out = wide.template cast<Scalar>();
-      if (determinant != nullptr) *determinant = static_cast<Scalar>(wide_determinant);
-      return status;
-    }
-  }
-  out(0) = t29;
-  out(1) = t36;
-  if (determinant != nullptr) *determinant = t14;
+  const Scalar t27 = Scalar(4) * p.Jr * rdot(1) * t2 * t24 * t15 * t16 - Scalar(4) * p.Jr * rdot(1) * t3 * t5 * t26 * t14 * t16 - Scalar(4) * p.Jr * rdot(1) * t25 * t4 * t15 * t16;
+  const Scalar t28 = p.Jr * rddot(1);
+  out(0) = -Scalar(4) * t0 * p.m * p.Jr * rdot(1) * t2 * t13 * t4 * t14 * t17 + Scalar(4) * t0 * p.m * t18 * t19 * t20 * t3 * t13 * t5 * t14 + Scalar(2) * t0 * p.m * t18 * t19 * t2 * t13 * t4 * t21 * t22 - Scalar(2) * t0 * p.m * t18 * t19 * t2 * t23 * t24 * t14 + Scalar(4) * t0 * p.m * t18 * t19 * t3 * t23 * t5 * t26 * t21 + Scalar(2) * t0 * p.m * t18 * t19 * t25 * t23 * t4 * t14 - Scalar(2) * p.Jr * rdot(1) * t2 * t24 * t15 * t17 + Scalar(2) * p.Jr * rdot(1) * t3 * t5 * t26 * t14 * t17 - Scalar(2) * p.Jr * rdot(1) * t3 * t5 * t15 * t27 + Scalar(2) * p.Jr * rdot(1) * t25 * t4 * t15 * t17 + Scalar(2) * p.Jw * rddot(0) - Scalar(0.5) * rdot(1) * (Scalar(4) * t18 * rdot(1) * t2 * t24 * t15 - Scalar(4) * t18 * rdot(1) * t3 * t5 * t26 * t14 - Scalar(4) * t18 * rdot(1) * t25 * t4 * t15);
+  out(1) = -Scalar(0.5) * p.l * p.m * rdot(0) * momentum(0) * t13 * (Scalar(2) * p.l * p.Jr * t20 * t2 * t4 * t15 + Scalar(2) * p.l * p.Jr * t2 * t13 * t4 * t26 * t14 + p.l * p.Jr * t3 * t13 * t15 - p.l * p.Jr * t13 * t5 * t15) * t15 + Scalar(4) * t0 * p.m * p.Jr * rdot(0) * t2 * t13 * t4 * t14 * t17 - Scalar(2) * t0 * p.m * t18 * rdot(0) * rdot(1) * t2 * t13 * t4 * t21 * t22 + Scalar(4) * t0 * p.m * t18 * rddot(1) * t3 * t23 * t5 * t14 + t28 + Scalar(4) * p.Jr * t3 * t5 * t15 * (t28 + Scalar(4) * p.Jr * rddot(1) * t3 * t5 * t15 * t16) + Scalar(4) * t18 * rddot(1) * t3 * t5 * t15 + rdot(0) * momentum(0) * t2 * t4 * t15 * t16 * (Scalar(4) * p.Jr * t2 * t24 * t15 - Scalar(4) * p.Jr * t3 * t5 * t26 * t14 - Scalar(4) * p.Jr * t25 * t4 * t15) - rdot(0) * (Scalar(8) * t0 * p.m * t18 * rdot(1) * t20 * t3 * t13 * t5 * t14 - Scalar(4) * t0 * p.m * t18 * rdot(1) * t2 * t23 * t24 * t14 + Scalar(8) * t0 * p.m * t18 * rdot(1) * t3 * t23 * t5 * t26 * t21 + Scalar(4) * t0 * p.m * t18 * rdot(1) * t25 * t23 * t4 * t14 - Scalar(4) * p.Jr * t2 * t24 * t15 * t17 + Scalar(4) * p.Jr * t3 * t5 * t26 * t14 * t17 - Scalar(4) * p.Jr * t3 * t5 * t15 * t27 + Scalar(4) * p.Jr * t25 * t4 * t15 * t17 - Scalar(4) * t18 * rdot(1) * t2 * t24 * t15 + Scalar(4) * t18 * rdot(1) * t3 * t5 * t26 * t14 + Scalar(4) * t18 * rdot(1) * t25 * t4 * t15);
+  if (determinant != nullptr) *determinant = t12;
   return runtime::Status::kOk;
 }
 
@@ -923,52 +749,19 @@ runtime::Status Kernels<Scalar>::KineticEnergy(const Shape& r, const Shape& rdot
   const Scalar t6 = t3 * t3;
   const Scalar t7 = t5 * t5;
   const Scalar t8 = Scalar(2) * t0 * p.m * t3 * t5 - t0 * p.m * t6 - t0 * p.m * t7 - Scalar(4) * p.J * t3 * t5 - Scalar(4) * p.Jr * t3 * t5 - Scalar(8) * p.Jw * t3 * t5;
-  const Scalar t9 = runtime::CosOfSum(r(0), t4 * t4, -t2 * t2);
-  const Scalar t10 = Scalar(-4) * t9 * t9 * (Scalar(2) * t0 * t3 * t5 - t0 * t6 - t0 * t7 - Scalar(4) * t3 * t5);
-  if (!(abs(t8) > tolerance * (Scalar(2) * abs(t0 * p.m * t3 * t5) + abs(t0 * p.m * t6) + abs(t0 * p.m * t7) + Scalar(4) * abs(p.J * t3 * t5) + Scalar(4) * abs(p.Jr * t3 * t5) + Scalar(8) * abs(p.Jw * t3 * t5))) ||
-      !(abs(t9) > tolerance)) {
-    if (determinant != nullptr) *determinant = t10;
+  const Scalar t9 = Scalar(-4) * (Scalar(2) * t0 * t3 * t5 - t0 * t6 - t0 * t7 - Scalar(4) * t3 * t5);
+  if (!(abs(t8) > tolerance * (Scalar(2) * abs(t0 * p.m * t3 * t5) + abs(t0 * p.m * t6) + abs(t0 * p.m * t7) + Scalar(4) * abs(p.J * t3 * t5) + Scalar(4) * abs(p.Jr * t3 * t5) + Scalar(8) * abs(p.Jw * t3 * t5)))) {
+    if (determinant != nullptr) *determinant = t9;
     out = Scalar(0);
     return runtime::Status::kSingular;
   }
-  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {
-    // Next to the singular set: evaluated in the wider type (cancelling velocity terms).
-    if (abs(t9) < Scalar(0.01)) {
-      using Wide = runtime::WiderScalar<Scalar>;
-      Wide wide = 0;
-      Wide wide_determinant = 0;
-      const runtime::Status status = Kernels<Wide>::KineticEnergy(r.template cast<Wide>(), rdot.template cast<Wide>(), momentum.template cast<Wide>(), p.template Cast<Wide>(), wide,
-          &wide_determinant, static_cast<Wide>(tolerance));
-      out = static_cast<Scalar>(wide);
-      if (determinant != nullptr) *determinant = static_cast<Scalar>(wide_determinant);
-      return status;
-    }
-  }
+  const Scalar t10 = runtime::CosOfSum(r(0), t4 * t4, -t2 * t2);
   const Scalar t11 = Scalar(1) / t8;
-  const Scalar t12 = Scalar(1) / (t9 * t8);
-  const Scalar t13 = Scalar(2) * p.l * p.Jr * rdot(1) * t2 * t9 * t4 * t11 + Scalar(0.5) * p.l * momentum(0) * t9 * t12;
-  const Scalar t14 = t13 * t13;
-  const Scalar t15 = p.Jw * rdot(0) * rdot(0);
-  const Scalar t16 = p.Jr * rdot(1);
-  const Scalar t17 = Scalar(4) * p.Jr * rdot(1) * t3 * t5 * t11 + momentum(0) * t2 * t4 * t12;
-  const Scalar t18 = t16 + p.Jr * t17;
-  const Scalar t19 = t16 + (p.J + p.Jr + Scalar(2) * p.Jw) * t17;
-  const Scalar t20 = Scalar(0.5) * p.m * t14 + t15 + Scalar(0.5) * rdot(1) * t18 + Scalar(0.5) * t19 * t17;
-  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {
-    // The result cancels against its terms: evaluated in the wider type.
-    if (std::max(Scalar(0), abs(t20)) < Scalar(0.01) * std::max(Scalar(0), abs(Scalar(0.5) * abs(p.m * t14) + abs(t15) + Scalar(0.5) * abs(rdot(1) * t18) + Scalar(0.5) * abs(t19 * t17)))) {
-      using Wide = runtime::WiderScalar<Scalar>;
-      Wide wide = 0;
-      Wide wide_determinant = 0;
-      const runtime::Status status = Kernels<Wide>::KineticEnergy(r.template cast<Wide>(), rdot.template cast<Wide>(), momentum.template cast<Wide>(), p.template Cast<Wide>(), wide,
-          &wide_determinant, static_cast<Wide>(tolerance));
-      out = static_cast<Scalar>(wide);
-      if (determinant != nullptr) *determinant = static_cast<Scalar>(wide_determinant);
-      return status;
-    }
-  }
-  out = t20;
-  if (determinant != nullptr) *determinant = t10;
+  const Scalar t12 = Scalar(2) * p.l * p.Jr * rdot(1) * t2 * t10 * t4 * t11 - Scalar(0.5) * p.l * momentum(0) * t10 * t11;
+  const Scalar t13 = p.Jr * rdot(1);
+  const Scalar t14 = Scalar(4) * p.Jr * rdot(1) * t3 * t5 * t11 - momentum(0) * t2 * t4 * t11;
+  out = Scalar(0.5) * p.m * t12 * t12 + p.Jw * rdot(0) * rdot(0) + Scalar(0.5) * rdot(1) * (t13 + p.Jr * t14) + Scalar(0.5) * (t13 + (p.J + p.Jr + Scalar(2) * p.Jw) * t14) * t14;
+  if (determinant != nullptr) *determinant = t9;
   return runtime::Status::kOk;
 }
 
@@ -988,49 +781,18 @@ runtime::Status Kernels<Scalar>::BodyVelocity(const Shape& r, const Shape& rdot,
   const Scalar t6 = t3 * t3;
   const Scalar t7 = t5 * t5;
   const Scalar t8 = Scalar(2) * t0 * p.m * t3 * t5 - t0 * p.m * t6 - t0 * p.m * t7 - Scalar(4) * p.J * t3 * t5 - Scalar(4) * p.Jr * t3 * t5 - Scalar(8) * p.Jw * t3 * t5;
-  const Scalar t9 = runtime::CosOfSum(r(0), t4 * t4, -t2 * t2);
-  const Scalar t10 = Scalar(-4) * t9 * t9 * (Scalar(2) * t0 * t3 * t5 - t0 * t6 - t0 * t7 - Scalar(4) * t3 * t5);
-  if (!(abs(t8) > tolerance * (Scalar(2) * abs(t0 * p.m * t3 * t5) + abs(t0 * p.m * t6) + abs(t0 * p.m * t7) + Scalar(4) * abs(p.J * t3 * t5) + Scalar(4) * abs(p.Jr * t3 * t5) + Scalar(8) * abs(p.Jw * t3 * t5))) ||
-      !(abs(t9) > tolerance)) {
-    if (determinant != nullptr) *determinant = t10;
+  const Scalar t9 = Scalar(-4) * (Scalar(2) * t0 * t3 * t5 - t0 * t6 - t0 * t7 - Scalar(4) * t3 * t5);
+  if (!(abs(t8) > tolerance * (Scalar(2) * abs(t0 * p.m * t3 * t5) + abs(t0 * p.m * t6) + abs(t0 * p.m * t7) + Scalar(4) * abs(p.J * t3 * t5) + Scalar(4) * abs(p.Jr * t3 * t5) + Scalar(8) * abs(p.Jw * t3 * t5)))) {
+    if (determinant != nullptr) *determinant = t9;
     out.setZero();
     return runtime::Status::kSingular;
   }
-  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {
-    // Next to the singular set: evaluated in the wider type (cancelling velocity terms).
-    if (abs(t9) < Scalar(0.01)) {
-      using Wide = runtime::WiderScalar<Scalar>;
-      typename Kernels<Wide>::BodyVelocityType wide;
-      Wide wide_determinant = 0;
-      const runtime::Status status = Kernels<Wide>::BodyVelocity(r.template cast<Wide>(), rdot.template cast<Wide>(), momentum.template cast<Wide>(), p.template Cast<Wide>(), wide,
-          &wide_determinant, static_cast<Wide>(tolerance));
-      out = wide.template cast<Scalar>();
-      if (determinant != nullptr) *determinant = static_cast<Scalar>(wide_determinant);
-      return status;
-    }
-  }
+  const Scalar t10 = runtime::CosOfSum(r(0), t4 * t4, -t2 * t2);
   const Scalar t11 = Scalar(1) / t8;
-  const Scalar t12 = Scalar(1) / (t9 * t8);
-  const Scalar t13 = Scalar(2) * p.l * p.Jr * rdot(1) * t2 * t9 * t4 * t11 + Scalar(0.5) * p.l * momentum(0) * t9 * t12;
-  const Scalar t14 = momentum(0) * t2 * t4 * t12;
-  const Scalar t15 = Scalar(4) * p.Jr * rdot(1) * t3 * t5 * t11 + t14;
-  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {
-    // The result cancels against its terms: evaluated in the wider type.
-    if (std::max(std::max(std::max(Scalar(0), abs(t13)), abs(Scalar(0))), abs(t15)) < Scalar(0.01) * std::max(std::max(std::max(Scalar(0), abs(Scalar(2) * abs(p.l * p.Jr * rdot(1) * t2 * t9 * t4 * t11) + Scalar(0.5) * abs(p.l * momentum(0) * t9 * t12))), abs(abs(Scalar(0)))), abs(Scalar(4) * abs(p.Jr * rdot(1) * t3 * t5 * t11) + abs(t14)))) {
-      using Wide = runtime::WiderScalar<Scalar>;
-      typename Kernels<Wide>::BodyVelocityType wide;
-      Wide wide_determinant = 0;
-      const runtime::Status status = Kernels<Wide>::BodyVelocity(r.template cast<Wide>(), rdot.template cast<Wide>(), momentum.template cast<Wide>(), p.template Cast<Wide>(), wide,
-          &wide_determinant, static_cast<Wide>(tolerance));
-      out = wide.template cast<Scalar>();
-      if (determinant != nullptr) *determinant = static_cast<Scalar>(wide_determinant);
-      return status;
-    }
-  }
-  out(0) = t13;
+  out(0) = Scalar(2) * p.l * p.Jr * rdot(1) * t2 * t10 * t4 * t11 - Scalar(0.5) * p.l * momentum(0) * t10 * t11;
   out(1) = Scalar(0);
-  out(2) = t15;
-  if (determinant != nullptr) *determinant = t10;
+  out(2) = Scalar(4) * p.Jr * rdot(1) * t3 * t5 * t11 - momentum(0) * t2 * t4 * t11;
+  if (determinant != nullptr) *determinant = t9;
   return runtime::Status::kOk;
 }
 
@@ -1050,62 +812,24 @@ runtime::Status Kernels<Scalar>::BodyAcceleration(const Shape& r, const Shape& r
   const Scalar t6 = t3 * t3;
   const Scalar t7 = t5 * t5;
   const Scalar t8 = Scalar(2) * t0 * p.m * t3 * t5 - t0 * p.m * t6 - t0 * p.m * t7 - Scalar(4) * p.J * t3 * t5 - Scalar(4) * p.Jr * t3 * t5 - Scalar(8) * p.Jw * t3 * t5;
-  const Scalar t9 = runtime::CosOfSum(r(0), t4 * t4, -t2 * t2);
-  const Scalar t10 = Scalar(-4) * t9 * t9 * (Scalar(2) * t0 * t3 * t5 - t0 * t6 - t0 * t7 - Scalar(4) * t3 * t5);
-  if (!(abs(t8) > tolerance * (Scalar(2) * abs(t0 * p.m * t3 * t5) + abs(t0 * p.m * t6) + abs(t0 * p.m * t7) + Scalar(4) * abs(p.J * t3 * t5) + Scalar(4) * abs(p.Jr * t3 * t5) + Scalar(8) * abs(p.Jw * t3 * t5))) ||
-      !(abs(t9) > tolerance)) {
-    if (determinant != nullptr) *determinant = t10;
+  const Scalar t9 = Scalar(-4) * (Scalar(2) * t0 * t3 * t5 - t0 * t6 - t0 * t7 - Scalar(4) * t3 * t5);
+  if (!(abs(t8) > tolerance * (Scalar(2) * abs(t0 * p.m * t3 * t5) + abs(t0 * p.m * t6) + abs(t0 * p.m * t7) + Scalar(4) * abs(p.J * t3 * t5) + Scalar(4) * abs(p.Jr * t3 * t5) + Scalar(8) * abs(p.Jw * t3 * t5)))) {
+    if (determinant != nullptr) *determinant = t9;
     out.setZero();
     return runtime::Status::kSingular;
   }
-  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {
-    // Next to the singular set: evaluated in the wider type (cancelling velocity terms).
-    if (abs(t9) < Scalar(0.01)) {
-      using Wide = runtime::WiderScalar<Scalar>;
-      typename Kernels<Wide>::BodyAccelerationType wide;
-      Wide wide_determinant = 0;
-      const runtime::Status status = Kernels<Wide>::BodyAcceleration(r.template cast<Wide>(), rdot.template cast<Wide>(), rddot.template cast<Wide>(), momentum.template cast<Wide>(), p.template Cast<Wide>(), wide,
-          &wide_determinant, static_cast<Wide>(tolerance));
-      out = wide.template cast<Scalar>();
-      if (determinant != nullptr) *determinant = static_cast<Scalar>(wide_determinant);
-      return status;
-    }
-  }
+  const Scalar t10 = runtime::CosOfSum(r(0), t4 * t4, -t2 * t2);
   const Scalar t11 = Scalar(1) / t8;
-  const Scalar t12 = t9 * t8;
-  const Scalar t13 = Scalar(1) / t12;
-  const Scalar t14 = runtime::SinOfSum(r(0), t2 * t4, t4 * t2);
-  const Scalar t15 = Scalar(4) * p.l * p.m * rdot(0) * t14 * t9 * (Scalar(2) * p.l * p.Jr * rdot(1) * t2 * t9 * t4 * t11 + Scalar(0.5) * p.l * momentum(0) * t9 * t13) + rdot(0) * (p.Jr * rdot(1) + (p.J + p.Jr + Scalar(2) * p.Jw) * (Scalar(4) * p.Jr * rdot(1) * t3 * t5 * t11 + momentum(0) * t2 * t4 * t13)) * (Scalar(4) * t14 * t2 * t4 + Scalar(2) * t3 * t9 - Scalar(2) * t9 * t5);
-  const Scalar t16 = t4 * t4 * t4;
-  const Scalar t17 = t2 * t2 * t2;
-  const Scalar t18 = Scalar(4) * t0 * p.m * t2 * t16 - Scalar(4) * t0 * p.m * t17 * t4 - Scalar(4) * p.J * t2 * t16 + Scalar(4) * p.J * t17 * t4 - Scalar(4) * p.Jr * t2 * t16 + Scalar(4) * p.Jr * t17 * t4 - Scalar(8) * p.Jw * t2 * t16 + Scalar(8) * p.Jw * t17 * t4;
-  const Scalar t19 = Scalar(1) / (t8 * t8);
-  const Scalar t20 = Scalar(2) * p.l * p.Jr * t14 * t2 * t4 * t11 + Scalar(2) * p.l * p.Jr * t2 * t9 * t4 * t18 * t19 + p.l * p.Jr * t3 * t9 * t11 - p.l * p.Jr * t9 * t5 * t11;
-  const Scalar t21 = Scalar(1) / (t12 * t12);
-  const Scalar t22 = t14 * t8 - t9 * t18;
-  const Scalar t23 = Scalar(0.5) * p.l * t14 * t13 - Scalar(0.5) * p.l * t9 * t21 * t22;
-  const Scalar t24 = Scalar(2) * p.l * p.Jr * rddot(1) * t2 * t9 * t4 * t11 + Scalar(0.5) * p.l * t9 * t13 * t15 - rdot(0) * rdot(1) * t20 - rdot(0) * momentum(0) * t23;
-  const Scalar t25 = rdot(0) * rdot(1) * (Scalar(4) * p.Jr * t2 * t16 * t11 - Scalar(4) * p.Jr * t3 * t5 * t18 * t19 - Scalar(4) * p.Jr * t17 * t4 * t11);
-  const Scalar t26 = rdot(0) * momentum(0) * (t2 * t4 * t21 * t22 - Scalar(0.5) * t3 * t13 + Scalar(0.5) * t5 * t13);
-  const Scalar t27 = t2 * t4 * t13 * t15;
-  const Scalar t28 = Scalar(4) * p.Jr * rddot(1) * t3 * t5 * t11 + t25 + t26 + t27;
-  if constexpr (!std::is_void_v<runtime::WiderScalar<Scalar>>) {
-    // The result cancels against its terms: evaluated in the wider type.
-    if (std::max(std::max(std::max(Scalar(0), abs(t24)), abs(Scalar(0))), abs(t28)) < Scalar(0.01) * std::max(std::max(std::max(Scalar(0), abs(Scalar(2) * abs(p.l * p.Jr * rddot(1) * t2 * t9 * t4 * t11) + Scalar(0.5) * abs(p.l * t9 * t13 * t15) + abs(rdot(0) * rdot(1) * t20) + abs(rdot(0) * momentum(0) * t23))), abs(abs(Scalar(0)))), abs(Scalar(4) * abs(p.Jr * rddot(1) * t3 * t5 * t11) + abs(t25) + abs(t26) + abs(t27)))) {
-      using Wide = runtime::WiderScalar<Scalar>;
-      typename Kernels<Wide>::BodyAccelerationType wide;
-      Wide wide_determinant = 0;
-      const runtime::Status status = Kernels<Wide>::BodyAcceleration(r.template cast<Wide>(), rdot.template cast<Wide>(), rddot.template cast<Wide>(), momentum.template cast<Wide>(), p.template Cast<Wide>(), wide,
-          &wide_determinant, static_cast<Wide>(tolerance));
-      out = wide.template cast<Scalar>();
-      if (determinant != nullptr) *determinant = static_cast<Scalar>(wide_determinant);
-      return status;
-    }
-  }
-  out(0) = t24;
+  const Scalar t12 = runtime::SinOfSum(r(0), t2 * t4, t4 * t2);
+  const Scalar t13 = Scalar(2) * p.l * p.m * rdot(0) * t12 * (Scalar(2) * p.l * p.Jr * rdot(1) * t2 * t10 * t4 * t11 - Scalar(0.5) * p.l * momentum(0) * t10 * t11) + rdot(0) * (p.Jr * rdot(1) + (p.J + p.Jr + Scalar(2) * p.Jw) * (Scalar(4) * p.Jr * rdot(1) * t3 * t5 * t11 - momentum(0) * t2 * t4 * t11)) * (Scalar(2) * t3 - Scalar(2) * t5);
+  const Scalar t14 = t4 * t4 * t4;
+  const Scalar t15 = t2 * t2 * t2;
+  const Scalar t16 = Scalar(4) * t0 * p.m * t2 * t14 - Scalar(4) * t0 * p.m * t15 * t4 - Scalar(4) * p.J * t2 * t14 + Scalar(4) * p.J * t15 * t4 - Scalar(4) * p.Jr * t2 * t14 + Scalar(4) * p.Jr * t15 * t4 - Scalar(8) * p.Jw * t2 * t14 + Scalar(8) * p.Jw * t15 * t4;
+  const Scalar t17 = Scalar(1) / (t8 * t8);
+  out(0) = Scalar(2) * p.l * p.Jr * rddot(1) * t2 * t10 * t4 * t11 + Scalar(0.5) * p.l * t10 * t13 * t11 - rdot(0) * rdot(1) * (Scalar(2) * p.l * p.Jr * t12 * t2 * t4 * t11 + Scalar(2) * p.l * p.Jr * t2 * t10 * t4 * t16 * t17 + p.l * p.Jr * t3 * t10 * t11 - p.l * p.Jr * t10 * t5 * t11) + rdot(0) * momentum(0) * (Scalar(0.5) * p.l * t12 * t11 + Scalar(0.5) * p.l * t10 * t16 * t17);
   out(1) = Scalar(0);
-  out(2) = t28;
-  if (determinant != nullptr) *determinant = t10;
+  out(2) = Scalar(4) * p.Jr * rddot(1) * t3 * t5 * t11 + rdot(0) * rdot(1) * (Scalar(4) * p.Jr * t2 * t14 * t11 - Scalar(4) * p.Jr * t3 * t5 * t16 * t17 - Scalar(4) * p.Jr * t15 * t4 * t11) + rdot(0) * momentum(0) * (t2 * t4 * t16 * t17 + Scalar(0.5) * t3 * t11 - Scalar(0.5) * t5 * t11) + t2 * t4 * t13 * t11;
+  if (determinant != nullptr) *determinant = t9;
   return runtime::Status::kOk;
 }
 

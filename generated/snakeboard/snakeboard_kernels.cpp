@@ -287,16 +287,16 @@ const char* CheckParams(const double* v) noexcept {
 constexpr const char* kShapeNames[] = {"phi", "psi"};
 
 constexpr runtime::ParameterInfo kParameters[] = {
-    {"l", "m", "half-length of the board (centre to axle)", 0.40000000000000002, runtime::ParamDomain::kPositive},
+    {"l", "m", "half-length of the board (centre to axle)", 0.4, runtime::ParamDomain::kPositive},
     {"m", "kg", "mass of the board", 4.0, runtime::ParamDomain::kPositive},
-    {"J", "kg m^2", "inertia of the board about its centre", 0.29999999999999999, runtime::ParamDomain::kPositive},
-    {"Jr", "kg m^2", "inertia of the rotor", 0.20000000000000001, runtime::ParamDomain::kPositive},
-    {"Jw", "kg m^2", "inertia of each wheel assembly about its contact point", 0.050000000000000003, runtime::ParamDomain::kPositive},
+    {"J", "kg m^2", "inertia of the board about its centre", 0.3, runtime::ParamDomain::kPositive},
+    {"Jr", "kg m^2", "inertia of the rotor", 0.2, runtime::ParamDomain::kPositive},
+    {"Jw", "kg m^2", "inertia of each wheel assembly about its contact point", 0.05, runtime::ParamDomain::kPositive},
 };
 
 constexpr const char* kSpecText = "# The snakeboard (Lewis, Ostrowski, Burdick, Murray): a board of half-length l on two axles at\n# +-l, steered by +-phi, with a rotor at its centre. Two no-slip constraints on SE(2) x 2 shape\n# variables (phi, psi) leave one momentum component (docs/mixed-systems.md).\nmodel: snakeboard\ndescription: Snakeboard, a board on two steered axles with a rotor (mixed system)\nparameters:\n  - {name: l, default: 0.4, unit: m, description: half-length of the board (centre to axle)}\n  - {name: m, default: 4.0, unit: kg, description: mass of the board}\n  - {name: J, default: 0.3, unit: kg m^2, description: inertia of the board about its centre}\n  - {name: Jr, default: 0.2, unit: kg m^2, description: inertia of the rotor}\n  - {name: Jw, default: 0.05, unit: kg m^2, description: inertia of each wheel assembly about its contact point}\nlinks:\n  - name: board\n    length: 2*l\n    mass: m\n    inertia: J\n    wheels:\n      - {position: l, axle_angle: phi, inertia: Jw}\n      - {position: -l, axle_angle: -phi, inertia: Jw}\nsteering:\n  - {name: phi, latex: '\\phi'}\nrotors:\n  - {name: psi, latex: '\\psi', link: board, position: 0, inertia: Jr}\njoints: []\nbody_frame: {link: board, position: 0}\n";
 
-constexpr const char* kSingularSet[] = {"phi = pi/2 (mod pi)"};
+constexpr const char* kSingularSet[] = {nullptr};
 
 constexpr runtime::QuantityInfo kQuantities[] = {
     {"constraint-matrix", "Pfaffian constraint matrix omega(q), one no-slip row per wheel: omega(q) qdot = 0", 2, 5, runtime::kInputTheta, false, &EvalConstraintMatrix},
@@ -331,7 +331,7 @@ constexpr runtime::QuantityInfo kQuantities[] = {
 }  // namespace
 
 const runtime::ModelInfo& Info() noexcept {
-  static constexpr runtime::ModelInfo kInfo{"snakeboard", "Snakeboard, a board on two steered axles with a rotor (mixed system)", 2, kShapeNames, kParameters, kQuantities, &CheckParams, kSingularSet, kSpecText};
+  static constexpr runtime::ModelInfo kInfo{"snakeboard", "Snakeboard, a board on two steered axles with a rotor (mixed system)", 2, kShapeNames, kParameters, kQuantities, &CheckParams, {}, kSpecText};
   return kInfo;
 }
 

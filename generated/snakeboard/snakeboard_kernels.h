@@ -31,14 +31,14 @@ struct Dims {
 /// Model parameters, passed at run time (the kernels keep them symbolic).
 template <typename Scalar>
 struct Params {
-  Scalar l;  ///< [m] half-length of the board (centre to axle) (default 0.40000000000000002)
+  Scalar l;  ///< [m] half-length of the board (centre to axle) (default 0.4)
   Scalar m;  ///< [kg] mass of the board (default 4.0)
-  Scalar J;  ///< [kg m^2] inertia of the board about its centre (default 0.29999999999999999)
-  Scalar Jr;  ///< [kg m^2] inertia of the rotor (default 0.20000000000000001)
-  Scalar Jw;  ///< [kg m^2] inertia of each wheel assembly about its contact point (default 0.050000000000000003)
+  Scalar J;  ///< [kg m^2] inertia of the board about its centre (default 0.3)
+  Scalar Jr;  ///< [kg m^2] inertia of the rotor (default 0.2)
+  Scalar Jw;  ///< [kg m^2] inertia of each wheel assembly about its contact point (default 0.05)
 
   static constexpr Params Defaults() noexcept {
-    return Params{Scalar(0.40000000000000002), Scalar(4.0), Scalar(0.29999999999999999), Scalar(0.20000000000000001), Scalar(0.050000000000000003)};
+    return Params{Scalar(0.4), Scalar(4.0), Scalar(0.3), Scalar(0.2), Scalar(0.05)};
   }
 
   /// The same values in another scalar type.
@@ -87,60 +87,60 @@ struct Kernels {
   static void ConstraintMatrix(const Shape& r, Scalar theta, const Params<Scalar>& p, Eigen::Ref<ConstraintMatrixType> out) noexcept;
 
   /// body-velocity-matrix: K(r) = -A(r), the p = 0 part of the reconstruction equation: xi = K(r) rdot + Gamma(r) p.
-  /// 3 x 2. Ops after CSE: 22 add, 71 mul, 1 div, 2 trig, 6 other.
-  /// Singular where the constraint determinant vanishes: phi = pi/2 (mod pi);
+  /// 3 x 2. Ops after CSE: 22 add, 69 mul, 1 div, 2 trig, 6 other.
+  /// Singular where the constraint determinant vanishes: nowhere (its factors have no zero for admissible parameters)
   static runtime::Status BodyVelocityMatrix(const Shape& r, const Params<Scalar>& p, Eigen::Ref<BodyVelocityMatrixType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// world-velocity-matrix: reconstruction equation in the world frame: gdot = blkdiag(R(theta), 1) K(r) rdot.
-  /// 3 x 2. Ops after CSE: 22 add, 79 mul, 1 div, 4 trig, 6 other.
-  /// Singular where the constraint determinant vanishes: phi = pi/2 (mod pi);
+  /// 3 x 2. Ops after CSE: 22 add, 77 mul, 1 div, 4 trig, 6 other.
+  /// Singular where the constraint determinant vanishes: nowhere (its factors have no zero for admissible parameters)
   static runtime::Status WorldVelocityMatrix(const Shape& r, Scalar theta, const Params<Scalar>& p, Eigen::Ref<WorldVelocityMatrixType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// local-connection: local connection A(r) = Omega^{-1} [omega_r; E^T M_xir], Omega = [omega_xi; E^T M_xixi]: xi = -A(r) rdot + Gamma(r) p.
-  /// 3 x 2. Ops after CSE: 22 add, 71 mul, 1 div, 2 trig, 6 other.
-  /// Singular where the constraint determinant vanishes: phi = pi/2 (mod pi);
+  /// 3 x 2. Ops after CSE: 22 add, 69 mul, 1 div, 2 trig, 6 other.
+  /// Singular where the constraint determinant vanishes: nowhere (its factors have no zero for admissible parameters)
   static runtime::Status LocalConnection(const Shape& r, const Params<Scalar>& p, Eigen::Ref<LocalConnectionType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// body-velocity-matrix-jacobian: derivatives d K / d r_i of the body velocity matrix, stacked: row 3 i + a, column j holds d K_aj / d r_i ((3 s) x s).
-  /// 6 x 2. Ops after CSE: 43 add, 137 mul, 2 div, 2 trig, 6 other.
-  /// Singular where the constraint determinant vanishes: phi = pi/2 (mod pi);
+  /// 6 x 2. Ops after CSE: 43 add, 135 mul, 2 div, 2 trig, 6 other.
+  /// Singular where the constraint determinant vanishes: nowhere (its factors have no zero for admissible parameters)
   static runtime::Status BodyVelocityMatrixJacobian(const Shape& r, const Params<Scalar>& p, Eigen::Ref<BodyVelocityMatrixJacobianType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// momentum-basis: basis E(r) of ker omega_xi (3 x m): the group motions the wheels allow at frozen shape; the momentum is p = E^T dl/dxi.
-  /// 3 x 1. Ops after CSE: 9 add, 18 mul, 0 div, 2 trig.
+  /// 3 x 1. Ops after CSE: 9 add, 16 mul, 0 div, 2 trig.
   static void MomentumBasis(const Shape& r, const Params<Scalar>& p, Eigen::Ref<MomentumBasisType> out) noexcept;
 
   /// momentum-connection: momentum part Gamma(r) = E (E^T M_xixi E)^{-1} (3 x m) of the reconstruction equation xi = -A(r) rdot + Gamma(r) p.
-  /// 3 x 1. Ops after CSE: 22 add, 67 mul, 1 div, 2 trig, 6 other.
-  /// Singular where the constraint determinant vanishes: phi = pi/2 (mod pi);
+  /// 3 x 1. Ops after CSE: 23 add, 64 mul, 1 div, 2 trig, 6 other.
+  /// Singular where the constraint determinant vanishes: nowhere (its factors have no zero for admissible parameters)
   static runtime::Status MomentumConnection(const Shape& r, const Params<Scalar>& p, Eigen::Ref<MomentumConnectionType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// constraint-determinant: Gram determinant det(omega_xi omega_xi^T) of the wheel rows' SE(2) parts (fewer than 3 wheels): zero exactly where they lose rank.
-  /// 1 x 1. Ops after CSE: 12 add, 27 mul, 0 div, 2 trig.
+  /// 1 x 1. Ops after CSE: 3 add, 14 mul, 0 div, 2 trig.
   static Scalar ConstraintDeterminant(const Shape& r, const Params<Scalar>& p) noexcept;
 
   /// normalized-determinant: product over the constraint determinant's configuration-dependent factors f of |f| / scale(f) (scale: the sum of |terms|, 1 for a sine or cosine): 0 exactly on the singular set, at most 1.
-  /// 1 x 1. Ops after CSE: 9 add, 13 mul, 0 div, 2 trig, 1 other.
+  /// 1 x 1. Ops after CSE: 0 add, 0 mul, 0 div, 0 trig.
   static Scalar NormalizedDeterminant(const Shape& r, const Params<Scalar>& p) noexcept;
 
   /// normalized-determinant-gradient: gradient of normalized-determinant with respect to the shape (1 x s; where a factor vanishes, the one-sided derivative of |f| with sign(0) = 0).
-  /// 1 x 2. Ops after CSE: 18 add, 25 mul, 0 div, 2 trig, 1 other.
+  /// 1 x 2. Ops after CSE: 0 add, 0 mul, 0 div, 0 trig.
   static void NormalizedDeterminantGradient(const Shape& r, const Params<Scalar>& p, Eigen::Ref<NormalizedDeterminantGradientType> out) noexcept;
 
   /// height-function: height functions H_ij = dK(i,j) + [K_i, K_j], one row [H_x, H_y, H_theta] per pair i < j (body frame): a small CCW loop of area S displaces the body by H S.
-  /// 1 x 3. Ops after CSE: 29 add, 81 mul, 1 div, 2 trig, 6 other.
-  /// Singular where the constraint determinant vanishes: phi = pi/2 (mod pi);
+  /// 1 x 3. Ops after CSE: 29 add, 79 mul, 1 div, 2 trig, 6 other.
+  /// Singular where the constraint determinant vanishes: nowhere (its factors have no zero for admissible parameters)
   static runtime::Status HeightFunction(const Shape& r, const Params<Scalar>& p, Eigen::Ref<HeightFunctionType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// height-function-exterior-derivative: exterior derivative part dK(i,j) = d_i K_j - d_j K_i of the height functions, one row per pair.
-  /// 1 x 3. Ops after CSE: 29 add, 81 mul, 1 div, 2 trig, 6 other.
-  /// Singular where the constraint determinant vanishes: phi = pi/2 (mod pi);
+  /// 1 x 3. Ops after CSE: 29 add, 79 mul, 1 div, 2 trig, 6 other.
+  /// Singular where the constraint determinant vanishes: nowhere (its factors have no zero for admissible parameters)
   static runtime::Status HeightFunctionExteriorDerivative(const Shape& r, const Params<Scalar>& p, Eigen::Ref<HeightFunctionExteriorDerivativeType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
@@ -153,68 +153,68 @@ struct Kernels {
   static void LagrangianMatrix(const Shape& r, const Params<Scalar>& p, Eigen::Ref<LagrangianMatrixType> out) noexcept;
 
   /// momentum-equation: momentum equation pdot_i = <mu, [xi, e_i] + sum_a d_a e_i rdot_a>, mu = dl/dxi: quadratic in (rdot, p).
-  /// 1 x 1. Ops after CSE: 39 add, 116 mul, 2 div, 2 trig, 8 other.
-  /// Singular where the constraint determinant vanishes: phi = pi/2 (mod pi);
+  /// 1 x 1. Ops after CSE: 38 add, 101 mul, 1 div, 2 trig, 6 other.
+  /// Singular where the constraint determinant vanishes: nowhere (its factors have no zero for admissible parameters)
   static runtime::Status MomentumEquation(const Shape& r, const Shape& rdot, const Momentum& momentum, const Params<Scalar>& p, Scalar& out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// scaled-momentum-factor: one momentum component with exact sigma_rp = d f: exp(-f(r)), so that the scaled momentum exp(-f) p obeys exp(-f) (rdot^T sigma_rr rdot + sigma_pp p^2).
-  /// 1 x 1. Ops after CSE: 24 add, 62 mul, 1 div, 2 trig, 9 other.
-  /// Singular where the constraint determinant vanishes: phi = pi/2 (mod pi);
+  /// 1 x 1. Ops after CSE: 15 add, 48 mul, 1 div, 2 trig, 9 other.
+  /// Singular where the constraint determinant vanishes: nowhere (its factors have no zero for admissible parameters)
   static runtime::Status ScaledMomentumFactor(const Shape& r, const Params<Scalar>& p, Scalar& out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// mass-matrix: constrained reduced mass matrix Mt(r) = [K; I]^T M [K; I]: l_c = 1/2 rdot^T Mt rdot.
-  /// 2 x 2. Ops after CSE: 27 add, 80 mul, 2 div, 2 trig, 6 other.
-  /// Singular where the constraint determinant vanishes: phi = pi/2 (mod pi);
+  /// 2 x 2. Ops after CSE: 27 add, 79 mul, 2 div, 2 trig, 6 other.
+  /// Singular where the constraint determinant vanishes: nowhere (its factors have no zero for admissible parameters)
   static runtime::Status MassMatrix(const Shape& r, const Params<Scalar>& p, Eigen::Ref<MassMatrixType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// mass-matrix-jacobian: derivatives d Mt / d r_i of the constrained mass matrix, stacked: row s i + a, column b holds d Mt_ab / d r_i ((s s) x s).
-  /// 4 x 2. Ops after CSE: 49 add, 170 mul, 3 div, 2 trig, 6 other.
-  /// Singular where the constraint determinant vanishes: phi = pi/2 (mod pi);
+  /// 4 x 2. Ops after CSE: 49 add, 169 mul, 3 div, 2 trig, 6 other.
+  /// Singular where the constraint determinant vanishes: nowhere (its factors have no zero for admissible parameters)
   static runtime::Status MassMatrixJacobian(const Shape& r, const Params<Scalar>& p, Eigen::Ref<MassMatrixJacobianType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// coriolis: Coriolis and centripetal terms C(r, rdot) from the Christoffel symbols of Mt.
-  /// 2 x 1. Ops after CSE: 71 add, 344 mul, 3 div, 2 trig, 16 other.
-  /// Singular where the constraint determinant vanishes: phi = pi/2 (mod pi);
+  /// 2 x 1. Ops after CSE: 63 add, 282 mul, 3 div, 2 trig, 6 other.
+  /// Singular where the constraint determinant vanishes: nowhere (its factors have no zero for admissible parameters)
   static runtime::Status Coriolis(const Shape& r, const Shape& rdot, const Params<Scalar>& p, Eigen::Ref<CoriolisType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// nonholonomic-term: nonholonomic term N(r, rdot, p): the curvature term sum_j rdot_j <mu_0, H_kj> plus the terms linear and quadratic in the momentum p (docs/mixed-systems.md).
-  /// 2 x 1. Ops after CSE: 61 add, 259 mul, 4 div, 2 trig, 12 other.
-  /// Singular where the constraint determinant vanishes: phi = pi/2 (mod pi);
+  /// 2 x 1. Ops after CSE: 58 add, 206 mul, 3 div, 2 trig, 6 other.
+  /// Singular where the constraint determinant vanishes: nowhere (its factors have no zero for admissible parameters)
   static runtime::Status NonholonomicTerm(const Shape& r, const Shape& rdot, const Momentum& momentum, const Params<Scalar>& p, Eigen::Ref<NonholonomicTermType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// forward-dynamics: shape acceleration rddot = Mt^{-1} (tau - C - N), evaluated by the range-space solve of the body-frame multiplier equations.
-  /// 2 x 1. Ops after CSE: 64 add, 152 mul, 9 div, 2 trig, 20 other.
-  /// Singular where the constraint determinant vanishes: phi = pi/2 (mod pi);
+  /// 2 x 1. Ops after CSE: 62 add, 144 mul, 8 div, 2 trig, 16 other.
+  /// Singular where the constraint determinant vanishes: nowhere (its factors have no zero for admissible parameters)
   static runtime::Status ForwardDynamics(const Shape& r, const Shape& rdot, const Shape& tau, const Momentum& momentum, const Params<Scalar>& p, Eigen::Ref<ForwardDynamicsType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// inverse-dynamics: joint torques tau = Mt rddot + C + N (computed-torque control).
-  /// 2 x 1. Ops after CSE: 106 add, 536 mul, 4 div, 2 trig, 27 other.
-  /// Singular where the constraint determinant vanishes: phi = pi/2 (mod pi);
+  /// 2 x 1. Ops after CSE: 88 add, 402 mul, 3 div, 2 trig, 6 other.
+  /// Singular where the constraint determinant vanishes: nowhere (its factors have no zero for admissible parameters)
   static runtime::Status InverseDynamics(const Shape& r, const Shape& rdot, const Shape& rddot, const Momentum& momentum, const Params<Scalar>& p, Eigen::Ref<InverseDynamicsType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// kinetic-energy: kinetic energy 1/2 v^T M v, v = (K rdot + Gamma p, rdot).
-  /// 1 x 1. Ops after CSE: 34 add, 100 mul, 2 div, 2 trig, 10 other.
-  /// Singular where the constraint determinant vanishes: phi = pi/2 (mod pi);
+  /// 1 x 1. Ops after CSE: 31 add, 91 mul, 1 div, 2 trig, 6 other.
+  /// Singular where the constraint determinant vanishes: nowhere (its factors have no zero for admissible parameters)
   static runtime::Status KineticEnergy(const Shape& r, const Shape& rdot, const Momentum& momentum, const Params<Scalar>& p, Scalar& out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// body-velocity: body velocity xi = K(r) rdot + Gamma(r) p.
-  /// 3 x 1. Ops after CSE: 26 add, 97 mul, 2 div, 2 trig, 11 other.
-  /// Singular where the constraint determinant vanishes: phi = pi/2 (mod pi);
+  /// 3 x 1. Ops after CSE: 24 add, 78 mul, 1 div, 2 trig, 6 other.
+  /// Singular where the constraint determinant vanishes: nowhere (its factors have no zero for admissible parameters)
   static runtime::Status BodyVelocity(const Shape& r, const Shape& rdot, const Momentum& momentum, const Params<Scalar>& p, Eigen::Ref<BodyVelocityType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 
   /// body-acceleration: body acceleration xidot = K rddot + (dK/dt) rdot + (dGamma/dt) p + Gamma pdot.
-  /// 3 x 1. Ops after CSE: 66 add, 239 mul, 4 div, 2 trig, 15 other.
-  /// Singular where the constraint determinant vanishes: phi = pi/2 (mod pi);
+  /// 3 x 1. Ops after CSE: 58 add, 207 mul, 2 div, 2 trig, 6 other.
+  /// Singular where the constraint determinant vanishes: nowhere (its factors have no zero for admissible parameters)
   static runtime::Status BodyAcceleration(const Shape& r, const Shape& rdot, const Shape& rddot, const Momentum& momentum, const Params<Scalar>& p, Eigen::Ref<BodyAccelerationType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
 

@@ -293,7 +293,7 @@ constexpr const char* kShapeNames[] = {"alpha1", "alpha2"};
 
 constexpr runtime::ParameterInfo kParameters[] = {
     {"L", "m", "link length", 0.16, runtime::ParamDomain::kPositive},
-    {"m", "kg", "total mass (paper)", 0.052249999999999998, runtime::ParamDomain::kPositive},
+    {"m", "kg", "total mass (paper)", 0.05225, runtime::ParamDomain::kPositive},
     {"J", "kg m^2", "moment of inertia (paper)", 7.487727e-05, runtime::ParamDomain::kPositive},
 };
 

@@ -31,11 +31,11 @@ struct Dims {
 template <typename Scalar>
 struct Params {
   Scalar L;  ///< [m] link length (default 0.16)
-  Scalar m;  ///< [kg] total mass (paper) (default 0.052249999999999998)
+  Scalar m;  ///< [kg] total mass (paper) (default 0.05225)
   Scalar J;  ///< [kg m^2] moment of inertia (paper) (default 7.487727e-05)
 
   static constexpr Params Defaults() noexcept {
-    return Params{Scalar(0.16), Scalar(0.052249999999999998), Scalar(7.487727e-05)};
+    return Params{Scalar(0.16), Scalar(0.05225), Scalar(7.487727e-05)};
   }
 
   /// The same values in another scalar type.

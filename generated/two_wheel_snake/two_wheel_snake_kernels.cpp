@@ -288,9 +288,9 @@ constexpr const char* kShapeNames[] = {"alpha1", "alpha2"};
 
 constexpr runtime::ParameterInfo kParameters[] = {
     {"L", "m", "link length", 0.16, runtime::ParamDomain::kPositive},
-    {"m1", "kg", "mass of the front link", 0.052249999999999998, runtime::ParamDomain::kPositive},
-    {"m2", "kg", "mass of the middle link", 0.052249999999999998, runtime::ParamDomain::kPositive},
-    {"m3", "kg", "mass of the back link", 0.052249999999999998, runtime::ParamDomain::kPositive},
+    {"m1", "kg", "mass of the front link", 0.05225, runtime::ParamDomain::kPositive},
+    {"m2", "kg", "mass of the middle link", 0.05225, runtime::ParamDomain::kPositive},
+    {"m3", "kg", "mass of the back link", 0.05225, runtime::ParamDomain::kPositive},
     {"J1", "kg m^2", "inertia of the front link about its centre", 7.487727e-05, runtime::ParamDomain::kPositive},
     {"J2", "kg m^2", "inertia of the middle link about its centre", 7.487727e-05, runtime::ParamDomain::kPositive},
     {"J3", "kg m^2", "inertia of the back link about its centre", 7.487727e-05, runtime::ParamDomain::kPositive},

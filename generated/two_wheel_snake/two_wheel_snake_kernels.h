@@ -32,15 +32,15 @@ struct Dims {
 template <typename Scalar>
 struct Params {
   Scalar L;  ///< [m] link length (default 0.16)
-  Scalar m1;  ///< [kg] mass of the front link (default 0.052249999999999998)
-  Scalar m2;  ///< [kg] mass of the middle link (default 0.052249999999999998)
-  Scalar m3;  ///< [kg] mass of the back link (default 0.052249999999999998)
+  Scalar m1;  ///< [kg] mass of the front link (default 0.05225)
+  Scalar m2;  ///< [kg] mass of the middle link (default 0.05225)
+  Scalar m3;  ///< [kg] mass of the back link (default 0.05225)
   Scalar J1;  ///< [kg m^2] inertia of the front link about its centre (default 7.487727e-05)
   Scalar J2;  ///< [kg m^2] inertia of the middle link about its centre (default 7.487727e-05)
   Scalar J3;  ///< [kg m^2] inertia of the back link about its centre (default 7.487727e-05)
 
   static constexpr Params Defaults() noexcept {
-    return Params{Scalar(0.16), Scalar(0.052249999999999998), Scalar(0.052249999999999998), Scalar(0.052249999999999998), Scalar(7.487727e-05), Scalar(7.487727e-05), Scalar(7.487727e-05)};
+    return Params{Scalar(0.16), Scalar(0.05225), Scalar(0.05225), Scalar(0.05225), Scalar(7.487727e-05), Scalar(7.487727e-05), Scalar(7.487727e-05)};
   }
 
   /// The same values in another scalar type.

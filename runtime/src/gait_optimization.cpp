@@ -380,6 +380,7 @@ GaitStartResult RunStart(const GaitDesignModel& model, const GaitProblem& p, con
   out.converged = out.feasible && out.kkt_residual <= kGaitKktTolerance;
   out.iterations = std::max(0, st.iterates - 1);
   out.evaluations = st.evaluations;
+  out.solver_evaluations = o.max_evaluations - remaining;
   out.history = std::move(st.history);
   return out;
 }
@@ -468,6 +469,7 @@ GaitOptimizationResult OptimizeGait(const GaitDesignModel& model, const GaitProb
   for (int k = 0; k < count; ++k) {
     const GaitStartResult& r = out.starts[static_cast<std::size_t>(k)];
     out.evaluations += r.evaluations;
+    out.solver_evaluations += r.solver_evaluations;
     if (r.feasible && (out.best < 0 || Better(r, out.starts[static_cast<std::size_t>(out.best)]))) out.best = k;
   }
   out.found = out.best >= 0;

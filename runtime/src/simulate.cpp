@@ -53,12 +53,18 @@ Status MomentumOfBodyVelocity(const BoundQuantity& basis, const BoundQuantity& l
       p[a] += at(E, m, i, a) * mu;
     }
   }
+  // The scale of a row's residual: |omega_xi| |xi| + |omega_r| |rdot| (not the sum of its own
+  // terms, which a body velocity with a tiny component makes as small as the rounding).
+  double xi_norm = 0, rdot_norm = 0;
+  for (int j = 0; j < n; ++j) (j < 3 ? xi_norm : rdot_norm) += v[static_cast<std::size_t>(j)] * v[static_cast<std::size_t>(j)];
   for (int w = 0; w < k; ++w) {
-    residual[w] = scale[w] = 0;
+    residual[w] = 0;
+    double group = 0, shape = 0;
     for (int j = 0; j < n; ++j) {
       residual[w] += at(W, n, w, j) * v[static_cast<std::size_t>(j)];
-      scale[w] += std::abs(at(W, n, w, j) * v[static_cast<std::size_t>(j)]);
+      (j < 3 ? group : shape) += at(W, n, w, j) * at(W, n, w, j);
     }
+    scale[w] = std::sqrt(group * xi_norm) + std::sqrt(shape * rdot_norm);
   }
   return Status::kOk;
 }

@@ -117,7 +117,7 @@ class DynamicIntegrator {
     };
     bool ok = Evaluate(z, dz, 0, &out);
     if (ok) record(0);
-    double last_error = 0;
+    double last_error = 0, largest_step = 0;
     Controlled stepper(RecordingErrorChecker(options_.absolute_tolerance, options_.relative_tolerance, &last_error));
     const auto sys = [this](const State& x, State& dx, double at) { Rhs(x, dx, at); };
     const double h_out = options_.duration / options_.steps;
@@ -126,9 +126,17 @@ class DynamicIntegrator {
       const double t_end = k == options_.steps ? options_.duration : k * h_out;
       while (ok && t < t_end) {
         if (evaluations_ + kStages > options_.max_evaluations) {
+          // A step size still near the largest the run has taken, and not tiny against the output
+          // interval: a long run, not a stiff or blowing-up one.
+          const bool steady = dt >= 0.01 * largest_step && dt >= 1e-6 * h_out;
+          const double needed = static_cast<double>(evaluations_) * options_.duration / std::max(t, dt);
           Stop(&out, t, z,
-               "stiff or blowing-up input: " + std::to_string(evaluations_) + " evaluations reached at t = " + Num(t) +
-                   " (step size " + Num(dt) + " s)");
+               steady ? "the run is longer than the work bound: " + std::to_string(evaluations_) +
+                            " evaluations reached at t = " + Num(t) + " of --duration " + Num(options_.duration) +
+                            " at a steady step size of " + Num(dt) + " s (not stiff); about " + Num(needed) +
+                            " evaluations would finish it: raise the bound or shorten the run"
+                      : "stiff or blowing-up input: " + std::to_string(evaluations_) + " evaluations reached at t = " +
+                            Num(t) + " (step size " + Num(dt) + " s, down from " + Num(largest_step) + " s)");
           ok = false;
           break;
         }
@@ -156,6 +164,7 @@ class DynamicIntegrator {
           continue;
         }
         // Accepted: fold the increment into g; the new derivative's increment part is xi itself.
+        if (!landing) largest_step = std::max(largest_step, t_try - t);
         t = landing ? t_end : t_try;
         dt = landing ? std::max(tried, dt) : tried;
         const Vec3 next =

@@ -1,13 +1,13 @@
 #include "locogen/runtime/text.h"
 
-#include <cstdio>
+#include <charconv>
 
 namespace locogen::runtime {
 
 std::string FormatNumber(double v) {
   char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
+  const std::to_chars_result r = std::to_chars(buf, buf + sizeof buf, v);  // shortest round-trip form
+  return std::string(buf, r.ptr);
 }
 
 std::string HexByte(unsigned char byte) {

@@ -32,7 +32,7 @@ endforeach()
 locogen_cli_test(cli.models 0 STDOUT "\"name\":\"three_link_snake\",\"shape\":.\"alpha1\",\"alpha2\".,\"parameters\":..\"name\":\"L\",\"default\":0.16"
                  ARGS models)
 locogen_cli_test(cli.eval.matrix 0
-                 STDOUT "^.\"model\":\"three_link_snake\",\"quantity\":\"local-connection\",\"shape\":.0.29999999999999999,-0.69999999999999996.,\"theta\":0,\"value\":..-0.079264917590829"
+                 STDOUT "^.\"model\":\"three_link_snake\",\"quantity\":\"local-connection\",\"shape\":.0.3,-0.7.,\"theta\":0,\"value\":..-0.079264917590829"
                  ARGS eval --model three_link_snake --quantity local-connection --shape 0.3,-0.7)
 locogen_cli_test(cli.eval.scalar 0 STDOUT "\"theta\":0.5,\"value\":-0.14249671"
                  ARGS eval --model three_link_snake --quantity constraint-determinant --shape 0.3,-0.7 --theta 0.5)
@@ -87,6 +87,10 @@ locogen_cli_test(cli.eval.overflow_velocity 2 STDERR "is not finite here" NOT_ST
 locogen_cli_test(cli.eval.overflow_spec 2 STDERR "is not finite here" NOT_STDOUT "nan|inf"
                  ARGS eval --spec models/three_link_snake.yaml --quantity forward-dynamics --shape 0.1,0.2
                       --shape-velocity 0,0 --torque 1e308,1e308)
+locogen_cli_test(cli.eval.overflow_regular 2 STDERR "the value of forward-dynamics is not finite here: .*outside double precision's range; the configuration is regular"
+                 NOT_STDOUT "nan|inf"
+                 ARGS eval --model snakeboard --quantity forward-dynamics --shape 0.3,0.5 --shape-velocity 0.1,0.2
+                      --torque 0,0 --momentum 0.1 --param Jr=1e300)
 locogen_cli_test(cli.eval.subnormal 2 STDERR "'1e-320' is below the normal double range"
                  ARGS eval --model three_link_snake --quantity local-connection --shape 1e-320,0.5)
 locogen_cli_test(cli.eval.huge_literal 2 STDERR "'1e999' is not a finite number"
@@ -137,15 +141,22 @@ locogen_cli_scenario(cli.derive.out_new 0 EXISTS new/dir/three_link_snake_kernel
 
 # locogen draw: the robot as specified (wheels at the links' rear ends here), its geometry as JSON.
 locogen_cli_scenario(cli.draw.svg 0
-                     STDOUT "\"link\":\"middle\",\"contact\":.-0.080000000000000002,0.,\"rolling_direction\":0.*\"center_of_mass\""
+                     STDOUT "\"link\":\"middle\",\"contact\":.-0.08,0.,\"rolling_direction\":0.*\"center_of_mass\""
                      EXISTS robot.svg MATCH_FILE robot.svg MATCH_REGEX "<svg"
                      ARGS draw --spec tests/cli/specs/rear_wheel_snake.yaml --shape 0.3,-0.5 --out <WORK>/robot.svg)
-locogen_cli_scenario(cli.draw.png 0 STDOUT "\"rolling_direction\":-0.29999999999999999.*\"rotors\":..\"link\":\"board\""
+locogen_cli_scenario(cli.draw.png 0 STDOUT "\"rolling_direction\":-0.3.*\"rotors\":..\"link\":\"board\""
                      EXISTS robot.png ARGS draw --model snakeboard --shape 0.3,1 --out <WORK>/robot.png)
 locogen_cli_scenario(cli.draw.no_shape 0 STDOUT "\"wheels\":..\"link\":\"body\",\"contact\":.0,0."
                      EXISTS sleigh.svg ARGS draw --model chaplygin_sleigh --out <WORK>/sleigh.svg)
 locogen_cli_scenario(cli.draw.no_wheels 0 STDOUT "\"wheels\":.."
                      EXISTS robot.svg ARGS draw --model floating_snake --shape 0.3,1 --out <WORK>/robot.svg)
+# draw --spec derives the geometry only: any parsed spec draws, an over-constrained one too.
+locogen_cli_scenario(cli.draw.spec_geometry_only 0 STDOUT "\"model\":\"four_wheels\".*\"wheels\":..\"link\":\"a\""
+                     EXISTS robot.svg
+                     ARGS draw --spec tests/specs/unsupported/overconstrained_four_wheels.yaml --shape 0.3,-0.2,0.1
+                          --out <WORK>/robot.svg)
+locogen_cli_scenario(cli.draw.missing_directory 2 STDERR "^locogen: error: --out: directory '.*/nope' does not exist"
+                     ABSENT nope ARGS draw --model three_link_snake --shape 0,0 --out <WORK>/nope/robot.svg)
 locogen_cli_test(cli.draw.extension 2 STDERR "^locogen: error: --out: 'robot.pdf' must end in .svg or .png"
                  ARGS draw --model three_link_snake --shape 0,0 --out robot.pdf)
 locogen_cli_scenario(cli.draw.out_directory 2 STDERR "^locogen: error: --out: '.*/robot.svg' is a directory"
@@ -163,7 +174,7 @@ locogen_cli_test(cli.draw.bad_spec 2 STDERR "body_frame_scalar.yaml:[0-9]+:[0-9]
 locogen_gtest(eval_test SOURCES eval_test.cpp LIBS locogen_cli_commands PREFIX cli.)
 set(shapes tests/cli/shapes)
 locogen_cli_test(cli.eval.batch 0
-                 STDOUT "^.\"line\":5,\"model\":\"three_link_snake\",\"quantity\":\"constraint-determinant\",\"shape\":.0.29999999999999999,-0.69999999999999996.,\"theta\":0.5,\"value\":-0.14249671.*\n.\"line\":6,.*\n.\"line\":8,"
+                 STDOUT "^.\"line\":5,\"model\":\"three_link_snake\",\"quantity\":\"constraint-determinant\",\"shape\":.0.3,-0.7.,\"theta\":0.5,\"value\":-0.14249671.*\n.\"line\":6,.*\n.\"line\":8,"
                  ARGS eval --model three_link_snake --quantity constraint-determinant --shapes-file ${shapes}/three_link.csv)
 locogen_cli_test(cli.eval.batch_csv 3 STDOUT "^line,alpha2,alpha1,theta,value1_1,.*,status\n5,-0.7,0.3,0.5,.*,ok\n.*\n8,0.4,0.4,0,,,,,,,singular\n$"
                  ARGS eval --model three_link_snake --quantity local-connection --shapes-file ${shapes}/three_link.csv --format csv)
@@ -204,6 +215,21 @@ locogen_cli_test(cli.eval.momentum_kinematic 2 STDERR "^locogen: error: --moment
                  ARGS eval --model three_link_snake --quantity body-velocity --shape 0.3,-0.7 --shape-velocity 0,0 --momentum 1)
 locogen_cli_test(cli.eval.larc_mixed 2 STDERR "quantity larc-determinant is not applicable to model two_wheel_snake: a system with momentum has a drift"
                  ARGS eval --model two_wheel_snake --quantity larc-determinant --shape 0.3,-0.7)
+# An admissible initial body velocity with a component at rounding level (1e-17): the wheel rows'
+# residual is measured against |omega_xi| |xi| + |omega_r| |rdot|, not against its own terms.
+locogen_cli_test(cli.simulate.initial_body_velocity_rounding 0 STDOUT "\"net_displacement_body\""
+                 ARGS simulate --model roller_racer --gait "phi = 0.5*sin(t)"
+                      --initial-body-velocity=-0.16666666666666666,1e-17,-0.18749999999999997)
+locogen_cli_test(cli.simulate.initial_body_velocity_violates 2 STDERR "--initial-body-velocity violates the wheel constraints"
+                 ARGS simulate --model roller_racer --gait "phi = 0.5*sin(t)" --initial-body-velocity=0,1,0)
+# The singular set: a list of conditions, independent of the configuration (no --shape needed), in
+# eval and in latex alike.
+locogen_cli_test(cli.eval.singular_set 0 STDOUT "^.\"model\":\"three_link_snake\",\"quantity\":\"singular-set\",\"value\":.\".*alpha1 - alpha2 = 0"
+                 ARGS eval --model three_link_snake --quantity singular-set)
+locogen_cli_test(cli.latex.singular_set 0 STDOUT "It vanishes exactly on the singular configurations.*.item"
+                 ARGS latex --model three_link_snake --quantity singular-set)
+locogen_cli_test(cli.latex.singular_set_entry 2 STDERR "^locogen: error: quantity 'singular-set' is a list of conditions: it has no --entry"
+                 ARGS latex --model three_link_snake --quantity singular-set --entry 1,1)
 locogen_cli_test(cli.eval.height_one_shape 2 STDERR "quantity height-function is not applicable to model roller_racer: height functions need two shape variables"
                  ARGS eval --model roller_racer --quantity height-function --shape 0.3)
 locogen_cli_test(cli.eval.no_wheels 2 STDERR "quantity constraint-matrix is not applicable to model floating_snake: model floating_snake has no wheels"
@@ -399,6 +425,11 @@ locogen_cli_test(cli.simulate.torque_diverges 2
                  NOT_STDOUT "nan|inf"
                  ARGS simulate --model three_link_snake --torque "tau1 = 1e10<SEMI> tau2 = 0" --duration 1
                       --initial-shape=1,-1 --max-evaluations 20000)
+# A long, smooth run at the work bound says so, with the work it would need (not "stiff").
+locogen_cli_test(cli.simulate.long_run 2
+                 STDERR "the run is longer than the work bound: [0-9]+ evaluations reached at t = .* at a steady step size .*about .* evaluations would finish it.*--max-evaluations"
+                 ARGS simulate --model chaplygin_sleigh --initial-body-velocity=0.1,0,0.2 --duration 1e6
+                      --max-evaluations 20000)
 locogen_cli_test(cli.simulate.torque_exp_cubed 2 STDERR "evaluations reached at t = "
                  ARGS simulate --model three_link_snake --torque "tau1 = exp(t^3)<SEMI> tau2 = 0" --duration 3
                       --initial-shape=1,-1 --max-evaluations 50000)

@@ -9,18 +9,21 @@
 //                 + 1/2 Jr psidot^2  (each wheel 1/2 Jw (xi_th +- phidot)^2, the rotor 1/2 Jr (xi_th + psidot)^2).
 //   Wheel rows  w1 = (sin phi, -cos phi, -l cos phi), w2 = (-sin phi, -cos phi, l cos phi), no shape
 //               columns (the contact points do not move with the shape).
-//   Our basis   E = w1 x w2 = -2 cos phi e,  e = (l cos phi, 0, sin phi)  (docs/mixed-systems.md).
+//   Our basis   w1 x w2 = -2 cos phi e,  e = (l cos phi, 0, sin phi); the generator divides out
+//               the common factor -cos phi (docs/mixed-systems.md): E = 2 e. At phi = +-pi/2 the
+//               axles are parallel (the rows' rank drops to 1), but the line e of the allowed group
+//               motions extends through it (the board turns about its centre), and so does E.
 //   Every group motion the wheels allow is along e, so xi = gamma e, and with D = m l^2 cos^2 phi +
 //   Jt sin^2 phi = e^T M_xixi e:
 //     A_phi = 0,  A_psi = Jr sin phi / D e,  Gamma E^T = e e^T / D        (any parameters).
 //   With the textbook's simplification Jt = m l^2 (so D = m l^2):
 //     A = [0, Jr/(2 m l) sin 2phi; 0, 0; 0, Jr/(m l^2) sin^2 phi],
-//     Gamma = -(1/(2 m l), 0, tan phi/(2 m l^2)),
-//     pdot = -2 Jr cos^2 phi phidot psidot - tan phi phidot p.
-//   The momentum's scale is our choice of E: Ostrowski and Burdick pair mu with -E =
-//   2 cos phi e, so their p_OB = -p, Gamma_OB = -Gamma = (1/(2 m l), 0, tan phi/(2 m l^2)) and
-//   pdot_OB = 2 Jr cos^2 phi phidot psidot - tan phi phidot p_OB, the form they print. With the
-//   basis e itself the momentum equation would read pdot_e = Jr cos phi phidot psidot.
+//     Gamma = (cos phi/(2 m l), 0, sin phi/(2 m l^2)),
+//     pdot = 2 Jr cos phi phidot psidot.
+//   The momentum's scale is the choice of basis: Ostrowski and Burdick pair mu with
+//   2 cos phi e = cos phi E, so their p_OB = cos phi p, Gamma_OB = Gamma / cos phi =
+//   (1/(2 m l), 0, tan phi/(2 m l^2)) and pdot_OB = 2 Jr cos^2 phi phidot psidot - tan phi phidot
+//   p_OB, the form they print: singular at phi = +-pi/2, where ours is not.
 #include <cmath>
 #include <random>
 #include <string>
@@ -60,12 +63,20 @@ std::vector<ex> Bracket(const std::vector<ex>& u, const std::vector<ex>& v) {
   return {-u[2] * v[1] + v[2] * u[1], u[2] * v[0] - v[2] * u[0], 0};
 }
 
-TEST(SnakeboardTest, MomentumBasisIsTheCrossProductOfTheWheelRows) {
+TEST(SnakeboardTest, MomentumBasisIsTheCrossProductOfTheWheelRowsWithoutItsCommonFactor) {
   const Snakeboard& b = Board();
   ASSERT_EQ(b.model.constraints.momentum_basis.size(), 1u);
   const std::vector<ex>& E = b.model.constraints.momentum_basis[0];
-  const ex expected[3] = {-2 * b.c * b.l * b.c, 0, -2 * b.c * b.s};
-  for (std::size_t i = 0; i < 3; ++i) EXPECT_TRUE(Equal(E[i], expected[i])) << "E(" << i << ")";
+  const ex expected[3] = {2 * b.l * b.c, 0, 2 * b.s};
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_TRUE(Equal(E[i], expected[i])) << "E(" << i << ") = " << E[i];
+  // w1 x w2 from the derivation's own rows = -cos phi E.
+  const auto& w = b.model.constraints.body_rows;
+  ASSERT_EQ(w.size(), 2u);
+  const ex cross[3] = {w[0][1] * w[1][2] - w[0][2] * w[1][1], w[0][2] * w[1][0] - w[0][0] * w[1][2],
+                       w[0][0] * w[1][1] - w[0][1] * w[1][0]};
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_TRUE(Equal(cross[i], -b.c * E[i])) << "(w1 x w2)(" << i << ")";
+  // The rank condition |E|^2 = 4 (l^2 cos^2 phi + sin^2 phi) vanishes nowhere: no singular set.
+  EXPECT_TRUE(b.model.singular_set.empty());
   // The Lagrangian matrix as the hand derivation has it (v = (xi, phidot, psidot)).
   const ex Jt = b.J + b.Jr + 2 * b.Jw;
   const ex M[5][5] = {
@@ -95,14 +106,15 @@ TEST(SnakeboardTest, ConnectionsEqualTheTextbookFormsWhenJtEqualsMl2) {
   const Snakeboard& b = Board();
   const Connection& conn = b.model.connection;
   const ex A[3][2] = {{0, b.Jr / (2 * b.m * b.l) * 2 * b.s * b.c}, {0, 0}, {0, b.Jr / (b.m * b.l * b.l) * b.s * b.s}};
-  const ex gamma[3] = {-1 / (2 * b.m * b.l), 0, -b.s / b.c / (2 * b.m * b.l * b.l)};
+  const ex gamma[3] = {b.c / (2 * b.m * b.l), 0, b.s / (2 * b.m * b.l * b.l)};
+  const ex gamma_ob[3] = {1 / (2 * b.m * b.l), 0, b.s / b.c / (2 * b.m * b.l * b.l)};
   for (std::size_t i = 0; i < 3; ++i) {
     for (std::size_t j = 0; j < 2; ++j) {
       EXPECT_TRUE(Equal(b.Simplified(-conn.K[i][j]), A[i][j])) << "A(" << i << "," << j << ")";
     }
     EXPECT_TRUE(Equal(b.Simplified(conn.Gamma[i][0]), gamma[i])) << "Gamma(" << i << ")";
-    // Ostrowski and Burdick's momentum p_OB = -p: Gamma_OB = -Gamma.
-    EXPECT_TRUE(Equal(b.Simplified(-conn.Gamma[i][0]), -gamma[i]));
+    // Ostrowski and Burdick's momentum p_OB = cos phi p: Gamma_OB = Gamma / cos phi.
+    EXPECT_TRUE(Equal(b.Simplified(conn.Gamma[i][0] / b.c), gamma_ob[i]));
   }
 }
 
@@ -127,12 +139,13 @@ TEST(SnakeboardTest, MomentumEquationEqualsTheTextbookForm) {
   const std::vector<ex> br = Bracket(xi, E);
   ex pdot = 0;
   for (std::size_t i = 0; i < 3; ++i) pdot += mu[i] * (br[i] + dE[i]);
-  const ex tan_phi = b.s / b.c;
-  const ex textbook = -2 * b.Jr * b.c * b.c * phidot * psidot - tan_phi * phidot * p;
+  const ex textbook = 2 * b.Jr * b.c * phidot * psidot;
   EXPECT_TRUE(Equal(b.Simplified(pdot), textbook)) << GiNaC::normal(b.Simplified(pdot) - textbook);
-  // In Ostrowski and Burdick's scale p_OB = -p: pdot_OB = 2 Jr cos^2 phi phidot psidot - tan phi phidot p_OB.
-  const ex p_ob = -p;
-  EXPECT_TRUE(Equal(-b.Simplified(pdot), 2 * b.Jr * b.c * b.c * phidot * psidot - tan_phi * phidot * p_ob));
+  // In Ostrowski and Burdick's scale p_OB = cos phi p: pdot_OB = d/dt (cos phi p)
+  // = 2 Jr cos^2 phi phidot psidot - tan phi phidot p_OB.
+  const ex p_ob = b.c * p, tan_phi = b.s / b.c;
+  EXPECT_TRUE(Equal(-b.s * phidot * p + b.c * b.Simplified(pdot),
+                    2 * b.Jr * b.c * b.c * phidot * psidot - tan_phi * phidot * p_ob));
   // [xi, E] = 0: every allowed group motion is along E.
   for (std::size_t i = 0; i < 3; ++i) EXPECT_TRUE(Equal(br[i], 0));
 }
@@ -144,7 +157,7 @@ TEST(SnakeboardTest, MomentumEquationKernelEqualsTheTextbookFormNumerically) {
   const Quantity* q = b.model.Find("momentum-equation");
   ASSERT_NE(q, nullptr);
   std::mt19937 rng(1994);
-  std::uniform_real_distribution<double> angle(-1.4, 1.4), speed(-2.0, 2.0), scale(0.8, 1.2);
+  std::uniform_real_distribution<double> angle(-3.1, 3.1), speed(-2.0, 2.0), scale(0.8, 1.2);
   for (int trial = 0; trial < 20; ++trial) {
     runtime::EvalInputs in;
     const double l = 0.4 * scale(rng), m = 4.0 * scale(rng), Jr = 0.2 * scale(rng), Jw = 0.05 * scale(rng);
@@ -155,8 +168,7 @@ TEST(SnakeboardTest, MomentumEquationKernelEqualsTheTextbookFormNumerically) {
     const runtime::EvalResult v = EvaluateQuantity(b.model, *q, in);
     ASSERT_EQ(v.status, runtime::Status::kOk);
     const double phi = in.shape[0], phidot = in.shape_velocity[0], psidot = in.shape_velocity[1];
-    const double expected =
-        -2 * Jr * std::cos(phi) * std::cos(phi) * phidot * psidot - std::tan(phi) * phidot * in.momentum[0];
+    const double expected = 2 * Jr * std::cos(phi) * phidot * psidot;
     EXPECT_NEAR(v.values[0], expected, 1e-12 * (1 + std::abs(expected))) << "phi = " << phi;
   }
 }

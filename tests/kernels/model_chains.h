@@ -87,6 +87,10 @@ inline reference::Chain ChainOf(const std::string& model, const ParamMap& p) {
     c.body_link = 0;
     c.num_steering = 1;
     c.rotors = {reference::Rotor{.link = 0, .inertia = at("Jr")}};
+    // w1 x w2 = -2 cos(phi) (l cos phi, 0, sin phi): at phi = pi/2 the axles are parallel, but the
+    // line ker W extends through it (the board turns about its centre); E = 2 (l cos phi, 0, sin phi).
+    c.basis_divisor = {reference::CosineFactor{.shape = 0}};
+    c.basis_scale = -1;
     return c;
   }
   if (model == "chaplygin_sleigh") {

@@ -58,11 +58,11 @@ Eigen::Vector3d ReferenceDisplacement(const runtime::ModelInfo& m, const runtime
   return g;
 }
 
-// The error of run(n) against run(exact_steps) falls with order 4 from n = 50 to 400.
-void ExpectOrderFour(const std::function<Eigen::VectorXd(int)>& run, int exact_steps) {
+// The error of run(n) against run(exact_steps) falls with order 4 from n = first to 8 first.
+void ExpectOrderFour(const std::function<Eigen::VectorXd(int)>& run, int exact_steps, int first = 50) {
   const Eigen::VectorXd exact = run(exact_steps);
   double previous = 0;
-  for (int n : {50, 100, 200, 400}) {
+  for (int n : {first, 2 * first, 4 * first, 8 * first}) {
     const double err = (run(n) - exact).norm();
     if (previous > 0) {
       const double order = std::log2(previous / err);
@@ -436,6 +436,57 @@ TEST(MomentumSimulateTest, GaitRunWithMomentumConvergesWithOrderFour) {
         return v;
       },
       16000);
+}
+
+// The snakeboard gait phi = 2 sin t, psi = cos t crosses phi = +-pi/2, where the two axles are
+// parallel (the wheel rows' rank drops to 1) while the line of allowed group motions extends
+// through (the board turns about its centre). With the common factor cos phi removed from the
+// momentum basis the run converges at the integrator's order and the default 1000 steps are
+// accurate to 1e-9 (issue 23; with w1 x w2 as the basis the error fell like N^-0.8 and theta was
+// -1.5e-4 at 100000 steps). Checked against a classical RK4 integration of the reference's own
+// (x, y, theta, p) equations (body velocity and momentum rate from full-coordinate solves) with 20x
+// the steps, and the symmetry of the gait: theta returns to 0 after a period.
+TEST(MomentumSimulateTest, SnakeboardThroughParallelAxlesIsAccurate) {
+  const runtime::ModelInfo& m = Model("snakeboard");
+  const std::vector<double> params = testing::DefaultParams(m);
+  const runtime::KinematicModel km = runtime::FromRegistry(m, params);
+  const ExpressionGait gait = ExpressionGait::Parse("phi = 2*sin(t); psi = cos(t)", {"phi", "psi"});
+  const auto run = [&](int n) {
+    runtime::SimulationOptions o;
+    o.steps_per_period = n;
+    const runtime::SimulationResult r = runtime::SimulateKinematic(km, gait, o);
+    EXPECT_FALSE(r.singular) << r.singular->message;
+    Eigen::VectorXd v(4);
+    v << r.net_displacement_world, r.momentum_final[0];
+    return v;
+  };
+  const Eigen::VectorXd pose = run(1000);
+  EXPECT_NEAR(pose(2), 0, 1e-9) << "theta after one period";
+  ExpectOrderFour(run, 32000, 200);  // phi sweeps +-2 rad: asymptotic from about 200 steps
+
+  const reference::Chain chain = testing::ChainOf("snakeboard", testing::ParamsOf(m, params));
+  const auto rhs = [&](double t, const Eigen::Vector4d& y) {
+    Eigen::VectorXd r(2), rdot(2), p(1);
+    r << 2 * std::sin(t), std::cos(t);
+    rdot << 2 * std::cos(t), -std::sin(t);
+    p << y(3);
+    const Eigen::Vector3d xi = reference::BodyVelocity(chain, r, rdot, p);
+    const double c = std::cos(y(2)), sn = std::sin(y(2));
+    Eigen::Vector4d dy;
+    dy << c * xi(0) - sn * xi(1), sn * xi(0) + c * xi(1), xi(2), reference::MomentumRate(chain, {r, rdot, p, y(2)})(0);
+    return dy;
+  };
+  const int n = 20000;
+  const double h = 2 * M_PI / n;
+  Eigen::Vector4d y = Eigen::Vector4d::Zero();
+  for (int k = 0; k < n; ++k) {
+    const double t = k * h;
+    const Eigen::Vector4d k1 = rhs(t, y), k2 = rhs(t + h / 2, y + h / 2 * k1), k3 = rhs(t + h / 2, y + h / 2 * k2),
+                          k4 = rhs(t + h, y + h * k3);
+    y += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+  }
+  EXPECT_LT((pose - y).cwiseAbs().maxCoeff(), 1e-9) << "kernels " << pose.transpose() << "\nreference " << y.transpose();
+  RecordProperty("difference_to_reference", testing::Sci((pose - y).cwiseAbs().maxCoeff()));
 }
 
 TEST(MomentumSimulateTest, CoarseGaitRunsWarn) {

@@ -54,6 +54,10 @@ locogen_cli_test(optimize.cli.initial 0 STDOUT "\"converged\":true"
 locogen_cli_test(optimize.cli.work_bound 0 STDOUT "\"converged\":false.*\"status\":\"evaluation limit reached\""
                  NOT_STDOUT "[][:,](null|-?nan|-?inf)"
                  ARGS optimize-gait ${snake} --order 2 --starts 1 --steps 100 --max-evaluations 2)
+# "evaluations" is what --max-evaluations bounds (NLopt's count per start), the objective
+# evaluations with gradient beside it.
+locogen_cli_test(optimize.cli.evaluations_are_the_bound 0 STDOUT "\"evaluations\":2,\"objective_evaluations\":[0-2],"
+                 ARGS optimize-gait ${snake} --order 2 --starts 1 --steps 100 --max-evaluations 2)
 # A --spec model: derived in-process and evaluated in CLN (one start after the other).
 locogen_cli_test(optimize.cli.spec 0 STDOUT "\"model\":\"three_link_snake\".*\"starts\":2"
                  ARGS optimize-gait --spec models/three_link_snake.yaml --objective efficiency --direction x
@@ -106,6 +110,13 @@ optimize_bad(sweep "${e}--sweep-bound: every bound must be in" ${snake} --sweep-
 optimize_bad(sweep_nan "${e}--sweep-bound: 'nan' is not a finite number" ${snake} --sweep-bound 1,nan)
 optimize_bad(out_dir "${e}--out: directory /nonexistent-locogen-dir does not exist"
              ${snake} --out /nonexistent-locogen-dir/g.yaml)
+optimize_bad(out_empty "${e}--out: .*empty" ${snake} --out <EMPTY>)
+optimize_bad(sweep_empty "${e}--sweep-bound: .*empty" ${snake} --sweep-bound <EMPTY>)
+# A sweep writes FILE-1.yaml, ...: a file of the user's of that name stays (exit 2 before any work)
+# unless --force.
+locogen_cli_scenario(optimize.cli.sweep_file_exists 2 STDERR "${e}--out: the sweep writes .*sw-1.yaml .. .*sw-2.yaml, and .*sw-1.yaml exists.*--force"
+                     USER_FILES sw-1.yaml UNCHANGED sw-1.yaml
+                     ARGS optimize-gait ${snake} --sweep-bound 0.5,1 --out <WORK>/sw.yaml)
 optimize_bad(initial_both "${e}give at most one of --initial and --initial-file"
              ${snake} --initial "alpha1 = 0<SEMI> alpha2 = 0" --initial-file g.yaml)
 optimize_bad(initial_names "${e}--gait: unknown name 'beta'" ${snake} --initial "beta = sin(t)")

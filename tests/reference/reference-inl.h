@@ -266,9 +266,12 @@ MatX<T> MomentumBasisT(const Chain& chain, const VecX<T>& r) {
   const MatX<T> w = ConstraintMatrixT(chain, q0).leftCols(3);
   MatX<T> e = MatX<T>::Zero(3, 3 - w.rows());
   if (w.rows() == 2) {
-    e(0, 0) = w(0, 1) * w(1, 2) - w(0, 2) * w(1, 1);
-    e(1, 0) = w(0, 2) * w(1, 0) - w(0, 0) * w(1, 2);
-    e(2, 0) = w(0, 0) * w(1, 1) - w(0, 1) * w(1, 0);
+    using std::cos;
+    T divisor(chain.basis_scale);
+    for (const CosineFactor& f : chain.basis_divisor) divisor *= cos(r(f.shape) + f.phase);
+    e(0, 0) = (w(0, 1) * w(1, 2) - w(0, 2) * w(1, 1)) / divisor;
+    e(1, 0) = (w(0, 2) * w(1, 0) - w(0, 0) * w(1, 2)) / divisor;
+    e(2, 0) = (w(0, 0) * w(1, 1) - w(0, 1) * w(1, 0)) / divisor;
   } else if (w.rows() == 1) {
     using std::cos;
     using std::sin;

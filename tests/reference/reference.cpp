@@ -63,6 +63,10 @@ void ValidateChain(const Chain& chain) {
   for (const Rotor& rotor : chain.rotors) {
     if (rotor.link < 0 || rotor.link >= n) throw std::invalid_argument("rotor link out of range");
   }
+  for (const CosineFactor& f : chain.basis_divisor) {
+    if (f.shape < 0 || f.shape >= NumShapes(chain)) throw std::invalid_argument("basis divisor shape out of range");
+  }
+  if (chain.basis_scale == 0) throw std::invalid_argument("basis_scale must be nonzero");
 }
 
 Eigen::MatrixXd ContactPoints(const Chain& chain, const Eigen::VectorXd& q) {
@@ -89,6 +93,7 @@ double RankRatio(const Chain& chain, const Eigen::VectorXd& r) {
 
 double ConstraintDeterminant(const Chain& chain, const Eigen::VectorXd& r) {
   const Eigen::MatrixXd w = ConstraintMatrix(chain, ShapeToQ(chain, r)).leftCols(3);
+  if (w.rows() == 2) return MomentumBasis(chain, r).squaredNorm();
   return w.rows() == 3 ? w.determinant() : (w * w.transpose()).determinant();
 }
 

@@ -28,7 +28,8 @@
 // - Body velocity xi = (R(theta)^T (xdot, ydot), thetadot); mu = dl/dxi = blkdiag(R^T, 1) times the
 //   group part of M_full(q) qdot (the world momenta conjugate to x, y, theta).
 // - Momentum directions E(r) (3 x m, m = 3 - k), a basis of the body-frame kernel of the wheel
-//   rows' group parts w_i, chosen as docs/mixed-systems.md states: k = 2: w_1 x w_2; k = 1: the
+//   rows' group parts w_i, chosen as docs/mixed-systems.md states: k = 2: w_1 x w_2 over its
+//   common factor (Chain::basis_divisor, restated by hand per model); k = 1: the
 //   rolling direction (rho, 0) and the spin about the contact point c, (c_y, -c_x, 1); k = 0: I.
 //   The momentum is p = E^T mu.
 // - Lie bracket of vector fields on q-space: [X, Y] = (DY) X - (DX) Y.
@@ -61,6 +62,12 @@ struct Rotor {
   double inertia = 0;  // about its (vertical) axis; its angle is relative to the link
 };
 
+// A factor cos(r_shape + phase) of a two-wheel chain's w_1 x w_2 (Chain::basis_divisor).
+struct CosineFactor {
+  int shape;
+  double phase = 0;
+};
+
 struct Chain {
   std::vector<Link> links;       // head to tail, >= 1 entry
   std::vector<int> joint_signs;  // links.size() - 1 entries, each +1 or -1
@@ -68,6 +75,11 @@ struct Chain {
   double body_position = 0;      // along the body link from its centre, towards the head
   int num_steering = 0;          // steering variables (shape entries after the joints)
   std::vector<Rotor> rotors;     // rotor angles are the last shape entries
+  // Two wheels: the common factor of w_1 x w_2 that the momentum basis leaves out (its zeros are
+  // not zeros of the line ker W, which extends through them), restated by hand per model:
+  // E = (w_1 x w_2) / (basis_scale prod cos(r_j + phase_j)). Empty and 1: E = w_1 x w_2.
+  std::vector<CosineFactor> basis_divisor{};
+  double basis_scale = 1;
 };
 
 // Relative threshold for singularity of the wheel rows' group parts W (k x 3): the
@@ -91,7 +103,8 @@ Eigen::MatrixXd ConstraintMatrix(const Chain& chain, const Eigen::VectorXd& q);
 // sqrt(det(W W^T)) / prod |W rows| of the group block W (k x 3) at q = (0, 0, 0, r); 1 if k = 0.
 double RankRatio(const Chain& chain, const Eigen::VectorXd& r);
 // The rank condition of the group block W at q = (0, 0, 0, r) (no singularity check): det W for
-// k = 3, the Gram determinant det(W W^T) for k < 3 (1 for k = 0).
+// k = 3, |E|^2 for k = 2 (the Gram determinant det(W W^T) over the basis divisor squared), the
+// Gram determinant for k = 1 (1 for k = 0).
 double ConstraintDeterminant(const Chain& chain, const Eigen::VectorXd& r);
 // E(r), 3 x m (see the conventions above).
 Eigen::MatrixXd MomentumBasis(const Chain& chain, const Eigen::VectorXd& r);

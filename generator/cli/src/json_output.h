@@ -1,5 +1,5 @@
-// The CLI's one number format and its JSON printer: numbers with 17 significant digits ("%.17g",
-// so every double round-trips), strings escaped as nlohmann_json escapes them.
+// The CLI's one number format and its JSON printer: numbers in their shortest form that reads back
+// exactly (runtime::FormatNumber), strings escaped as nlohmann_json escapes them.
 #pragma once
 
 #include <limits>

@@ -205,4 +205,8 @@ std::unique_ptr<ModelHandle> OpenSpec(const std::string& path) {
   return std::make_unique<SpecModel>(gen::DeriveSpecFile(path));
 }
 
+std::unique_ptr<ModelHandle> OpenSpecGeometry(const std::string& path) {
+  return std::make_unique<SpecModel>(gen::DeriveGeometrySpecFile(path));
+}
+
 }  // namespace locogen::cli

@@ -55,5 +55,7 @@ std::unique_ptr<ModelHandle> OpenBuiltin(const std::string& name);
 std::vector<std::string> BuiltinNames();
 /// Derives a spec in-process. Throws gen::SpecError on a bad spec.
 std::unique_ptr<ModelHandle> OpenSpec(const std::string& path);
+/// The spec's geometry only (gen::DeriveGeometry: link-poses and center-of-mass), for drawing.
+std::unique_ptr<ModelHandle> OpenSpecGeometry(const std::string& path);
 
 }  // namespace locogen::cli

@@ -1,5 +1,6 @@
 #include "locogen/constraints/constraints.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -112,6 +113,99 @@ std::vector<ex> NonvanishingPart(const Context& ctx, const std::vector<ex>& e) {
   return out;
 }
 
+// The multiplicity of the factor f in the polynomial x (x expanded, f irreducible).
+int Multiplicity(const ex& x, const ex& f) {
+  int k = 0;
+  ex q;
+  for (ex rest = x; GiNaC::divide(rest, f, q); rest = q) ++k;
+  return k;
+}
+
+// The momentum basis of two wheel constraints: E = w1 x w2 with its removable common factor
+// divided out. w1 x w2 spans ker omega_xi wherever the two rows are independent, but its
+// components can share a factor in the shape (the snakeboard's -2 cos phi) whose zeros are not
+// zeros of the line ker omega_xi, which extends smoothly through them; a basis with that factor
+// makes Gamma = E (E^T M_xixi E)^{-1} and the momentum equation singular there, and a gait
+// through them inaccurate. With E = P / D, D = prod_a (1 + t_a^2)^{n_a} (t_a = tan(r_a / 2)),
+// each P_i a polynomial of degree <= 2 n_a in t_a, a common factor of E is a common factor h of
+// the P_i together with a zero at r_a = pi of order z_a = 2 n_a - max_i deg_a P_i (P's zero at
+// t_a = infinity). E' = (P / h) / prod_a (1 + t_a^2)^{b_a} is a trigonometric polynomial of the
+// full angles when the degree removed in t_a, deg_a h + u_a (u_a <= z_a of the zeros at pi), is
+// even: b_a = n_a - (deg_a h + u_a) / 2. Factors of h that would leave an odd degree are kept (a
+// zero of E' that remains, a crossing the simulators stop at). Shape-independent factors stay.
+std::vector<ex> RemoveCommonFactor(const Context& ctx, const std::vector<ex>& e) {
+  std::vector<ex> numer, denom;
+  for (const ex& x : e) {
+    const ex nd = GiNaC::numer_denom(GiNaC::normal(x));
+    numer.push_back(GiNaC::expand(nd.op(0)));
+    denom.push_back(nd.op(1));
+  }
+  ex d = 1;
+  for (const ex& x : denom) d = GiNaC::lcm(d, x);
+  std::vector<ex> p;
+  ex h = 0;
+  for (std::size_t i = 0; i < e.size(); ++i) {
+    p.push_back(GiNaC::expand(GiNaC::normal(numer[i] * d / denom[i])));
+    if (!p.back().is_zero()) h = h.is_zero() ? p.back() : GiNaC::gcd(h, p.back());
+  }
+  if (h.is_zero()) return e;
+  // The shape-dependent irreducible factors of h, with multiplicity.
+  std::vector<ex> factors;
+  const ex factored = GiNaC::factor(h);
+  for (const ex& f : GiNaC::is_a<GiNaC::mul>(factored) ? factored : GiNaC::ex(GiNaC::lst{factored})) {
+    const bool power = GiNaC::is_a<GiNaC::power>(f);
+    const ex base = power ? f.op(0) : f;
+    bool shape = false;
+    for (int a = 0; a < ctx.num_angles(); ++a) shape = shape || base.has(ctx.angle(a).t);
+    if (!shape) continue;
+    const long k = power ? GiNaC::ex_to<GiNaC::numeric>(f.op(1)).to_long() : 1;
+    for (long j = 0; j < k; ++j) factors.push_back(GiNaC::expand(base));
+  }
+  const int n_angles = ctx.num_angles();
+  std::vector<int> n(static_cast<std::size_t>(n_angles)), z(n.size());
+  for (int a = 0; a < n_angles; ++a) {
+    const GiNaC::symbol& t = ctx.angle(a).t;
+    n[static_cast<std::size_t>(a)] = Multiplicity(GiNaC::expand(d), GiNaC::expand(1 + t * t));
+    int deg = 0;
+    for (const ex& x : p) deg = std::max(deg, x.degree(t));
+    z[static_cast<std::size_t>(a)] = std::max(0, 2 * n[static_cast<std::size_t>(a)] - deg);
+  }
+  // Drop factors until every angle's removed degree can be made even with its zeros at pi.
+  const auto degree_removed = [&](int a) {
+    int deg = 0;
+    for (const ex& f : factors) deg += f.degree(ctx.angle(a).t);
+    return deg;
+  };
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (int a = 0; a < n_angles && !changed; ++a) {
+      if (degree_removed(a) % 2 == 0 || z[static_cast<std::size_t>(a)] > 0) continue;
+      for (std::size_t i = 0; i < factors.size(); ++i) {
+        if (factors[i].degree(ctx.angle(a).t) % 2 == 1) {
+          factors.erase(factors.begin() + static_cast<std::ptrdiff_t>(i));
+          changed = true;
+          break;
+        }
+      }
+    }
+  }
+  ex removed = 1;
+  for (const ex& f : factors) removed *= f;
+  ex scale = 1;
+  bool reduced = !factors.empty();
+  for (int a = 0; a < n_angles; ++a) {
+    const std::size_t ua = static_cast<std::size_t>(a);
+    const int deg = degree_removed(a);
+    const int u = (deg + z[ua]) % 2 == 0 ? z[ua] : z[ua] - 1;  // zeros at pi removed
+    reduced = reduced || u > 0;
+    scale *= GiNaC::pow(1 + ctx.angle(a).t * ctx.angle(a).t, n[ua] - (deg + u) / 2);
+  }
+  if (!reduced) return e;
+  std::vector<ex> out;
+  for (const ex& x : p) out.push_back(GiNaC::normal(x / removed / scale));
+  return out;
+}
+
 }  // namespace
 
 Constraints ComputeConstraints(Context& ctx, const Kinematics& kin) {
@@ -134,10 +228,12 @@ Constraints ComputeConstraints(Context& ctx, const Kinematics& kin) {
   if (k == 3) {
     c.determinant = GiNaC::normal(Det3({row3(0), row3(1), row3(2)}));
   } else if (k == 2) {
-    // E = w1 x w2 spans ker omega_xi; the Gram determinant |w1|^2 |w2|^2 - (w1.w2)^2 = |E|^2.
+    // E = w1 x w2 spans ker omega_xi (its removable common factor divided out, RemoveCommonFactor);
+    // the rank condition is |E|^2 (for w1 x w2 itself: the Gram determinant of the rows).
     const std::vector<ex> a = row3(0), b = row3(1);
-    const std::vector<ex> e{GiNaC::normal(a[1] * b[2] - a[2] * b[1]), GiNaC::normal(a[2] * b[0] - a[0] * b[2]),
-                            GiNaC::normal(a[0] * b[1] - a[1] * b[0])};
+    const std::vector<ex> e = RemoveCommonFactor(
+        ctx, {GiNaC::normal(a[1] * b[2] - a[2] * b[1]), GiNaC::normal(a[2] * b[0] - a[0] * b[2]),
+              GiNaC::normal(a[0] * b[1] - a[1] * b[0])});
     c.momentum_basis.push_back(e);
     c.determinant = GiNaC::normal(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
     c.never_zero_factors = NonvanishingPart(ctx, e);

@@ -96,6 +96,7 @@ std::string EmitHeader(const DerivedModel& m, const EmitOptions& o, const std::v
   os << "};\n  }\n};\n\n";
   std::string singular_text;  // "; "-separated conditions, printed once when long
   for (const SingularCondition& c : m.singular_set) singular_text += " " + c.text + ";";
+  if (m.singular_set.empty()) singular_text = " nowhere (its factors have no zero for admissible parameters)";
   constexpr std::size_t kInlineSingularSet = 160;
   if (singular_text.size() > kInlineSingularSet) {
     os << "/// Singular set (zeros of the factors of the constraint determinant):" << singular_text << "\n\n";

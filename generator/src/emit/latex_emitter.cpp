@@ -133,7 +133,11 @@ void Document(const DerivedModel& m, const EmitOptions& o, Printer& printer, std
 
   if (m.Find("constraint-determinant")) {
     os << Heading(Section::kDeterminant);
-    if (momentum) {
+    if (momentum && m.spec->num_wheels() == 2) {
+      os << "The rank condition of the wheel rows' $SE(2)$ parts $\\omega_\\xi$: $|E|^2$, $E$ the momentum "
+            "basis ($w_1 \\times w_2$ without its common factor, which vanishes where the line "
+            "$\\ker \\omega_\\xi$ does not), written $\\det\\omega_g$ here:\n";
+    } else if (momentum) {
       os << "The rank condition of the wheel rows' $SE(2)$ parts $\\omega_\\xi$: their Gram determinant "
             "$\\det(\\omega_\\xi \\omega_\\xi^T)$, written $\\det\\omega_g$ here:\n";
     } else {
@@ -142,18 +146,9 @@ void Document(const DerivedModel& m, const EmitOptions& o, Printer& printer, std
     }
     print("constraint-determinant");
     if (m.singular_set.empty()) {
-      os << "It never vanishes: the wheel constraints are independent at every configuration.\n";
+      os << SingularSetTex(m);
     } else {
-      os << "% locogen-begin singular-set\nIt vanishes exactly on the singular configurations, where the "
-            "reconstruction equation does not exist:\n\\begin{itemize}\n";
-      for (const SingularCondition& c : m.singular_set) {
-        if (!c.latex.empty()) {
-          os << "  \\item $" << c.latex << "$\n";
-        } else {
-          os << "  \\item the polynomial factor of $\\det\\omega_g$ above vanishes\n";
-        }
-      }
-      os << "\\end{itemize}\n% locogen-end singular-set\n";
+      os << "% locogen-begin singular-set\n" << SingularSetTex(m) << "% locogen-end singular-set\n";
     }
   }
   if (m.Find("normalized-determinant")) {
@@ -248,7 +243,24 @@ LatexFormulas PrintLatex(const DerivedModel& m, const EmitOptions& o) {
 
 std::string EmitLatex(const DerivedModel& m, const EmitOptions& o) { return PrintLatex(m, o).document; }
 
+std::string SingularSetTex(const DerivedModel& m) {
+  if (m.singular_set.empty() && m.spec->num_wheels() == 2) {
+    return "It never vanishes: the line $E$ of the group motions the wheels allow is defined at every "
+           "configuration, also where the two rows are parallel.\n";
+  }
+  if (m.singular_set.empty()) return "It never vanishes: the wheel constraints are independent at every configuration.\n";
+  std::string tex =
+      "It vanishes exactly on the singular configurations, where the reconstruction equation does not "
+      "exist:\n\\begin{itemize}\n";
+  for (const SingularCondition& c : m.singular_set) {
+    tex += c.latex.empty() ? "  \\item the polynomial factor of $\\det\\omega_g$ above vanishes\n"
+                           : "  \\item $" + c.latex + "$\n";
+  }
+  return tex + "\\end{itemize}\n";
+}
+
 std::string LatexOfQuantity(const DerivedModel& m, const std::string& quantity, int row, int col) {
+  if (quantity == "singular-set" && row == 0 && col == 0 && m.Find("constraint-determinant")) return SingularSetTex(m);
   if (!m.Find(quantity)) throw std::out_of_range("model " + m.spec->name + " has no quantity '" + quantity + "'");
   Printer printer(m);
   std::ostringstream os;

@@ -16,7 +16,8 @@ using GiNaC::ex;
 
 namespace {
 
-[[noreturn]] void ThrowSingular(const Context& ctx, unsigned best, std::size_t n, bool user_supplied);
+[[noreturn]] void ThrowSingular(const Context& ctx, unsigned best, std::size_t n, bool user_supplied,
+                                const std::vector<bool>& zero_column);
 
 // The forward dynamics solve M y = f (the range-space method, see dynamics.h), so M must be
 // invertible somewhere. A matrix singular at every configuration (masses and inertias on too few
@@ -51,7 +52,11 @@ void CheckInvertible(const Context& ctx, const std::vector<std::vector<ex>>& M, 
     best = std::max(best, values.rank());
   }
   if (!evaluated || best == n) return;
-  ThrowSingular(ctx, best, n, user_supplied);
+  std::vector<bool> zero(n, true);  // a velocity no kinetic energy depends on
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = 0; j < n; ++j) zero[j] = zero[j] && GiNaC::normal(M[i][j]).is_zero();
+  }
+  ThrowSingular(ctx, best, n, user_supplied, zero);
 }
 
 // The same test for M on the IR (no exact phase): its rank at two random shapes at the default
@@ -63,26 +68,49 @@ void CheckInvertibleIR(Context& ctx, const ir::Matrix& M) {
   for (const auto& row : M) roots.insert(roots.end(), row.begin(), row.end());
   std::mt19937 rng(20261217);
   long best = 0;
+  std::vector<bool> zero(n, true);
   for (int sample = 0; sample < 2; ++sample) {
     const std::vector<double> vars = ctx.SampleVars(rng);
     const std::vector<GiNaC::numeric> x = EvaluateIRExact(ctx.graph(), roots, vars, 40);
     Eigen::MatrixXd values(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
-    for (std::size_t i = 0; i < n * n; ++i)
+    for (std::size_t i = 0; i < n * n; ++i) {
       values(static_cast<Eigen::Index>(i / n), static_cast<Eigen::Index>(i % n)) = x[i].to_double();
+      zero[i % n] = zero[i % n] && x[i].is_zero();
+    }
     Eigen::FullPivLU<Eigen::MatrixXd> lu(values);
     lu.setThreshold(1e-12);
     best = std::max(best, static_cast<long>(lu.rank()));
   }
-  if (best < static_cast<long>(n)) ThrowSingular(ctx, static_cast<unsigned>(best), n, false);
+  if (best < static_cast<long>(n)) ThrowSingular(ctx, static_cast<unsigned>(best), n, false, zero);
 }
 
-[[noreturn]] void ThrowSingular(const Context& ctx, unsigned best, std::size_t n, bool user_supplied) {
+[[noreturn]] void ThrowSingular(const Context& ctx, unsigned best, std::size_t n, bool user_supplied,
+                                const std::vector<bool>& zero_column) {
   const ModelSpec& spec = ctx.spec();
   const std::string rank = "rank " + std::to_string(best) + " of " + std::to_string(n);
   if (user_supplied) {
     throw SpecError(spec.lagrangian->loc,
                     "the lagrangian matrix is singular at every configuration (" + rank +
                         "); the dynamics need it invertible (a positive definite kinetic energy)");
+  }
+  // A rotor or a steering variable that no kinetic energy depends on: more link masses cannot
+  // help, its own part needs an inertia.
+  for (std::size_t j = 0; j + 3 < n && j < spec.shape.size(); ++j) {
+    if (!zero_column[3 + j]) continue;
+    const ShapeVariable& v = spec.shape[j];
+    if (v.kind == ShapeKind::kRotor) {
+      const Rotor& r = spec.rotors[static_cast<std::size_t>(v.index)];
+      throw SpecError(r.loc, "the rotor '" + r.name + "' has no inertia, so no kinetic energy depends on its angle " +
+                                 v.name + " and the reduced Lagrangian matrix M is singular (" + rank +
+                                 "); the dynamics need M invertible: give the rotor an inertia");
+    }
+    if (v.kind == ShapeKind::kSteering) {
+      const Steering& st = spec.steering[static_cast<std::size_t>(v.index)];
+      throw SpecError(st.loc, "the steering variable '" + st.name +
+                                  "' turns only wheels without inertia, so no kinetic energy depends on it and the "
+                                  "reduced Lagrangian matrix M is singular (" +
+                                  rank + "); the dynamics need M invertible: give the wheels it steers an inertia");
+    }
   }
   throw SpecError(spec.links_loc,
                   "the link masses and inertias give a reduced Lagrangian matrix M that is "

@@ -27,14 +27,14 @@ const std::vector<PaperEquation>& Equations() {
        "agrees: the same matrices, as an exact rational-function identity, $K = \\mathbb{A}_{\\mathrm{paper}} / D$. "
        "The paper calls its matrix the local connection; the literature's local connection is "
        "$\\mathbb{A} = -K$ ($\\xi = -\\mathbb{A}\\dot r$), which is what \\texttt{local-connection} is.",
-       "DerivationTest.PaperSnakeConnectionEqualsEquation8Symbolically, "
+       "ConnectionStageTest.PaperSnakeConnectionEqualsEquation8Symbolically, "
        "PaperSnakeTest.BodyAndWorldFormsEqualPaperEquations6And8"},
       {"The common denominator $D$",
        "D = \\sin\\alpha_1 - \\sin\\alpha_2 + \\sin(\\alpha_1 - \\alpha_2)",
        {},
        "agrees: $\\det\\omega_g = -\\tfrac{L}{2} D = -2 L \\sin\\frac{\\alpha_1 - \\alpha_2}{2} "
        "\\cos\\frac{\\alpha_1}{2} \\cos\\frac{\\alpha_2}{2}$.",
-       "DerivationTest.PaperSnakeConnectionEqualsEquation8Symbolically"},
+       "ConnectionStageTest.PaperSnakeConnectionEqualsEquation8Symbolically"},
       {"Eq. (12), the Lie bracket",
        "h_3 = \\begin{bmatrix} \\frac{\\sin\\theta}{\\sin\\alpha_1 - \\sin\\alpha_2 + \\sin(\\alpha_1 - \\alpha_2)} "
        "\\\\ -\\cos\\theta \\\\ 0 \\end{bmatrix}",
@@ -54,7 +54,7 @@ const std::vector<PaperEquation>& Equations() {
        "true but incomplete: the singular set is $\\alpha_1 = \\alpha_2$, $\\alpha_1 = \\pi$, $\\alpha_2 = \\pi$ "
        "(mod $2\\pi$, section ``Constraint determinant and singular configurations''); the slice points lie on "
        "the first and the third.",
-       "DerivationTest.PaperSnakeConnectionEqualsEquation8Symbolically"},
+       "ConnectionStageTest.PaperSnakeConnectionEqualsEquation8Symbolically"},
       {"Eqs. (19) and (20), the simplified Lagrangian",
        "M = \\begin{bmatrix} 3m & 0 & 0 & 0 & 0 \\\\ 0 & 3m & 0 & 0 & 0 \\\\ 0 & 0 & 5J & J & J \\\\ 0 & 0 & J & J & "
        "0 \\\\ 0 & 0 & J & 0 & J \\end{bmatrix}",

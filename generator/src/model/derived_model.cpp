@@ -13,6 +13,23 @@ const Quantity* DerivedModel::Find(const std::string& name) const {
   return nullptr;
 }
 
+DerivedModel DeriveGeometry(ModelSpec spec_in) {
+  DerivedModel m;
+  m.spec = std::make_unique<ModelSpec>(std::move(spec_in));
+  m.plan.exact_phase = false;
+  m.plan.connection_closed_form = false;
+  m.ctx = std::make_unique<Context>(*m.spec);
+  Context& ctx = *m.ctx;
+  m.kinematics = ComputeKinematics(ctx, /*exact=*/false);
+  HalfAngleForms forms(ctx, std::vector<GiNaC::ex>{});
+  m.quantities = GeometryQuantities(m.plan, forms, m.kinematics, LinkPosesIR(ctx, m.kinematics));
+  SortByCatalogue(&m.quantities);
+  for (Quantity& q : m.quantities) PrepareKernel(ctx.graph(), m.determinant, &q);
+  m.determinant_expr = ctx.graph().Int(1);  // no constraints derived: nothing is singular
+  m.parameter_checks = ParameterChecks(ctx);
+  return m;
+}
+
 DerivedModel Derive(ModelSpec spec_in, const DeriveOptions& options) {
   DerivedModel m;
   m.spec = std::make_unique<ModelSpec>(std::move(spec_in));

@@ -14,6 +14,8 @@ DerivedModel DeriveSpecFile(const std::string& spec_path, const DeriveOptions& o
   return Derive(ParseSpecFile(spec_path), options);
 }
 
+DerivedModel DeriveGeometrySpecFile(const std::string& spec_path) { return DeriveGeometry(ParseSpecFile(spec_path)); }
+
 namespace {
 
 EmitOptions Options(const DerivedModel& model, const std::string& display_path) {
@@ -43,10 +45,13 @@ std::string Summary(const DerivedModel& m) {
   const Context& ctx = *m.ctx;
   const auto name = [&ctx](int v) { return ctx.vars()[static_cast<std::size_t>(v)].name; };
   std::ostringstream os;
-  os << spec.name << ": " << SystemClassName(m.plan.system) << " (" << spec.num_wheels()
-     << " wheel constraints on SE(2) x " << spec.shape_dim() << " shape variables: ";
+  const auto count = [](int n, const std::string& what) {
+    return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
+  };
+  os << spec.name << ": " << SystemClassName(m.plan.system) << " (" << count(spec.num_wheels(), "wheel constraint")
+     << " on SE(2) x " << count(spec.shape_dim(), "shape variable") << (spec.shape_dim() > 0 ? ": " : "");
   for (int j = 0; j < spec.shape_dim(); ++j) os << (j ? ", " : "") << spec.shape[static_cast<std::size_t>(j)].name;
-  os << (m.plan.momentum_dim > 0 ? "; " + std::to_string(m.plan.momentum_dim) + " momentum components" : "")
+  os << (m.plan.momentum_dim > 0 ? "; " + count(m.plan.momentum_dim, "momentum component") : "")
      << ")\n  constraint determinant: "
      << (ir::TreeSize(m.graph(), m.determinant_expr) > kMaxPrintedNodes
              ? "(a cofactor expansion on the kernel IR, too long to print)"

@@ -17,6 +17,7 @@
 namespace CLI {
 class App;
 class ParseError;
+class Validator;
 }  // namespace CLI
 
 namespace locogen::cli {
@@ -52,8 +53,9 @@ std::vector<double> ParseList(const std::string& text, const std::string& what);
 void RequireFinite(const double* v, std::size_t n, const std::string& what);
 std::string Join(const std::vector<std::string>& xs);
 
-/// The model of --model NAME or --spec SPEC (exactly one).
-std::unique_ptr<ModelHandle> Open(const std::string& model, const std::string& spec);
+/// The model of --model NAME or --spec SPEC (exactly one); `geometry_only`: a spec is derived only
+/// as far as drawing it needs (gen::DeriveGeometry).
+std::unique_ptr<ModelHandle> Open(const std::string& model, const std::string& spec, bool geometry_only = false);
 /// The --model NAME | --spec SPEC pair every command that opens a model takes (see Open).
 void AddModelOptions(CLI::App* command, std::string& model, std::string& spec);
 /// The repeatable --param NAME=VALUE option (see Params).
@@ -114,6 +116,7 @@ struct OptimizeGaitArgs {
   std::vector<std::string> params;
   std::string seed = "0";  ///< parsed exactly (a 64-bit unsigned number)
   int order = 2, starts = 8, steps = 1000, max_evaluations = 1000;
+  bool force = false;  ///< a sweep may overwrite existing FILE-k.yaml
 };
 CLI::App* AddOptimizeGaitCommand(CLI::App& app, OptimizeGaitArgs& args);
 int RunOptimizeGait(const OptimizeGaitArgs& args);
@@ -139,6 +142,10 @@ ModelFacts FactsOf(const ModelHandle& m);
 /// Throws UsageError if `dir` cannot be an output directory (a file, an empty path, not creatable
 /// or not writable); `option` names the option in the message. Creates nothing.
 void CheckOutputDirectory(const std::string& dir, const std::string& option);
+
+/// A validator for options whose value must not be empty (`--out ''`): CLI11 reports it as
+/// "--out: ..." and the CLI exits 2.
+const CLI::Validator& NonEmpty();
 
 /// The argument parser's error in locogen's words (printed after "locogen: error: "): stray
 /// arguments summarised, an unknown or missing command named, conversion failures and missing

@@ -133,6 +133,8 @@ int RunDraw(const DrawArgs& a) {
   std::error_code ec;
   if (fs::is_directory(out, ec)) throw UsageError("--out: '" + a.out + "' is a directory");
   const fs::path parent = fs::absolute(out, ec).parent_path();
+  // The picture goes into an existing directory (as optimize-gait's and simulate's files do).
+  if (!fs::is_directory(parent, ec)) throw UsageError("--out: directory '" + parent.string() + "' does not exist");
   CheckOutputDirectory(parent.string(), "--out");
   const std::string gnuplot = [] {
     try {
@@ -142,7 +144,7 @@ int RunDraw(const DrawArgs& a) {
     }
   }();
 
-  auto m = Open(a.model, a.spec);
+  auto m = Open(a.model, a.spec, /*geometry_only=*/true);  // a spec: its geometry only, not the whole model
   const std::vector<double> params = Params(*m, a.params);
   const std::vector<std::string> names = m->shape_names();
   const std::vector<double> shape =
@@ -166,7 +168,6 @@ int RunDraw(const DrawArgs& a) {
   for (std::size_t j = 0; j < names.size(); ++j) title += (j ? ", " : "") + names[j] + " = " + report::Short(shape[j]);
   if (names.empty()) title += "its only shape";
 
-  fs::create_directories(parent, ec);
   const TempDir tmp;
   const fs::path drawn = tmp.path() / ("robot" + ext);
   {

@@ -111,6 +111,18 @@ std::vector<double> EvaluateChecked(ModelHandle& m, const QuantityDesc& q, const
         "the constraint determinant is not finite here: the parameters are too large for double "
         "precision");
   }
+  if (r.status == runtime::Status::kSingular && q.name != "normalized-determinant" &&
+      m.FindQuantity("normalized-determinant")) {
+    // A guard of the dynamics (a pivot of Mt) can fail on overflow at a regular configuration:
+    // then the constraint determinant is clearly away from zero, and the inputs are to blame.
+    const runtime::EvalResult n = m.Evaluate("normalized-determinant", in);
+    if (n.status == runtime::Status::kOk && !n.values.empty() && std::isfinite(n.values[0]) &&
+        n.values[0] > 100 * std::max(in.tolerance, runtime::DefaultTolerance<double>())) {
+      throw UsageError("the value of " + q.name + " is not finite here: the inputs (parameters, velocities, torques) " +
+                       "are outside double precision's range; the configuration is regular (normalized determinant " +
+                       FormatNumber(n.values[0]) + ")");
+    }
+  }
   if (r.status == runtime::Status::kSingular) {
     throw SingularError("singular configuration: " + q.name +
                         " divides by a factor of the "
@@ -172,6 +184,10 @@ int RunEval(const EvalArgs& a) {
   if (!batch && a.format != "json") throw UsageError("--format applies to --shapes-file only");
   if (batch && !a.shape.empty()) throw UsageError("give either --shape or --shapes-file, not both");
   const std::size_t s = static_cast<std::size_t>(facts.shape_dim);
+  if (a.quantity == kSingularSet && !batch && a.shape.empty()) {  // the conditions: no configuration needed
+    Print(Json{{"model", m->name()}, {"quantity", a.quantity}, {"value", m->singular_set()}});
+    return 0;
+  }
   if (!batch && a.shape.empty() && s > 0) {
     throw UsageError("give --shape v1,v2,... (" + Join(m->shape_names()) + ") or --shapes-file FILE");
   }

@@ -50,10 +50,18 @@ int RunLatex(const LatexArgs& a) {
     const runtime::ModelInfo& info = *runtime::FindModel(models::BuiltinModels(), a.model);
     m = gen::Derive(gen::ParseSpecText(info.spec_text, "models/" + a.model + ".yaml"));
   }
+  // The singular set, as eval has it: the document's list of conditions (no entries).
+  const bool singular_set = a.quantity == kSingularSet && m.Find("constraint-determinant") != nullptr;
+  if (singular_set) {
+    if (!a.entry.empty()) throw UsageError("quantity 'singular-set' is a list of conditions: it has no --entry");
+    std::cout << gen::LatexOfQuantity(m, a.quantity);
+    return 0;
+  }
   const gen::Quantity* q = m.Find(a.quantity);
   if (q == nullptr) {
     std::vector<std::string> names;
     for (const gen::Quantity& d : m.quantities) names.push_back(d.name);
+    if (m.Find("constraint-determinant") != nullptr) names.push_back(kSingularSet);
     throw UsageError("unknown quantity '" + a.quantity + "' for model " + m.spec->name + " (" + Join(names) + ")");
   }
   const auto [row, col] = a.entry.empty() ? std::pair<int, int>{0, 0} : Entry(a.entry, *q);

@@ -259,7 +259,8 @@ Json ResultJson(const Settings& s, const runtime::GaitProblem& p, const runtime:
   out["min_normalized_determinant"] = r.min_normalized_determinant;
   out["max_abs_shape"] = r.max_abs_shape;
   out["iterations"] = best.iterations;
-  out["evaluations"] = r.evaluations;
+  out["evaluations"] = r.solver_evaluations;  // what --max-evaluations bounds (per start)
+  out["objective_evaluations"] = r.evaluations;
   out["starts"] = static_cast<int>(r.starts.size());
   out["seed"] = s.options.seed;
   out["converged"] = best.converged;
@@ -275,7 +276,8 @@ Json ResultJson(const Settings& s, const runtime::GaitProblem& p, const runtime:
     if (st.feasible) j["value"] = st.value;
     j["kkt_residual"] = st.kkt_residual;
     j["iterations"] = st.iterations;
-    j["evaluations"] = st.evaluations;
+    j["evaluations"] = st.solver_evaluations;
+    j["objective_evaluations"] = st.evaluations;
     j["status"] = st.status;
     j["history"] = st.history;
     starts.push_back(j);
@@ -312,6 +314,14 @@ void AddAccuracy(ModelHandle& m, const std::vector<double>& params, const runtim
 int RunOptimizeGait(const OptimizeGaitArgs& a) {
   Settings s = Parse(a);
   CheckOut(a.out);
+  // A sweep writes files the user did not name: never over one of theirs without --force.
+  for (std::size_t k = 1; !a.out.empty() && !a.force && k <= s.sweep.size(); ++k) {
+    std::error_code ec;
+    if (std::filesystem::exists(SweepPath(a.out, k), ec)) {
+      throw UsageError("--out: the sweep writes " + SweepPath(a.out, 1) + " .. " + SweepPath(a.out, s.sweep.size()) +
+                       ", and " + SweepPath(a.out, k) + " exists; move it or give --force to overwrite it");
+    }
+  }
   auto m = Open(a.model, a.spec);
   const std::vector<double> params = Params(*m, a.params);
   const runtime::GaitDesignModel dm = DesignModel(a, *m, params);
@@ -330,7 +340,7 @@ int RunOptimizeGait(const OptimizeGaitArgs& a) {
     if (!previous.empty()) o.warm_starts = {previous};  // the previous optimum of the family, if feasible
     const runtime::GaitOptimizationResult r = runtime::OptimizeGait(dm, p, o);
     seconds += r.seconds;
-    evaluations += r.evaluations;
+    evaluations += r.solver_evaluations;
     if (!r.found) {
       std::string why = "no feasible gait found for --bound " + report::Short(p.bound) + ": " + r.failure;
       if (o.initial) {
@@ -389,7 +399,9 @@ CLI::App* AddOptimizeGaitCommand(CLI::App& app, OptimizeGaitArgs& a) {
   c->add_option("--bound", a.bound, "|r_i| <= B [rad] (default 2.5)")->group(gaits);
   c->add_option("--min-det", a.min_det, "normalized determinant kept above this along the gait (default 0.05)")
       ->group(gaits);
-  c->add_option("--sweep-bound", a.sweep_bound, "B1,B2,...: one optimum per bound (a family)")->group(gaits);
+  c->add_option("--sweep-bound", a.sweep_bound, "B1,B2,...: one optimum per bound (a family)")
+      ->check(NonEmpty())
+      ->group(gaits);
   c->add_option("--initial", a.initial, "a first start: 'alpha1 = EXPR; alpha2 = EXPR' (projected on --order)")
       ->group(starts);
   c->add_option("--initial-file", a.initial_file, "a first start from a gait file")->group(starts);
@@ -399,7 +411,9 @@ CLI::App* AddOptimizeGaitCommand(CLI::App& app, OptimizeGaitArgs& a) {
   c->add_option("--max-evaluations", a.max_evaluations, "objective evaluations per start (default 1000)")
       ->group(budget);
   AddParamOption(c, a.params);
-  c->add_option("--out", a.out, "write the optimal gait file here (a sweep: FILE-1.yaml, FILE-2.yaml, ...)");
+  c->add_option("--out", a.out, "write the optimal gait file here (a sweep: FILE-1.yaml, FILE-2.yaml, ...)")
+      ->check(NonEmpty());
+  c->add_flag("--force", a.force, "a sweep may overwrite existing FILE-1.yaml, FILE-2.yaml, ...");
   return c;
 }
 

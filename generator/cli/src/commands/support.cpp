@@ -131,9 +131,9 @@ void AddGaitOptions(CLI::App* command, std::string& gait, std::string& gait_file
   command->add_option("--periods", periods, "number of gait periods (default 1)");
 }
 
-std::unique_ptr<ModelHandle> Open(const std::string& model, const std::string& spec) {
+std::unique_ptr<ModelHandle> Open(const std::string& model, const std::string& spec, bool geometry_only) {
   if (model.empty() == spec.empty()) throw UsageError("give exactly one of --model NAME or --spec SPEC");
-  if (!spec.empty()) return OpenSpec(spec);
+  if (!spec.empty()) return geometry_only ? OpenSpecGeometry(spec) : OpenSpec(spec);
   auto handle = OpenBuiltin(model);
   if (!handle) {
     throw UsageError("unknown model '" + model + "' (built-in models: " + Join(BuiltinNames()) + ")");
@@ -179,6 +179,13 @@ ModelFacts FactsOf(const ModelHandle& m) {
   if (const auto e = m.FindQuantity("momentum-basis")) f.momentum_dim = e->cols;
   f.dynamics = m.FindQuantity("lagrangian-matrix").has_value();
   return f;
+}
+
+const CLI::Validator& NonEmpty() {
+  static const CLI::Validator v(
+      [](const std::string& value) { return value.empty() ? std::string("the value is empty") : std::string(); },
+      "NOT EMPTY");
+  return v;
 }
 
 void CheckOutputDirectory(const std::string& dir, const std::string& option) {

@@ -17,7 +17,7 @@ namespace locogen::cli::report {
 constexpr const char* kKeyBelow =
     "set bmargin 6\nset key at screen 0.5, screen 0.02 center bottom horizontal noenhanced\n";
 
-/// One line of a data file: the values with 17 significant digits, separated by spaces.
+/// One line of a data file: the values in runtime::FormatNumber's exact form, separated by spaces.
 std::string DataLine(const std::vector<double>& values);
 
 /// The whole script for `stem`.gp: a header comment naming `what`, then `body` (the settings and

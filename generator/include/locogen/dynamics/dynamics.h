@@ -1,7 +1,9 @@
-// Stage 6: dynamics. The reduced base dynamics of a principally kinematic system on the kernel IR:
-// the quantities `mass-matrix`, `coriolis`, `nonholonomic-term`, `forward-dynamics`,
-// `inverse-dynamics`, `kinetic-energy`, `body-velocity`, `body-acceleration` and, for comparison,
-// `paper-eq21-mass-matrix`.
+// Stage 6: dynamics. The reduced base dynamics on the kernel IR, for every system class: the
+// quantities `mass-matrix`, `coriolis`, `nonholonomic-term`, `forward-dynamics`,
+// `inverse-dynamics`, `kinetic-energy`, `body-velocity`, `body-acceleration`, for systems with
+// momentum (mixed, purely mechanical) `momentum-equation` and `scaled-momentum-factor` with the
+// momentum p entering through xi = K rdot + Gamma p (docs/mixed-systems.md), and, for comparison,
+// `paper-eq21-mass-matrix`. Principally kinematic (p absent):
 //
 // Lagrange-d'Alembert with xi = K rdot, variations eta = K dr, delta xi = etadot + [xi, eta]:
 //     d/dt dl/drdot - dl/dr + K^T (d/dt mu - ad*_xi mu) = tau,   mu = dl/dxi,

@@ -58,9 +58,14 @@ LatexFormulas PrintLatex(const DerivedModel& model, const EmitOptions& options);
 /// <model>.tex
 std::string EmitLatex(const DerivedModel& model, const EmitOptions& options);
 
+/// The document's sentence on where the constraint determinant vanishes: the singular set as a
+/// list of conditions, or that it never vanishes.
+std::string SingularSetTex(const DerivedModel& model);
+
 /// The LaTeX of one quantity (its item's `standalone`), or of its entry (row, col), 1-based, as
-/// the document prints them (the same temporaries): for `locogen latex`. Throws std::out_of_range
-/// for a quantity the model does not have or an entry outside it.
+/// the document prints them (the same temporaries): for `locogen latex`; "singular-set" (a model
+/// with wheel constraints) gives SingularSetTex. Throws std::out_of_range for a quantity the model
+/// does not have or an entry outside it.
 std::string LatexOfQuantity(const DerivedModel& model, const std::string& quantity, int row = 0, int col = 0);
 
 }  // namespace locogen::gen

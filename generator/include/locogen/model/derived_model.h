@@ -52,4 +52,9 @@ struct DerivedModel : ExactStages {
 /// Runs every stage. Throws SpecError for unsupported or degenerate systems.
 DerivedModel Derive(ModelSpec spec, const DeriveOptions& options = {});
 
+/// The kinematics stage only, and its quantities `link-poses` and `center-of-mass` (structured
+/// IR forms, no exact phase): what drawing a robot needs, for any parsed spec whatever its system
+/// class (an over-constrained or unsupported one too), in a fraction of a second.
+DerivedModel DeriveGeometry(ModelSpec spec);
+
 }  // namespace locogen::gen

@@ -11,6 +11,9 @@ namespace locogen::gen {
 /// Parses and derives the spec at `spec_path` (diagnostics name it as given).
 DerivedModel DeriveSpecFile(const std::string& spec_path, const DeriveOptions& options = {});
 
+/// Parses the spec at `spec_path` and derives its geometry only (DeriveGeometry).
+DerivedModel DeriveGeometrySpecFile(const std::string& spec_path);
+
 /// Writes <model>_kernels.h, <model>_kernels-inl.h, <model>_kernels.cpp, <model>_kernels_float.cpp
 /// and <model>.tex.
 /// `display_path` is the spec path printed in the files' headers.

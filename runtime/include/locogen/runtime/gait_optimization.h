@@ -170,6 +170,7 @@ struct GaitStartResult {
   double max_violation = 0;  ///< max(0, max c(x)) without margin
   int iterations = 0;        ///< SLSQP iterations (over its restarts)
   int evaluations = 0;       ///< objective evaluations with gradient (points rejected before are not counted)
+  int solver_evaluations = 0;  ///< NLopt's evaluations over the restarts: what max_evaluations bounds
   /// Why the start stopped: "first-order optimal" (kkt_residual below kGaitKktTolerance / 10 at an
   /// iterate), NLopt's stop reason in words, or "the start's path meets the singular set".
   std::string status;
@@ -183,7 +184,8 @@ struct GaitOptimizationResult {
   GaitEvaluation optimum;  ///< at starts[best].x, with gradients
   double min_normalized_determinant = 0;
   double max_abs_shape = 0;
-  long long evaluations = 0;  ///< objective evaluations over every start
+  long long evaluations = 0;         ///< objective evaluations over every start
+  long long solver_evaluations = 0;  ///< NLopt's evaluations over every start (each at most max_evaluations)
   double seconds = 0;
   /// Why no feasible gait was found (when !found).
   std::string failure;

@@ -71,8 +71,8 @@ struct MotionCallbacks {
   std::function<Status(const double* r, const double* rdot, const double* p, double* pdot)> momentum_equation;
   /// The momentum of a body velocity: p = E(r)^T (M_xixi xi + M_xir rdot) (momentum_dim values),
   /// and the wheel constraints' residual omega_xi xi + omega_r rdot (3 - momentum_dim values, zero
-  /// if xi is admissible) with the size of its terms, sum_j |omega_wj v_j| (v = (xi, rdot)), for a
-  /// relative test. Empty when momentum_dim = 0.
+  /// if xi is admissible) with its scale |omega_xi,w| |xi| + |omega_r,w| |rdot| (Euclidean norms of
+  /// the row's parts and of the velocities), for a relative test. Empty when momentum_dim = 0.
   std::function<Status(const double* r, const double* rdot, const double* xi, double* p, double* residual,
                        double* residual_scale)>
       momentum_of_body_velocity;

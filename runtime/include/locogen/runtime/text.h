@@ -6,10 +6,11 @@
 
 namespace locogen::runtime {
 
-/// `v` with 17 significant digits, exactly as printf's "%.17g" prints it, so that every double
-/// reads back exactly: 0.1 is "0.10000000000000001", 2.0 is "2", -0.0 is "-0", and non-finite
-/// values print as "nan", "-nan", "inf" or "-inf". Every machine-readable number locogen writes
-/// (JSON, CSV, plot data, C++ literals) uses it.
+/// `v` in its shortest form that reads back exactly (std::to_chars: the fewest significant
+/// digits that round-trip, fixed or scientific notation, whichever is shorter): 0.1 is "0.1",
+/// 0.05225 is "0.05225", 2.0 is "2", 1e-5 is "1e-05", -0.0 is "-0", and non-finite values print as
+/// "nan", "-nan", "inf" or "-inf". Every machine-readable number locogen writes (JSON, CSV, plot
+/// data, C++ literals) uses it.
 std::string FormatNumber(double v);
 
 /// A byte in hex: 0x09, 0xc3.
