@@ -12,13 +12,18 @@
 include(GoogleTest)
 
 # locogen_gtest(NAME SOURCES src... [LIBS lib...] [LABEL label] [PREFIX prefix] [TIMEOUT s]
-#               [DEFINITIONS def...]): a GoogleTest executable and its discovered tests, with the
-# project's warnings and sanitizers and LOCOGEN_SOURCE_DIR. Test code is compiled with -O1 in
+#               [DEFINITIONS def...] [UNINSTRUMENTED]): a GoogleTest executable and its discovered
+# tests, with the project's warnings and sanitizers and LOCOGEN_SOURCE_DIR. UNINSTRUMENTED: the
+# code the test exercises is the generator only (not instrumented by LOCOGEN_SANITIZE), so a
+# sanitizer build does not build it (only its own test code would be instrumented). Test code is compiled with -O1 in
 # optimized builds: it calls the kernels and libraries compiled with the build's own flags, and
 # -O1 halves the compile time of the big test files without changing a floating-point result
 # (no -ffast-math, no FMA contraction on x86-64 without -march).
 function(locogen_gtest name)
-  cmake_parse_arguments(ARG "" "LABEL;PREFIX;TIMEOUT" "SOURCES;LIBS;DEFINITIONS" ${ARGN})
+  cmake_parse_arguments(ARG "UNINSTRUMENTED" "LABEL;PREFIX;TIMEOUT" "SOURCES;LIBS;DEFINITIONS" ${ARGN})
+  if(ARG_UNINSTRUMENTED AND LOCOGEN_SANITIZE)
+    return()
+  endif()
   if(NOT ARG_LABEL)
     set(ARG_LABEL quick)
   endif()

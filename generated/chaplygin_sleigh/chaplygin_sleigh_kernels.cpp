@@ -167,8 +167,6 @@ constexpr runtime::ParameterInfo kParameters[] = {
 
 constexpr const char* kSpecText = "# The Chaplygin sleigh: one rigid body on a knife edge (one wheel) at the body origin, its centre\n# of mass a ahead of the knife edge. One no-slip constraint on SE(2), no shape variables: two\n# momentum components (docs/mixed-systems.md). From rest with a push it turns by\n# (pi/2) sqrt(J/m)/a in total, J = Jc + m a^2 its inertia about the contact point.\nmodel: chaplygin_sleigh\ndescription: Chaplygin sleigh, a body on a knife edge behind its centre of mass (mixed system)\nparameters:\n  - {name: l, default: 0.5, unit: m, description: half-length of the body}\n  - {name: a, default: 0.2, unit: m, description: centre of mass ahead of the knife edge}\n  - {name: m, default: 1.0, unit: kg, description: mass}\n  - {name: Jc, default: 0.1, unit: kg m^2, description: inertia about the centre of mass}\nlinks:\n  - {name: body, length: 2*l, mass: m, inertia: Jc, com: a, wheel: {}}\njoints: []\nbody_frame: {link: body, position: 0}\n";
 
-constexpr const char* kSingularSet[] = {nullptr};
-
 constexpr runtime::QuantityInfo kQuantities[] = {
     {"constraint-matrix", "Pfaffian constraint matrix omega(q), one no-slip row per wheel: omega(q) qdot = 0", 1, 3, runtime::kInputTheta, false, &EvalConstraintMatrix},
     {"momentum-basis", "basis E(r) of ker omega_xi (3 x m): the group motions the wheels allow at frozen shape; the momentum is p = E^T dl/dxi", 3, 2, 0u, false, &EvalMomentumBasis},

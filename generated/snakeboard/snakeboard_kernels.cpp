@@ -296,8 +296,6 @@ constexpr runtime::ParameterInfo kParameters[] = {
 
 constexpr const char* kSpecText = "# The snakeboard (Lewis, Ostrowski, Burdick, Murray): a board of half-length l on two axles at\n# +-l, steered by +-phi, with a rotor at its centre. Two no-slip constraints on SE(2) x 2 shape\n# variables (phi, psi) leave one momentum component (docs/mixed-systems.md).\nmodel: snakeboard\ndescription: Snakeboard, a board on two steered axles with a rotor (mixed system)\nparameters:\n  - {name: l, default: 0.4, unit: m, description: half-length of the board (centre to axle)}\n  - {name: m, default: 4.0, unit: kg, description: mass of the board}\n  - {name: J, default: 0.3, unit: kg m^2, description: inertia of the board about its centre}\n  - {name: Jr, default: 0.2, unit: kg m^2, description: inertia of the rotor}\n  - {name: Jw, default: 0.05, unit: kg m^2, description: inertia of each wheel assembly about its contact point}\nlinks:\n  - name: board\n    length: 2*l\n    mass: m\n    inertia: J\n    wheels:\n      - {position: l, axle_angle: phi, inertia: Jw}\n      - {position: -l, axle_angle: -phi, inertia: Jw}\nsteering:\n  - {name: phi, latex: '\\phi'}\nrotors:\n  - {name: psi, latex: '\\psi', link: board, position: 0, inertia: Jr}\njoints: []\nbody_frame: {link: board, position: 0}\n";
 
-constexpr const char* kSingularSet[] = {nullptr};
-
 constexpr runtime::QuantityInfo kQuantities[] = {
     {"constraint-matrix", "Pfaffian constraint matrix omega(q), one no-slip row per wheel: omega(q) qdot = 0", 2, 5, runtime::kInputTheta, false, &EvalConstraintMatrix},
     {"body-velocity-matrix", "K(r) = -A(r), the p = 0 part of the reconstruction equation: xi = K(r) rdot + Gamma(r) p", 3, 2, 0u, true, &EvalBodyVelocityMatrix},

@@ -1,17 +1,18 @@
 # The generator (GiNaC): the spec parser (links only the parser library), the derivation stages,
 # the emitters and the LaTeX document.
-locogen_gtest(spec_parser_test SOURCES spec_parser_test.cpp spec_error_test.cpp spec_shape_test.cpp LIBS locogen_spec)
+locogen_gtest(spec_parser_test SOURCES spec_parser_test.cpp spec_error_test.cpp spec_shape_test.cpp LIBS locogen_spec
+              UNINSTRUMENTED)  # under the sanitizers: the fuzz targets instrument the parser
 locogen_gtest(generator_test
   SOURCES derivation_test.cpp emit_test.cpp catalogue_test.cpp plan_test.cpp kinematics_test.cpp constraints_test.cpp
           inertia_test.cpp connection_test.cpp brackets_test.cpp dynamics_test.cpp snakeboard_test.cpp
           long_chain_test.cpp spec_corpus_test.cpp citations_test.cpp reduced_basis_test.cpp
           stage_support.cpp
   LIBS locogen_core locogen::builtin_models locogen_reference)
-locogen_gtest(sha256_test SOURCES sha256_test.cpp LIBS locogen_core)
+locogen_gtest(sha256_test SOURCES sha256_test.cpp LIBS locogen_core UNINSTRUMENTED)
 
 # The LaTeX document against the kernels (twins parsed back), and its printer's pieces.
 find_program(LOCOGEN_PDFLATEX pdflatex)
-locogen_gtest(latex_test SOURCES latex_test.cpp LIBS locogen_core
+locogen_gtest(latex_test SOURCES latex_test.cpp LIBS locogen_core UNINSTRUMENTED
               DEFINITIONS LOCOGEN_PDFLATEX="$<$<BOOL:${LOCOGEN_PDFLATEX}>:${LOCOGEN_PDFLATEX}>"
                           LOCOGEN_TEST_WORK="${CMAKE_CURRENT_BINARY_DIR}/latex_quantities")
 

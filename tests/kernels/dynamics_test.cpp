@@ -52,7 +52,12 @@ TEST_P(DynamicsTest, MatchesLagrangeMultiplierDynamics) {
   for (int trial = 0; trial < (large ? 300 : 2500) && compared < (large ? 200 : 1000); ++trial) {
     testing::Sample sample;
     if (!testing::DrawSample(m, rng, trial, 5, 5e-2, sample)) continue;
-    const auto& [params, chain, r, rdot, rddot, tau, p, theta] = sample;
+    // Named references, not a structured binding: the lambda `rate` below captures them (clang 14
+    // cannot capture structured bindings).
+    const std::vector<double>& params = sample.params;
+    const reference::Chain& chain = sample.chain;
+    const Eigen::VectorXd &r = sample.r, &rdot = sample.rdot, &rddot = sample.rddot, &tau = sample.tau, &p = sample.p;
+    const double theta = sample.theta;
     const auto pm = ParamsOf(m, params);
     const reference::State x = sample.State();
     const Eigen::MatrixXd eq20 = user_lagrangian ? PaperEq20(pm.at("m"), pm.at("J")) : Eigen::MatrixXd();

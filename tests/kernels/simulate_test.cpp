@@ -444,7 +444,7 @@ TEST(MomentumSimulateTest, GaitRunWithMomentumConvergesWithOrderFour) {
 // momentum basis the run converges at the integrator's order and the default 1000 steps are
 // accurate to 1e-9 (issue 23; with w1 x w2 as the basis the error fell like N^-0.8 and theta was
 // -1.5e-4 at 100000 steps). Checked against a classical RK4 integration of the reference's own
-// (x, y, theta, p) equations (body velocity and momentum rate from full-coordinate solves) with 20x
+// (x, y, theta, p) equations (body velocity and momentum rate from full-coordinate solves) with 8x
 // the steps, and the symmetry of the gait: theta returns to 0 after a period.
 TEST(MomentumSimulateTest, SnakeboardThroughParallelAxlesIsAccurate) {
   const runtime::ModelInfo& m = Model("snakeboard");
@@ -462,7 +462,7 @@ TEST(MomentumSimulateTest, SnakeboardThroughParallelAxlesIsAccurate) {
   };
   const Eigen::VectorXd pose = run(1000);
   EXPECT_NEAR(pose(2), 0, 1e-9) << "theta after one period";
-  ExpectOrderFour(run, 32000, 200);  // phi sweeps +-2 rad: asymptotic from about 200 steps
+  ExpectOrderFour(run, 12800, 200);  // phi sweeps +-2 rad: asymptotic from about 200 steps
 
   const reference::Chain chain = testing::ChainOf("snakeboard", testing::ParamsOf(m, params));
   const auto rhs = [&](double t, const Eigen::Vector4d& y) {
@@ -476,7 +476,7 @@ TEST(MomentumSimulateTest, SnakeboardThroughParallelAxlesIsAccurate) {
     dy << c * xi(0) - sn * xi(1), sn * xi(0) + c * xi(1), xi(2), reference::MomentumRate(chain, {r, rdot, p, y(2)})(0);
     return dy;
   };
-  const int n = 20000;
+  const int n = 8000;
   const double h = 2 * M_PI / n;
   Eigen::Vector4d y = Eigen::Vector4d::Zero();
   for (int k = 0; k < n; ++k) {

@@ -8,15 +8,13 @@ endif()
 locogen_gtest(gait_optimization_test SOURCES gait_optimization_test.cpp PREFIX "optimize."
               LIBS locogen::gait_optimization locogen::builtin_models NLopt::nlopt)
 
-if(LOCOGEN_BUILD_GENERATOR)
-  # Links the generator (GiNaC/CLN): not instrumented by LOCOGEN_SANITIZE (as tests/accuracy).
+if(LOCOGEN_BUILD_GENERATOR AND NOT LOCOGEN_SANITIZE)
+  # Links the generator (GiNaC/CLN) and is not instrumented itself (as tests/accuracy): a sanitizer
+  # build does not build it.
   add_executable(jacobian_cln_test jacobian_cln_test.cpp)
   target_link_libraries(jacobian_cln_test PRIVATE locogen_core locogen::builtin_models GTest::gtest_main)
   target_compile_definitions(jacobian_cln_test PRIVATE LOCOGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   locogen_target_warnings(jacobian_cln_test)
-  if(LOCOGEN_SANITIZE)
-    target_link_options(jacobian_cln_test PRIVATE -fsanitize=${LOCOGEN_SANITIZE})
-  endif()
   gtest_discover_tests(jacobian_cln_test TEST_PREFIX "optimize." DISCOVERY_TIMEOUT 60
                        PROPERTIES TIMEOUT 300 LABELS quick)
 endif()

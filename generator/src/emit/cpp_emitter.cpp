@@ -271,12 +271,13 @@ std::string EmitSource(const DerivedModel& m, ir::Graph& g, const EmitOptions& o
     os << "};\n\n";
   }
   os << "constexpr const char* kSpecText = " << CppString(spec.source_text) << ";\n\n";
-  os << "constexpr const char* kSingularSet[] = {";
-  for (std::size_t i = 0; i < m.singular_set.size(); ++i) {
-    os << (i ? ", " : "") << CppString(m.singular_set[i].text);
+  if (!m.singular_set.empty()) {  // (an empty array would be unused: clang's -Wunused-const-variable)
+    os << "constexpr const char* kSingularSet[] = {";
+    for (std::size_t i = 0; i < m.singular_set.size(); ++i) {
+      os << (i ? ", " : "") << CppString(m.singular_set[i].text);
+    }
+    os << "};\n\n";
   }
-  if (m.singular_set.empty()) os << "nullptr";
-  os << "};\n\n";
   os << "constexpr runtime::QuantityInfo kQuantities[] = {\n";
   for (const Quantity& q : m.quantities) {
     std::string flags;

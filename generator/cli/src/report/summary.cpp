@@ -13,7 +13,8 @@ nlohmann::ordered_json JsonNumber(double v) {
 template <typename Vec>
 nlohmann::ordered_json JsonArray(const Vec& v, int n) {
   nlohmann::ordered_json a = nlohmann::ordered_json::array();
-  for (int i = 0; i < n; ++i) a.push_back(JsonNumber(v[static_cast<std::size_t>(i)]));
+  using Index = decltype(v.size());  // std::size_t for std::vector, Eigen::Index for Eigen
+  for (int i = 0; i < n; ++i) a.push_back(JsonNumber(v[static_cast<Index>(i)]));
   return a;
 }
 
