@@ -134,6 +134,13 @@ locogen_cli_scenario(cli.derive.out_file 2 STDERR "^locogen: error: --out: '.*/o
                      USER_FILES out UNCHANGED out ARGS derive tests/specs/bad/body_frame_scalar.yaml --out <WORK>/out)
 locogen_cli_test(cli.derive.out_readonly 2 STDERR "^locogen: error: --out: cannot create '/sys/locogen-derive' in /sys"
                  ARGS derive models/three_link_snake.yaml --out /sys/locogen-derive)
+# The derive summary counts in words that agree with the numbers (issue 23: "1 momentum
+# components", "shape variables: ;" for a model without shape).
+locogen_cli_test(cli.derive.summary_counts 0
+                 STDOUT "snakeboard: mixed .2 wheel constraints on SE.2. x 2 shape variables: phi, psi; 1 momentum component."
+                 ARGS derive models/snakeboard.yaml --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/derive_snakeboard)
+locogen_cli_test(cli.derive.summary_no_shape 0 STDOUT ".1 wheel constraint on SE.2. x 0 shape variables; 2 momentum components."
+                 ARGS derive models/chaplygin_sleigh.yaml --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/derive_sleigh)
 locogen_cli_test(cli.derive.out_empty 2 STDERR "^locogen: error: --out: the output directory is an empty path" LABELS cli quick
                  ARGS derive models/three_link_snake.yaml --out <EMPTY>)
 locogen_cli_scenario(cli.derive.out_new 0 EXISTS new/dir/three_link_snake_kernels.h new/dir/three_link_snake.tex
