@@ -131,8 +131,8 @@ int Multiplicity(const ex& x, const ex& f) {
 // the P_i together with a zero at r_a = pi of order z_a = 2 n_a - max_i deg_a P_i (P's zero at
 // t_a = infinity). E' = (P / h) / prod_a (1 + t_a^2)^{b_a} is a trigonometric polynomial of the
 // full angles when the degree removed in t_a, deg_a h + u_a (u_a <= z_a of the zeros at pi), is
-// even: b_a = n_a - (deg_a h + u_a) / 2. Factors of h that would leave an odd degree are kept (a
-// zero of E' that remains, a crossing the simulators stop at). Shape-independent factors stay.
+// even: b_a = n_a - (deg_a h + u_a) / 2. Factors of h that would leave an odd degree are kept (their
+// zeros stay zeros of E and of |E|^2, in the singular set). Shape-independent factors stay.
 std::vector<ex> RemoveCommonFactor(const Context& ctx, const std::vector<ex>& e) {
   std::vector<ex> numer, denom;
   for (const ex& x : e) {

@@ -260,7 +260,6 @@ std::string SingularSetTex(const DerivedModel& m) {
 }
 
 std::string LatexOfQuantity(const DerivedModel& m, const std::string& quantity, int row, int col) {
-  if (quantity == "singular-set" && row == 0 && col == 0 && m.Find("constraint-determinant")) return SingularSetTex(m);
   if (!m.Find(quantity)) throw std::out_of_range("model " + m.spec->name + " has no quantity '" + quantity + "'");
   Printer printer(m);
   std::ostringstream os;

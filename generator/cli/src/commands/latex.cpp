@@ -54,7 +54,7 @@ int RunLatex(const LatexArgs& a) {
   const bool singular_set = a.quantity == kSingularSet && m.Find("constraint-determinant") != nullptr;
   if (singular_set) {
     if (!a.entry.empty()) throw UsageError("quantity 'singular-set' is a list of conditions: it has no --entry");
-    std::cout << gen::LatexOfQuantity(m, a.quantity);
+    std::cout << gen::SingularSetTex(m);
     return 0;
   }
   const gen::Quantity* q = m.Find(a.quantity);

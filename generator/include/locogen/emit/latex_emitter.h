@@ -63,8 +63,7 @@ std::string EmitLatex(const DerivedModel& model, const EmitOptions& options);
 std::string SingularSetTex(const DerivedModel& model);
 
 /// The LaTeX of one quantity (its item's `standalone`), or of its entry (row, col), 1-based, as
-/// the document prints them (the same temporaries): for `locogen latex`; "singular-set" (a model
-/// with wheel constraints) gives SingularSetTex. Throws std::out_of_range for a quantity the model
+/// the document prints them (the same temporaries): for `locogen latex`. Throws std::out_of_range for a quantity the model
 /// does not have or an entry outside it.
 std::string LatexOfQuantity(const DerivedModel& model, const std::string& quantity, int row = 0, int col = 0);
 
