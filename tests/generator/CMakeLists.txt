@@ -12,7 +12,7 @@ locogen_gtest(sha256_test SOURCES sha256_test.cpp LIBS locogen_core UNINSTRUMENT
 
 # The LaTeX document against the kernels (twins parsed back), and its printer's pieces.
 find_program(LOCOGEN_PDFLATEX pdflatex)
-locogen_gtest(latex_test SOURCES latex_test.cpp LIBS locogen_core UNINSTRUMENTED
+locogen_gtest(latex_test SOURCES latex_test.cpp latex_relation_twins.cpp LIBS locogen_core UNINSTRUMENTED
               DEFINITIONS LOCOGEN_PDFLATEX="$<$<BOOL:${LOCOGEN_PDFLATEX}>:${LOCOGEN_PDFLATEX}>"
                           LOCOGEN_TEST_WORK="${CMAKE_CURRENT_BINARY_DIR}/latex_quantities")
 

@@ -20,6 +20,7 @@
 #include "locogen/catalogue/catalogue.h"
 #include "locogen/emit/latex_emitter.h"
 #include "locogen/eval/evaluator.h"
+#include "latex_relation_twins.h"
 #include "locogen/model/pipeline.h"
 
 namespace locogen::gen {
@@ -35,12 +36,15 @@ std::string Spec(const std::string& name) {
 // The printed values of a document's items: twins parsed once, evaluated at any variables.
 class Printed {
  public:
-  Printed(const LatexFormulas& f, std::size_t num_vars) {
+  Printed(const DerivedModel& m, const LatexFormulas& f, std::size_t num_vars) {
     for (std::size_t v = 0; v < num_vars; ++v) {
       vars_.push_back(GiNaC::symbol("v" + std::to_string(v)));
       table_["v" + std::to_string(v)] = vars_.back();
     }
-    for (const LatexItem& item : f.items) items_[item.key] = &item;
+    for (const LatexItem& item : f.items) {
+      items_[item.key] = &item;
+      if (item.relation) twins_[item.key] = Twin(m, item.key);
+    }
     for (const LatexItem& item : f.items) {
       Parsed& p = parsed_[item.key];
       for (const auto& [name, twin] : item.definitions) {
@@ -60,8 +64,12 @@ class Printed {
     const LatexItem* item = items_.at(key);
     std::vector<long double> out;
     if (item->relation) {
-      out =
-          item->relation([this](const std::string& k, const std::vector<long double>& x) { return Value(k, x); }, vars);
+      const RelationTwin& twin = twins_.at(key);
+      if (!twin) {
+        ADD_FAILURE() << key << " is printed as a relation that has no numeric twin (latex_relation_twins.cpp)";
+        return std::vector<long double>(static_cast<std::size_t>(item->rows * item->cols), NAN);
+      }
+      out = twin([this](const std::string& k, const std::vector<long double>& x) { return Value(k, x); }, vars);
     } else {
       const Parsed& p = parsed_.at(key);
       GiNaC::exmap at;
@@ -109,6 +117,7 @@ class Printed {
   std::vector<GiNaC::symbol> vars_;
   GiNaC::symtab table_;
   std::map<std::string, const LatexItem*> items_;
+  std::map<std::string, RelationTwin> twins_;
   std::map<std::string, Parsed> parsed_;
   std::map<std::pair<std::string, std::vector<long double>>, std::vector<long double>> memo_;
 };
@@ -154,7 +163,7 @@ TEST_P(LatexModelTest, EveryFormulaEqualsItsKernel) {
   const DerivedModel& m = Get(GetParam()).model;
   const LatexFormulas& f = Get(GetParam()).formulas;
   const Context& ctx = *m.ctx;
-  Printed printed(f, ctx.vars().size());
+  Printed printed(m, f, ctx.vars().size());
   std::mt19937_64 rng(20240614);
   std::uniform_real_distribution<double> angle(-3.1, 3.1), unit(-1, 1);
   const Quantity* normalized = m.Find("normalized-determinant");

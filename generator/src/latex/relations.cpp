@@ -1,136 +1,23 @@
 // The relations of the LaTeX printer: the printed definition of a quantity in terms of others
 // (K = -omega_g^{-1} omega_r, C through the Christoffel symbols, the dynamics through Mt, C, N, ...)
-// and its numeric value from theirs, for checking the document against the kernels.
-#include <cmath>
-
-#include <Eigen/Dense>
-
+// and the items it names.
 #include "printer.h"
 
 namespace locogen::gen::latex {
-namespace {
 
-using Mat = Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic>;
-using Vec = Eigen::Matrix<long double, Eigen::Dynamic, 1>;
-using Vec3 = Eigen::Matrix<long double, 3, 1>;
-
-std::vector<long double> Flat(const Mat& x) {
-  std::vector<long double> v;
-  for (Eigen::Index i = 0; i < x.rows(); ++i) {
-    for (Eigen::Index j = 0; j < x.cols(); ++j) v.push_back(x(i, j));
-  }
-  return v;
-}
-
-Mat Rows(const std::vector<long double>& v, int rows, int cols) {
-  if (v.size() != static_cast<std::size_t>(rows * cols)) throw std::logic_error("latex relation: wrong size");
-  Mat x(rows, cols);
-  for (int i = 0; i < rows; ++i) {
-    for (int j = 0; j < cols; ++j) x(i, j) = v[static_cast<std::size_t>(i * cols + j)];
-  }
-  return x;
-}
-
-// The se(2) bracket of body twists (brackets.h).
-Vec3 Se2(const Vec3& u, const Vec3& v) { return {-u(2) * v(1) + v(2) * u(1), u(2) * v(0) - v(2) * u(0), 0}; }
-
-// Pairs i < j, lexicographic: the rows of the height functions.
-std::vector<std::pair<int, int>> Pairs(int s) {
-  std::vector<std::pair<int, int>> p;
-  for (int i = 0; i < s; ++i) {
-    for (int j = i + 1; j < s; ++j) p.push_back({i, j});
-  }
-  return p;
-}
-
-}  // namespace
-
-// The relations: the printed definition of a quantity in terms of others, and its numeric value
-// from theirs.
+// The relations: the printed definition of a quantity in terms of others and what it names. Their
+// numeric twins, which check the document against the kernels, are the tests'
+// (tests/generator/latex_relation_twins.cpp).
 bool Printer::Relation(const std::string& key, Item* item) {
   const Context& ctx = *m_.ctx;
   const int s = ctx.shape_dim();
   const int mdim = ctx.momentum_dim();
   const int k = m_.spec->num_wheels();
-  const int n = 3 + s;
   const bool kinematic = mdim == 0;
   const bool has_dynamics = m_.Find("lagrangian-matrix") != nullptr;
-  const int theta = ctx.ThetaVar();
-  std::vector<int> rdot, rddot, tau, p;
-  for (int j = 0; j < s && m_.Find("kinetic-energy"); ++j) {
-    rdot.push_back(ctx.ShapeVelocityVar(j));
-    rddot.push_back(ctx.ShapeAccelerationVar(j));
-    tau.push_back(ctx.TorqueVar(j));
-  }
-  for (int i = 0; i < mdim && m_.Find("kinetic-energy"); ++i) p.push_back(ctx.MomentumVar(i));
-  const auto vec = [](const std::vector<long double>& vars, const std::vector<int>& idx) {
-    Vec x(static_cast<Eigen::Index>(idx.size()));
-    for (std::size_t i = 0; i < idx.size(); ++i)
-      x(static_cast<Eigen::Index>(i)) = vars[static_cast<std::size_t>(idx[i])];
-    return x;
-  };
-  using Eval = std::function<std::vector<long double>(const LatexValueFn&, const std::vector<long double>&)>;
   std::string tex;
   std::vector<std::string> uses;
-  Eval eval;
-  // K and the Lagrangian matrix, as matrices.
-  const auto K = [s](const LatexValueFn& v, const std::vector<long double>& x) {
-    return Rows(v("body-velocity-matrix", x), 3, s);
-  };
-  const auto M = [n](const LatexValueFn& v, const std::vector<long double>& x) {
-    return Rows(v("lagrangian-matrix", x), n, n);
-  };
-  const auto dK = [s](const LatexValueFn& v, const std::vector<long double>& x, int i) {
-    return Mat(Rows(v("body-velocity-matrix-jacobian", x), 3 * s, s).middleRows(3 * i, 3));
-  };
-  const auto S = [s, K](const LatexValueFn& v, const std::vector<long double>& x) {
-    Mat out(3 + s, s);
-    out << K(v, x), Mat::Identity(s, s);
-    return out;
-  };
-  const auto Rot = [theta](const std::vector<long double>& x) {
-    const long double c = std::cos(x[static_cast<std::size_t>(theta)]),
-                      sn = std::sin(x[static_cast<std::size_t>(theta)]);
-    Mat r = Mat::Identity(3, 3);
-    r(0, 0) = c;
-    r(0, 1) = -sn;
-    r(1, 0) = sn;
-    r(1, 1) = c;
-    return r;
-  };
-  const auto at_theta0 = [theta](std::vector<long double> x) {
-    x[static_cast<std::size_t>(theta)] = 0;
-    return x;
-  };
   const std::string blkdiag = "\\begin{bmatrix} R(\\theta) & 0 \\\\ 0 & 1 \\end{bmatrix}";
-  // Omega = [omega_xi; E^T M_xixi], B = [omega_r; E^T M_xir] (K = -Omega^{-1} B) and their
-  // derivatives d_i: for three wheels omega_g and omega_r.
-  struct Blocks {
-    Mat omega, b;
-  };
-  const auto blocks = [s, k, mdim, n, at_theta0](const LatexValueFn& v, const std::vector<long double>& x, int i) {
-    Blocks out{Mat(3, 3), Mat(3, s)};
-    if (k > 0) {
-      const Mat w = i < 0 ? Rows(v("constraint-matrix", at_theta0(x)), k, n)
-                          : Mat(Rows(v("latex:constraint-jacobian", x), k * s, n).middleRows(k * i, k));
-      out.omega.topRows(k) = w.leftCols(3);
-      out.b.topRows(k) = w.rightCols(s);
-    }
-    if (mdim > 0) {
-      const Mat mm = Rows(v("lagrangian-matrix", x), n, n);
-      const Mat e = Rows(v("momentum-basis", x), 3, mdim);
-      if (i < 0) {
-        out.omega.bottomRows(mdim) = e.transpose() * mm.topLeftCorner(3, 3);
-        out.b.bottomRows(mdim) = e.transpose() * mm.topRightCorner(3, s);
-      } else {
-        const Mat dm = Rows(v("latex:lagrangian-jacobian", x), n * s, n).middleRows(n * i, n);
-        const Mat de = Rows(v("latex:momentum-basis-jacobian", x), 3 * s, mdim).middleRows(3 * i, 3);
-        out.omega.bottomRows(mdim) = de.transpose() * mm.topLeftCorner(3, 3) + e.transpose() * dm.topLeftCorner(3, 3);
-        out.b.bottomRows(mdim) = de.transpose() * mm.topRightCorner(3, s) + e.transpose() * dm.topRightCorner(3, s);
-      }
-    }
-    return out;
-  };
   std::vector<std::string> block_uses;
   if (k > 0) block_uses.push_back("constraint-matrix");
   if (mdim > 0) block_uses.insert(block_uses.end(), {"momentum-basis", "lagrangian-matrix"});
@@ -150,20 +37,14 @@ bool Printer::Relation(const std::string& key, Item* item) {
              ? "($\\omega_g$: its first three columns).\n"
              : "($\\omega_\\xi$, $\\omega_r$: the first three and the other columns of $\\omega$ at $\\theta = 0$).\n");
     uses = block_uses;
-    eval = [blocks](const LatexValueFn& v, const std::vector<long double>& x) {
-      const Blocks b = blocks(v, x, -1);
-      return Flat(-b.omega.lu().solve(b.b));
-    };
   } else if (key == "world-velocity-matrix") {
     tex = "\\[ W = " + blkdiag +
           " K, \\qquad R(\\theta) = \\begin{bmatrix} \\cos\\theta & -\\sin\\theta \\\\ "
           "\\sin\\theta & \\cos\\theta \\end{bmatrix} \\]\n";
     uses = {"body-velocity-matrix"};
-    eval = [K, Rot](const LatexValueFn& v, const std::vector<long double>& x) { return Flat(Rot(x) * K(v, x)); };
   } else if (key == "local-connection") {
     tex = "\\[ \\mathbb{A} = -K \\]\n";
     uses = {"body-velocity-matrix"};
-    eval = [K](const LatexValueFn& v, const std::vector<long double>& x) { return Flat(-K(v, x)); };
   } else if (key == "body-velocity-matrix-jacobian" && has_k) {
     tex = "\\[ \\partial_i K = -" + omega + "^{-1} \\bigl(\\partial_i " + bee + " + \\partial_i" + omega +
           "\\, K\\bigr) \\]\n";
@@ -171,135 +52,47 @@ bool Printer::Relation(const std::string& key, Item* item) {
     if (k > 0) uses.push_back("latex:constraint-jacobian");
     if (mdim > 0) uses.insert(uses.end(), {"latex:momentum-basis-jacobian", "latex:lagrangian-jacobian"});
     uses.insert(uses.end(), block_uses.begin(), block_uses.end());
-    eval = [s, K, blocks](const LatexValueFn& v, const std::vector<long double>& x) {
-      const Blocks b = blocks(v, x, -1);
-      const Mat kk = K(v, x);
-      Mat out(3 * s, s);
-      for (int i = 0; i < s; ++i) {
-        const Blocks d = blocks(v, x, i);
-        out.middleRows(3 * i, 3) = -b.omega.lu().solve(d.b + d.omega * kk);
-      }
-      return Flat(out);
-    };
   } else if (key == "momentum-connection") {
     tex = "\\[ \\Gamma = E\\,(E^T M_{\\xi\\xi} E)^{-1} \\]\n";
     uses = {"momentum-basis", "lagrangian-matrix"};
-    eval = [mdim, M](const LatexValueFn& v, const std::vector<long double>& x) {
-      const Mat e = Rows(v("momentum-basis", x), 3, mdim);
-      const Mat mxx = M(v, x).topLeftCorner(3, 3);
-      return Flat(e * (e.transpose() * mxx * e).inverse());
-    };
   } else if (key == "lie-bracket") {
     tex = "\\[ [X_1, X_2] = \\begin{bmatrix} \\mathrm{blkdiag}(R(\\theta), 1)\\, H_{12} \\\\ 0 \\end{bmatrix} \\]\n";
     uses = {"height-function"};
-    eval = [s, Rot](const LatexValueFn& v, const std::vector<long double>& x) {
-      const Mat h = Rows(v("height-function", x), static_cast<int>(Pairs(s).size()), 3);
-      Vec out = Vec::Zero(3 + s);
-      out.head(3) = Rot(x) * h.row(0).transpose();
-      return Flat(out);
-    };
   } else if (key == "height-function") {
     tex = "\\[ H_{ij} = \\mathrm{d}K(i,j) + [K_i, K_j] \\]\n";
     uses = {"height-function-exterior-derivative", "height-function-bracket-term"};
-    eval = [](const LatexValueFn& v, const std::vector<long double>& x) {
-      std::vector<long double> a = v("height-function-exterior-derivative", x);
-      const std::vector<long double> b = v("height-function-bracket-term", x);
-      for (std::size_t i = 0; i < a.size(); ++i) a[i] += b[i];
-      return a;
-    };
   } else if (key == "height-function-exterior-derivative") {
     tex =
         "\\[ \\mathrm{d}K(i,j) = \\partial_i K_j - \\partial_j K_i \\quad (K_j \\text{ the $j$-th column of } K) \\]\n";
     uses = {"body-velocity-matrix-jacobian"};
-    eval = [s, dK](const LatexValueFn& v, const std::vector<long double>& x) {
-      std::vector<long double> out;
-      for (auto [i, j] : Pairs(s)) {
-        const Vec3 d = dK(v, x, i).col(j) - dK(v, x, j).col(i);
-        out.insert(out.end(), d.data(), d.data() + 3);
-      }
-      return out;
-    };
   } else if (key == "height-function-bracket-term") {
     tex = "\\[ [K_i, K_j] = \\bigl(-K_{3i} K_{2j} + K_{3j} K_{2i},\\ K_{3i} K_{1j} - K_{3j} K_{1i},\\ 0\\bigr) \\]\n";
     uses = {"body-velocity-matrix"};
-    eval = [s, K](const LatexValueFn& v, const std::vector<long double>& x) {
-      const Mat kk = K(v, x);
-      std::vector<long double> out;
-      for (auto [i, j] : Pairs(s)) {
-        const Vec3 b = Se2(kk.col(i), kk.col(j));
-        out.insert(out.end(), b.data(), b.data() + 3);
-      }
-      return out;
-    };
   } else if (key == "larc-determinant") {
     tex = "\\[ \\det\\mathcal{L} = \\det\\mathcal{B} \\]\n";
     uses = {"larc-matrix"};
-    eval = [](const LatexValueFn& v, const std::vector<long double>& x) {
-      return std::vector<long double>{Rows(v("larc-matrix", x), 3, 3).determinant()};
-    };
   } else if (key == "fiber-controllability-determinant") {
     tex = "\\[ \\det[h_1, h_2, h_3] = \\det[K_1, K_2, H_{12}] \\]\n";
     uses = {"body-velocity-matrix", "height-function"};
-    eval = [s, K](const LatexValueFn& v, const std::vector<long double>& x) {
-      Mat a(3, 3);
-      a << K(v, x).leftCols(2), Rows(v("height-function", x), static_cast<int>(Pairs(s).size()), 3).row(0).transpose();
-      return std::vector<long double>{a.determinant()};
-    };
   } else if (key == "larc-singular-values") {
-    const Quantity& b = *m_.Find("larc-matrix");
     tex = "\\[ \\sigma_1 \\ge \\sigma_2 \\ge \\sigma_3, \\text{ the singular values of } \\mathcal{B} \\]\n";
     uses = {"larc-matrix"};
-    eval = [cols = b.cols](const LatexValueFn& v, const std::vector<long double>& x) {
-      const Vec sv = Eigen::JacobiSVD<Mat>(Rows(v("larc-matrix", x), 3, cols)).singularValues();
-      return std::vector<long double>(sv.data(), sv.data() + sv.size());
-    };
   } else if (key == "mass-matrix" && has_dynamics) {
     tex = "\\[ \\tilde M = S^T M S, \\qquad S = \\begin{bmatrix} K \\\\ I \\end{bmatrix} \\]\n";
     uses = {"body-velocity-matrix", "lagrangian-matrix"};
-    eval = [S, M](const LatexValueFn& v, const std::vector<long double>& x) {
-      const Mat ss = S(v, x);
-      return Flat(ss.transpose() * M(v, x) * ss);
-    };
   } else if (key == "mass-matrix-jacobian" && has_dynamics) {
     tex =
         "\\[ \\partial_i\\tilde M = (\\partial_i S)^T M S + S^T (\\partial_i M)\\, S + S^T M\\, \\partial_i S, "
         "\\qquad \\partial_i S = \\begin{bmatrix} \\partial_i K \\\\ 0 \\end{bmatrix} \\]\n";
     uses = {"body-velocity-matrix-jacobian", "latex:lagrangian-jacobian", "body-velocity-matrix", "lagrangian-matrix"};
-    eval = [s, n, S, M, dK](const LatexValueFn& v, const std::vector<long double>& x) {
-      const Mat ss = S(v, x), mm = M(v, x);
-      const Mat dm = Rows(v("latex:lagrangian-jacobian", x), n * s, n);
-      Mat out(s * s, s);
-      for (int i = 0; i < s; ++i) {
-        Mat ds = Mat::Zero(n, s);
-        ds.topRows(3) = dK(v, x, i);
-        out.middleRows(s * i, s) =
-            ds.transpose() * mm * ss + ss.transpose() * dm.middleRows(n * i, n) * ss + ss.transpose() * mm * ds;
-      }
-      return Flat(out);
-    };
   } else if (key == "paper-eq21-mass-matrix") {
     tex = "\\[ M^{(21)} = M_{rr} - K^T M_{\\xi\\xi} K \\]\n";
     uses = {"body-velocity-matrix", "lagrangian-matrix"};
-    eval = [s, K, M](const LatexValueFn& v, const std::vector<long double>& x) {
-      const Mat mm = M(v, x), kk = K(v, x);
-      return Flat(mm.bottomRightCorner(s, s) - kk.transpose() * mm.topLeftCorner(3, 3) * kk);
-    };
   } else if (key == "latex:christoffel") {
     tex =
         "\\[ \\Gamma_{kij} = \\tfrac12 \\bigl(\\partial_j \\tilde M_{ki} + \\partial_i \\tilde M_{kj} - "
         "\\partial_k \\tilde M_{ij}\\bigr) \\]\n";
     uses = {"mass-matrix-jacobian"};
-    eval = [s](const LatexValueFn& v, const std::vector<long double>& x) {
-      const Mat d = Rows(v("mass-matrix-jacobian", x), s * s, s);
-      const auto dm = [&](int i, int a, int b) { return d(s * i + a, b); };
-      std::vector<long double> out;
-      for (int kk = 0; kk < s; ++kk) {
-        for (int i = 0; i < s; ++i) {
-          for (int j = 0; j < s; ++j) out.push_back(0.5 * (dm(j, kk, i) + dm(i, kk, j) - dm(kk, i, j)));
-        }
-      }
-      return out;
-    };
   } else if (key == "coriolis") {
     tex =
         "\\[ C_k = \\sum_{i,j} \\Gamma_{kij}\\, \\dot r_i \\dot r_j \\]\nwith the Christoffel symbols of $\\tilde M$, "
@@ -307,95 +100,38 @@ bool Printer::Relation(const std::string& key, Item* item) {
         "M_{ij})$ "
         "($\\Gamma_{kij} = \\Gamma_{kji}$):\n";
     uses = {"latex:christoffel"};
-    eval = [s, rdot, vec](const LatexValueFn& v, const std::vector<long double>& x) {
-      const Mat gam = Rows(v("latex:christoffel", x), s * s, s);
-      const Vec rd = vec(x, rdot);
-      std::vector<long double> out;
-      for (int kk = 0; kk < s; ++kk) out.push_back(rd.dot(gam.middleRows(s * kk, s) * rd));
-      return out;
-    };
   } else if (key == "nonholonomic-term" && kinematic) {
     tex =
         "\\[ N_k = \\sum_{j} \\dot r_j \\langle \\mu, H_{kj} \\rangle, \\qquad \\mu = M_{\\xi\\xi} K \\dot r + "
         "M_{\\xi r} \\dot r, \\qquad H_{jk} = -H_{kj} \\]\n";
     uses = {"height-function", "body-velocity-matrix", "lagrangian-matrix"};
-    eval = [s, K, M, rdot, vec](const LatexValueFn& v, const std::vector<long double>& x) {
-      const Mat mm = M(v, x);
-      const Vec rd = vec(x, rdot);
-      const Vec3 mu = mm.topLeftCorner(3, 3) * K(v, x) * rd + mm.topRightCorner(3, s) * rd;
-      const std::vector<std::pair<int, int>> pairs = Pairs(s);
-      const Mat h = Rows(v("height-function", x), static_cast<int>(pairs.size()), 3);
-      std::vector<long double> out(static_cast<std::size_t>(s), 0.0);
-      for (std::size_t r = 0; r < pairs.size(); ++r) {
-        const auto [i, j] = pairs[r];
-        const long double w = mu.dot(h.row(static_cast<Eigen::Index>(r)).transpose());
-        out[static_cast<std::size_t>(i)] += rd(j) * w;  // N_i gets rdot_j <mu, H_ij>
-        out[static_cast<std::size_t>(j)] -= rd(i) * w;  // N_j gets rdot_i <mu, H_ji> = -rdot_i <mu, H_ij>
-      }
-      return out;
-    };
   } else if (key == "forward-dynamics") {
     tex =
         "\\[ \\ddot r = \\tilde M^{-1} (\\tau - C - N) \\]\n(the kernel evaluates it as the range-space solve of "
         "the body-frame multiplier equations, which stays well conditioned next to the singular set; "
         "docs/dynamics.md).\n";
     uses = {"mass-matrix", "coriolis", "nonholonomic-term"};
-    eval = [s, tau, vec](const LatexValueFn& v, const std::vector<long double>& x) {
-      const Vec c = Rows(v("coriolis", x), s, 1), nn = Rows(v("nonholonomic-term", x), s, 1);
-      return Flat(Rows(v("mass-matrix", x), s, s).lu().solve(vec(x, tau) - c - nn));
-    };
   } else if (key == "inverse-dynamics") {
     tex = "\\[ \\tau = \\tilde M \\ddot r + C + N \\]\n";
     uses = {"mass-matrix", "coriolis", "nonholonomic-term"};
-    eval = [s, rddot, vec](const LatexValueFn& v, const std::vector<long double>& x) {
-      return Flat(Rows(v("mass-matrix", x), s, s) * vec(x, rddot) + Rows(v("coriolis", x), s, 1) +
-                  Rows(v("nonholonomic-term", x), s, 1));
-    };
   } else if (key == "kinetic-energy" && (kinematic || s > 0)) {
     if (kinematic) {
       tex = "\\[ T = \\tfrac12\\, \\dot r^T \\tilde M \\dot r \\]\n";
       uses = {"mass-matrix"};
-      eval = [s, rdot, vec](const LatexValueFn& v, const std::vector<long double>& x) {
-        const Vec rd = vec(x, rdot);
-        return std::vector<long double>{0.5 * rd.dot(Rows(v("mass-matrix", x), s, s) * rd)};
-      };
     } else {
       tex = "\\[ T = \\tfrac12\\, v^T M v, \\qquad v = (K \\dot r + \\Gamma p,\\ \\dot r) \\]\n";
       uses = {"body-velocity-matrix", "momentum-connection", "lagrangian-matrix"};
-      eval = [mdim, n, K, M, rdot, p, vec](const LatexValueFn& v, const std::vector<long double>& x) {
-        Vec vv(n);
-        vv << K(v, x) * vec(x, rdot) + Rows(v("momentum-connection", x), 3, mdim) * vec(x, p), vec(x, rdot);
-        return std::vector<long double>{0.5 * vv.dot(M(v, x) * vv)};
-      };
     }
   } else if (key == "body-velocity" && (kinematic || s > 0)) {
     tex = kinematic ? "\\[ \\xi = K \\dot r \\]\n" : "\\[ \\xi = K \\dot r + \\Gamma p \\]\n";
     uses = kinematic ? std::vector<std::string>{"body-velocity-matrix"}
                      : std::vector<std::string>{"body-velocity-matrix", "momentum-connection"};
-    eval = [kinematic, mdim, K, rdot, p, vec](const LatexValueFn& v, const std::vector<long double>& x) {
-      Vec xi = K(v, x) * vec(x, rdot);
-      if (!kinematic) xi += Rows(v("momentum-connection", x), 3, mdim) * vec(x, p);
-      return Flat(xi);
-    };
   } else if (key == "latex:momentum-connection-jacobian") {
     tex =
         "\\[ \\partial_i\\Gamma = \\partial_i E\\, G + E\\, \\partial_i G, \\qquad G = (E^T M_{\\xi\\xi} E)^{-1}, "
         "\\qquad \\partial_i G = -G \\bigl(\\partial_i E^T M_{\\xi\\xi} E + E^T \\partial_i M_{\\xi\\xi} E + "
         "E^T M_{\\xi\\xi} \\partial_i E\\bigr) G \\]\n";
     uses = {"momentum-basis", "latex:momentum-basis-jacobian", "lagrangian-matrix", "latex:lagrangian-jacobian"};
-    eval = [s, n, mdim, M](const LatexValueFn& v, const std::vector<long double>& x) {
-      const Mat e = Rows(v("momentum-basis", x), 3, mdim), mxx = M(v, x).topLeftCorner(3, 3);
-      const Mat de = Rows(v("latex:momentum-basis-jacobian", x), 3 * s, mdim);
-      const Mat dm = Rows(v("latex:lagrangian-jacobian", x), n * s, n);
-      const Mat gg = (e.transpose() * mxx * e).inverse();
-      Mat out(3 * s, mdim);
-      for (int i = 0; i < s; ++i) {
-        const Mat dei = de.middleRows(3 * i, 3), dmi = dm.middleRows(n * i, n).topLeftCorner(3, 3);
-        const Mat dg = -gg * (dei.transpose() * mxx * e + e.transpose() * dmi * e + e.transpose() * mxx * dei) * gg;
-        out.middleRows(3 * i, 3) = dei * gg + e * dg;
-      }
-      return Flat(out);
-    };
   } else if (key == "momentum-equation" && s > 0) {
     tex =
         "\\[ \\dot p_i = \\Bigl\\langle \\mu,\\ [\\xi, e_i] + \\sum_a \\partial_a e_i\\, \\dot r_a \\Bigr\\rangle, "
@@ -404,21 +140,6 @@ bool Printer::Relation(const std::string& key, Item* item) {
         "($e_i$ the columns of $E$; $[U, V]$ the $\\mathfrak{se}(2)$ bracket).\n";
     uses = {"body-velocity-matrix", "momentum-connection", "momentum-basis", "latex:momentum-basis-jacobian",
             "lagrangian-matrix"};
-    eval = [s, mdim, K, M, rdot, p, vec](const LatexValueFn& v, const std::vector<long double>& x) {
-      const Vec rd = vec(x, rdot);
-      const Vec3 xi = K(v, x) * rd + Rows(v("momentum-connection", x), 3, mdim) * vec(x, p);
-      const Mat mm = M(v, x);
-      const Vec3 mu = mm.topLeftCorner(3, 3) * xi + mm.topRightCorner(3, s) * rd;
-      const Mat e = Rows(v("momentum-basis", x), 3, mdim);
-      const Mat de = Rows(v("latex:momentum-basis-jacobian", x), 3 * s, mdim);
-      std::vector<long double> out;
-      for (int i = 0; i < mdim; ++i) {
-        Vec3 u = Se2(xi, e.col(i));
-        for (int a = 0; a < s; ++a) u += de.middleRows(3 * a, 3).col(i) * rd(a);
-        out.push_back(mu.dot(u));
-      }
-      return out;
-    };
   } else if (key == "nonholonomic-term" && !kinematic && has_dynamics) {
     tex =
         "\\[ \\begin{aligned} N_k &= \\sum_j \\dot r_j \\langle \\mu_0, H_{kj} \\rangle - \\langle \\dot K_k, \\mu_p "
@@ -437,36 +158,6 @@ bool Printer::Relation(const std::string& key, Item* item) {
     uses = {"body-velocity-matrix", "body-velocity-matrix-jacobian", "momentum-connection", "lagrangian-matrix",
             "latex:lagrangian-jacobian"};
     if (s >= 2) uses.push_back("height-function");
-    eval = [s, n, mdim, K, M, dK, rdot, p, vec](const LatexValueFn& v, const std::vector<long double>& x) {
-      const Vec rd = vec(x, rdot);
-      const Mat kk = K(v, x), mm = M(v, x);
-      const Mat dm = Rows(v("latex:lagrangian-jacobian", x), n * s, n);
-      const Vec3 xi0 = kk * rd, xip = Rows(v("momentum-connection", x), 3, mdim) * vec(x, p);
-      Vec v0(n);
-      v0 << xi0, rd;
-      const Vec3 mu0 = (mm * v0).head(3), mup = mm.topLeftCorner(3, 3) * xip;
-      const auto ad = [](const Vec3& xi, const Vec3& mu) {
-        return Vec3(xi(2) * mu(1), -xi(2) * mu(0), mu(0) * xi(1) - mu(1) * xi(0));
-      };
-      const std::vector<std::pair<int, int>> pairs = Pairs(s);
-      const Mat h = s >= 2 ? Rows(v("height-function", x), static_cast<int>(pairs.size()), 3) : Mat();
-      std::vector<long double> out(static_cast<std::size_t>(s), 0.0);
-      for (std::size_t r = 0; r < pairs.size(); ++r) {
-        const auto [i, j] = pairs[r];
-        const long double w = mu0.dot(h.row(static_cast<Eigen::Index>(r)).transpose());
-        out[static_cast<std::size_t>(i)] += rd(j) * w;
-        out[static_cast<std::size_t>(j)] -= rd(i) * w;
-      }
-      for (int kq = 0; kq < s; ++kq) {
-        Vec3 kdot = Vec3::Zero();
-        for (int l = 0; l < s; ++l) kdot += dK(v, x, l).col(kq) * rd(l);
-        const Mat dmk = dm.middleRows(n * kq, n);
-        long double t = -kdot.dot(mup) - kk.col(kq).dot(ad(xi0, mup) + ad(xip, mu0) + ad(xip, mup));
-        t -= v0.dot(dmk.leftCols(3) * xip) + 0.5 * xip.dot(dmk.topLeftCorner(3, 3) * xip);
-        out[static_cast<std::size_t>(kq)] += t;
-      }
-      return out;
-    };
   } else if (key == "body-acceleration" && !kinematic && has_dynamics && s > 0) {
     tex =
         "\\[ \\dot\\xi = K \\ddot r + \\sum_i \\partial_i K\\, \\dot r_i\\, \\dot r + \\sum_i \\partial_i \\Gamma\\, "
@@ -474,23 +165,9 @@ bool Printer::Relation(const std::string& key, Item* item) {
         "+ \\Gamma \\dot p \\]\n";
     uses = {"body-velocity-matrix", "body-velocity-matrix-jacobian", "momentum-connection",
             "latex:momentum-connection-jacobian", "momentum-equation"};
-    eval = [s, mdim, K, dK, rdot, rddot, p, vec](const LatexValueFn& v, const std::vector<long double>& x) {
-      const Vec rd = vec(x, rdot), pp = vec(x, p);
-      const Mat dg = Rows(v("latex:momentum-connection-jacobian", x), 3 * s, mdim);
-      Vec a = K(v, x) * vec(x, rddot) + Rows(v("momentum-connection", x), 3, mdim) *
-                                            Eigen::Map<const Vec>(v("momentum-equation", x).data(), mdim);
-      for (int i = 0; i < s; ++i) a += dK(v, x, i) * rd * rd(i) + dg.middleRows(3 * i, 3) * pp * rd(i);
-      return Flat(a);
-    };
   } else if (key == "body-acceleration" && kinematic) {
     tex = "\\[ \\dot\\xi = K \\ddot r + \\sum_i \\partial_i K\\, \\dot r_i\\, \\dot r \\]\n";
     uses = {"body-velocity-matrix", "body-velocity-matrix-jacobian"};
-    eval = [s, K, dK, rdot, rddot, vec](const LatexValueFn& v, const std::vector<long double>& x) {
-      const Vec rd = vec(x, rdot);
-      Vec a = K(v, x) * vec(x, rddot);
-      for (int i = 0; i < s; ++i) a += dK(v, x, i) * rd * rd(i);
-      return Flat(a);
-    };
   } else {
     return false;
   }
@@ -500,7 +177,7 @@ bool Printer::Relation(const std::string& key, Item* item) {
   item->out.form = "In terms of named intermediates.";
   item->display = tex;
   item->out.tex = item->out.form + "\n" + tex;
-  item->out.relation = eval;
+  item->out.relation = true;
   item->uses = uses;
   return true;
 }

@@ -9,11 +9,11 @@
 //   - the kernel's IR as it is (half-angle products), or as a numbered straight-line program
 //     (t_1 = ..., every shared subexpression once).
 // Every printed formula has a machine-readable twin (GiNaC syntax) printed from the same form, or
-// for a relation a numeric evaluation from the values of what it names, so that tests can check
-// the document against the kernels.
+// for a relation the items it names (the tests evaluate a relation from their values, with numeric
+// twins of their own: tests/generator/latex_relation_twins.cpp), so that tests can check the
+// document against the kernels.
 #pragma once
 
-#include <functional>
 #include <string>
 #include <vector>
 
@@ -21,11 +21,6 @@
 #include "locogen/model/derived_model.h"
 
 namespace locogen::gen {
-
-/// The printed value (row-major) of an item, by key, at the given values of the IR variables
-/// (long double: relations are checked against 30-digit evaluations of the kernels' IR).
-using LatexValueFn =
-    std::function<std::vector<long double>(const std::string& key, const std::vector<long double>& vars)>;
 
 /// One printed item: a quantity of the catalogue, or a named intermediate that a relation uses.
 struct LatexItem {
@@ -43,8 +38,8 @@ struct LatexItem {
   std::vector<std::pair<std::string, std::string>> definitions;
   /// A quantity on its own, with every intermediate it names: what `locogen latex` prints.
   std::string standalone;
-  /// Printed as a relation: its value from the printed values of the items it names.
-  std::function<std::vector<long double>(const LatexValueFn& value, const std::vector<long double>& vars)> relation;
+  /// Printed as a relation: in terms of other items (its TeX names them), no entry twins.
+  bool relation = false;
 };
 
 struct LatexFormulas {
