@@ -2,7 +2,8 @@
 # that select tiers (docs/building.md):
 #   quick              the edit loop (`ctest --preset quick`, under a minute): the in-process unit
 #                      tests of every folder of generator/src and runtime/src
-#   cli                the CLI's contract, one process per case (tests/cli, tests/optimize)
+#   cli                the CLI's contract (tests/cli/contract.yaml, tests/optimize/contract.yaml,
+#                      in process) and the few cases run as processes (the executable's wiring)
 #   generator-process  tests that run locogen_gen or cmake as a process (snapshots, determinism)
 #   accuracy           the kernels against 50-digit CLN values (tests/accuracy)
 #   pdflatex           the LaTeX documents compiled (models/, tests/generator)
@@ -76,26 +77,20 @@ function(locogen_cli_test name exit_code)
   set_tests_properties(${name} PROPERTIES LABELS "${label}")
 endfunction()
 
-# locogen_cli_scenario(NAME EXIT_CODE [STDOUT re] [STDERR re] [NOT_STDOUT re] [USER_FILES f...]
-#                      [BEFORE arg...] [EXISTS f...] [ABSENT f...] [UNCHANGED f...] [CHANGED f...]
-#                      [MATCH_FILE f MATCH_REGEX re] ARGS ...): a CLI test in a fresh directory
-# <WORK> (build/tests/scenario/NAME) holding the user's files USER_FILES; BEFORE (locogen's
-# arguments) runs first; afterwards the files are checked (tests/cli/scenario.cmake). <WORK> in
-# the arguments is that directory.
-function(locogen_cli_scenario name exit_code)
-  cmake_parse_arguments(ARG "" "STDOUT;STDERR;NOT_STDOUT;MATCH_FILE;MATCH_REGEX"
-                        "USER_FILES;BEFORE;EXISTS;ABSENT;UNCHANGED;CHANGED;ARGS" ${ARGN})
-  _locogen_output_checks(defs ${exit_code})
-  list(APPEND defs -DWORK=${PROJECT_BINARY_DIR}/tests/scenario/${name} -DPROGRAM=$<TARGET_FILE:locogen>)
-  foreach(kind ARGS USER_FILES BEFORE EXISTS ABSENT UNCHANGED CHANGED MATCH_FILE MATCH_REGEX)
-    if(DEFINED ARG_${kind})
-      string(REPLACE ";" "|" joined "${ARG_${kind}}")
-      list(APPEND defs "-D${kind}=${joined}")
-    endif()
+# locogen_cli_contract(NAME FILE [SHARDS n]): the CLI contract FILE (its format: the top of
+# tests/cli/contract.yaml) run in process by contract_test (tests/cli), split over n processes
+# (GoogleTest sharding) that ctest runs in parallel: tests NAME.contract.0 ... , label cli.
+function(locogen_cli_contract name file)
+  cmake_parse_arguments(ARG "" "SHARDS" "" ${ARGN})
+  if(NOT ARG_SHARDS)
+    set(ARG_SHARDS 1)
+  endif()
+  math(EXPR last "${ARG_SHARDS} - 1")
+  foreach(i RANGE ${last})
+    add_test(NAME ${name}.contract.${i} COMMAND contract_test ${file})
+    set_tests_properties(${name}.contract.${i} PROPERTIES LABELS cli TIMEOUT 900
+                         ENVIRONMENT "GTEST_TOTAL_SHARDS=${ARG_SHARDS};GTEST_SHARD_INDEX=${i}")
   endforeach()
-  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${PROJECT_SOURCE_DIR}/tests/cli/scenario.cmake
-           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(${name} PROPERTIES LABELS cli)
 endfunction()
 
 add_subdirectory(reference)

@@ -1,6 +1,6 @@
 # The `locogen` CLI (GPL-2.0-or-later: it links the generator for `derive` and `--spec`): its
-# commands as a library (the CLI tests link it too), main.cpp only wires them.
-add_library(locogen_cli_commands STATIC src/model_handle.cpp src/gait_file.cpp src/json_output.cpp
+# commands and their wiring (cli_main.h) as a library, which the CLI tests link too; main.cpp calls it.
+add_library(locogen_cli_commands STATIC src/cli_main.cpp src/model_handle.cpp src/gait_file.cpp src/json_output.cpp
   # one file per command (commands/commands.h)
   src/commands/support.cpp src/commands/models.cpp src/commands/eval.cpp src/commands/eval_batch.cpp
   src/commands/simulate.cpp src/commands/report.cpp src/commands/draw.cpp src/commands/optimize_gait.cpp
