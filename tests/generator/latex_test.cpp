@@ -381,6 +381,20 @@ TEST(LatexFormTest, RendersEveryKindInTexAndTwin) {
   EXPECT_EQ(Tex(Power(Sum({a, l}), GiNaC::numeric(1, 2))), "\\sqrt{\\alpha_{1} + L}");
 }
 
+// Denominators in full angles where their half-angle degree is even (issue 23): the snakeboard's
+// Delta_K is its textbook m l^2 cos^2 phi + (J + Jr + 2 Jw) sin^2 phi, not a quartic in phi / 2, and
+// 1 - cos 2 phi prints as 2 sin^2 phi (the numbers are checked against the kernels by
+// EveryFormulaEqualsItsKernel).
+TEST(LatexSnakeboard, DenominatorsInFullAngles) {
+  const LatexFormulas& f = Get("snakeboard").formulas;
+  const std::string k = "K = \\frac{1}{-\\left(l^{2} m \\cos^{2} \\phi + \\left(J + \\mathrm{Jr} + 2 \\mathrm{Jw}\\right) "
+                        "\\sin^{2} \\phi\\right)}";
+  EXPECT_NE(f.document.find(k), std::string::npos);
+  EXPECT_NE(f.document.find("0 & \\mathrm{Jr} \\sin^{2} \\phi"), std::string::npos);
+  EXPECT_NE(f.document.find("\\det\\omega_g &= 4 \\left(l^{2} \\cos^{2} \\phi + \\sin^{2} \\phi\\right)"),
+            std::string::npos);
+}
+
 // A long sum breaks before its signs, inside a product's parentheses (\Bigl( \Bigr)), and a long
 // denominator inside (...)^{-1}; every piece fits, and the pieces put together are the formula.
 TEST(LatexFormTest, BreaksLongSums) {

@@ -103,10 +103,26 @@ void ReadableForms::Impl::AddAtom(Expr e, int det_exp) {
       return;
     }
   }
-  atoms.push_back({num, deg, plain.Of(e), 1 / den, det_exp});
+  atoms.push_back({num, deg, AtomForm(num, den, deg, plain.Of(e)), 1 / den, det_exp});
 }
 
-// A factor found by factor(): printed as its homogenised half-angle polynomial.
+// A factor's printed form, num / den * prod_j cos(r_j / 2)^deg[j]: in the full angles where its
+// degree is even in every half angle (m l^2 cos^2 phi + J sin^2 phi, not a quartic in phi / 2),
+// else (or beyond the ring's budget) `half_angles`.
+FormPtr ReadableForms::Impl::AtomForm(const ex& num, const ex& den, const std::vector<int>& deg, FormPtr half_angles) {
+  for (int d : deg) {
+    if (d % 2 != 0) return half_angles;
+  }
+  try {
+    std::size_t terms = 0;
+    return FullAngles(num, den, deg, &terms);
+  } catch (const OverBudget&) {
+    return half_angles;
+  }
+}
+
+// A factor found by factor(): printed as its homogenised half-angle polynomial (in the full angles
+// where it can be).
 void ReadableForms::Impl::AddFoundAtom(const ex& poly) {
   const std::vector<int> deg = Degrees(poly);
   std::map<std::vector<int>, ex> terms;  // exponents of t -> coefficient
@@ -130,7 +146,7 @@ void ReadableForms::Impl::AddFoundAtom(const ex& poly) {
     }
     parts.push_back(Product(std::move(f)));
   }
-  atoms.push_back({p, deg, Sum(std::move(parts)), 1, 0});
+  atoms.push_back({p, deg, AtomForm(p, 1, deg, Sum(std::move(parts))), 1, 0});
 }
 
 RV ReadableForms::Impl::Times(const RV& a, const RV& b) {
@@ -280,27 +296,7 @@ std::optional<Readable> ReadableForms::Impl::Run(const std::vector<Expr>& entrie
       }
     }
     if (HasAngle(den)) return std::nullopt;  // Delta does not cover a denominator
-    // num(t -> s / c) * prod c^T: a polynomial in s, c of even degree in each angle.
-    GiNaC::exmap to_sc;
-    ex scale = 1;
-    for (int j = 0; j < s; ++j) {
-      const auto J = static_cast<std::size_t>(j);
-      to_sc[t[J]] = sv[J] / cv[J];
-      scale *= GiNaC::pow(cv[J], T[J]);
-    }
-    const ex nsc = (num.subs(to_sc) * scale).expand();
-    std::map<Monomial, TrigPoly, MonomialOrder> f = Fourier(nsc);
-    // The shape-free denominator: its numeric content goes into the coefficients.
-    const std::map<Monomial, numeric, MonomialOrder> dm = Monomials(den);
-    std::vector<numeric> dcs;
-    for (const auto& [mono, c] : dm) dcs.push_back(c);
-    const numeric dc = dcs.empty() ? numeric(1) : Content(dcs);
-    for (auto& [mono, tp] : f) {
-      for (auto& [k, c] : tp) c = c / dc;
-    }
-    const bool has_den = !(dm.size() == 1 && dm.begin()->first == Monomial(syms.size(), 0));
-    out.numerators.push_back(f.empty() ? Number(0)
-                                       : Collected(std::move(f), has_den ? PolyForm(den / dc) : nullptr, &out.terms));
+    out.numerators.push_back(FullAngles(num, den, T, &out.terms));
   }
   return out;
 }

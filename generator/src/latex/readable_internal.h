@@ -56,10 +56,11 @@ struct PolyAtom {
   int det_exp = 0;
 };
 
-/// A term of a trigonometric polynomial: 1, cos(k . r) or sin(k . r).
+/// A term of a trigonometric polynomial: 1, cos(k . r) or sin(k . r); in a printed group also
+/// cos(k . r)^2 or sin(k . r)^2 (1 + cos 2u = 2 cos^2 u, 1 - cos 2u = 2 sin^2 u).
 struct TrigKey {
   std::vector<int> k;
-  int kind = 0;  // 0: constant, 1: cos, 2: sin
+  int kind = 0;  // 0: constant, 1: cos, 2: sin, 3: cos^2, 4: sin^2
   bool operator<(const TrigKey& o) const {
     const auto l1 = [](const std::vector<int>& v) {
       int s = 0, nnz = 0;
@@ -129,6 +130,7 @@ struct ReadableForms::Impl {
   GiNaC::ex Normal(const GiNaC::ex& e);
   void AddAtom(ir::Expr e, int det_exp);
   void AddFoundAtom(const GiNaC::ex& poly);
+  FormPtr AtomForm(const GiNaC::ex& num, const GiNaC::ex& den, const std::vector<int>& deg, FormPtr half_angles);
   readable_internal::RV Times(const readable_internal::RV& a, const readable_internal::RV& b);
   std::optional<Readable> Of(const std::vector<ir::Expr>& entries, const std::vector<Factor>& guard, bool allow_det);
   std::optional<Readable> Run(const std::vector<ir::Expr>& entries, const std::vector<Factor>& guard, bool allow_det);
@@ -157,6 +159,9 @@ struct ReadableForms::Impl {
   FormPtr TrigForm(const readable_internal::TrigKey& key);
   FormPtr TrigPolyForm(const readable_internal::TrigPoly& tp);
   FormPtr Collected(readable_internal::TrigPolys f, const FormPtr& den, std::size_t* terms);
+  /// num / den * prod_j cos(r_j / 2)^T[j] (num in t, den shape-free, every T[j] at least num's
+  /// degree in t_j and even) as a trigonometric polynomial in the full angles, collected.
+  FormPtr FullAngles(const GiNaC::ex& num, const GiNaC::ex& den, const std::vector<int>& T, std::size_t* terms);
 };
 
 }  // namespace locogen::gen::latex

@@ -4,6 +4,7 @@
 // monomials sharing one trigonometric polynomial (up to a factor) collected into one group.
 #include <algorithm>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -195,8 +196,29 @@ FormPtr ReadableForms::Impl::TrigForm(const TrigKey& key) {
     const int kj = key.k[static_cast<std::size_t>(j)];
     if (kj) arg.push_back(Product({Number(kj), plain.Var(ctx.ShapeVar(j))}));
   }
-  return key.kind == 1 ? Call("\\cos", "cos", Sum(std::move(arg))) : Call("\\sin", "sin", Sum(std::move(arg)));
+  const bool cosine = key.kind == 1 || key.kind == 3;
+  FormPtr f = cosine ? Call("\\cos", "cos", Sum(std::move(arg))) : Call("\\sin", "sin", Sum(std::move(arg)));
+  return key.kind >= 3 ? Power(std::move(f), 2) : f;
 }
+
+namespace {
+
+// A trigonometric polynomial c (1 + cos 2u) or c (1 - cos 2u) (u = k . r / 2 with integer k / 2)
+// as 2 c cos^2 u or 2 c sin^2 u: the square and its coefficient 2 c; nullopt otherwise.
+std::optional<std::pair<TrigKey, numeric>> Square(const TrigPoly& tp) {
+  if (tp.size() != 2) return std::nullopt;
+  const auto& [k0, c0] = *tp.begin();
+  const auto& [k1, c1] = *std::next(tp.begin());
+  if (k0.kind != 0 || k1.kind != 1 || (c1 != c0 && c1 != -c0)) return std::nullopt;
+  TrigKey half{k1.k, c1 == c0 ? 3 : 4};
+  for (int& x : half.k) {
+    if (x % 2 != 0) return std::nullopt;
+    x /= 2;
+  }
+  return std::pair{half, 2 * c0};
+}
+
+}  // namespace
 
 FormPtr ReadableForms::Impl::TrigPolyForm(const TrigPoly& tp) {
   std::vector<FormPtr> terms;
@@ -209,6 +231,9 @@ FormPtr ReadableForms::Impl::TrigPolyForm(const TrigPoly& tp) {
 // over `den` (a shape-free polynomial form) if given.
 FormPtr ReadableForms::Impl::Collected(std::map<Monomial, TrigPoly, MonomialOrder> f, const FormPtr& den,
                                        std::size_t* terms) {
+  for (auto& [mono, tp] : f) {
+    if (const auto sq = Square(tp)) tp = {{sq->first, sq->second}};
+  }
   std::vector<Monomial> monos;
   std::vector<numeric> cs;
   for (const auto& [mono, tp] : f) {
@@ -255,6 +280,29 @@ FormPtr ReadableForms::Impl::Collected(std::map<Monomial, TrigPoly, MonomialOrde
     return Product({head, body});
   }
   return Product({Number(content), MonomialForm(common), body});
+}
+
+FormPtr ReadableForms::Impl::FullAngles(const ex& num, const ex& den, const std::vector<int>& T, std::size_t* terms) {
+  // num(t -> s / c) * prod c^T: a polynomial in s, c of even degree in each angle.
+  GiNaC::exmap to_sc;
+  ex scale = 1;
+  for (int j = 0; j < s; ++j) {
+    const auto J = static_cast<std::size_t>(j);
+    to_sc[t[J]] = sv[J] / cv[J];
+    scale *= GiNaC::pow(cv[J], T[J]);
+  }
+  const ex nsc = (num.subs(to_sc) * scale).expand();
+  std::map<Monomial, TrigPoly, MonomialOrder> f = Fourier(nsc);
+  // The shape-free denominator: its numeric content goes into the coefficients.
+  const std::map<Monomial, numeric, MonomialOrder> dm = Monomials(den);
+  std::vector<numeric> dcs;
+  for (const auto& [mono, c] : dm) dcs.push_back(c);
+  const numeric dc = dcs.empty() ? numeric(1) : Content(dcs);
+  for (auto& [mono, tp] : f) {
+    for (auto& [k, c] : tp) c = c / dc;
+  }
+  const bool has_den = !(dm.size() == 1 && dm.begin()->first == Monomial(syms.size(), 0));
+  return f.empty() ? Number(0) : Collected(std::move(f), has_den ? PolyForm(den / dc) : nullptr, terms);
 }
 
 }  // namespace locogen::gen::latex
