@@ -18,7 +18,7 @@ add_library(locogen_core STATIC
   src/plan/plan.cpp
   src/model/quantity.cpp
   src/kinematics/kinematics.cpp
-  src/constraints/constraints.cpp
+  src/constraints/constraints.cpp src/constraints/zero_set.cpp
   src/inertia/inertia.cpp
   src/connection/connection.cpp
   src/brackets/brackets.cpp

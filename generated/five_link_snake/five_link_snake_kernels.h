@@ -48,7 +48,7 @@ struct Params {
   }
 };
 
-/// Singular set (zeros of the factors of the constraint determinant): 2*sin((q1 + q2)/2)*cos((q1 + q2)/2)*(2*L*sin(q3/2)*sin(q4/2)*cos(q3/2)*cos(q4/2) - L*sin(q3/2)^2*sin(q4/2)^2 - L*cos(q3/2)^2*cos(q4/2)^2 + l*sin(q4/2)^2 - l*cos(q4/2)^2) - 2*sin((q3 + q4)/2)*cos((q3 + q4)/2)*(2*L*sin(q1/2)*sin(q2/2)*cos(q1/2)*cos(q2/2) - L*sin(q1/2)^2*sin(q2/2)^2 - L*cos(q1/2)^2*cos(q2/2)^2 + l*sin(q1/2)^2 - l*cos(q1/2)^2) = 0;
+/// Singular set (zeros of the factors of the constraint determinant): a polynomial factor of the constraint determinant = 0 (2 terms, 151 operations as a tree: the kernel ConstraintDeterminant evaluates it): at the default parameters it vanishes on curves of the shape torus (it changes sign), e.g. at q1 = -3.142, q2 = -3.142, q3 = -3.142, q4 = -3.142;
 
 /// The kernels. Stateless, allocation-free, noexcept; instantiated for double and float.
 /// Shape r in the spec's joint order; theta is the body heading. Kernels that divide

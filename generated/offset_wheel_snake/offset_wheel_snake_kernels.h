@@ -55,7 +55,7 @@ struct Params {
   }
 };
 
-/// Singular set (zeros of the factors of the constraint determinant): l1*sin(beta)*sin(a2/2)^2*cos(beta) - l1*sin(beta)*cos(beta)*cos(a2/2)^2 + 2*l1*sin(a2/2)*cos(beta)^2*cos(a2/2) - 2*l2*sin(a1/2)*sin(a2/2)^2*cos(a1/2) + 2*l2*sin(a1/2)*cos(a1/2)*cos(a2/2)^2 - 2*l2*sin(a1/2)^2*sin(a2/2)*cos(a2/2) + 2*l2*sin(a2/2)*cos(a1/2)^2*cos(a2/2) - l3*sin(beta)*sin(a1/2)^2*cos(beta) + l3*sin(beta)*cos(beta)*cos(a1/2)^2 + 2*l3*sin(a1/2)*cos(beta)^2*cos(a1/2) + 2*d1*sin(beta)*sin(a2/2)^2*cos(beta) - 2*d1*sin(beta)*cos(beta)*cos(a2/2)^2 + 4*d1*sin(a2/2)*cos(beta)^2*cos(a2/2) - 2*d3*sin(beta)*sin(a1/2)^2*cos(beta) + 2*d3*sin(beta)*cos(beta)*cos(a1/2)^2 + 4*d3*sin(a1/2)*cos(beta)^2*cos(a1/2) = 0;
+/// Singular set (zeros of the factors of the constraint determinant): a polynomial factor of the constraint determinant = 0 (16 terms, 215 operations as a tree: the kernel ConstraintDeterminant evaluates it): at the default parameters it vanishes on curves of the shape torus (it changes sign), e.g. at a1 = -1.821, a2 = -3.142;
 
 /// The kernels. Stateless, allocation-free, noexcept; instantiated for double and float.
 /// Shape r in the spec's joint order; theta is the body heading. Kernels that divide

@@ -50,7 +50,7 @@ struct Params {
   }
 };
 
-/// Singular set (zeros of the factors of the constraint determinant): 8*L^2*sin(alpha1/2)*sin(alpha2/2)*cos(alpha1/2)^3*cos(alpha2/2)^3 - 2*L^2*sin(alpha1/2)^2*sin(alpha2/2)^2*cos(alpha1/2)^2*cos(alpha2/2)^2 - L^2*sin(alpha1/2)^4*cos(alpha2/2)^4 - L^2*sin(alpha2/2)^4*cos(alpha1/2)^4 - 4*L^2*cos(alpha1/2)^4*cos(alpha2/2)^4 - 8*sin(alpha1/2)*sin(alpha2/2)*cos(alpha1/2)^3*cos(alpha2/2)^3 + 8*sin(alpha1/2)*sin(alpha2/2)^3*cos(alpha1/2)^3*cos(alpha2/2) + 16*sin(alpha1/2)^2*sin(alpha2/2)^2*cos(alpha1/2)^2*cos(alpha2/2)^2 - 4*sin(alpha1/2)^2*sin(alpha2/2)^4*cos(alpha1/2)^2 - 4*sin(alpha1/2)^2*cos(alpha1/2)^2*cos(alpha2/2)^4 + 8*sin(alpha1/2)^3*sin(alpha2/2)*cos(alpha1/2)*cos(alpha2/2)^3 - 8*sin(alpha1/2)^3*sin(alpha2/2)^3*cos(alpha1/2)*cos(alpha2/2) - 4*sin(alpha1/2)^4*sin(alpha2/2)^2*cos(alpha2/2)^2 - 4*sin(alpha2/2)^2*cos(alpha1/2)^4*cos(alpha2/2)^2 = 0;
+/// Singular set (zeros of the factors of the constraint determinant): a polynomial factor of the constraint determinant = 0 (14 terms, 259 operations as a tree: the kernel ConstraintDeterminant evaluates it): at the default parameters it vanishes on curves of the shape torus (it changes sign), e.g. at alpha1 = -1.571, alpha2 = -1.571;
 
 /// The kernels. Stateless, allocation-free, noexcept; instantiated for double and float.
 /// Shape r in the spec's joint order; theta is the body heading. Kernels that divide

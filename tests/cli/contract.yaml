@@ -672,3 +672,10 @@
   corpus: tests/gaits/bad/*.yaml
   run: [simulate, --model, three_link_snake, --gait-file, <FILE>]
   exit: 2
+
+# The singular set says where a polynomial condition vanishes at the default parameters (issue
+# 23: the toed snakeboard's 28-term factor has no zero there).
+- name: eval.singular_set_no_zero_at_defaults
+  run: [eval, --spec, tests/cli/specs/snakeboard_toed.yaml, --quantity, singular-set]
+  exit: 0
+  stdout: '"value":."a polynomial factor of the constraint determinant = 0 .28 terms.*: at the default parameters it has no zero .the smallest .f. is 0.00159'

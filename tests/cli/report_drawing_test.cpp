@@ -8,6 +8,7 @@
 #include <map>
 #include <memory>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,7 @@
 
 #include "locogen/runtime/gait.h"
 #include "model_handle.h"
+#include "report/contour.h"
 #include "report/plane_sampling.h"
 #include "report/robot_drawing.h"
 #include "report_test_support.h"
@@ -152,3 +154,41 @@ TEST(ReportDrawingTest, TrajectoryPlotDrawsTheSpecsWheels) {
 
 }  // namespace
 }  // namespace locogen::cli
+
+namespace locogen::cli::report {
+namespace {
+
+// The singular set drawn where the determinant does not change sign (issue 23: a two-wheel
+// system's |E|^2 touches zero at a rank drop, and no zero contour finds it): the zero of
+// (x - 0.3)^2 + 2 (y + 0.2)^2 is found to 1e-6, a sign change (x y) and a function without zero
+// give no cross, and ZeroContour finds the sign change.
+TEST(ReportContourTest, ZerosWithoutASignChange) {
+  std::vector<double> xs, ys;
+  for (int i = 0; i < 21; ++i) xs.push_back(-1.03 + 0.1 * i);
+  for (int j = 0; j < 17; ++j) ys.push_back(-0.81 + 0.1 * j);
+  const auto sample = [&](const PlaneFunction& f) {
+    std::vector<double> v;
+    for (double y : ys) {
+      for (double x : xs) v.push_back(*f(x, y));
+    }
+    return v;
+  };
+  const PlaneFunction bowl = [](double x, double y) -> std::optional<double> {
+    return (x - 0.3) * (x - 0.3) + 2 * (y + 0.2) * (y + 0.2);
+  };
+  const auto zeros = TouchingZeros(xs, ys, sample(bowl), bowl);
+  ASSERT_EQ(zeros.size(), 1u);
+  EXPECT_NEAR(zeros[0][0], 0.3, 1e-6);
+  EXPECT_NEAR(zeros[0][1], -0.2, 1e-6);
+  EXPECT_TRUE(ZeroContour(xs, ys, sample(bowl), bowl).empty());
+
+  const PlaneFunction saddle = [](double x, double y) -> std::optional<double> { return x * y; };
+  EXPECT_TRUE(TouchingZeros(xs, ys, sample(saddle), saddle).empty());
+  EXPECT_FALSE(ZeroContour(xs, ys, sample(saddle), saddle).empty());
+
+  const PlaneFunction lifted = [](double x, double y) -> std::optional<double> { return 1 + x * x + y * y; };
+  EXPECT_TRUE(TouchingZeros(xs, ys, sample(lifted), lifted).empty());
+}
+
+}  // namespace
+}  // namespace locogen::cli::report

@@ -9,6 +9,7 @@
 #include "locogen/eval/evaluator.h"
 #include "locogen/ir/matrix.h"
 #include "locogen/ir/text.h"
+#include "zero_set.h"
 
 namespace locogen::gen {
 namespace {
@@ -276,6 +277,8 @@ namespace {
 // Above this many nodes (the size of the expression printed as a tree) a factor is described in
 // words instead of printed.
 constexpr double kMaxDescribedNodes = 4000;
+// A polynomial condition longer than this is named, not printed (locogen latex prints it).
+constexpr std::size_t kMaxPrintedChars = 240;
 
 // Human-readable zero set of one determinant factor.
 SingularCondition DescribeFactor(const Context& ctx, ir::Graph& g, const Factor& f) {
@@ -320,18 +323,31 @@ SingularCondition DescribeFactor(const Context& ctx, ir::Graph& g, const Factor&
       c.text = lhs + (sine ? " = 0" : " = pi/2") + " (mod pi)";
       c.latex = lhs_tex + (sine ? " \\equiv 0" : " \\equiv \\tfrac{\\pi}{2}") + " \\pmod{\\pi}";
     }
-  } else if (const double size = ir::TreeSize(g, f.expr); size > kMaxDescribedNodes) {
-    // Printed as a tree, a structured determinant (a cofactor expansion on the IR) is too long.
-    char text[200];
-    std::snprintf(text, sizeof text,
-                  "constraint determinant = 0 (a polynomial in the sines and cosines of the shape variables, "
-                  "%.0f operations as a tree: the kernel ConstraintDeterminant evaluates it)",
-                  size);
-    c.text = text;
-    c.latex = "";
   } else {
-    c.text = ir::TextOf(g, f.expr, [&ctx](int v) { return ctx.vars()[static_cast<std::size_t>(v)].name; }) + " = 0";
+    const double size = ir::TreeSize(g, f.expr);
+    const ir::Node& top = g.node(f.expr);
+    const std::size_t terms = top.op == ir::Op::kAdd ? top.args.size() : 1;
+    const std::string poly =
+        size > kMaxDescribedNodes
+            ? ""
+            : ir::TextOf(g, f.expr, [&ctx](int v) { return ctx.vars()[static_cast<std::size_t>(v)].name; });
+    if (!poly.empty() && poly.size() <= kMaxPrintedChars) {
+      c.text = poly + " = 0";
+    } else {
+      // Printed as a tree, a long factor (a structured cofactor expansion on the IR, or a
+      // polynomial of many terms) says nothing to a reader.
+      char text[200];
+      std::snprintf(text, sizeof text,
+                    "a polynomial factor of the constraint determinant = 0 (%zu terms, %.0f operations as a tree: "
+                    "the kernel ConstraintDeterminant evaluates it)",
+                    terms, size);
+      c.text = text;
+    }
     c.latex = "";
+    const ZeroSet z = SampleZeroSet(ctx, g, f.expr);
+    c.at_defaults = DescribeZeroSet(ctx, z, false);
+    c.at_defaults_tex = DescribeZeroSet(ctx, z, true);
+    if (!c.at_defaults.empty()) c.text += ": " + c.at_defaults;
   }
   return c;
 }

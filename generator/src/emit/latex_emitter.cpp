@@ -253,7 +253,8 @@ std::string SingularSetTex(const DerivedModel& m) {
       "It vanishes exactly on the singular configurations, where the reconstruction equation does not "
       "exist:\n\\begin{itemize}\n";
   for (const SingularCondition& c : m.singular_set) {
-    tex += c.latex.empty() ? "  \\item the polynomial factor of $\\det\\omega_g$ above vanishes\n"
+    tex += c.latex.empty() ? "  \\item the zeros of the polynomial factor of $\\det\\omega_g$ above" +
+                                 (c.at_defaults_tex.empty() ? "" : "; " + c.at_defaults_tex) + "\n"
                            : "  \\item $" + c.latex + "$\n";
   }
   return tex + "\\end{itemize}\n";

@@ -4,6 +4,9 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <functional>
+#include <numbers>
+#include <utility>
 
 namespace locogen::cli::report {
 namespace {
@@ -35,6 +38,28 @@ Point EdgeZero(const PlaneFunction& f, Point a, double fa, Point b, double fb, d
     }
   }
   return {a[0] + s * (b[0] - a[0]), a[1] + s * (b[1] - a[1])};
+}
+
+// The minimum of g on [a, b] (golden sections, 40 steps: the bracket shrinks by 1e-8).
+double GoldenMin(const std::function<double(double)>& g, double a, double b) {
+  const double r = (std::sqrt(5.0) - 1) / 2;
+  double u = b - r * (b - a), w = a + r * (b - a), gu = g(u), gw = g(w);
+  for (int it = 0; it < 40; ++it) {
+    if (gu < gw) {
+      b = w;
+      w = u;
+      gw = gu;
+      u = b - r * (b - a);
+      gu = g(u);
+    } else {
+      a = u;
+      u = w;
+      gu = gw;
+      w = a + r * (b - a);
+      gw = g(w);
+    }
+  }
+  return gu < gw ? u : w;
 }
 
 }  // namespace
@@ -94,6 +119,65 @@ std::vector<Segment> ZeroContour(const std::vector<double>& xs, const std::vecto
         }
       }
     }
+  }
+  return out;
+}
+
+std::vector<std::array<double, 2>> TouchingZeros(const std::vector<double>& xs, const std::vector<double>& ys,
+                                                 const std::vector<double>& v, const PlaneFunction& f) {
+  const int nx = static_cast<int>(xs.size()), ny = static_cast<int>(ys.size());
+  const auto at = [&](int i, int j) { return v[static_cast<std::size_t>(j * nx + i)]; };
+  double scale = 0;
+  for (double x : v) {
+    if (std::isfinite(x)) scale = std::max(scale, std::abs(x));
+  }
+  std::vector<std::pair<double, std::array<int, 2>>> minima;
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      const double c = std::abs(at(i, j));
+      if (!std::isfinite(c)) continue;
+      bool local = true;
+      for (const auto& [di, dj] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+        const int a = i + di, b = j + dj;
+        if (a < 0 || b < 0 || a >= nx || b >= ny) continue;
+        const double n = std::abs(at(a, b));
+        local = local && !(std::isfinite(n) && n < c);
+      }
+      if (local) minima.push_back({c, {i, j}});
+    }
+  }
+  std::sort(minima.begin(), minima.end());
+  if (minima.size() > 16) minima.resize(16);
+  const auto absf = [&](double x, double y) {
+    const auto fv = f(x, y);
+    return fv ? std::abs(*fv) : INFINITY;
+  };
+  std::vector<std::array<double, 2>> out;
+  for (const auto& [value, ij] : minima) {
+    Point p{xs[static_cast<std::size_t>(ij[0])], ys[static_cast<std::size_t>(ij[1])]};
+    const double hx = nx > 1 ? std::abs(xs[1] - xs[0]) : 1, hy = ny > 1 ? std::abs(ys[1] - ys[0]) : 1;
+    for (int round = 0; round < 30; ++round) {
+      const double shrink = std::ldexp(1.0, -round);
+      const double x = p[0], y = p[1];
+      p[0] = GoldenMin([&](double t) { return absf(t, y); }, x - hx * shrink, x + hx * shrink);
+      p[1] = GoldenMin([&](double t) { return absf(p[0], t); }, y - hy * shrink, y + hy * shrink);
+    }
+    if (absf(p[0], p[1]) > 1e-9 * scale) continue;
+    // Not on the zero contour: one sign, clear of zero, at 8 points a quarter cell away (off the
+    // axes and diagonals, along which contour lines through p may run).
+    bool one_sign = true;
+    int sign = 0;
+    for (int k = 0; k < 8 && one_sign; ++k) {
+      const double a = (k + 0.5) * std::numbers::pi / 4;
+      const auto fq = f(p[0] + hx / 4 * std::cos(a), p[1] + hy / 4 * std::sin(a));
+      const int sq = !fq || std::abs(*fq) <= 1e-9 * scale ? 0 : (*fq > 0 ? 1 : -1);
+      one_sign = sq != 0 && (sign == 0 || sq == sign);
+      sign = sq;
+    }
+    if (!one_sign) continue;
+    bool fresh = true;
+    for (const Point& q : out) fresh = fresh && std::hypot(q[0] - p[0], q[1] - p[1]) > 1e-6 * (hx + hy);
+    if (fresh) out.push_back(p);
   }
   return out;
 }

@@ -1,7 +1,10 @@
-// The zero contour of a function sampled on a grid (the singular set of the shape-plane plots):
-// marching squares, with every edge crossing refined on the function itself.
+// The zero set of a function sampled on a grid (the singular set of the shape-plane plots): its
+// zero contour by marching squares, with every edge crossing refined on the function itself, and
+// the zeros where it touches 0 without changing sign (which no contour finds: a two-wheel
+// system's |E|^2 at a rank drop).
 #pragma once
 
+#include <array>
 #include <functional>
 #include <optional>
 #include <vector>
@@ -21,5 +24,12 @@ using PlaneFunction = std::function<std::optional<double>(double, double)>;
 /// is resolved by f at its centre.
 std::vector<Segment> ZeroContour(const std::vector<double>& xs, const std::vector<double>& ys,
                                  const std::vector<double>& v, const PlaneFunction& f);
+
+/// The zeros of f where it does not change sign: each local minimum of |v| on the grid (at most
+/// 16, the smallest first) refined by golden sections along x and y on f itself, kept where |f|
+/// there is at most 1e-9 of the largest |v| (a double zero's |f| falls with the square of the
+/// distance: the refined point is within about 1e-8 of a cell of it).
+std::vector<std::array<double, 2>> TouchingZeros(const std::vector<double>& xs, const std::vector<double>& ys,
+                                                 const std::vector<double>& v, const PlaneFunction& f);
 
 }  // namespace locogen::cli::report

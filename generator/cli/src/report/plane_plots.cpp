@@ -52,8 +52,31 @@ void WriteSingularSetData(OutDir& out, const ReportData& r, const PlaneData& d) 
   for (const Segment& sgm : d.contour) {
     c += DataLine({sgm.x0, sgm.y0}) + DataLine({sgm.x1, sgm.y1}) + "\n";
   }
+  if (!d.touching.empty()) {
+    c += "# the zeros where the determinant does not change sign (no contour passes them), each a cross\n";
+    const double hx = 0.015 * d.grid.rect.Width(), hy = 0.015 * d.grid.rect.Height();
+    for (const auto& [x, y] : d.touching) {
+      c += DataLine({x - hx, y - hy}) + DataLine({x + hx, y + hy}) + "\n";
+      c += DataLine({x - hx, y + hy}) + DataLine({x + hx, y - hy}) + "\n";
+    }
+  }
   out.Write("singular_set" + d.suffix + ".dat", c);
 }
+
+namespace {
+
+// The caption's sentence on the singular set as drawn.
+std::string SingularSetCaption(const PlaneData& d) {
+  if (!d.has_det) return "";
+  if (d.contour.empty() && d.touching.empty()) return " The constraint determinant has no zero on this plane.";
+  std::string s = " Black: the singular set (";
+  if (!d.contour.empty()) s += "zero contour of the constraint determinant";
+  if (!d.contour.empty() && !d.touching.empty()) s += "; ";
+  if (!d.touching.empty()) s += "crosses: zeros where the determinant does not change sign";
+  return s + ").";
+}
+
+}  // namespace
 
 Plot ConnectionPlot(OutDir& out, const ReportData& r, const PlaneData& d, int row) {
   const Grid& g = d.grid;
@@ -124,7 +147,7 @@ Plot ConnectionPlot(OutDir& out, const ReportData& r, const PlaneData& d, int ro
                " direction, fastest where the colour is bright. "
                "Grid points on or next to the singular set have no arrow (" +
                std::to_string(d.singular_points) + " of " + std::to_string(g.n * g.n) +
-               "). Black: the singular set (zero contour of the constraint determinant)." +
+               ")." + SingularSetCaption(d) +
                (r.gait ? " Red: the gait r(t), arrows at t = 0 and t = &pi; show its direction." : "") +
                Html(r.SliceNote());
   if (d.connection[row].empty()) pl.caption += " This row vanishes identically on the grid.";
@@ -222,7 +245,7 @@ Plot FieldMapPlot(OutDir& out, const ReportData& r, const PlaneData& d, const Fi
       "). Grey cells have no value "
       "(singular, " +
       std::to_string(missing) + " of " + std::to_string(g.n * g.n) +
-      " grid points). Black: the singular set (zero contour of the constraint determinant)." +
+      " grid points)." + SingularSetCaption(d) +
       (r.gait ? " Green: the gait r(t), arrows at t = 0 and t = &pi; show its direction." : "") + Html(r.SliceNote());
   pl.data = {f.file + d.suffix + ".dat"};
   if (d.has_det) pl.data.push_back("singular_set" + d.suffix + ".dat");

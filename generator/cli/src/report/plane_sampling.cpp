@@ -112,8 +112,9 @@ PlaneData ComputePlane(Sampler& sampler, const Grid& grid, const std::string& su
   }
   if (!d.has_gamma) d.gamma.clear();
   if (d.has_det) {
-    d.contour =
-        ZeroContour(d.det_x, d.det_y, d.det, [&sampler](double x, double y) { return sampler.Determinant(x, y); });
+    const PlaneFunction det = [&sampler](double x, double y) { return sampler.Determinant(x, y); };
+    d.contour = ZeroContour(d.det_x, d.det_y, d.det, det);
+    d.touching = TouchingZeros(d.det_x, d.det_y, d.det, det);
   }
   return d;
 }

@@ -73,6 +73,7 @@ struct PlaneData {
   bool has_gamma = false;
   std::vector<double> det_x, det_y, det;  ///< offset grid (det NaN where unknown; not written)
   std::vector<Segment> contour;
+  std::vector<std::array<double, 2>> touching;  ///< zeros of det where it does not change sign
   bool has_det = false;
 };
 

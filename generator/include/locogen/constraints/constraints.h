@@ -53,8 +53,12 @@ Constraints ComputeConstraints(Context& ctx, const Kinematics& kin);
 /// One factor of the constraint determinant: the configurations where it vanishes.
 struct SingularCondition {
   ir::Expr factor;
-  std::string text;   ///< e.g. "alpha1 - alpha2 = 0 (mod 2 pi)", or "<polynomial> = 0"
+  /// e.g. "alpha1 - alpha2 = 0 (mod 2 pi)", or "<polynomial> = 0: <at_defaults>"
+  std::string text;
   std::string latex;  ///< e.g. "\\alpha_{1} - \\alpha_{2} \\equiv 0 \\pmod{2\\pi}"; empty for polynomials
+  /// A polynomial factor: where it vanishes at the default parameters, sampled on the shape torus
+  /// ("at the default parameters it has no zero (...)", "... it vanishes at phi = ..."), and its TeX.
+  std::string at_defaults, at_defaults_tex;
 };
 
 /// The constraints on the kernel IR.
