@@ -48,7 +48,7 @@ struct Params {
   }
 };
 
-/// Singular set (zeros of the factors of the constraint determinant): a polynomial factor of the constraint determinant = 0 (2 terms, 151 operations as a tree: the kernel ConstraintDeterminant evaluates it): at the default parameters it vanishes on curves of the shape torus (it changes sign), e.g. at q1 = -3.142, q2 = -3.142, q3 = -3.142, q4 = -3.142;
+/// Singular set (zeros of the factors of the constraint determinant): a polynomial factor of the constraint determinant = 0 (2 terms, 151 operations as a tree: the kernel ConstraintDeterminant evaluates it): at the default parameters it vanishes on curves of the shape torus (it changes sign), e.g. at q1 = -2.749, q2 = -3.142, q3 = -2.788, q4 = -3.142;
 
 /// The kernels. Stateless, allocation-free, noexcept; instantiated for double and float.
 /// Shape r in the spec's joint order; theta is the body heading. Kernels that divide

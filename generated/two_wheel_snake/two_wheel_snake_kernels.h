@@ -50,7 +50,7 @@ struct Params {
   }
 };
 
-/// Singular set (zeros of the factors of the constraint determinant): a polynomial factor of the constraint determinant = 0 (14 terms, 259 operations as a tree: the kernel ConstraintDeterminant evaluates it): at the default parameters it vanishes on curves of the shape torus (it changes sign), e.g. at alpha1 = -1.571, alpha2 = -1.571;
+/// Singular set (zeros of the factors of the constraint determinant): a polynomial factor of the constraint determinant = 0 (14 terms, 259 operations as a tree: the kernel ConstraintDeterminant evaluates it): at the default parameters it vanishes without changing sign, at alpha1 = 3.142, alpha2 = -3.142; alpha1 = -1.571, alpha2 = -1.571; alpha1 = 1.571, alpha2 = 1.571 (the zeros at the local minima of |f|: 256^2 samples of the shape torus, refined);
 
 /// The kernels. Stateless, allocation-free, noexcept; instantiated for double and float.
 /// Shape r in the spec's joint order; theta is the body heading. Kernels that divide

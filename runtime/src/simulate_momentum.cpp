@@ -1,9 +1,15 @@
 // The gait integrator of a system with momentum: along the prescribed shape r(t), the momentum
 // p by classical RK4 from the momentum equation and g by RKMK4 on the same four stages, with
-// xi = K(r) rdot + Gamma(r) p at each stage.
+// xi = K(r) rdot + Gamma(r) p at each stage. The path between stages is watched for the singular
+// set: a sign change of the constraint determinant, or a local minimum of |det| along the path
+// that refines to zero (a rank drop where det touches 0, e.g. a two-wheel system's |E|^2 where
+// the rows become parallel), stops the run there; the steps would otherwise straddle it and
+// integrate a pole.
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
+#include <vector>
 
 #include "locogen/runtime/simulate.h"
 #include "simulate_internal.h"
@@ -33,11 +39,12 @@ class MomentumIntegrator {
     Vec3 g = Vec3::Zero(), x1, x2, x3, x4;
     const Eigen::Vector2d com0 = WorldCenterOfMass(model_, gait_, 0, g, &r_);
     bool ok = Stage(0, p.data(), &x1, &k1);
+    if (ok) ok = Watch(0);
     if (ok && options_.record) Record(&out, 0, g, x1, p);
     for (long long k = 0; ok && k < n; ++k) {
       const double t = static_cast<double>(k) * h;
-      ok = Stage(t + 0.5 * h, axpy(k1, 0.5 * h), &x2, &k2) && Stage(t + 0.5 * h, axpy(k2, 0.5 * h), &x3, &k3) &&
-           Stage(t + h, axpy(k3, h), &x4, &k4);
+      ok = Stage(t + 0.5 * h, axpy(k1, 0.5 * h), &x2, &k2) && Watch(t + 0.5 * h) &&
+           Stage(t + 0.5 * h, axpy(k2, 0.5 * h), &x3, &k3) && Stage(t + h, axpy(k3, h), &x4, &k4) && Watch(t + h);
       if (!ok) break;
       RkmkStep(h, x1, x2, x3, x4, &g, &out.path_length);
       for (std::size_t i = 0; i < m; ++i) p[i] += h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
@@ -69,13 +76,78 @@ class MomentumIntegrator {
                   true);
     }
     min_abs_det_ = std::min(min_abs_det_, std::abs(det));
+    stage_det_ = det;
     if (st != Status::kOk || sp != Status::kOk) {
-      return Stop(t,
-                  "the gait meets the singular set at t = " + Num(t) + ", r = (" + NumList(r_) +
-                      "): the wheel constraints lose rank there and the reconstruction is not defined",
-                  false);
+      return Stop(t, Meets(t, "meets"), false);
     }
     return true;
+  }
+
+  // The constraint determinant along the path at time t (NaN where it cannot be evaluated).
+  double Det(double t) {
+    gait_.Evaluate(t, r_.data(), nullptr, nullptr);
+    double det = NAN;
+    model_.body_velocity(r_.data(), zeros_.data(), zeros_.data(), xi_.data(), &det);
+    return det;
+  }
+
+  // Takes det at t from the stage just evaluated there (the stages' times, in order) and stops the run where the path between the
+  // last samples meets the singular set: det changes sign (the crossing, bisected), or |det| has
+  // a local minimum at the previous sample that golden sections along the path refine to at most
+  // 1e-12 of its neighbours' (the path passes within about 1e-6 of a sample spacing of a zero of
+  // even order).
+  bool Watch(double t) {
+    const double d = stage_det_;
+    if (!std::isfinite(d)) return true;  // Stage reports what is not finite
+    if (!samples_.empty() && samples_.back().first == t) return true;
+    samples_.push_back({t, d});
+    if (samples_.size() > 3) samples_.erase(samples_.begin());
+    if (samples_.size() >= 2) {
+      const auto [ta, da] = samples_[samples_.size() - 2];
+      if ((da > 0 && d < 0) || (da < 0 && d > 0)) {
+        double lo = ta, hi = t;
+        for (int it = 0; it < 60 && hi - lo > 0; ++it) {
+          const double mid = 0.5 * (lo + hi);
+          const double dm = Det(mid);
+          ((dm > 0) == (da > 0) ? lo : hi) = mid;
+        }
+        return Stop(0.5 * (lo + hi), Meets(0.5 * (lo + hi), "crosses"), false);
+      }
+    }
+    if (samples_.size() == 3) {
+      const auto [t0, d0] = samples_[0];
+      const auto [t1, d1] = samples_[1];
+      if (std::abs(d1) <= std::abs(d0) && std::abs(d1) <= std::abs(d)) {
+        double a = t0, b = t;
+        const double r = (std::sqrt(5.0) - 1) / 2;
+        double u = b - r * (b - a), w = a + r * (b - a), du = std::abs(Det(u)), dw = std::abs(Det(w));
+        for (int it = 0; it < 80; ++it) {
+          if (du < dw) {
+            b = w;
+            w = u;
+            dw = du;
+            u = b - r * (b - a);
+            du = std::abs(Det(u));
+          } else {
+            a = u;
+            u = w;
+            du = dw;
+            w = a + r * (b - a);
+            dw = std::abs(Det(w));
+          }
+        }
+        const double m = std::min({du, dw, std::abs(d1)});
+        min_abs_det_ = std::min(min_abs_det_, m);
+        if (m <= 1e-12 * std::max(std::abs(d0), std::abs(d))) return Stop(du < dw ? u : w, Meets(du < dw ? u : w, "meets"), false);
+      }
+    }
+    return true;
+  }
+
+  std::string Meets(double t, const char* verb) {
+    gait_.Evaluate(t, r_.data(), nullptr, nullptr);
+    return std::string("the gait ") + verb + " the singular set at t = " + Num(t) + ", r = (" + NumList(r_) +
+           "): the wheel constraints lose rank there and the reconstruction is not defined";
   }
 
   bool Stop(double t, const std::string& why, bool non_finite) {
@@ -95,6 +167,10 @@ class MomentumIntegrator {
   Vec rdot_ = Vec(r_.size());
   double min_abs_det_ = std::numeric_limits<double>::infinity();
   std::optional<SingularEvent> event_;
+  double stage_det_ = NAN;                          // det at the last stage
+  std::vector<std::pair<double, double>> samples_;  // the last (t, det) along the path
+  Vec zeros_ = Vec(std::max<std::size_t>(r_.size(), static_cast<std::size_t>(model_.momentum_dim)), 0.0);
+  Vec3 xi_;
 };
 
 }  // namespace

@@ -679,3 +679,11 @@
   run: [eval, --spec, tests/cli/specs/snakeboard_toed.yaml, --quantity, singular-set]
   exit: 0
   stdout: '"value":."a polynomial factor of the constraint determinant = 0 .28 terms.*: at the default parameters it has no zero .the smallest .f. is 0.00159'
+
+# A mixed system's gait through a true rank drop between steps stops there with exit 3 (issue
+# 23: it used to integrate the pole and print theta = 34 rad with exit 0).
+- name: simulate.mixed_through_rank_drop
+  run: [simulate, --model, two_wheel_snake, --gait, 'alpha1 = -1.5707963267948966 + 0.5*sin(t - 0.3); alpha2 = -1.5707963267948966 + 0.3*sin(t - 0.3)']
+  exit: 3
+  stderr: 'the gait meets the singular set at t = 0.(29999|30000)'
+  not_stdout: 'net_displacement'

@@ -446,6 +446,43 @@ TEST(MomentumSimulateTest, GaitRunWithMomentumConvergesWithOrderFour) {
 // -1.5e-4 at 100000 steps). Checked against a classical RK4 integration of the reference's own
 // (x, y, theta, p) equations (body velocity and momentum rate from full-coordinate solves) with 8x
 // the steps, and the symmetry of the gait: theta returns to 0 after a period.
+// A gait through a true rank drop of a mixed system stops there (issue 23): the two-wheel snake's
+// wheel rows are parallel at r = (-pi/2, -pi/2) (the reference's rank ratio is 0 there), its
+// |E|^2 touches zero without changing sign, and a gait that passes through it between steps
+// used to integrate the pole (theta 34 rad at 1000 steps, 153477 at 4000). It must stop at
+// t = 0.3 whatever the steps; a gait that passes 0.05 away converges at order 4.
+TEST(MomentumSimulateTest, TwoWheelSnakeThroughARankDropStops) {
+  const runtime::ModelInfo& m = Model("two_wheel_snake");
+  const std::vector<double> params = testing::DefaultParams(m);
+  const reference::Chain chain = testing::ChainOf("two_wheel_snake", testing::ParamsOf(m, params));
+  EXPECT_LT(reference::RankRatio(chain, Eigen::Vector2d(-M_PI / 2, -M_PI / 2)), 1e-12);
+  const runtime::KinematicModel km = runtime::FromRegistry(m, params);
+  const ExpressionGait through = ExpressionGait::Parse(
+      "alpha1 = -1.5707963267948966 + 0.5*sin(t - 0.3); alpha2 = -1.5707963267948966 + 0.3*sin(t - 0.3)",
+      {"alpha1", "alpha2"});
+  for (int n : {1000, 4000, 10007}) {
+    runtime::SimulationOptions o;
+    o.steps_per_period = n;
+    const runtime::SimulationResult r = runtime::SimulateKinematic(km, through, o);
+    ASSERT_TRUE(r.singular) << n << " steps: theta " << r.net_displacement_world(2);
+    EXPECT_NEAR(r.singular->t, 0.3, 1e-6) << n;
+    EXPECT_NE(r.singular->message.find("meets the singular set"), std::string::npos) << r.singular->message;
+  }
+  const ExpressionGait near = ExpressionGait::Parse(
+      "alpha1 = -1.5207963267948966 + 0.5*sin(t - 0.3); alpha2 = -1.5707963267948966 + 0.3*sin(t - 0.3)",
+      {"alpha1", "alpha2"});
+  const auto run = [&](int n) {
+    runtime::SimulationOptions o;
+    o.steps_per_period = n;
+    const runtime::SimulationResult r = runtime::SimulateKinematic(km, near, o);
+    EXPECT_FALSE(r.singular) << r.singular->message;
+    Eigen::VectorXd v(4);
+    v << r.net_displacement_world, r.momentum_final[0];
+    return v;
+  };
+  ExpectOrderFour(run, 51200, 800);
+}
+
 TEST(MomentumSimulateTest, SnakeboardThroughParallelAxlesIsAccurate) {
   const runtime::ModelInfo& m = Model("snakeboard");
   const std::vector<double> params = testing::DefaultParams(m);

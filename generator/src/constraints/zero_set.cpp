@@ -177,24 +177,31 @@ ZeroSet SampleZeroSet(const Context& ctx, const ir::Graph& g, Expr factor) {
     }
     z.roots.push_back(r);
   };
-  // Sign changes between neighbours along each axis, bisected along the edge.
+  // Sign changes between neighbours along each axis, bisected along the edge. A value within
+  // rounding of zero (|f| <= 1e-9 of the largest) has no sign: the pair across it counts instead,
+  // and the local minima below find the zero itself.
+  const double tol = kTouchesZero * z.max_abs;
+  const auto clear = [&](double v) { return std::abs(v) > tol; };
   for (std::size_t i = 0; i < total; ++i) {
     for (std::size_t j = 0; j < d; ++j) {
-      const std::size_t k = neighbour(i, j, 1);
-      const double a = values[i], b = values[k];
-      if (a != 0 && !(a * b < 0)) continue;
-      std::vector<double> x = point(i);
-      double lo = x[j], hi = lo + 2 * pi / n;
-      if (a != 0) {
-        for (int it = 0; it < 60; ++it) {
-          const double mid = (lo + hi) / 2;
-          x[j] = mid;
-          ((f(x) < 0) == (a < 0) ? lo : hi) = mid;
-        }
+      if (!clear(values[i])) continue;
+      std::size_t k = neighbour(i, j, 1);
+      int cells = 1;
+      if (!clear(values[k])) {
+        k = neighbour(k, j, 1);
+        cells = 2;
       }
-      x[j] = a == 0 ? lo : (lo + hi) / 2;
-      if (x[j] >= pi) x[j] -= 2 * pi;
-      z.changes_sign = z.changes_sign || a != 0;
+      const double a = values[i], b = values[k];
+      if (!clear(b) || !(a * b < 0)) continue;
+      std::vector<double> x = point(i);
+      double lo = x[j], hi = lo + cells * 2 * pi / n;
+      for (int it = 0; it < 60; ++it) {
+        const double mid = (lo + hi) / 2;
+        x[j] = mid;
+        ((f(x) < 0) == (a < 0) ? lo : hi) = mid;
+      }
+      x[j] = std::remainder((lo + hi) / 2, 2 * pi);
+      z.changes_sign = true;
       if (!z.vanishes) z.at_zero = x;
       z.vanishes = true;
       z.min_abs = 0;
@@ -232,10 +239,42 @@ ZeroSet SampleZeroSet(const Context& ctx, const ir::Graph& g, Expr factor) {
     }
     for (double& xj : x) xj = std::remainder(xj, 2 * pi);
     const double m = std::abs(f(x));
-    if (m <= kTouchesZero * z.max_abs) {
+    if (m <= tol) {
       if (!z.vanishes) z.at_zero = x;
       z.vanishes = true;
       if (d == 1) add_root(x[0]);
+      bool fresh = d > 1;
+      for (const std::vector<double>& q : z.points) {
+        double dist = 0;
+        for (std::size_t j = 0; j < d; ++j) dist = std::max(dist, std::abs(std::remainder(q[j] - x[j], 2 * pi)));
+        fresh = fresh && dist > 1e-6;
+      }
+      if (fresh) z.points.push_back(x);
+      // Does it change sign next to this zero? Clear values a quarter cell away, along each axis
+      // and off the diagonals of each pair of axes (where lines of zeros through x may run).
+      const double r = 0.5 * pi / n;
+      std::vector<std::vector<double>> ring;
+      for (std::size_t j = 0; j < d; ++j) {
+        for (double sgn : {-1.0, 1.0}) {
+          ring.push_back(x);
+          ring.back()[j] += sgn * r;
+        }
+        for (std::size_t k = j + 1; k < d; ++k) {
+          for (int q = 0; q < 8; ++q) {
+            const double a = (q + 0.5) * pi / 4;
+            ring.push_back(x);
+            ring.back()[j] += r * std::cos(a);
+            ring.back()[k] += r * std::sin(a);
+          }
+        }
+      }
+      bool pos = false, neg = false;
+      for (const std::vector<double>& y : ring) {
+        const double v = f(y);
+        pos = pos || v > tol;
+        neg = neg || v < -tol;
+      }
+      z.changes_sign = z.changes_sign || (pos && neg);
     }
     if (m < z.min_abs || (z.at_min.empty() && !z.vanishes)) {
       z.min_abs = m;
@@ -265,7 +304,7 @@ std::string DescribeZeroSet(const Context& ctx, const ZeroSet& z, bool tex) {
                             math(Num(z.max_abs)) + ")";
   }
   const std::string grid = z.shape.size() == 1 ? std::to_string(z.samples) + " samples"
-                                               : std::to_string(z.per_dim) + "^" + std::to_string(z.shape.size()) +
+                                               : math(std::to_string(z.per_dim) + "^" + std::to_string(z.shape.size())) +
                                                      " samples of the shape torus";
   if (!z.vanishes) {
     return "at the default parameters it has no zero (the smallest " + abs_f + " is " + math(Num(z.min_abs)) + ", at " +
@@ -278,9 +317,13 @@ std::string DescribeZeroSet(const Context& ctx, const ZeroSet& z, bool tex) {
     if (z.roots_truncated) s += ", ...";
     return s + (tex ? " $\\pmod{2\\pi}$" : " (mod 2 pi)");
   }
-  return std::string("at the default parameters it vanishes ") +
-         (z.changes_sign ? "on curves of the shape torus (it changes sign)" : "without changing sign") + ", e.g. at " +
-         at(z.at_zero);
+  if (z.changes_sign) {
+    return "at the default parameters it vanishes on curves of the shape torus (it changes sign), e.g. at " +
+           at(z.at_zero);
+  }
+  std::string s = "at the default parameters it vanishes without changing sign, at ";
+  for (std::size_t i = 0; i < z.points.size(); ++i) s += (i ? "; " : "") + at(z.points[i]);
+  return s + " (the zeros at the local minima of " + abs_f + ": " + grid + ", refined)";
 }
 
 }  // namespace locogen::gen

@@ -26,6 +26,7 @@ struct ZeroSet {
   std::vector<double> at_min;  ///< where (one value per variable of `shape`)
   std::vector<double> at_zero;  ///< a zero (one value per variable of `shape`), if it vanishes
   std::vector<double> roots;    ///< one variable: every zero in [-pi, pi) found
+  std::vector<std::vector<double>> points;  ///< several variables: the zeros found at local minima of |f|
   bool roots_truncated = false;
 };
 
