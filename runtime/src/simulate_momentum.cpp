@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "locogen/runtime/minimize.h"
 #include "locogen/runtime/simulate.h"
 #include "simulate_internal.h"
 
@@ -91,11 +92,11 @@ class MomentumIntegrator {
     return det;
   }
 
-  // Takes det at t from the stage just evaluated there (the stages' times, in order) and stops the run where the path between the
-  // last samples meets the singular set: det changes sign (the crossing, bisected), or |det| has
-  // a local minimum at the previous sample that golden sections along the path refine to at most
-  // 1e-12 of its neighbours' (the path passes within about 1e-6 of a sample spacing of a zero of
-  // even order).
+  // Takes det at t from the stage just evaluated there (the stages' times, in order) and stops
+  // the run where the path between the last samples meets the singular set: det changes sign
+  // (the crossing, bisected), or |det| has a local minimum at the previous sample that golden
+  // sections along the path refine to at most 1e-12 of its neighbours' (the path passes within
+  // about 1e-6 of a sample spacing of a zero of even order).
   bool Watch(double t) {
     const double d = stage_det_;
     if (!std::isfinite(d)) return true;  // Stage reports what is not finite
@@ -116,29 +117,12 @@ class MomentumIntegrator {
     }
     if (samples_.size() == 3) {
       const auto [t0, d0] = samples_[0];
-      const auto [t1, d1] = samples_[1];
+      const double d1 = samples_[1].second;
       if (std::abs(d1) <= std::abs(d0) && std::abs(d1) <= std::abs(d)) {
-        double a = t0, b = t;
-        const double r = (std::sqrt(5.0) - 1) / 2;
-        double u = b - r * (b - a), w = a + r * (b - a), du = std::abs(Det(u)), dw = std::abs(Det(w));
-        for (int it = 0; it < 80; ++it) {
-          if (du < dw) {
-            b = w;
-            w = u;
-            dw = du;
-            u = b - r * (b - a);
-            du = std::abs(Det(u));
-          } else {
-            a = u;
-            u = w;
-            du = dw;
-            w = a + r * (b - a);
-            dw = std::abs(Det(w));
-          }
-        }
-        const double m = std::min({du, dw, std::abs(d1)});
+        const double at = GoldenSectionMinimum([&](double u) { return std::abs(Det(u)); }, t0, t, 80);
+        const double m = std::min(std::abs(Det(at)), std::abs(d1));
         min_abs_det_ = std::min(min_abs_det_, m);
-        if (m <= 1e-12 * std::max(std::abs(d0), std::abs(d))) return Stop(du < dw ? u : w, Meets(du < dw ? u : w, "meets"), false);
+        if (m <= 1e-12 * std::max(std::abs(d0), std::abs(d))) return Stop(at, Meets(at, "meets"), false);
       }
     }
     return true;

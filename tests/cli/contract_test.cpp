@@ -141,11 +141,14 @@ void Check(const Case& c, const std::string& work) {
   };
   for (const std::string& f : c.exists) EXPECT_NE(text(f), "") << f << " is missing or empty" << context;
   if (std::string(LOCOGEN_PDFLATEX) != "") {
-    for (const std::string& f : c.exists_with_pdflatex) EXPECT_NE(text(f), "") << f << " is missing or empty" << context;
+    for (const std::string& f : c.exists_with_pdflatex)
+      EXPECT_NE(text(f), "") << f << " is missing or empty" << context;
   }
   for (const std::string& f : c.absent) EXPECT_FALSE(fs::exists(fs::path(work) / f)) << f << " exists" << context;
-  for (const std::string& f : c.unchanged) EXPECT_EQ(text(f), kUserText) << f << " was overwritten or removed" << context;
-  for (const std::string& f : c.changed) EXPECT_NE(text(f), kUserText) << f << " still holds the user's text" << context;
+  for (const std::string& f : c.unchanged)
+    EXPECT_EQ(text(f), kUserText) << f << " was overwritten or removed" << context;
+  for (const std::string& f : c.changed)
+    EXPECT_NE(text(f), kUserText) << f << " still holds the user's text" << context;
   if (c.file_matches) {
     EXPECT_TRUE(Regex(c.file_matches->second).Search(text(c.file_matches->first)))
         << c.file_matches->first << " does not match '" << c.file_matches->second << "'" << context;
@@ -173,9 +176,9 @@ std::vector<std::string> Strings(const std::string& file, const YAML::Node& n, c
 // '# expect: REGEX' is the stderr it must produce, each run with <FILE> in `run` replaced by it).
 std::vector<Case> Parse(const std::string& file, const YAML::Node& e) {
   if (!e.IsMap()) throw FileError(file, e, "each entry must be a map");
-  static const std::set<std::string> keys{"name",       "run",       "before", "exit",      "stdout",
-                                          "stderr",     "not_stdout", "user_files", "exists", "absent",
-                                          "unchanged",  "changed",   "file_matches", "corpus", "exists_with_pdflatex"};
+  static const std::set<std::string> keys{"name",      "run",        "before",       "exit",   "stdout",
+                                          "stderr",    "not_stdout", "user_files",   "exists", "absent",
+                                          "unchanged", "changed",    "file_matches", "corpus", "exists_with_pdflatex"};
   for (const auto& kv : e) {
     if (!keys.count(kv.first.Scalar())) throw FileError(file, kv.first, "unknown key '" + kv.first.Scalar() + "'");
   }
@@ -195,8 +198,8 @@ std::vector<Case> Parse(const std::string& file, const YAML::Node& e) {
   opt("stderr", c.stderr_re);
   opt("not_stdout", c.not_stdout_re);
   const std::pair<const char*, std::vector<std::string>*> lists[] = {
-      {"user_files", &c.user_files}, {"exists", &c.exists},       {"absent", &c.absent},
-      {"unchanged", &c.unchanged},   {"changed", &c.changed},     {"exists_with_pdflatex", &c.exists_with_pdflatex}};
+      {"user_files", &c.user_files}, {"exists", &c.exists},   {"absent", &c.absent},
+      {"unchanged", &c.unchanged},   {"changed", &c.changed}, {"exists_with_pdflatex", &c.exists_with_pdflatex}};
   for (const auto& [k, out] : lists) {
     if (e[k]) *out = Strings(file, e[k], k);
   }
@@ -263,7 +266,8 @@ int main(int argc, char** argv) {
           for (char& ch : id) {
             if (ch == '.' || ch == '-') ch = '_';
           }
-          if (!names.insert(suite + "." + id).second) throw FileError(file, e, "the case '" + c.name + "' is there twice");
+          if (!names.insert(suite + "." + id).second)
+            throw FileError(file, e, "the case '" + c.name + "' is there twice");
           const std::string work = std::string(LOCOGEN_CONTRACT_WORK) + "/" + suite + "/" + c.name;
           testing::RegisterTest(("Contract_" + suite).c_str(), id.c_str(), nullptr, nullptr, __FILE__, __LINE__,
                                 [c = std::move(c), work]() -> testing::Test* { return new ContractTest(c, work); });

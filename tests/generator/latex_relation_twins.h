@@ -15,7 +15,8 @@ using LatexValueFn =
     std::function<std::vector<long double>(const std::string& key, const std::vector<long double>& vars)>;
 
 /// A relation's value from the printed values of the items it names.
-using RelationTwin = std::function<std::vector<long double>(const LatexValueFn& value, const std::vector<long double>& vars)>;
+using RelationTwin =
+    std::function<std::vector<long double>(const LatexValueFn& value, const std::vector<long double>& vars)>;
 
 /// The twin of the relation the document prints for item `key` of model `m` (empty if there is none).
 RelationTwin Twin(const DerivedModel& m, const std::string& key);

@@ -17,10 +17,10 @@
 #include <gtest/gtest.h>
 
 #include "../../generator/src/latex/form.h"
+#include "latex_relation_twins.h"
 #include "locogen/catalogue/catalogue.h"
 #include "locogen/emit/latex_emitter.h"
 #include "locogen/eval/evaluator.h"
-#include "latex_relation_twins.h"
 #include "locogen/model/pipeline.h"
 
 namespace locogen::gen {
@@ -387,8 +387,9 @@ TEST(LatexFormTest, RendersEveryKindInTexAndTwin) {
 // EveryFormulaEqualsItsKernel).
 TEST(LatexSnakeboard, DenominatorsInFullAngles) {
   const LatexFormulas& f = Get("snakeboard").formulas;
-  const std::string k = "K = \\frac{1}{-\\left(l^{2} m \\cos^{2} \\phi + \\left(J + \\mathrm{Jr} + 2 \\mathrm{Jw}\\right) "
-                        "\\sin^{2} \\phi\\right)}";
+  const std::string k =
+      "K = \\frac{1}{-\\left(l^{2} m \\cos^{2} \\phi + \\left(J + \\mathrm{Jr} + 2 \\mathrm{Jw}\\right) "
+      "\\sin^{2} \\phi\\right)}";
   EXPECT_NE(f.document.find(k), std::string::npos);
   EXPECT_NE(f.document.find("0 & \\mathrm{Jr} \\sin^{2} \\phi"), std::string::npos);
   EXPECT_NE(f.document.find("\\det\\omega_g &= 4 \\left(l^{2} \\cos^{2} \\phi + \\sin^{2} \\phi\\right)"),

@@ -64,7 +64,8 @@ TEST(ZeroSetTest, KnownFactors) {
   EXPECT_NEAR(none.min_abs, 1, 1e-12);
   ASSERT_EQ(none.at_min.size(), 1u);
   EXPECT_NEAR(std::abs(none.at_min[0]), kPi, 1e-6);
-  EXPECT_EQ(DescribeZeroSet(ctx, none, false).rfind("at the default parameters it has no zero (the smallest |f| is 1, at phi = ", 0),
+  EXPECT_EQ(DescribeZeroSet(ctx, none, false)
+                .rfind("at the default parameters it has no zero (the smallest |f| is 1, at phi = ", 0),
             0u);
 }
 
@@ -86,7 +87,7 @@ TEST(ZeroSetTest, ToedSnakeboardHasNoZeroAtTheDefaults) {
     lo = std::min(lo, std::abs(v[i]));
   }
   EXPECT_NEAR(z.min_abs, lo, 1e-6 * lo + 1e-3 * lo);  // the grid's minimum is within (2 pi / 20000)^2
-  EXPECT_LE(z.min_abs, lo * (1 + 1e-12));               // refined: not above any sample
+  EXPECT_LE(z.min_abs, lo * (1 + 1e-12));             // refined: not above any sample
   // Where: its value there is the minimum (the factor has two equal minima, pi apart).
   const std::vector<double> there = Exact(m, c.factor, 0, 1, z.at_min[0]);
   EXPECT_NEAR(std::abs(there[0]), z.min_abs, 1e-12 * lo);
@@ -110,7 +111,8 @@ TEST(ZeroSetTest, BuiltinDescriptionsHoldInClnArithmetic) {
       std::mt19937 rng(1);
       std::vector<double> vars = ctx.SampleVars(rng);
       const auto at = [&](const std::vector<double>& x) {
-        for (std::size_t j = 0; j < z.shape.size(); ++j) vars[static_cast<std::size_t>(ctx.ShapeVar(z.shape[j]))] = x[j];
+        for (std::size_t j = 0; j < z.shape.size(); ++j)
+          vars[static_cast<std::size_t>(ctx.ShapeVar(z.shape[j]))] = x[j];
         return EvaluateIRExact(ctx.graph(), {c.factor}, vars, 30)[0].to_double();
       };
       if (z.vanishes) {

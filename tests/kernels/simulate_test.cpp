@@ -522,7 +522,8 @@ TEST(MomentumSimulateTest, SnakeboardThroughParallelAxlesIsAccurate) {
                           k4 = rhs(t + h, y + h * k3);
     y += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
   }
-  EXPECT_LT((pose - y).cwiseAbs().maxCoeff(), 1e-9) << "kernels " << pose.transpose() << "\nreference " << y.transpose();
+  EXPECT_LT((pose - y).cwiseAbs().maxCoeff(), 1e-9)
+      << "kernels " << pose.transpose() << "\nreference " << y.transpose();
   RecordProperty("difference_to_reference", testing::Sci((pose - y).cwiseAbs().maxCoeff()));
 }
 

@@ -8,6 +8,8 @@
 #include <map>
 #include <numbers>
 
+#include "locogen/runtime/minimize.h"
+
 namespace locogen::gen {
 namespace {
 
@@ -16,7 +18,7 @@ using ir::Op;
 
 constexpr std::size_t kMaxSamples = 65536;
 constexpr int kMaxRoots = 16;
-constexpr int kCandidates = 8;        // local minima of |f| refined
+constexpr int kCandidates = 8;         // local minima of |f| refined
 constexpr double kTouchesZero = 1e-9;  // a refined |f| below this fraction of max |f| is a zero
 
 // The factor as a straight-line program over doubles.
@@ -79,29 +81,6 @@ class Tape {
   std::vector<double> values_;
 };
 
-// Minimises g over [lo, hi] (golden section).
-double Golden(const std::function<double(double)>& g, double lo, double hi, int iterations) {
-  const double r = (std::sqrt(5.0) - 1) / 2;
-  double a = lo, b = hi, c = b - r * (b - a), d = a + r * (b - a);
-  double gc = g(c), gd = g(d);
-  for (int i = 0; i < iterations; ++i) {
-    if (gc < gd) {
-      b = d;
-      d = c;
-      gd = gc;
-      c = b - r * (b - a);
-      gc = g(c);
-    } else {
-      a = c;
-      c = d;
-      gc = gd;
-      d = a + r * (b - a);
-      gd = g(d);
-    }
-  }
-  return gc < gd ? c : d;
-}
-
 std::string Num(double x) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.4g", std::abs(x) < 5e-15 ? 0.0 : x);
@@ -124,7 +103,8 @@ ZeroSet SampleZeroSet(const Context& ctx, const ir::Graph& g, Expr factor) {
   std::vector<double> vars(ctx.vars().size(), 0.0);
   for (std::size_t v = 0; v < vars.size(); ++v) {
     const VarInfo& info = ctx.vars()[v];
-    if (info.kind == VarKind::kParam) vars[v] = ctx.spec().parameters[static_cast<std::size_t>(info.index)].default_value;
+    if (info.kind == VarKind::kParam)
+      vars[v] = ctx.spec().parameters[static_cast<std::size_t>(info.index)].default_value;
   }
   const std::size_t d = z.shape.size();
   const auto f = [&](const std::vector<double>& x) {
@@ -228,7 +208,7 @@ ZeroSet SampleZeroSet(const Context& ctx, const ir::Graph& g, Expr factor) {
     for (int round = 0; round < (d == 1 ? 1 : 30); ++round, h /= 2) {
       for (std::size_t j = 0; j < d; ++j) {
         const double c = x[j];
-        x[j] = Golden(
+        x[j] = runtime::GoldenSectionMinimum(
             [&](double t) {
               std::vector<double> y = x;
               y[j] = t;
@@ -303,9 +283,10 @@ std::string DescribeZeroSet(const Context& ctx, const ZeroSet& z, bool tex) {
                       : "at the default parameters it has no zero (it does not depend on the shape; " + abs_f + " = " +
                             math(Num(z.max_abs)) + ")";
   }
-  const std::string grid = z.shape.size() == 1 ? std::to_string(z.samples) + " samples"
-                                               : math(std::to_string(z.per_dim) + "^" + std::to_string(z.shape.size())) +
-                                                     " samples of the shape torus";
+  const std::string grid =
+      z.shape.size() == 1
+          ? std::to_string(z.samples) + " samples"
+          : math(std::to_string(z.per_dim) + "^" + std::to_string(z.shape.size())) + " samples of the shape torus";
   if (!z.vanishes) {
     return "at the default parameters it has no zero (the smallest " + abs_f + " is " + math(Num(z.min_abs)) + ", at " +
            at(z.at_min) + "; the largest " + math(Num(z.max_abs)) + "; " + grid + ", refined)";

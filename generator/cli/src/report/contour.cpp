@@ -8,6 +8,8 @@
 #include <numbers>
 #include <utility>
 
+#include "locogen/runtime/minimize.h"
+
 namespace locogen::cli::report {
 namespace {
 
@@ -38,28 +40,6 @@ Point EdgeZero(const PlaneFunction& f, Point a, double fa, Point b, double fb, d
     }
   }
   return {a[0] + s * (b[0] - a[0]), a[1] + s * (b[1] - a[1])};
-}
-
-// The minimum of g on [a, b] (golden sections, 40 steps: the bracket shrinks by 1e-8).
-double GoldenMin(const std::function<double(double)>& g, double a, double b) {
-  const double r = (std::sqrt(5.0) - 1) / 2;
-  double u = b - r * (b - a), w = a + r * (b - a), gu = g(u), gw = g(w);
-  for (int it = 0; it < 40; ++it) {
-    if (gu < gw) {
-      b = w;
-      w = u;
-      gw = gu;
-      u = b - r * (b - a);
-      gu = g(u);
-    } else {
-      a = u;
-      u = w;
-      gu = gw;
-      w = a + r * (b - a);
-      gw = g(w);
-    }
-  }
-  return gu < gw ? u : w;
 }
 
 }  // namespace
@@ -159,8 +139,9 @@ std::vector<std::array<double, 2>> TouchingZeros(const std::vector<double>& xs, 
     for (int round = 0; round < 30; ++round) {
       const double shrink = std::ldexp(1.0, -round);
       const double x = p[0], y = p[1];
-      p[0] = GoldenMin([&](double t) { return absf(t, y); }, x - hx * shrink, x + hx * shrink);
-      p[1] = GoldenMin([&](double t) { return absf(p[0], t); }, y - hy * shrink, y + hy * shrink);
+      p[0] = runtime::GoldenSectionMinimum([&](double t) { return absf(t, y); }, x - hx * shrink, x + hx * shrink, 40);
+      p[1] =
+          runtime::GoldenSectionMinimum([&](double t) { return absf(p[0], t); }, y - hy * shrink, y + hy * shrink, 40);
     }
     if (absf(p[0], p[1]) > 1e-9 * scale) continue;
     // Not on the zero contour: one sign, clear of zero, at 8 points a quarter cell away (off the

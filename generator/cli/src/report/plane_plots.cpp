@@ -146,8 +146,7 @@ Plot ConnectionPlot(OutDir& out, const ReportData& r, const PlaneData& d, int ro
                sym +
                " direction, fastest where the colour is bright. "
                "Grid points on or next to the singular set have no arrow (" +
-               std::to_string(d.singular_points) + " of " + std::to_string(g.n * g.n) +
-               ")." + SingularSetCaption(d) +
+               std::to_string(d.singular_points) + " of " + std::to_string(g.n * g.n) + ")." + SingularSetCaption(d) +
                (r.gait ? " Red: the gait r(t), arrows at t = 0 and t = &pi; show its direction." : "") +
                Html(r.SliceNote());
   if (d.connection[row].empty()) pl.caption += " This row vanishes identically on the grid.";
@@ -244,8 +243,7 @@ Plot FieldMapPlot(OutDir& out, const ReportData& r, const PlaneData& d, const Fi
       f.html +
       "). Grey cells have no value "
       "(singular, " +
-      std::to_string(missing) + " of " + std::to_string(g.n * g.n) +
-      " grid points)." + SingularSetCaption(d) +
+      std::to_string(missing) + " of " + std::to_string(g.n * g.n) + " grid points)." + SingularSetCaption(d) +
       (r.gait ? " Green: the gait r(t), arrows at t = 0 and t = &pi; show its direction." : "") + Html(r.SliceNote());
   pl.data = {f.file + d.suffix + ".dat"};
   if (d.has_det) pl.data.push_back("singular_set" + d.suffix + ".dat");
