@@ -13,7 +13,7 @@ locogen_target_warnings(locogen_spec)
 add_library(locogen_core STATIC
   src/core/sha256.cpp src/core/output_sink.cpp
   src/catalogue/catalogue.cpp
-  src/ir/expr.cpp src/ir/matrix.cpp src/ir/text.cpp
+  src/ir/expr.cpp src/ir/text.cpp
   src/symbolic/context.cpp src/symbolic/half_angle.cpp
   src/plan/plan.cpp
   src/model/quantity.cpp

@@ -1,4 +1,4 @@
-// The IR's canonical order and the C++ printer, on tiny expressions with exact strings.
+// The C++ printer on tiny expressions, with exact strings (the IR itself: ir_test.cpp).
 #include <gtest/gtest.h>
 
 #include "locogen/emit/cpp_emitter.h"
@@ -11,29 +11,6 @@ using ir::Expr;
 using ir::Graph;
 
 std::string Name(int v) { return std::string(1, static_cast<char>('a' + v)); }
-
-TEST(IrTest, CanonicalOrderIsIndependentOfConstructionOrder) {
-  Graph g;
-  const Expr a = g.Var(0), b = g.Var(1), c = g.Var(2);
-  EXPECT_EQ(g.Add({a, b, c}), g.Add({c, a, b}));
-  EXPECT_EQ(g.Mul({a, g.Add(b, c)}), g.Mul({g.Add(c, b), a}));
-  EXPECT_EQ(g.Mul(a, a), g.Pow(a, 2));
-  EXPECT_EQ(g.Add(g.Mul(g.Int(2), a), g.Mul(g.Int(3), a)), g.Mul(g.Int(5), a));
-  EXPECT_EQ(g.Sub(a, a), g.Int(0));
-  // sin(-u) = -sin(u), cos(-u) = cos(u); sums inside products get a positive leading term.
-  EXPECT_EQ(g.Sin(g.Sub(b, a)), g.Neg(g.Sin(g.Sub(a, b))));
-  EXPECT_EQ(g.Cos(g.Sub(b, a)), g.Cos(g.Sub(a, b)));
-  EXPECT_EQ(g.Mul(c, g.Sub(b, a)), g.Neg(g.Mul(c, g.Sub(a, b))));
-}
-
-TEST(IrTest, CompareIsATotalContentOrder) {
-  Graph g1, g2;
-  // Build the same expressions in opposite orders in two graphs: same relative order.
-  const Expr x1 = g1.Sin(g1.Var(0)), y1 = g1.Add(g1.Var(1), g1.Int(1));
-  const Expr y2 = g2.Add(g2.Var(1), g2.Int(1)), x2 = g2.Sin(g2.Var(0));
-  EXPECT_EQ(g1.Compare(x1, y1) < 0, g2.Compare(x2, y2) < 0);
-  EXPECT_EQ(g1.Compare(x1, x1), 0);
-}
 
 TEST(EmitCppTest, LiteralsAreExactAndTyped) {
   EXPECT_EQ(CppLiteral(GiNaC::numeric(3)), "Scalar(3)");

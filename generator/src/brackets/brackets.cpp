@@ -4,6 +4,7 @@
 #include <string>
 
 #include "locogen/kinematics/kinematics.h"
+#include "locogen/symbolic/algebra.h"
 
 namespace locogen::gen {
 namespace {
@@ -49,25 +50,17 @@ void BracketsOf(int s, int depth, ColumnFn column, DiffFn diff, CombineFn combin
 
 }  // namespace
 
-RingVec3 Se2Bracket(const RingVec3& u, const RingVec3& v) {
-  return {GiNaC::normal(-u[2] * v[1] + v[2] * u[1]), GiNaC::normal(u[2] * v[0] - v[2] * u[0]), 0};
-}
-
-GiNaC::ex Det3Columns(const RingVec3& a, const RingVec3& b, const RingVec3& c) {
-  return GiNaC::normal(a[0] * (b[1] * c[2] - c[1] * b[2]) - b[0] * (a[1] * c[2] - c[1] * a[2]) +
-                       c[0] * (a[1] * b[2] - b[1] * a[2]));
-}
-
 Brackets ComputeBrackets(Context& ctx, const Connection& conn, int depth) {
   Brackets b;
+  // The ring's boundary: every bracket normalised.
+  const auto bracket = [&ctx](const RingVec3& u, const RingVec3& v) {
+    const RingVec3 x = Se2Bracket(RingAlgebra{ctx}, u, v);
+    return RingVec3{GiNaC::normal(x[0]), GiNaC::normal(x[1]), GiNaC::normal(x[2])};
+  };
   BracketsOf(
       ctx.shape_dim(), depth, [&](int j) { return Column(conn, j); },
-      [&](const RingVec3& v, int j) { return Derivative(ctx, v, j); }, Combine, Se2Bracket, b);
+      [&](const RingVec3& v, int j) { return Derivative(ctx, v, j); }, Combine, bracket, b);
   return b;
-}
-
-ir::Vec3 Se2BracketIR(ir::Graph& g, const ir::Vec3& u, const ir::Vec3& v) {
-  return {g.Sub(g.Mul(v[2], u[1]), g.Mul(u[2], v[1])), g.Sub(g.Mul(u[2], v[0]), g.Mul(v[2], u[0])), g.Int(0)};
 }
 
 BracketsIR ComputeBracketsIR(Context& ctx, const std::vector<ir::Expr>& k, int depth) {
@@ -85,7 +78,7 @@ BracketsIR ComputeBracketsIR(Context& ctx, const std::vector<ir::Expr>& k, int d
     return ir::Vec3{g.Add(a[0], g.Mul(g.Int(sign), b[0])), g.Add(a[1], g.Mul(g.Int(sign), b[1])),
                     g.Add(a[2], g.Mul(g.Int(sign), b[2]))};
   };
-  auto bracket = [&](const ir::Vec3& u, const ir::Vec3& v) { return Se2BracketIR(g, u, v); };
+  auto bracket = [&](const ir::Vec3& u, const ir::Vec3& v) { return Se2Bracket(IrAlgebra{g, ctx}, u, v); };
   BracketsIR b;
   BracketsOf(s, depth, column, diff, add, bracket, b);
   return b;
@@ -189,10 +182,12 @@ BracketsIR BracketsOnIR(const Plan& plan, HalfAngleForms& forms, const Connectio
     auto det = [&](const char* name, const std::vector<RingVec3>& ring_cols, const std::vector<ir::Vec3>& ir_cols) {
       Quantity q;
       if (closed_form && ExpansionSize(ring_cols) <= kSymbolicDeterminantBudget) {
-        q = MakeQuantity(name, 1, 1, forms.Matrix({Det3Columns(ring_cols[0], ring_cols[1], ring_cols[2])}));
+        q = MakeQuantity(
+            name, 1, 1,
+            forms.Matrix({GiNaC::normal(Det3(RingAlgebra{ctx}, ring_cols[0], ring_cols[1], ring_cols[2]))}));
       } else {
         formed_on_ir.insert(name);
-        q = MakeQuantity(name, 1, 1, {{ir::Det3(g, ir_cols[0], ir_cols[1], ir_cols[2])}, b.guard});
+        q = MakeQuantity(name, 1, 1, {{Det3(IrAlgebra{g, ctx}, ir_cols[0], ir_cols[1], ir_cols[2])}, b.guard});
         q.cancellation_bound = ColumnNormBound(g, {{ir_cols[0].begin(), ir_cols[0].end()},
                                                    {ir_cols[1].begin(), ir_cols[1].end()},
                                                    {ir_cols[2].begin(), ir_cols[2].end()}});

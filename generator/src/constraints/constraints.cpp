@@ -9,17 +9,13 @@
 #include "locogen/eval/evaluator.h"
 #include "locogen/ir/matrix.h"
 #include "locogen/ir/text.h"
+#include "locogen/symbolic/algebra.h"
 #include "zero_set.h"
 
 namespace locogen::gen {
 namespace {
 
 using GiNaC::ex;
-
-ex Det3(const std::vector<std::vector<ex>>& m) {
-  return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
-         m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
-}
 
 // The exact rational value of a finite double (GiNaC::numeric(double) is a CLN float, whose
 // arithmetic throws on underflow for tiny defaults).
@@ -215,11 +211,8 @@ Constraints ComputeConstraints(Context& ctx, const Kinematics& kin) {
 
   Constraints c;
   for (const WheelGeometry& w : kin.wheels) {
-    const ex nx = w.rolling.s, ny = -w.rolling.c;
-    std::vector<ex> row{nx, ny, GiNaC::normal(-nx * w.contact.y + ny * w.contact.x)};
-    for (int j = 0; j < s; ++j) {
-      row.push_back(GiNaC::normal(nx * ctx.DiffShape(w.contact.x, j) + ny * ctx.DiffShape(w.contact.y, j)));
-    }
+    std::vector<ex> row = WheelRow(RingAlgebra{ctx}, s, w.rolling.s, -w.rolling.c, w.contact.x, w.contact.y);
+    for (std::size_t j = 2; j < row.size(); ++j) row[j] = GiNaC::normal(row[j]);  // the ring's boundary
     c.body_rows.push_back(std::move(row));
     c.heading_of.push_back(w.heading_of);
     c.axle_angle.push_back(w.axle);
@@ -227,14 +220,14 @@ Constraints ComputeConstraints(Context& ctx, const Kinematics& kin) {
   const std::size_t k = c.body_rows.size();
   auto row3 = [&](std::size_t i) { return std::vector<ex>{c.body_rows[i][0], c.body_rows[i][1], c.body_rows[i][2]}; };
   if (k == 3) {
-    c.determinant = GiNaC::normal(Det3({row3(0), row3(1), row3(2)}));
+    c.determinant = GiNaC::normal(Det3(RingAlgebra{ctx}, row3(0), row3(1), row3(2)));
   } else if (k == 2) {
     // E = w1 x w2 spans ker omega_xi (its removable common factor divided out, RemoveCommonFactor);
     // the rank condition is |E|^2 (for w1 x w2 itself: the Gram determinant of the rows).
     const std::vector<ex> a = row3(0), b = row3(1);
-    const std::vector<ex> e = RemoveCommonFactor(
-        ctx, {GiNaC::normal(a[1] * b[2] - a[2] * b[1]), GiNaC::normal(a[2] * b[0] - a[0] * b[2]),
-              GiNaC::normal(a[0] * b[1] - a[1] * b[0])});
+    std::vector<ex> w1xw2 = Cross(RingAlgebra{ctx}, a, b);
+    for (ex& x : w1xw2) x = GiNaC::normal(x);
+    const std::vector<ex> e = RemoveCommonFactor(ctx, w1xw2);
     c.momentum_basis.push_back(e);
     c.determinant = GiNaC::normal(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
     c.never_zero_factors = NonvanishingPart(ctx, e);
@@ -327,10 +320,9 @@ SingularCondition DescribeFactor(const Context& ctx, ir::Graph& g, const Factor&
     const double size = ir::TreeSize(g, f.expr);
     const ir::Node& top = g.node(f.expr);
     const std::size_t terms = top.op == ir::Op::kAdd ? top.args.size() : 1;
-    const std::string poly =
-        size > kMaxDescribedNodes
-            ? ""
-            : ir::TextOf(g, f.expr, [&ctx](int v) { return ctx.vars()[static_cast<std::size_t>(v)].name; });
+    const std::string poly = size > kMaxDescribedNodes ? "" : ir::TextOf(g, f.expr, [&ctx](int v) {
+      return ctx.vars()[static_cast<std::size_t>(v)].name;
+    });
     if (!poly.empty() && poly.size() <= kMaxPrintedChars) {
       c.text = poly + " = 0";
     } else {
@@ -413,8 +405,8 @@ ConstraintsIR ConstraintsOnIR(const Plan& plan, HalfAngleForms& forms, const Con
     out.determinant_expr = ToIR(g, determinant);
   } else {
     const ir::Matrix& w = out.rows;
-    out.determinant_expr =
-        ir::Det3(g, {w[0][0], w[1][0], w[2][0]}, {w[0][1], w[1][1], w[2][1]}, {w[0][2], w[1][2], w[2][2]});
+    out.determinant_expr = Det3(IrAlgebra{g, ctx}, ir::Vec3{w[0][0], w[1][0], w[2][0]},
+                                ir::Vec3{w[0][1], w[1][1], w[2][1]}, ir::Vec3{w[0][2], w[1][2], w[2][2]});
     out.determinant.coefficient = 1;
     out.determinant.factors.push_back({out.determinant_expr, 1, false, false});
   }
@@ -467,10 +459,7 @@ ConstraintsIR ConstraintsFromIR(const Plan& plan, Context& ctx, const Kinematics
     const IrWheel& w = wheels[i];
     // [n_x, n_y, n . J w, n . dw/dr_j], n = (sin psi, -cos psi) (constraints.h)
     const ir::Expr nx = g.Sin(w.heading), ny = g.Neg(g.Cos(w.heading));
-    std::vector<ir::Expr> row{nx, ny, g.Add(g.Neg(g.Mul(nx, w.y)), g.Mul(ny, w.x))};
-    for (int j = 0; j < s; ++j) {
-      row.push_back(g.Add(g.Mul(nx, g.Diff(w.x, ctx.ShapeVar(j))), g.Mul(ny, g.Diff(w.y, ctx.ShapeVar(j)))));
-    }
+    std::vector<ir::Expr> row = WheelRow(IrAlgebra{g, ctx}, s, nx, ny, w.x, w.y);
     const ir::Expr world = HeadingIR(ctx, kin.wheels[i].heading_of, kin.wheels[i].axle, true);
     matrix.push_back(g.Sin(world));
     matrix.push_back(g.Neg(g.Cos(world)));
@@ -479,8 +468,8 @@ ConstraintsIR ConstraintsFromIR(const Plan& plan, Context& ctx, const Kinematics
     out.W.push_back(std::move(row));
   }
   const ir::Matrix& w = out.rows;
-  out.determinant_expr =
-      ir::Det3(g, {w[0][0], w[1][0], w[2][0]}, {w[0][1], w[1][1], w[2][1]}, {w[0][2], w[1][2], w[2][2]});
+  out.determinant_expr = Det3(IrAlgebra{g, ctx}, ir::Vec3{w[0][0], w[1][0], w[2][0]},
+                              ir::Vec3{w[0][1], w[1][1], w[2][1]}, ir::Vec3{w[0][2], w[1][2], w[2][2]});
   out.determinant.coefficient = 1;
   out.determinant.factors.push_back({out.determinant_expr, 1, false, false});
   // Dependent everywhere: |det| negligible against the product of the rows' norms at every one of

@@ -1,6 +1,7 @@
 #include "locogen/dynamics/dynamics.h"
 
 #include "locogen/dynamics/ldl.h"
+#include "locogen/symbolic/algebra.h"
 
 #include <algorithm>
 #include <cmath>
@@ -248,7 +249,7 @@ class Builder {
     if (!pdot_.empty() || m_ == 0) return pdot_;
     for (std::size_t i = 0; i < m_; ++i) {
       Vec e{E_[i], E_[m_ + i], E_[2 * m_ + i]};
-      Vec u = Se2Bracket(xi_, e);
+      Vec u = Se2Bracket(IrAlgebra{g_, ctx_}, xi_, e);
       for (std::size_t a = 0; a < 3; ++a) {
         Vec t{u[a]};
         for (std::size_t l = 0; l < s_; ++l) t.push_back(g_.Mul(g_.Diff(e[a], ShapeVar(l)), rdot_[l]));
@@ -314,10 +315,6 @@ class Builder {
   // ad*_xi mu = (omega mu_y, -omega mu_x, mu_x v_y - mu_y v_x), xi = (v_x, v_y, omega).
   Vec CoAdjoint(const Vec& xi, const Vec& mu) {
     return {g_.Mul(xi[2], mu[1]), g_.Neg(g_.Mul(xi[2], mu[0])), g_.Sub(g_.Mul(mu[0], xi[1]), g_.Mul(mu[1], xi[0]))};
-  }
-  // The se(2) bracket [u, v] = (-u_th v_y + v_th u_y, u_th v_x - v_th u_x, 0) (brackets.h).
-  Vec Se2Bracket(const Vec& u, const Vec& v) {
-    return {g_.Sub(g_.Mul(v[2], u[1]), g_.Mul(u[2], v[1])), g_.Sub(g_.Mul(u[2], v[0]), g_.Mul(v[2], u[0])), g_.Int(0)};
   }
   static Vec Flat(const ir::Matrix& X) {
     Vec out;

@@ -1,10 +1,12 @@
 #include "locogen/inertia/inertia.h"
 
+#include <array>
 #include <random>
 
 #include <Eigen/LU>
 
 #include "locogen/eval/evaluator.h"
+#include "locogen/symbolic/algebra.h"
 
 #include <algorithm>
 
@@ -120,6 +122,71 @@ void CheckInvertibleIR(Context& ctx, const ir::Matrix& M) {
                       "(every link with both suffices), or none for a kinematic model");
 }
 
+// The kinetic energy's matrix over V = (xi, rdot), written once for both algebras:
+// M = sum over links i of m_i E_i^T E_i + J_i e_i e_i^T, E_i (2 x n) the velocity of link i's
+// centre of mass p_i over V (xi part [I, J p_i], rdot part d p_i / d r), e_i (1 x n) its angular
+// velocity (1 for theta, the heading's coefficients for rdot), plus J e e^T of every wheel
+// assembly and rotor (pure rotations about vertical axes). `pose(i)` is link i's {x, y, cos, sin}
+// of its heading in the algebra; `parts` the spinning parts. Each entry of the upper triangle is
+// the sum of its terms (M[b][a] = M[a][b]); empty if no part has a mass or an inertia. The ring
+// normalises the centre of mass before differentiating it (its boundary, A::Boundary).
+template <class A, class PoseFn>
+std::vector<std::vector<typename A::T>> LinkLagrangian(const A& a, const Context& ctx, const Kinematics& kin,
+                                                       const std::vector<SpinningPart>& parts, PoseFn pose) {
+  using T = typename A::T;
+  const ModelSpec& spec = ctx.spec();
+  const int s = ctx.shape_dim();
+  const std::size_t n = static_cast<std::size_t>(3 + s);
+  std::vector<std::vector<std::vector<T>>> terms(n, std::vector<std::vector<T>>(n));
+  bool any = false;
+  const auto rotation_row = [&](const std::vector<int>& heading_of) {
+    std::vector<T> w(n, a.Zero());
+    w[2] = a.Int(1);
+    for (int j = 0; j < s; ++j) w[static_cast<std::size_t>(3 + j)] = a.Int(heading_of[static_cast<std::size_t>(j)]);
+    return w;
+  };
+  for (std::size_t i = 0; i < kin.links.size(); ++i) {
+    const Link& link = spec.links[i];
+    const T mass = a.Param(link.mass.value), inertia = a.Param(link.inertia.value);
+    if (a.IsZero(mass) && a.IsZero(inertia)) continue;
+    any = true;
+    const T com = a.Param(link.com.value);
+    const auto [x, y, c, sn] = pose(i);
+    const T px = a.Boundary(a.Add(x, a.Mul(com, c))), py = a.Boundary(a.Add(y, a.Mul(com, sn)));
+    std::vector<T> ex_row(n, a.Zero()), ey_row(n, a.Zero());
+    ex_row[0] = a.Int(1);
+    ey_row[1] = a.Int(1);
+    ex_row[2] = a.Neg(py);  // J p = (-p_y, p_x)
+    ey_row[2] = px;
+    for (int j = 0; j < s; ++j) {
+      ex_row[static_cast<std::size_t>(3 + j)] = a.DiffShape(px, j);
+      ey_row[static_cast<std::size_t>(3 + j)] = a.DiffShape(py, j);
+    }
+    const std::vector<T> w_row = rotation_row(kin.links[i].heading_of);
+    for (std::size_t r = 0; r < n; ++r) {
+      for (std::size_t q = r; q < n; ++q) {
+        terms[r][q].push_back(a.Mul(mass, a.Add(a.Mul(ex_row[r], ex_row[q]), a.Mul(ey_row[r], ey_row[q]))));
+        terms[r][q].push_back(a.Product({inertia, w_row[r], w_row[q]}));
+      }
+    }
+  }
+  for (const SpinningPart& part : parts) {
+    const T inertia = a.Param(part.inertia);
+    if (a.IsZero(inertia)) continue;
+    any = true;
+    const std::vector<T> w_row = rotation_row(part.heading_of);
+    for (std::size_t r = 0; r < n; ++r) {
+      for (std::size_t q = r; q < n; ++q) terms[r][q].push_back(a.Product({inertia, w_row[r], w_row[q]}));
+    }
+  }
+  if (!any) return {};
+  std::vector<std::vector<T>> M(n, std::vector<T>(n, a.Zero()));
+  for (std::size_t r = 0; r < n; ++r) {
+    for (std::size_t q = r; q < n; ++q) M[r][q] = M[q][r] = a.Sum(std::move(terms[r][q]));
+  }
+  return M;
+}
+
 }  // namespace
 
 std::vector<SpinningPart> SpinningParts(const Context& ctx, const Kinematics& kin) {
@@ -152,48 +219,12 @@ Lagrangian ComputeLagrangian(Context& ctx, const Kinematics& kin) {
     CheckInvertible(ctx, l.M, /*user_supplied=*/true);
     return l;
   }
-  std::vector<std::vector<ex>> M(n, std::vector<ex>(n, ex(0)));
-  bool any = false;
-  for (std::size_t i = 0; i < kin.links.size(); ++i) {
-    const Link& link = spec.links[i];
-    const LinkPose& pose = kin.links[i];
-    const ex mass = ctx.ToRing(link.mass.value), inertia = ctx.ToRing(link.inertia.value);
-    if (mass.is_zero() && inertia.is_zero()) continue;
-    any = true;
-    const ex com = ctx.ToRing(link.com.value);
-    const ex px = GiNaC::normal(pose.centre.x + com * pose.heading.c);
-    const ex py = GiNaC::normal(pose.centre.y + com * pose.heading.s);
-    // Rows of E_i (velocity of the centre of mass) and e_i (angular velocity) over v.
-    std::vector<ex> ex_row(n, ex(0)), ey_row(n, ex(0)), w_row(n, ex(0));
-    ex_row[0] = 1;
-    ey_row[1] = 1;
-    ex_row[2] = -py;  // J p = (-p_y, p_x)
-    ey_row[2] = px;
-    w_row[2] = 1;
-    for (int j = 0; j < s; ++j) {
-      ex_row[static_cast<std::size_t>(3 + j)] = ctx.DiffShape(px, j);
-      ey_row[static_cast<std::size_t>(3 + j)] = ctx.DiffShape(py, j);
-      w_row[static_cast<std::size_t>(3 + j)] = pose.heading_of[static_cast<std::size_t>(j)];
-    }
-    for (std::size_t a = 0; a < n; ++a) {
-      for (std::size_t b = 0; b < n; ++b) {
-        M[a][b] += mass * (ex_row[a] * ex_row[b] + ey_row[a] * ey_row[b]) + inertia * w_row[a] * w_row[b];
-      }
-    }
-  }
-  // Wheel assemblies and rotors: pure rotations J (heading rate)^2 / 2 about vertical axes.
-  for (const SpinningPart& part : SpinningParts(ctx, kin)) {
-    const ex inertia = ctx.ToRing(part.inertia);
-    if (inertia.is_zero()) continue;
-    any = true;
-    std::vector<ex> w_row(n, ex(0));
-    w_row[2] = 1;
-    for (int j = 0; j < s; ++j) w_row[static_cast<std::size_t>(3 + j)] = part.heading_of[static_cast<std::size_t>(j)];
-    for (std::size_t a = 0; a < n; ++a) {
-      for (std::size_t b = 0; b < n; ++b) M[a][b] += inertia * w_row[a] * w_row[b];
-    }
-  }
-  if (!any) return l;
+  std::vector<std::vector<ex>> M =
+      LinkLagrangian(RingAlgebra{ctx}, ctx, kin, SpinningParts(ctx, kin), [&kin](std::size_t i) {
+        const LinkPose& p = kin.links[i];
+        return std::array<ex, 4>{p.centre.x, p.centre.y, p.heading.c, p.heading.s};
+      });
+  if (M.empty()) return l;
   for (auto& row : M) {
     for (ex& e : row) e = GiNaC::normal(e);
   }
@@ -214,53 +245,12 @@ Lagrangian LagrangianStructure(const Context& ctx, const Kinematics& kin) {
 
 namespace {
 
-// M = sum_i m_i E_i^T E_i + J_i e_i e_i^T (as above) on the IR of the link poses.
+// The same on the IR of the link poses (no exact phase).
 ir::Matrix LagrangianFromPoses(Context& ctx, const Kinematics& kin, const std::vector<IrPose>& poses) {
-  ir::Graph& g = ctx.graph();
-  const ModelSpec& spec = ctx.spec();
-  const int s = ctx.shape_dim();
-  const std::size_t n = static_cast<std::size_t>(3 + s);
-  ir::Matrix M(n, std::vector<ir::Expr>(n, g.Int(0)));
-  std::vector<std::vector<std::vector<ir::Expr>>> terms(n, std::vector<std::vector<ir::Expr>>(n));
-  for (std::size_t i = 0; i < poses.size(); ++i) {
-    const Link& link = spec.links[i];
-    const ir::Expr mass = ctx.ParamExprToIR(link.mass.value), inertia = ctx.ParamExprToIR(link.inertia.value);
-    if (g.IsZero(mass) && g.IsZero(inertia)) continue;
-    const ir::Expr com = ctx.ParamExprToIR(link.com.value);
-    const ir::Expr px = g.Add(poses[i].x, g.Mul(com, poses[i].c)), py = g.Add(poses[i].y, g.Mul(com, poses[i].s));
-    std::vector<ir::Expr> ex_row(n, g.Int(0)), ey_row(n, g.Int(0)), w_row(n, g.Int(0));
-    ex_row[0] = g.Int(1);
-    ey_row[1] = g.Int(1);
-    ex_row[2] = g.Neg(py);
-    ey_row[2] = px;
-    w_row[2] = g.Int(1);
-    for (int j = 0; j < s; ++j) {
-      ex_row[static_cast<std::size_t>(3 + j)] = g.Diff(px, ctx.ShapeVar(j));
-      ey_row[static_cast<std::size_t>(3 + j)] = g.Diff(py, ctx.ShapeVar(j));
-      w_row[static_cast<std::size_t>(3 + j)] = g.Int(kin.links[i].heading_of[static_cast<std::size_t>(j)]);
-    }
-    for (std::size_t a = 0; a < n; ++a) {
-      for (std::size_t c = a; c < n; ++c) {
-        terms[a][c].push_back(g.Mul(mass, g.Add(g.Mul(ex_row[a], ex_row[c]), g.Mul(ey_row[a], ey_row[c]))));
-        terms[a][c].push_back(g.Mul({inertia, w_row[a], w_row[c]}));
-      }
-    }
-  }
-  for (const SpinningPart& part : SpinningParts(ctx, kin)) {
-    const ir::Expr inertia = ctx.ParamExprToIR(part.inertia);
-    if (g.IsZero(inertia)) continue;
-    std::vector<ir::Expr> w_row(n, g.Int(0));
-    w_row[2] = g.Int(1);
-    for (int j = 0; j < s; ++j)
-      w_row[static_cast<std::size_t>(3 + j)] = g.Int(part.heading_of[static_cast<std::size_t>(j)]);
-    for (std::size_t a = 0; a < n; ++a) {
-      for (std::size_t c = a; c < n; ++c) terms[a][c].push_back(g.Mul({inertia, w_row[a], w_row[c]}));
-    }
-  }
-  for (std::size_t a = 0; a < n; ++a) {
-    for (std::size_t c = a; c < n; ++c) M[a][c] = M[c][a] = g.Add(std::move(terms[a][c]));
-  }
-  return M;
+  return LinkLagrangian(IrAlgebra{ctx.graph(), ctx}, ctx, kin, SpinningParts(ctx, kin), [&poses](std::size_t i) {
+    const IrPose& p = poses[i];
+    return std::array<ir::Expr, 4>{p.x, p.y, p.c, p.s};
+  });
 }
 
 }  // namespace

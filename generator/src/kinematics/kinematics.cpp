@@ -1,5 +1,9 @@
 #include "locogen/kinematics/kinematics.h"
 
+#include <array>
+
+#include "locogen/symbolic/algebra.h"
+
 namespace locogen::gen {
 namespace {
 
@@ -9,9 +13,43 @@ Direction Rotate(const Direction& a, const Direction& b) {
   return {GiNaC::normal(a.c * b.c - a.s * b.s), GiNaC::normal(a.s * b.c + a.c * b.s)};
 }
 
-Point Offset(const Point& p, const Direction& d, const ex& along, const ex& left) {
-  // p + along * d + left * J d, J d = (-d.s, d.c)
-  return {GiNaC::normal(p.x + along * d.c - left * d.s), GiNaC::normal(p.y + along * d.s + left * d.c)};
+// The point `along` the direction (c, s) and `left` of it from (x, y): p + along d + left J d,
+// J d = (-s, c) (a wheel's contact point on its link), in either algebra.
+template <class A, class T = typename A::T>
+std::array<T, 2> Offset(const A& a, const T& x, const T& y, const T& c, const T& s, const T& along, const T& left) {
+  return {a.Boundary(a.Sum({x, a.Mul(along, c), a.Neg(a.Mul(left, s))})),
+          a.Boundary(a.Sum({y, a.Mul(along, s), a.Mul(left, c)}))};
+}
+
+// The link centres in the body frame from the body link b outwards, in either algebra: c_b =
+// (-position, 0); towards the head c_i = c_{i+1} + l_{i+1}/2 u_{i+1} + l_i/2 u_i, towards the tail
+// c_i = c_{i-1} - (l_{i-1}/2 u_{i-1} + l_i/2 u_i), u_i = dir(i) = {cos, sin} of link i's heading.
+template <class A, class DirFn, class T = typename A::T>
+std::vector<std::array<T, 2>> LinkCentres(const A& a, const ModelSpec& spec, DirFn dir) {
+  const int n = static_cast<int>(spec.links.size()), b = spec.body.link_index;
+  std::vector<std::array<T, 2>> p(static_cast<std::size_t>(n));
+  const auto half_length = [&](int i) {
+    const T length = a.Param(spec.links[static_cast<std::size_t>(i)].length.value);
+    return a.Mul(a.Rational(1, 2), length);
+  };
+  p[static_cast<std::size_t>(b)] = {a.Neg(a.Param(spec.body.position.value)), a.Zero()};
+  for (int i = b - 1; i >= 0; --i) {  // towards the head
+    const std::array<T, 2>& q = p[static_cast<std::size_t>(i + 1)];
+    const std::array<T, 2> uq = dir(i + 1), ur = dir(i);
+    for (std::size_t k = 0; k < 2; ++k) {
+      p[static_cast<std::size_t>(i)][k] =
+          a.Boundary(a.Sum({q[k], a.Mul(half_length(i + 1), uq[k]), a.Mul(half_length(i), ur[k])}));
+    }
+  }
+  for (int i = b + 1; i < n; ++i) {  // towards the tail
+    const std::array<T, 2>& q = p[static_cast<std::size_t>(i - 1)];
+    const std::array<T, 2> uq = dir(i - 1), ur = dir(i);
+    for (std::size_t k = 0; k < 2; ++k) {
+      p[static_cast<std::size_t>(i)][k] =
+          a.Boundary(a.Sub(q[k], a.Add(a.Mul(half_length(i - 1), uq[k]), a.Mul(half_length(i), ur[k]))));
+    }
+  }
+  return p;
 }
 
 }  // namespace
@@ -34,26 +72,27 @@ Kinematics ComputeKinematics(Context& ctx, bool exact) {
     return Direction{ctx.Cos(ctx.ShapeAngle(j)), sgn * ctx.Sin(ctx.ShapeAngle(j))};
   };
 
-  const ex body_pos = ctx.ToRing(spec.body.position.value);
   link(b).heading = {1, 0};
-  link(b).centre = {-body_pos, 0};
   for (int i = b - 1; i >= 0; --i) {  // towards the head
     const int sign = spec.joints[static_cast<std::size_t>(i)].sign;
     link(i).heading_of = link(i + 1).heading_of;
     link(i).heading_of[static_cast<std::size_t>(i)] += sign;
-    if (!exact) continue;
-    link(i).heading = Rotate(link(i + 1).heading, joint_turn(i, +1));
-    const Point joint = Offset(link(i + 1).centre, link(i + 1).heading, link(i + 1).length / 2, 0);
-    link(i).centre = Offset(joint, link(i).heading, link(i).length / 2, 0);
+    if (exact) link(i).heading = Rotate(link(i + 1).heading, joint_turn(i, +1));
   }
   for (int i = b + 1; i < n; ++i) {  // towards the tail
     const int sign = spec.joints[static_cast<std::size_t>(i - 1)].sign;
     link(i).heading_of = link(i - 1).heading_of;
     link(i).heading_of[static_cast<std::size_t>(i - 1)] -= sign;
-    if (!exact) continue;
-    link(i).heading = Rotate(link(i - 1).heading, joint_turn(i - 1, -1));
-    const Point joint = Offset(link(i - 1).centre, link(i - 1).heading, -link(i - 1).length / 2, 0);
-    link(i).centre = Offset(joint, link(i).heading, -link(i).length / 2, 0);
+    if (exact) link(i).heading = Rotate(link(i - 1).heading, joint_turn(i - 1, -1));
+  }
+  if (exact) {
+    const RingAlgebra ring{ctx};
+    const auto centres = LinkCentres(ring, spec, [&](int i) {
+      const Direction& d = link(i).heading;
+      return std::array<ex, 2>{d.c, d.s};
+    });
+    for (int i = 0; i < n; ++i)
+      link(i).centre = {centres[static_cast<std::size_t>(i)][0], centres[static_cast<std::size_t>(i)][1]};
   }
 
   for (int i = 0; i < n; ++i) {
@@ -65,8 +104,11 @@ Kinematics ComputeKinematics(Context& ctx, bool exact) {
       w.index = static_cast<int>(wi);
       w.loc = wheel.loc;
       if (exact) {
-        w.contact =
-            Offset(link(i).centre, link(i).heading, ctx.ToRing(wheel.position.value), ctx.ToRing(wheel.lateral.value));
+        const LinkPose& p = link(i);
+        const RingAlgebra ring{ctx};
+        const ex along = ring.Param(wheel.position.value), left = ring.Param(wheel.lateral.value);
+        const auto [x, y] = Offset(ring, p.centre.x, p.centre.y, p.heading.c, p.heading.s, along, left);
+        w.contact = {x, y};
       }
       // axle angle = sum_j c_j steer_j + beta (beta a parameter expression)
       w.heading_of = link(i).heading_of;
@@ -145,10 +187,10 @@ std::vector<IrWheel> WheelsIR(Context& ctx, const Kinematics& kin, const std::ve
   for (const WheelGeometry& w : kin.wheels) {
     const Wheel& wheel = spec.links[static_cast<std::size_t>(w.link)].wheels[static_cast<std::size_t>(w.index)];
     const IrPose& p = poses[static_cast<std::size_t>(w.link)];
-    const ir::Expr along = ctx.ParamExprToIR(wheel.position.value), left = ctx.ParamExprToIR(wheel.lateral.value);
-    // p + along * (c, s) + left * (-s, c)
-    out.push_back({g.Add({p.x, g.Mul(along, p.c), g.Neg(g.Mul(left, p.s))}),
-                   g.Add({p.y, g.Mul(along, p.s), g.Mul(left, p.c)}), HeadingIR(ctx, w.heading_of, w.axle, false)});
+    const IrAlgebra irs{g, ctx};
+    const ir::Expr along = irs.Param(wheel.position.value), left = irs.Param(wheel.lateral.value);
+    const auto [x, y] = Offset(irs, p.x, p.y, p.c, p.s, along, left);
+    out.push_back({x, y, HeadingIR(ctx, w.heading_of, w.axle, false)});
   }
   return out;
 }
@@ -156,7 +198,7 @@ std::vector<IrWheel> WheelsIR(Context& ctx, const Kinematics& kin, const std::ve
 std::vector<IrPose> LinkPosesIR(Context& ctx, const Kinematics& kin) {
   ir::Graph& g = ctx.graph();
   const ModelSpec& spec = ctx.spec();
-  const int n = static_cast<int>(spec.links.size()), b = spec.body.link_index;
+  const int n = static_cast<int>(spec.links.size());
   std::vector<IrPose> p(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
     IrPose& q = p[static_cast<std::size_t>(i)];
@@ -164,21 +206,13 @@ std::vector<IrPose> LinkPosesIR(Context& ctx, const Kinematics& kin) {
     q.c = g.Cos(q.heading);
     q.s = g.Sin(q.heading);
   }
-  auto len = [&](int i) { return ctx.ParamExprToIR(spec.links[static_cast<std::size_t>(i)].length.value); };
-  auto half = [&](ir::Expr e) { return g.Mul(g.Const(GiNaC::numeric(1, 2)), e); };
-  p[static_cast<std::size_t>(b)].x = g.Neg(ctx.ParamExprToIR(spec.body.position.value));
-  p[static_cast<std::size_t>(b)].y = g.Int(0);
-  for (int i = b - 1; i >= 0; --i) {  // towards the head: c_i = c_{i+1} + l_{i+1}/2 u_{i+1} + l_i/2 u_i
-    const IrPose& q = p[static_cast<std::size_t>(i + 1)];
-    IrPose& r = p[static_cast<std::size_t>(i)];
-    r.x = g.Add({q.x, g.Mul(half(len(i + 1)), q.c), g.Mul(half(len(i)), r.c)});
-    r.y = g.Add({q.y, g.Mul(half(len(i + 1)), q.s), g.Mul(half(len(i)), r.s)});
-  }
-  for (int i = b + 1; i < n; ++i) {  // towards the tail
-    const IrPose& q = p[static_cast<std::size_t>(i - 1)];
-    IrPose& r = p[static_cast<std::size_t>(i)];
-    r.x = g.Sub(q.x, g.Add(g.Mul(half(len(i - 1)), q.c), g.Mul(half(len(i)), r.c)));
-    r.y = g.Sub(q.y, g.Add(g.Mul(half(len(i - 1)), q.s), g.Mul(half(len(i)), r.s)));
+  const auto centres = LinkCentres(IrAlgebra{g, ctx}, spec, [&p](int i) {
+    const IrPose& q = p[static_cast<std::size_t>(i)];
+    return std::array<ir::Expr, 2>{q.c, q.s};
+  });
+  for (int i = 0; i < n; ++i) {
+    p[static_cast<std::size_t>(i)].x = centres[static_cast<std::size_t>(i)][0];
+    p[static_cast<std::size_t>(i)].y = centres[static_cast<std::size_t>(i)][1];
   }
   return p;
 }

@@ -33,9 +33,6 @@ namespace locogen::gen {
 
 using RingVec3 = std::array<GiNaC::ex, 3>;
 
-/// The se(2) bracket [u, v] of body twists (vx, vy, omega), normalised.
-RingVec3 Se2Bracket(const RingVec3& u, const RingVec3& v);
-
 struct Brackets {
   std::vector<std::pair<int, int>> pairs;  ///< (i, j), i < j, lexicographic
   std::vector<RingVec3> exterior;          ///< dK(i, j) per pair
@@ -48,9 +45,6 @@ struct Brackets {
 
 /// depth 1: first brackets only; depth 2: also [X_k, [X_i, X_j]].
 Brackets ComputeBrackets(Context& ctx, const Connection& conn, int depth);
-
-/// The determinant of three ring 3-vectors as columns, normalised.
-GiNaC::ex Det3Columns(const RingVec3& a, const RingVec3& b, const RingVec3& c);
 
 // ---- the same on the kernel IR ---------------------------------------------------------------
 // For structured plans the brackets are differentiated on the (unexpanded, hash-consed) IR of K, so
@@ -70,7 +64,6 @@ struct BracketsIR {
 
 /// `k` is K(r) as IR, 3 x s row-major: brackets differentiated on the IR (no quantities).
 BracketsIR ComputeBracketsIR(Context& ctx, const std::vector<ir::Expr>& k, int depth);
-ir::Vec3 Se2BracketIR(ir::Graph& g, const ir::Vec3& u, const ir::Vec3& v);
 
 /// The brackets stage: closed forms or IR as the plan says, and the bracket quantities.
 /// Nothing for fewer than two shape variables.

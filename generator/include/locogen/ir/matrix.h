@@ -1,4 +1,5 @@
-// Small fixed-size linear algebra on the kernel IR (no expansion: results stay DAGs).
+// Small fixed-size vectors of kernel IR (their formulas: symbolic/algebra.h, written once for
+// the ring and the IR).
 #pragma once
 
 #include <array>
@@ -8,8 +9,5 @@
 namespace locogen::gen::ir {
 
 using Vec3 = std::array<Expr, 3>;
-
-/// det[a, b, c] of three 3-vectors as columns, by cofactors along the first row.
-Expr Det3(Graph& g, const Vec3& a, const Vec3& b, const Vec3& c);
 
 }  // namespace locogen::gen::ir
