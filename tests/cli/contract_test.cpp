@@ -72,9 +72,10 @@ std::string Replace(std::string s, const std::string& from, const std::string& t
   return s;
 }
 
-std::string Quoted(const std::vector<std::string>& args) {
+// The command line as a shell would take it, <WORK> replaced.
+std::string Quoted(const std::vector<std::string>& args, const std::string& work) {
   std::string s = "locogen";
-  for (const std::string& a : args) s += " '" + a + "'";
+  for (const std::string& a : args) s += " '" + Replace(a, "<WORK>", work) + "'";
   return s;
 }
 
@@ -95,8 +96,10 @@ Output Run(const std::vector<std::string>& args, const std::string& work) {
   o.out = testing::internal::GetCapturedStdout();
   o.err = testing::internal::GetCapturedStderr();
   for (std::ostream* s : {&std::cout, &std::cerr}) {
+    std::ostream* const tie = s->tie();  // (copyfmt copies the tie too: cerr stays tied to cout)
     s->clear();
     s->copyfmt(std::ios(nullptr));
+    s->tie(tie);
   }
   return o;
 }
@@ -117,10 +120,10 @@ void Check(const Case& c, const std::string& work) {
   }
   if (!c.before.empty()) {
     const Output b = Run(c.before, work);
-    ASSERT_EQ(b.code, 0) << "before: " << Quoted(c.before) << "\nstderr: " << b.err;
+    ASSERT_EQ(b.code, 0) << "before: " << Quoted(c.before, work) << "\nstderr: " << b.err;
   }
   const Output o = Run(c.run, work);
-  const std::string context = "\n" + c.where + ": " + Quoted(c.run) + "\nexit: " + std::to_string(o.code) +
+  const std::string context = "\n" + c.where + ": " + Quoted(c.run, work) + "\nexit: " + std::to_string(o.code) +
                               "\nstdout: " + o.out + "\nstderr: " + o.err;
   EXPECT_EQ(o.code, c.exit) << "exit code" << context;
   // An exception the commands do not handle, or a sanitizer's report.
