@@ -67,6 +67,25 @@ TEST(PlanStageTest, ClassifySystemByTheWheelCount) {
   }
 }
 
+// The velocity partition, named once in the plan: V = (xi, rdot) with the 3 group components
+// first; today every shape rate an input and xi dependent, for every class of system. The kernels'
+// matrices over V (constraint matrix, Lagrangian matrix, Lie bracket) have its size.
+TEST(PlanStageTest, VelocityPartitionShapeRatesAreTheInputs) {
+  for (int wheels : {0, 1, 2, 3}) {
+    const ModelSpec spec = ParseSpecText(ChainWithWheels(4, wheels), "chain.yaml");
+    const Plan plan = MakePlan(spec, {});
+    const VelocityPartition& v = plan.velocity;
+    EXPECT_EQ(v.size(), 6) << wheels;
+    EXPECT_EQ(v.dependent, (std::vector<int>{0, 1, 2}));
+    EXPECT_EQ(v.inputs, (std::vector<int>{3, 4, 5}));
+    EXPECT_EQ(v.ShapeIndex(2), 5);
+  }
+  StageRun run = Exact("models/three_link_snake.yaml");
+  const KernelRun k = RunKernel(run, run.plan);
+  EXPECT_EQ(k.constraints.W.front().size(), static_cast<std::size_t>(run.plan.velocity.size()));
+  EXPECT_EQ(k.lagrangian.M.size(), static_cast<std::size_t>(run.plan.velocity.size()));
+}
+
 // The paper's snake is small: every stage in closed form. The five-link chain's exact K has
 // numerators far above the closed-form budget (counted here from the ring): structured forms
 // for K and the brackets. For every model the choices nest: closed brackets need a closed K,

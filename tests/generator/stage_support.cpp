@@ -34,6 +34,7 @@ StageRun Parse(const std::string& relative) {
   run.ctx = std::make_unique<Context>(*run.spec);
   run.forms = std::make_unique<HalfAngleForms>(*run.ctx, std::vector<GiNaC::ex>{});
   run.plan.shape_dim = run.spec->shape_dim();
+  run.plan.velocity = VelocityPartition::ShapeInputs(run.plan.shape_dim);
   return run;
 }
 

@@ -168,8 +168,8 @@ BracketsIR BracketsOnIR(const Plan& plan, HalfAngleForms& forms, const Connectio
   if (plan.has_larc()) {
     const RationalMatrix h12 = rows({closed_form ? b.ring.height[0] : RingVec3{}}, {b.height[0]});
     RationalMatrix lie{RotateToWorld(ctx, h12.entries, 1), h12.guard};
-    for (int j = 0; j < s; ++j) lie.entries.push_back(g.Int(0));
-    out.push_back(MakeQuantity("lie-bracket", 3 + s, 1, lie));
+    for (int j = 0; j < s; ++j) lie.entries.push_back(g.Int(0));  // no shape part
+    out.push_back(MakeQuantity("lie-bracket", plan.velocity.size(), 1, lie));
   }
   out.push_back(MakeQuantity("height-function", pairs, 3, rows(b.ring.height, b.height)));
   out.push_back(MakeQuantity("height-function-exterior-derivative", pairs, 3, rows(b.ring.exterior, b.exterior)));

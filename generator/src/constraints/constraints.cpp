@@ -345,12 +345,12 @@ SingularCondition DescribeFactor(const Context& ctx, ir::Graph& g, const Factor&
 }
 
 // normalized-determinant (and its gradient), constraint-matrix and constraint-determinant from the
-// world-frame rows `matrix` (k x (3 + s), row-major) and out->determinant.
+// world-frame rows `matrix` (k x dim V, row-major) and out->determinant.
 void AddConstraintQuantities(const Plan& plan, Context& ctx, const std::vector<ir::Expr>& matrix,
                              ir::Expr rank_condition, std::size_t k, ConstraintsIR* out_ptr) {
   ir::Graph& g = ctx.graph();
   ConstraintsIR& out = *out_ptr;
-  const std::size_t n = static_cast<std::size_t>(3 + plan.shape_dim);
+  const std::size_t n = static_cast<std::size_t>(plan.velocity.size());
   {
     // prod |f| / scale(f) over the configuration-dependent factors; a factor whose terms all vanish
     // (scale 0) is zero itself: guarded by its scale, so the kernel reports it singular.
@@ -387,7 +387,7 @@ ConstraintsIR ConstraintsOnIR(const Plan& plan, HalfAngleForms& forms, const Con
                               const Factored& determinant) {
   Context& ctx = forms.ctx();
   ir::Graph& g = ctx.graph();
-  const std::size_t n = static_cast<std::size_t>(3 + plan.shape_dim);
+  const std::size_t n = static_cast<std::size_t>(plan.velocity.size());
   ConstraintsIR out;
   for (const std::vector<ex>& row : c.body_rows) out.rows.push_back(forms.Matrix(row).entries);
   // A determinant with a large irreducible factor (long chains, symbolic offsets) is evaluated as

@@ -24,7 +24,7 @@ class Builder {
         g_(ctx.graph()),
         s_(static_cast<std::size_t>(plan.shape_dim)),
         m_(static_cast<std::size_t>(plan.momentum_dim)),
-        n_(3 + s_),
+        n_(static_cast<std::size_t>(plan.velocity.size())),
         M_(lagrangian.M),
         W_(constraints.W),
         K_(connection.K.entries),

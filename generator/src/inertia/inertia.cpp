@@ -259,7 +259,7 @@ LagrangianIR LagrangianOnIR(const Plan& plan, HalfAngleForms& forms, const Lagra
                             const std::vector<IrPose>& poses) {
   LagrangianIR out;
   if (lag.empty()) return out;
-  const std::size_t n = static_cast<std::size_t>(3 + plan.shape_dim);
+  const std::size_t n = static_cast<std::size_t>(plan.velocity.size());
   const bool structured = !plan.connection_closed_form && !lag.user_supplied;
   if (structured) {
     out.M = LagrangianFromPoses(forms.ctx(), kin, poses);

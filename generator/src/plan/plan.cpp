@@ -79,10 +79,19 @@ int FarthestInertialLink(const ModelSpec& spec) {
 
 }  // namespace
 
+VelocityPartition VelocityPartition::ShapeInputs(int shape_dim) {
+  VelocityPartition v;
+  v.shape = shape_dim;
+  for (int i = 0; i < kGroup; ++i) v.dependent.push_back(i);
+  for (int j = 0; j < shape_dim; ++j) v.inputs.push_back(v.ShapeIndex(j));
+  return v;
+}
+
 Plan MakePlan(const ModelSpec& spec, const DeriveOptions& options) {
   Plan p;
   p.system = ClassifySystem(spec);
   p.shape_dim = spec.shape_dim();
+  p.velocity = VelocityPartition::ShapeInputs(p.shape_dim);
   p.wheel_constraints = spec.num_wheels();
   p.momentum_dim = 3 - p.wheel_constraints;
   const int s = p.shape_dim;

@@ -48,11 +48,30 @@ struct DeriveOptions {
   std::function<void(const char* stage)> progress;
 };
 
+/// The velocity V = (xi, rdot) on SE(2) x shape, named once: its components are the 3 group
+/// components (the body velocity xi = (v_x, v_y, omega)), then the shape rates in the spec's
+/// order; `inputs` are the components a gait or a controller prescribes, `dependent` those the
+/// constraint rows (and, with momentum, the momentum) determine. Today every shape rate is an
+/// input and xi is dependent (V_dep = K u, S = [K; I]); passive joints and driven body velocities
+/// (issue 20) will make it the spec's choice. Code that indexes V reads it here.
+struct VelocityPartition {
+  static constexpr int kGroup = 3;  ///< dim se(2)
+  int shape = 0;
+  std::vector<int> inputs;     ///< indices into V, in input order
+  std::vector<int> dependent;  ///< indices into V
+  int size() const { return kGroup + shape; }
+  /// The index of rdot_j in V.
+  int ShapeIndex(int j) const { return kGroup + j; }
+  /// Every shape rate an input, xi dependent.
+  static VelocityPartition ShapeInputs(int shape_dim);
+};
+
 struct Plan {
   SystemClass system = SystemClass::kPrincipallyKinematic;
   int shape_dim = 0;
-  int wheel_constraints = 3;  ///< k
-  int momentum_dim = 0;       ///< m = 3 - k
+  VelocityPartition velocity;  ///< V = (xi, rdot) and its inputs (velocity.shape == shape_dim)
+  int wheel_constraints = 3;   ///< k
+  int momentum_dim = 0;        ///< m = 3 - k
   /// The exact phase runs (the ring kinematics, constraints, Lagrangian and connection); without
   /// it every representation is structured.
   bool exact_phase = true;
