@@ -65,14 +65,6 @@ TEST(AlgebraTest, FormulasAgreeInBothAlgebrasAndWithEigen) {
   const IrAlgebra irs{g, ctx};
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-2, 2);
-  const auto hat = [](const Eigen::Vector3d& v) {  // se(2): (vx, vy, w) -> [[0, -w, vx], [w, 0, vy], [0, 0, 0]]
-    Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
-    m(0, 1) = -v(2);
-    m(1, 0) = v(2);
-    m(0, 2) = v(0);
-    m(1, 2) = v(1);
-    return m;
-  };
   for (int trial = 0; trial < 20; ++trial) {
     Eigen::Vector3d a, b, c;
     for (int i = 0; i < 3; ++i) {
@@ -96,8 +88,7 @@ TEST(AlgebraTest, FormulasAgreeInBothAlgebrasAndWithEigen) {
     const auto val = [&](ir::Expr e) { return EvaluateIR(g, {e}, vars)[0]; };
 
     const Eigen::Vector3d cross = a.cross(b);
-    const Eigen::Matrix3d commutator = hat(a) * hat(b) - hat(b) * hat(a);
-    const Eigen::Vector3d se2{commutator(0, 2), commutator(1, 2), commutator(1, 0)};
+    const std::vector<double> se2 = stage_test::Se2Commutator({a(0), a(1), a(2)}, {b(0), b(1), b(2)});
     Eigen::Matrix3d cols;
     cols << a, b, c;
     const double det = cols.determinant();
@@ -108,8 +99,8 @@ TEST(AlgebraTest, FormulasAgreeInBothAlgebrasAndWithEigen) {
     for (int i = 0; i < 3; ++i) {
       EXPECT_NEAR(num(rc[static_cast<std::size_t>(i)]), cross(i), 1e-13);
       EXPECT_NEAR(val(ic[static_cast<std::size_t>(i)]), cross(i), 1e-13);
-      EXPECT_NEAR(num(rs[static_cast<std::size_t>(i)]), se2(i), 1e-13);
-      EXPECT_NEAR(val(is[static_cast<std::size_t>(i)]), se2(i), 1e-13);
+      EXPECT_NEAR(num(rs[static_cast<std::size_t>(i)]), se2[static_cast<std::size_t>(i)], 1e-13);
+      EXPECT_NEAR(val(is[static_cast<std::size_t>(i)]), se2[static_cast<std::size_t>(i)], 1e-13);
     }
     EXPECT_NEAR(num(Det3(ring, rv(a), rv(b), rv(c))), det, 1e-12);
     EXPECT_NEAR(val(Det3(irs, ia, ib, ic3)), det, 1e-12);

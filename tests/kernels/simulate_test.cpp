@@ -59,6 +59,19 @@ Eigen::Vector3d ReferenceDisplacement(const runtime::ModelInfo& m, const runtime
 }
 
 // The error of run(n) against run(exact_steps) falls with order 4 from n = first to 8 first.
+// A gait run's net world displacement and final momentum at n steps per period from p(0) =
+// `momentum` (a system with one momentum component; not singular).
+Eigen::VectorXd NetMotion(const runtime::KinematicModel& km, const runtime::Gait& gait, int n, double momentum = 0) {
+  runtime::SimulationOptions o;
+  o.steps_per_period = n;
+  o.initial_momentum = {momentum};
+  const runtime::SimulationResult r = runtime::SimulateKinematic(km, gait, o);
+  EXPECT_FALSE(r.singular) << r.singular->message;
+  Eigen::VectorXd v(4);
+  v << r.net_displacement_world, r.momentum_final[0];
+  return v;
+}
+
 void ExpectOrderFour(const std::function<Eigen::VectorXd(int)>& run, int exact_steps, int first = 50) {
   const Eigen::VectorXd exact = run(exact_steps);
   double previous = 0;
@@ -424,18 +437,7 @@ TEST(MomentumSimulateTest, GaitRunWithMomentumConvergesWithOrderFour) {
   const runtime::KinematicModel km = runtime::FromRegistry(m, testing::DefaultParams(m));
   const ExpressionGait gait =
       ExpressionGait::Parse("alpha1 = 0.6 + 0.5*cos(t); alpha2 = -0.7 + 0.4*sin(t)", {"alpha1", "alpha2"});
-  ExpectOrderFour(
-      [&](int n) {
-        runtime::SimulationOptions o;
-        o.steps_per_period = n;
-        o.initial_momentum = {0.001};
-        const runtime::SimulationResult r = runtime::SimulateKinematic(km, gait, o);
-        EXPECT_FALSE(r.singular) << r.singular->message;
-        Eigen::VectorXd v(4);
-        v << r.net_displacement_world, r.momentum_final[0];
-        return v;
-      },
-      16000);
+  ExpectOrderFour([&](int n) { return NetMotion(km, gait, n, 0.001); }, 16000);
 }
 
 // The snakeboard gait phi = 2 sin t, psi = cos t crosses phi = +-pi/2, where the two axles are
@@ -471,16 +473,7 @@ TEST(MomentumSimulateTest, TwoWheelSnakeThroughARankDropStops) {
   const ExpressionGait near = ExpressionGait::Parse(
       "alpha1 = -1.5207963267948966 + 0.5*sin(t - 0.3); alpha2 = -1.5707963267948966 + 0.3*sin(t - 0.3)",
       {"alpha1", "alpha2"});
-  const auto run = [&](int n) {
-    runtime::SimulationOptions o;
-    o.steps_per_period = n;
-    const runtime::SimulationResult r = runtime::SimulateKinematic(km, near, o);
-    EXPECT_FALSE(r.singular) << r.singular->message;
-    Eigen::VectorXd v(4);
-    v << r.net_displacement_world, r.momentum_final[0];
-    return v;
-  };
-  ExpectOrderFour(run, 51200, 800);
+  ExpectOrderFour([&](int n) { return NetMotion(km, near, n); }, 51200, 800);
 }
 
 TEST(MomentumSimulateTest, SnakeboardThroughParallelAxlesIsAccurate) {
@@ -488,15 +481,7 @@ TEST(MomentumSimulateTest, SnakeboardThroughParallelAxlesIsAccurate) {
   const std::vector<double> params = testing::DefaultParams(m);
   const runtime::KinematicModel km = runtime::FromRegistry(m, params);
   const ExpressionGait gait = ExpressionGait::Parse("phi = 2*sin(t); psi = cos(t)", {"phi", "psi"});
-  const auto run = [&](int n) {
-    runtime::SimulationOptions o;
-    o.steps_per_period = n;
-    const runtime::SimulationResult r = runtime::SimulateKinematic(km, gait, o);
-    EXPECT_FALSE(r.singular) << r.singular->message;
-    Eigen::VectorXd v(4);
-    v << r.net_displacement_world, r.momentum_final[0];
-    return v;
-  };
+  const auto run = [&](int n) { return NetMotion(km, gait, n); };
   const Eigen::VectorXd pose = run(1000);
   EXPECT_NEAR(pose(2), 0, 1e-9) << "theta after one period";
   ExpectOrderFour(run, 12800, 200);  // phi sweeps +-2 rad: asymptotic from about 200 steps
