@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "locogen/catalogue/catalogue.h"
+#include "locogen/model/quantity.h"
 #include "locogen/models/builtin.h"
 
 namespace locogen::gen {
@@ -44,6 +45,46 @@ TEST(CatalogueTest, BuiltinRegistriesFollowTheCatalogue) {
       EXPECT_EQ(q.inputs, d.inputs | (momentum ? d.momentum_inputs : 0u)) << info->name << " " << q.name;
     }
   }
+}
+
+// The ids are the catalogue's positions and name its rows.
+TEST(CatalogueTest, IdsNameTheRows) {
+  EXPECT_STREQ(NameOf(QuantityId::kLocalConnection), "local-connection");
+  EXPECT_STREQ(Declared(QuantityId::kLarcSingularValues).function, "");
+  EXPECT_STREQ(Declared(QuantityId::kForwardDynamics).function, "ForwardDynamics");
+  for (const QuantityDecl& q : Catalogue()) EXPECT_EQ(&Declared(q.id), &Declared(q.name)) << q.name;
+}
+
+// The requirements are met or not as the system facts say, and the first unmet one is named in
+// Requirement's order.
+TEST(CatalogueTest, UnmetNamesTheFirstMissingRequirement) {
+  const SystemFacts snake{2, 3, 0, true}, snakeboard{2, 2, 1, true}, sleigh{0, 1, 2, true}, bare{1, 3, 0, false};
+  EXPECT_EQ(Unmet(Declared(QuantityId::kLarcDeterminant), snake), 0u);
+  EXPECT_EQ(Unmet(Declared(QuantityId::kLarcDeterminant), snakeboard), kNeedsNoDrift);
+  EXPECT_EQ(Unmet(Declared(QuantityId::kLarcDeterminant), bare), kNeedsBracketPair);
+  EXPECT_EQ(Unmet(Declared(QuantityId::kHeightFunction), snakeboard), 0u);
+  EXPECT_EQ(Unmet(Declared(QuantityId::kMomentumBasis), snake), kNeedsMomentum);
+  EXPECT_EQ(Unmet(Declared(QuantityId::kPaperEq21MassMatrix), snakeboard), kNeedsKinematic);
+  EXPECT_EQ(Unmet(Declared(QuantityId::kMassMatrix), bare), kNeedsDynamics);
+  EXPECT_EQ(Unmet(Declared(QuantityId::kMassMatrix), sleigh), kNeedsShape);
+  EXPECT_EQ(Unmet(Declared(QuantityId::kScaledMomentumFactor), sleigh), kNeedsExactMomentumScale);
+  EXPECT_EQ(Unmet(Declared(QuantityId::kConstraintMatrix), SystemFacts{2, 0, 3, true}), kNeedsRows);
+}
+
+// A derivation's quantities are checked against the requirements: one missing or one too many
+// is an internal error.
+TEST(CatalogueTest, DerivationsAreCheckedAgainstTheRequirements) {
+  const SystemFacts sleigh{0, 1, 2, true};
+  std::vector<Quantity> quantities;
+  for (const QuantityDecl& d : Catalogue()) {
+    if (Unmet(d, sleigh) == 0) quantities.push_back(MakeQuantity(d.id, 1, 1, {}));
+  }
+  EXPECT_NO_THROW(CheckAgainstCatalogue(quantities, sleigh));
+  std::vector<Quantity> missing(quantities.begin() + 1, quantities.end());
+  EXPECT_THROW(CheckAgainstCatalogue(missing, sleigh), std::logic_error);
+  std::vector<Quantity> extra = quantities;
+  extra.push_back(MakeQuantity(QuantityId::kMassMatrix, 1, 1, {}));
+  EXPECT_THROW(CheckAgainstCatalogue(extra, sleigh), std::logic_error);
 }
 
 // README.md's table between the markers is CatalogueMarkdownTable(); on a mismatch this prints

@@ -149,7 +149,7 @@ class SpecModel : public ModelHandle {
   runtime::QuantitySource Source(const std::vector<double>& params) {
     runtime::QuantitySource src;
     src.shape_dim = m_.spec->shape_dim();
-    const gen::Quantity* basis = m_.Find("momentum-basis");
+    const gen::Quantity* basis = m_.Find(gen::QuantityId::kMomentumBasis);
     src.momentum_dim = basis ? basis->cols : 0;
     const std::size_t s = static_cast<std::size_t>(src.shape_dim), md = static_cast<std::size_t>(src.momentum_dim);
     src.find = [this, params, s, md](std::string_view name) -> runtime::BoundQuantity {

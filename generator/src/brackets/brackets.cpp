@@ -164,22 +164,22 @@ BracketsIR BracketsOnIR(const Plan& plan, HalfAngleForms& forms, const Connectio
     return forms.Matrix(flat);
   };
   std::vector<Quantity>& out = b.quantities;
-  std::set<std::string> formed_on_ir;  // determinants formed on the IR despite closed forms
+  std::set<QuantityId> formed_on_ir;  // determinants formed on the IR despite closed forms
   if (plan.has_larc()) {
     const RationalMatrix h12 = rows({closed_form ? b.ring.height[0] : RingVec3{}}, {b.height[0]});
     RationalMatrix lie{RotateToWorld(ctx, h12.entries, 1), h12.guard};
     for (int j = 0; j < s; ++j) lie.entries.push_back(g.Int(0));  // no shape part
-    out.push_back(MakeQuantity("lie-bracket", plan.velocity.size(), 1, lie));
+    out.push_back(MakeQuantity(QuantityId::kLieBracket, plan.velocity.size(), 1, lie));
   }
-  out.push_back(MakeQuantity("height-function", pairs, 3, rows(b.ring.height, b.height)));
-  out.push_back(MakeQuantity("height-function-exterior-derivative", pairs, 3, rows(b.ring.exterior, b.exterior)));
-  out.push_back(MakeQuantity("height-function-bracket-term", pairs, 3, rows(b.ring.bracket_term, b.bracket_term)));
+  out.push_back(MakeQuantity(QuantityId::kHeightFunction, pairs, 3, rows(b.ring.height, b.height)));
+  out.push_back(MakeQuantity(QuantityId::kHeightFunctionExteriorDerivative, pairs, 3, rows(b.ring.exterior, b.exterior)));
+  out.push_back(MakeQuantity(QuantityId::kHeightFunctionBracketTerm, pairs, 3, rows(b.ring.bracket_term, b.bracket_term)));
   if (!plan.has_larc()) {
     for (Quantity& q : out) q.closed_form = closed_form;
     return b;
   }
   if (plan.has_planar_larc()) {
-    auto det = [&](const char* name, const std::vector<RingVec3>& ring_cols, const std::vector<ir::Vec3>& ir_cols) {
+    auto det = [&](QuantityId name, const std::vector<RingVec3>& ring_cols, const std::vector<ir::Vec3>& ir_cols) {
       Quantity q;
       if (closed_form && ExpansionSize(ring_cols) <= kSymbolicDeterminantBudget) {
         q = MakeQuantity(
@@ -196,11 +196,11 @@ BracketsIR BracketsOnIR(const Plan& plan, HalfAngleForms& forms, const Connectio
     };
     const std::vector<ex> k1 = closed_form ? conn.Column(0) : std::vector<ex>(3),
                           k2 = closed_form ? conn.Column(1) : std::vector<ex>(3);
-    det("larc-determinant",
+    det(QuantityId::kLarcDeterminant,
         closed_form ? std::vector<RingVec3>{b.ring.height[0], b.ring.second[0], b.ring.second[1]}
                     : std::vector<RingVec3>{},
         {b.height[0], b.second[0], b.second[1]});
-    det("fiber-controllability-determinant",
+    det(QuantityId::kFiberControllabilityDeterminant,
         closed_form ? std::vector<RingVec3>{{k1[0], k1[1], k1[2]}, {k2[0], k2[1], k2[2]}, b.ring.height[0]}
                     : std::vector<RingVec3>{},
         {k.Column(0), k.Column(1), b.height[0]});
@@ -223,9 +223,9 @@ BracketsIR BracketsOnIR(const Plan& plan, HalfAngleForms& forms, const Connectio
     }
     larc.guard = b.guard;
   }
-  out.push_back(MakeQuantity("larc-matrix", 3, static_cast<int>(cols.size()), larc));
-  for (Quantity& q : out) q.closed_form = closed_form && !formed_on_ir.count(q.name);
-  Quantity sv = MakeQuantity("larc-singular-values", 3, 1, {{}, out.back().guard});
+  out.push_back(MakeQuantity(QuantityId::kLarcMatrix, 3, static_cast<int>(cols.size()), larc));
+  for (Quantity& q : out) q.closed_form = closed_form && !formed_on_ir.count(q.id);
+  Quantity sv = MakeQuantity(QuantityId::kLarcSingularValues, 3, 1, {{}, out.back().guard});
   sv.closed_form = false;  // a numeric SVD of the kernel matrix
   out.push_back(std::move(sv));
   return b;

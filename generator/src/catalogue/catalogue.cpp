@@ -16,11 +16,59 @@ using runtime::kInputTorque;
 constexpr std::uint32_t kVelocity = kInputShapeVelocity;
 constexpr std::uint32_t kMomentum = runtime::kInputMomentum;
 
+// A row of quantities.def: the kernel is named by the id unless the quantity is derived from
+// another's kernel output.
+constexpr QuantityDecl Row(QuantityId id, const char* function, const char* name, const char* description,
+                           const char* symbol, std::uint32_t inputs, Section section, std::uint32_t needs,
+                           const char* derived_from = nullptr, const char* variant_description = nullptr,
+                           std::uint32_t momentum_inputs = 0) {
+  return QuantityDecl{id,
+                      name,
+                      description,
+                      symbol,
+                      inputs,
+                      section,
+                      needs,
+                      derived_from,
+                      variant_description,
+                      momentum_inputs,
+                      derived_from == nullptr ? function : ""};
+}
+
+using enum Section;
+
 constexpr std::array kQuantities = {
-#define LOCOGEN_QUANTITY(...) QuantityDecl{__VA_ARGS__},
-#include "quantities.def"
+#define LOCOGEN_QUANTITY(id, ...) Row(QuantityId::k##id, #id, __VA_ARGS__),
+#include "locogen/catalogue/quantities.def"
 #undef LOCOGEN_QUANTITY
 };
+
+// The ids are the rows' positions.
+constexpr bool IdsArePositions() {
+  for (std::size_t i = 0; i < kQuantities.size(); ++i) {
+    if (static_cast<std::size_t>(kQuantities[i].id) != i) return false;
+  }
+  return true;
+}
+static_assert(IdsArePositions());
+
+// Whether a system with these facts meets one requirement.
+bool Meets(std::uint32_t requirement, const SystemFacts& f) {
+  switch (requirement) {
+    case kNeedsNoDrift: return f.momentum_dim == 0;
+    case kNeedsBracketPair:
+    case kNeedsHeightPair: return f.shape_dim >= 2;
+    case kNeedsPlanarShape: return f.shape_dim == 2;
+    case kNeedsMomentum: return f.momentum_dim > 0;
+    case kNeedsRows: return f.constraint_rows > 0;
+    case kNeedsKinematic: return f.momentum_dim == 0;
+    case kNeedsDynamics: return f.dynamics;
+    case kNeedsExactMomentumScale: return f.momentum_dim == 1;
+    case kNeedsShape: return f.shape_dim > 0;
+    case kNeedsConnection: return f.momentum_dim == 0 || f.dynamics;
+    default: return false;
+  }
+}
 
 }  // namespace
 
@@ -45,6 +93,15 @@ int CatalogueIndex(std::string_view name) {
     if (name == kQuantities[i].name) return static_cast<int>(i);
   }
   return -1;
+}
+
+const QuantityDecl& Declared(QuantityId id) { return kQuantities[static_cast<std::size_t>(id)]; }
+
+std::uint32_t Unmet(const QuantityDecl& q, const SystemFacts& facts) {
+  for (std::uint32_t bit = 1; bit != 0 && bit <= q.needs; bit <<= 1) {
+    if ((q.needs & bit) != 0 && !Meets(bit, facts)) return bit;
+  }
+  return 0;
 }
 
 const QuantityDecl& Declared(std::string_view name) {

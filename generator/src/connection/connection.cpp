@@ -167,21 +167,21 @@ ConnectionIR ConnectionOnIR(const Plan& plan, HalfAngleForms& forms, const Conne
   if (s > 0) {
     RationalMatrix a{{}, out.K.guard};
     for (ir::Expr e : out.K.entries) a.entries.push_back(g.Neg(e));
-    out.quantities.push_back(MakeQuantity("body-velocity-matrix", 3, s, out.K, momentum));
+    out.quantities.push_back(MakeQuantity(QuantityId::kBodyVelocityMatrix, 3, s, out.K, momentum));
     out.quantities.push_back(
-        MakeQuantity("world-velocity-matrix", 3, s, {RotateToWorld(forms.ctx(), out.K.entries, s), out.K.guard}));
-    out.quantities.push_back(MakeQuantity("local-connection", 3, s, a, momentum));
+        MakeQuantity(QuantityId::kWorldVelocityMatrix, 3, s, {RotateToWorld(forms.ctx(), out.K.entries, s), out.K.guard}));
+    out.quantities.push_back(MakeQuantity(QuantityId::kLocalConnection, 3, s, a, momentum));
     RationalMatrix dk{{}, out.K.guard};  // row 3 i + a, column j: d K_aj / d r_i
     for (int i = 0; i < s; ++i) {
       for (ir::Expr e : out.K.entries) dk.entries.push_back(g.Diff(e, forms.ctx().ShapeVar(i)));
     }
-    out.quantities.push_back(MakeQuantity("body-velocity-matrix-jacobian", 3 * s, s, dk));
+    out.quantities.push_back(MakeQuantity(QuantityId::kBodyVelocityMatrixJacobian, 3 * s, s, dk));
   }
   if (momentum) {
     std::vector<ex> ring;
     for (const auto& row : conn.Gamma) ring.insert(ring.end(), row.begin(), row.end());
     out.Gamma = forms.Matrix(ring);
-    out.quantities.push_back(MakeQuantity("momentum-connection", 3, plan.momentum_dim, out.Gamma));
+    out.quantities.push_back(MakeQuantity(QuantityId::kMomentumConnection, 3, plan.momentum_dim, out.Gamma));
   }
   for (Quantity& q : out.quantities) q.closed_form = plan.connection_closed_form;
   if (s > 0) out.quantities[3].closed_form = false;  // differentiated on the IR

@@ -366,18 +366,18 @@ void AddConstraintQuantities(const Plan& plan, Context& ctx, const std::vector<i
       }
     }
     const ir::Expr value = g.Mul(std::move(parts));
-    out.quantities.push_back(MakeQuantity("normalized-determinant", 1, 1, {{value}, guard}));
+    out.quantities.push_back(MakeQuantity(QuantityId::kNormalizedDeterminant, 1, 1, {{value}, guard}));
     if (plan.shape_dim > 0) {
       std::vector<ir::Expr> gradient;
       for (int j = 0; j < plan.shape_dim; ++j) gradient.push_back(g.Diff(value, ctx.ShapeVar(j)));
-      out.quantities.push_back(MakeQuantity("normalized-determinant-gradient", 1, plan.shape_dim, {gradient, guard}));
+      out.quantities.push_back(MakeQuantity(QuantityId::kNormalizedDeterminantGradient, 1, plan.shape_dim, {gradient, guard}));
       out.quantities.back().closed_form = false;
     }
   }
   if (k > 0) {
-    out.quantities.push_back(MakeQuantity("constraint-matrix", static_cast<int>(k), static_cast<int>(n), {matrix, {}}));
+    out.quantities.push_back(MakeQuantity(QuantityId::kConstraintMatrix, static_cast<int>(k), static_cast<int>(n), {matrix, {}}));
     if (rank_condition < 0) rank_condition = out.determinant_expr;
-    out.quantities.push_back(MakeQuantity("constraint-determinant", 1, 1, {{rank_condition}, {}}, /*variant=*/k < 3));
+    out.quantities.push_back(MakeQuantity(QuantityId::kConstraintDeterminant, 1, 1, {{rank_condition}, {}}, /*variant=*/k < 3));
   }
 }
 
@@ -444,7 +444,7 @@ ConstraintsIR ConstraintsOnIR(const Plan& plan, HalfAngleForms& forms, const Con
     for (ex& e : entries) e = GiNaC::normal(e);
     RationalMatrix basis = forms.Matrix(entries);
     out.momentum_basis = basis.entries;
-    out.quantities.push_back(MakeQuantity("momentum-basis", 3, static_cast<int>(m), std::move(basis)));
+    out.quantities.push_back(MakeQuantity(QuantityId::kMomentumBasis, 3, static_cast<int>(m), std::move(basis)));
   }
   return out;
 }

@@ -349,25 +349,25 @@ std::vector<Quantity> DynamicsQuantities(const Plan& plan, Context& ctx, const L
   Builder b(plan, ctx, lagrangian, constraints, connection, brackets);
   if (s > 0) {
     const std::vector<ir::Expr> mt = b.MassMatrix();
-    out.push_back(MakeQuantity("mass-matrix", s, s, {mt, b.all_guard()}));
+    out.push_back(MakeQuantity(QuantityId::kMassMatrix, s, s, {mt, b.all_guard()}));
     std::vector<ir::Expr> dmt;  // row s i + a, column b: d Mt_ab / d r_i
     for (int i = 0; i < s; ++i) {
       for (ir::Expr e : mt) dmt.push_back(ctx.graph().Diff(e, ctx.ShapeVar(i)));
     }
-    out.push_back(MakeQuantity("mass-matrix-jacobian", s * s, s, {dmt, b.all_guard()}));
-    if (!mixed) out.push_back(MakeQuantity("paper-eq21-mass-matrix", s, s, {b.PaperEq21(), b.all_guard()}));
-    out.push_back(MakeQuantity("coriolis", s, 1, {b.Coriolis(), b.all_guard()}));
-    out.push_back(MakeQuantity("nonholonomic-term", s, 1, {b.Nonholonomic(), b.all_guard()}, mixed, mixed));
-    out.push_back(MakeQuantity("forward-dynamics", s, 1, b.ForwardDynamics(), mixed, mixed));
-    out.push_back(MakeQuantity("inverse-dynamics", s, 1, {b.InverseDynamics(), b.all_guard()}, mixed, mixed));
+    out.push_back(MakeQuantity(QuantityId::kMassMatrixJacobian, s * s, s, {dmt, b.all_guard()}));
+    if (!mixed) out.push_back(MakeQuantity(QuantityId::kPaperEq21MassMatrix, s, s, {b.PaperEq21(), b.all_guard()}));
+    out.push_back(MakeQuantity(QuantityId::kCoriolis, s, 1, {b.Coriolis(), b.all_guard()}));
+    out.push_back(MakeQuantity(QuantityId::kNonholonomicTerm, s, 1, {b.Nonholonomic(), b.all_guard()}, mixed, mixed));
+    out.push_back(MakeQuantity(QuantityId::kForwardDynamics, s, 1, b.ForwardDynamics(), mixed, mixed));
+    out.push_back(MakeQuantity(QuantityId::kInverseDynamics, s, 1, {b.InverseDynamics(), b.all_guard()}, mixed, mixed));
   }
-  out.push_back(MakeQuantity("kinetic-energy", 1, 1, {{b.KineticEnergy()}, b.all_guard()}, mixed, mixed));
-  out.push_back(MakeQuantity("body-velocity", 3, 1, {b.BodyVelocity(), b.guard()}, mixed, mixed));
+  out.push_back(MakeQuantity(QuantityId::kKineticEnergy, 1, 1, {{b.KineticEnergy()}, b.all_guard()}, mixed, mixed));
+  out.push_back(MakeQuantity(QuantityId::kBodyVelocity, 3, 1, {b.BodyVelocity(), b.guard()}, mixed, mixed));
   // With momentum the body acceleration needs pdot, hence M.
   out.push_back(
-      MakeQuantity("body-acceleration", 3, 1, {b.BodyAcceleration(), mixed ? b.all_guard() : b.guard()}, mixed, mixed));
+      MakeQuantity(QuantityId::kBodyAcceleration, 3, 1, {b.BodyAcceleration(), mixed ? b.all_guard() : b.guard()}, mixed, mixed));
   if (mixed) {
-    out.push_back(MakeQuantity("momentum-equation", plan.momentum_dim, 1, {b.MomentumEquation(), b.all_guard()}));
+    out.push_back(MakeQuantity(QuantityId::kMomentumEquation, plan.momentum_dim, 1, {b.MomentumEquation(), b.all_guard()}));
   }
   for (Quantity& q : out) q.closed_form = false;  // built on the IR of K and M
   return out;
@@ -494,7 +494,7 @@ std::vector<Quantity> ScaledMomentumQuantities(const Plan& plan, HalfAngleForms&
   const RationalMatrix r = forms.Matrix({GiNaC::normal(ring)});  // guarded by its denominator
   ir::Expr value = g.Call(ir::Op::kAbs, r.entries[0]);
   if (q != 1) value = g.Pow(value, GiNaC::numeric(1) / q);
-  out.push_back(MakeQuantity("scaled-momentum-factor", 1, 1, {{value}, r.guard}));
+  out.push_back(MakeQuantity(QuantityId::kScaledMomentumFactor, 1, 1, {{value}, r.guard}));
   out.back().closed_form = true;
   return out;
 }

@@ -274,7 +274,7 @@ LagrangianIR LagrangianOnIR(const Plan& plan, HalfAngleForms& forms, const Lagra
   }
   std::vector<ir::Expr> flat;
   for (const auto& row : out.M) flat.insert(flat.end(), row.begin(), row.end());
-  out.quantities.push_back(MakeQuantity("lagrangian-matrix", static_cast<int>(n), static_cast<int>(n),
+  out.quantities.push_back(MakeQuantity(QuantityId::kLagrangianMatrix, static_cast<int>(n), static_cast<int>(n),
                                         {flat, out.guard}, /*variant=*/lag.user_supplied));
   out.quantities.back().closed_form = !structured;
   return out;

@@ -328,9 +328,9 @@ std::vector<Quantity> GeometryQuantities(const Plan& plan, HalfAngleForms& forms
     entries.push_back(ctx.ParamExprToIR(ctx.spec().links[static_cast<std::size_t>(i)].length.value));
   }
   std::vector<Quantity> out;
-  out.push_back(MakeQuantity("link-poses", n, 4, {entries, pose_guard}));
+  out.push_back(MakeQuantity(QuantityId::kLinkPoses, n, 4, {entries, pose_guard}));
   out.back().closed_form = !structured;
-  out.push_back(MakeQuantity("center-of-mass", 2, 1,
+  out.push_back(MakeQuantity(QuantityId::kCenterOfMass, 2, 1,
                              structured ? CenterOfMassIR(ctx, poses) : CenterOfMassClosedForm(forms, kin)));
   out.back().closed_form = !structured;
   return out;

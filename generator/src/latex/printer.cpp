@@ -41,48 +41,18 @@ Printer::Printer(const DerivedModel& model)
 Printer::~Printer() = default;
 
 std::string Printer::Symbol(const std::string& name) {
-  static const std::map<std::string, std::string> kSymbols = {
-      {"constraint-matrix", "\\omega"},
-      {"body-velocity-matrix", "K"},
-      {"world-velocity-matrix", "W"},
-      {"local-connection", "\\mathbb{A}"},
-      {"body-velocity-matrix-jacobian", "\\partial K"},
-      {"momentum-basis", "E"},
-      {"momentum-connection", "\\Gamma"},
-      {"constraint-determinant", "\\det\\omega_g"},
-      {"normalized-determinant", "\\hat D"},
-      {"normalized-determinant-gradient", "\\nabla\\hat D"},
-      {"lie-bracket", "[X_1, X_2]"},
-      {"height-function", "H"},
-      {"height-function-exterior-derivative", "\\mathrm{d}K"},
-      {"height-function-bracket-term", "[K_i, K_j]"},
-      {"larc-determinant", "\\det\\mathcal{L}"},
-      {"fiber-controllability-determinant", "\\det[h_1, h_2, h_3]"},
-      {"larc-matrix", "\\mathcal{B}"},
-      {"larc-singular-values", "\\sigma"},
-      {"lagrangian-matrix", "M"},
-      {"momentum-equation", "\\dot p"},
-      {"scaled-momentum-factor", "e^{-f}"},
-      {"mass-matrix", "\\tilde M"},
-      {"mass-matrix-jacobian", "\\partial\\tilde M"},
-      {"paper-eq21-mass-matrix", "M^{(21)}"},
-      {"coriolis", "C"},
-      {"nonholonomic-term", "N"},
-      {"forward-dynamics", "\\ddot r"},
-      {"inverse-dynamics", "\\tau"},
-      {"kinetic-energy", "T"},
-      {"body-velocity", "\\xi"},
-      {"body-acceleration", "\\dot\\xi"},
-      {"link-poses", "P"},
-      {"center-of-mass", "c"},
+  // The printer's own intermediates (named by the relations); the quantities' symbols are the
+  // catalogue's.
+  static const std::map<std::string, std::string> kIntermediates = {
       {"latex:constraint-jacobian", "\\partial\\omega"},
       {"latex:lagrangian-jacobian", "\\partial M"},
       {"latex:christoffel", "\\Gamma"},
       {"latex:momentum-basis-jacobian", "\\partial E"},
       {"latex:momentum-connection-jacobian", "\\partial\\Gamma"},
   };
-  auto it = kSymbols.find(name);
-  return it == kSymbols.end() ? "\\mathrm{" + name + "}" : it->second;
+  if (auto it = kIntermediates.find(name); it != kIntermediates.end()) return it->second;
+  if (CatalogueIndex(name) >= 0) return Declared(name).symbol;
+  return "\\mathrm{" + name + "}";
 }
 
 // ---- values ----------------------------------------------------------------------------------
@@ -253,14 +223,14 @@ Printer::Item Printer::Build(const std::string& key) {
     entries = q->entries;
     guard = q->guard;
   } else if (key == "latex:constraint-jacobian") {
-    const Quantity& w = *m_.Find("constraint-matrix");
+    const Quantity& w = *m_.Find(QuantityId::kConstraintMatrix);
     item.out.rows = w.rows * s;
     item.out.cols = w.cols;
     for (int i = 0; i < s; ++i) {
       for (Expr e : w.entries) entries.push_back(g_.Diff(g_.Substitute(e, ctx.ThetaVar(), g_.Int(0)), ctx.ShapeVar(i)));
     }
   } else if (key == "latex:lagrangian-jacobian") {
-    const Quantity& l = *m_.Find("lagrangian-matrix");
+    const Quantity& l = *m_.Find(QuantityId::kLagrangianMatrix);
     item.out.rows = l.rows * s;
     item.out.cols = l.cols;
     guard = l.guard;
@@ -276,7 +246,7 @@ Printer::Item Printer::Build(const std::string& key) {
       for (Expr x : e.entries) entries.push_back(g_.Diff(x, ctx.ShapeVar(i)));
     }
   } else if (key == "latex:christoffel") {
-    const Quantity& j = *m_.Find("mass-matrix-jacobian");
+    const Quantity& j = *m_.Find(QuantityId::kMassMatrixJacobian);
     item.out.rows = s * s;
     item.out.cols = s;
     guard = j.guard;

@@ -14,7 +14,7 @@ bool Printer::Relation(const std::string& key, Item* item) {
   const int mdim = ctx.momentum_dim();
   const int k = m_.spec->num_wheels();
   const bool kinematic = mdim == 0;
-  const bool has_dynamics = m_.Find("lagrangian-matrix") != nullptr;
+  const bool has_dynamics = m_.Find(QuantityId::kLagrangianMatrix) != nullptr;
   std::string tex;
   std::vector<std::string> uses;
   const std::string blkdiag = "\\begin{bmatrix} R(\\theta) & 0 \\\\ 0 & 1 \\end{bmatrix}";

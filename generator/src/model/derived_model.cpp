@@ -13,6 +13,13 @@ const Quantity* DerivedModel::Find(const std::string& name) const {
   return nullptr;
 }
 
+const Quantity* DerivedModel::Find(QuantityId id) const {
+  for (const Quantity& q : quantities) {
+    if (q.id == id) return &q;
+  }
+  return nullptr;
+}
+
 DerivedModel DeriveGeometry(ModelSpec spec_in) {
   DerivedModel m;
   m.spec = std::make_unique<ModelSpec>(std::move(spec_in));
@@ -86,6 +93,8 @@ DerivedModel Derive(ModelSpec spec_in, const DeriveOptions& options) {
     for (Quantity& q : *part) m.quantities.push_back(std::move(q));
   }
   stage("kernels");
+  CheckAgainstCatalogue(m.quantities,
+                        {plan.shape_dim, plan.wheel_constraints, plan.momentum_dim, !m.lagrangian.empty()});
   SortByCatalogue(&m.quantities);
   for (Quantity& q : m.quantities) PrepareKernel(ctx.graph(), constraints.determinant, &q);
   m.brackets = std::move(brackets.ring);

@@ -1,19 +1,19 @@
 #include "locogen/model/quantity.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "locogen/runtime/model.h"
 
 namespace locogen::gen {
 
-Quantity MakeQuantity(std::string_view name, int rows, int cols, RationalMatrix m, bool variant, bool momentum) {
-  const QuantityDecl& d = Declared(name);
+Quantity MakeQuantity(QuantityId id, int rows, int cols, RationalMatrix m, bool variant, bool momentum) {
+  const QuantityDecl& d = Declared(id);
   Quantity q;
+  q.id = id;
   q.name = d.name;
   q.function = d.function;
   q.description = variant && d.variant_description != nullptr ? d.variant_description : d.description;
-  q.symbol = d.symbol;
-  q.definition = d.definition;
   q.rows = rows;
   q.cols = cols;
   q.inputs = d.inputs | (momentum ? d.momentum_inputs : 0);
@@ -51,10 +51,26 @@ void PrepareKernel(ir::Graph& g, const Factored& determinant, Quantity* q) {
   for (ir::Expr e : q->entries) q->entry_bounds.push_back(GuardScale(g, Factor{e, 1, false, false}));
 }
 
+void CheckAgainstCatalogue(const std::vector<Quantity>& quantities, const SystemFacts& facts) {
+  for (const QuantityDecl& d : Catalogue()) {
+    const bool derived =
+        std::any_of(quantities.begin(), quantities.end(), [&d](const Quantity& q) { return q.id == d.id; });
+    const std::uint32_t unmet = Unmet(d, facts);
+    const bool optional = (d.needs & kNeedsExactMomentumScale) != 0;
+    if (derived && unmet != 0) {
+      throw std::logic_error(std::string("internal error: quantity ") + d.name +
+                             " was derived, but the catalogue's requirement " + std::to_string(unmet) + " is not met");
+    }
+    if (!derived && unmet == 0 && !optional) {
+      throw std::logic_error(std::string("internal error: quantity ") + d.name +
+                             " meets the catalogue's requirements but was not derived");
+    }
+  }
+}
+
 void SortByCatalogue(std::vector<Quantity>* quantities) {
-  std::stable_sort(quantities->begin(), quantities->end(), [](const Quantity& a, const Quantity& b) {
-    return CatalogueIndex(a.name) < CatalogueIndex(b.name);
-  });
+  std::stable_sort(quantities->begin(), quantities->end(),
+                   [](const Quantity& a, const Quantity& b) { return a.id < b.id; });
 }
 
 }  // namespace locogen::gen

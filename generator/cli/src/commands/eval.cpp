@@ -4,7 +4,6 @@
 
 #include <cfenv>
 #include <cmath>
-#include <initializer_list>
 #include <limits>
 
 #include <CLI/CLI.hpp>
@@ -16,61 +15,42 @@ namespace {
 
 std::string Count(int n, const std::string& noun) { return std::to_string(n) + " " + noun + (n == 1 ? "" : "s"); }
 
-// Why catalogue quantity `q` was not derived for a model with these facts.
+// Why catalogue quantity `q` was not derived for a model with these facts: the first of its
+// requirements (catalogue.h) the model does not meet.
 std::string WhyNotApplicable(const std::string& model, const ModelFacts& f, const std::string& q) {
-  const auto is = [&q](std::initializer_list<const char*> names) {
-    for (const char* n : names) {
-      if (q == n) return true;
-    }
-    return false;
-  };
+  const gen::QuantityDecl& d = gen::Declared(q);
   const std::string shape = "model " + model + " has " + Count(f.shape_dim, "shape variable");
-  const std::string no_dynamics = "model " + model +
-                                  " has no dynamics: its spec gives no link masses or inertias and no "
-                                  "lagrangian matrix";
-  const std::string no_momentum = "model " + model +
-                                  " is principally kinematic (three wheel constraints): it has no momentum, "
-                                  "xi = K(r) rdot";
-  if (is({"lie-bracket", "larc-determinant", "fiber-controllability-determinant", "larc-matrix",
-          "larc-singular-values"})) {
-    if (f.momentum_dim > 0) {
+  const gen::SystemFacts facts{f.shape_dim, f.wheel_constraints, f.momentum_dim, f.dynamics};
+  switch (gen::Unmet(d, facts)) {
+    case gen::kNeedsNoDrift:
       return "a system with momentum has a drift, so the Lie algebra rank test of the control fields does not "
              "decide its controllability (model " +
              model + " is " + f.system() + ", with " + Count(f.momentum_dim, "momentum component") + ")";
-    }
-    if (f.shape_dim < 2) return "the Lie brackets need at least two shape variables; " + shape;
-    return "it is defined for two shape variables (the 5 x 5 determinant of X1, X2 and their brackets); " + shape +
-           ": use larc-matrix or larc-singular-values";
-  }
-  if (is({"height-function", "height-function-exterior-derivative", "height-function-bracket-term"})) {
-    return "height functions need two shape variables (one pair i < j); " + shape;
-  }
-  if (is({"momentum-basis", "momentum-connection", "momentum-equation", "scaled-momentum-factor"}) &&
-      f.momentum_dim == 0) {
-    return no_momentum;
-  }
-  if (is({"constraint-matrix", "constraint-determinant"}) && f.wheel_constraints == 0) {
-    return "model " + model + " has no wheels (" + f.system() + "): there are no constraints";
-  }
-  if (q == "paper-eq21-mass-matrix" && f.momentum_dim > 0) {
-    return "the paper's eq. (21) is a formula for principally kinematic systems; model " + model + " is " + f.system();
-  }
-  if (is({"lagrangian-matrix", "momentum-equation", "scaled-momentum-factor", "mass-matrix", "paper-eq21-mass-matrix",
-          "coriolis", "nonholonomic-term", "forward-dynamics", "inverse-dynamics", "kinetic-energy", "body-velocity",
-          "body-acceleration"}) &&
-      !f.dynamics) {
-    return no_dynamics;
-  }
-  if (q == "scaled-momentum-factor") {
-    if (f.momentum_dim != 1) {
+    case gen::kNeedsBracketPair: return "the Lie brackets need at least two shape variables; " + shape;
+    case gen::kNeedsPlanarShape:
+      return "it is defined for two shape variables (the 5 x 5 determinant of X1, X2 and their brackets); " + shape +
+             ": use larc-matrix or larc-singular-values";
+    case gen::kNeedsHeightPair: return "height functions need two shape variables (one pair i < j); " + shape;
+    case gen::kNeedsMomentum:
+      return "model " + model +
+             " is principally kinematic (three wheel constraints): it has no momentum, xi = K(r) rdot";
+    case gen::kNeedsRows: return "model " + model + " has no wheels (" + f.system() + "): there are no constraints";
+    case gen::kNeedsKinematic:
+      return q + " is a formula for principally kinematic systems; model " + model + " is " + f.system();
+    case gen::kNeedsDynamics:
+      return "model " + model + " has no dynamics: its spec gives no link masses or inertias and no lagrangian matrix";
+    case gen::kNeedsShape: return shape;
+    case 0:
+      if ((d.needs & gen::kNeedsExactMomentumScale) != 0) {
+        return "sigma_rp of model " + model +
+               " is not the differential of a function of the shape, so the momentum has no scaled form "
+               "(docs/mixed-systems.md)";
+      }
+      return "it is not derived for model " + model;
+    case gen::kNeedsExactMomentumScale:
       return "it exists for one momentum component; model " + model + " has " + std::to_string(f.momentum_dim);
-    }
-    return "sigma_rp of model " + model +
-           " is not the differential of a function of the shape, so the momentum has no scaled form "
-           "(docs/mixed-systems.md)";
+    default: return "it is not derived for model " + model;
   }
-  if (f.shape_dim == 0) return shape;
-  return "it is not derived for model " + model;
 }
 
 // Generic shapes for the identically-zero test of the LARC determinant (two shape variables).

@@ -51,7 +51,7 @@ int RunLatex(const LatexArgs& a) {
     m = gen::Derive(gen::ParseSpecText(info.spec_text, "models/" + a.model + ".yaml"));
   }
   // The singular set, as eval has it: the document's list of conditions (no entries).
-  const bool singular_set = a.quantity == kSingularSet && m.Find("constraint-determinant") != nullptr;
+  const bool singular_set = a.quantity == kSingularSet && m.Find(gen::QuantityId::kConstraintDeterminant) != nullptr;
   if (singular_set) {
     if (!a.entry.empty()) throw UsageError("quantity 'singular-set' is a list of conditions: it has no --entry");
     std::cout << gen::SingularSetTex(m);
@@ -61,7 +61,7 @@ int RunLatex(const LatexArgs& a) {
   if (q == nullptr) {
     std::vector<std::string> names;
     for (const gen::Quantity& d : m.quantities) names.push_back(d.name);
-    if (m.Find("constraint-determinant") != nullptr) names.push_back(kSingularSet);
+    if (m.Find(gen::QuantityId::kConstraintDeterminant) != nullptr) names.push_back(kSingularSet);
     throw UsageError("unknown quantity '" + a.quantity + "' for model " + m.spec->name + " (" + Join(names) + ")");
   }
   const auto [row, col] = a.entry.empty() ? std::pair<int, int>{0, 0} : Entry(a.entry, *q);

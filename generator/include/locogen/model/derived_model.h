@@ -46,6 +46,7 @@ struct DerivedModel : ExactStages {
   std::vector<Quantity> quantities;  ///< catalogue order
 
   const Quantity* Find(const std::string& name) const;
+  const Quantity* Find(QuantityId id) const;
   const ir::Graph& graph() const { return ctx->graph(); }
 };
 

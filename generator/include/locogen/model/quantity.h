@@ -15,11 +15,10 @@ namespace locogen::gen {
 
 /// One emitted quantity (one kernel).
 struct Quantity {
+  QuantityId id{};
   std::string name;         ///< CLI name: "local-connection"
   std::string function;     ///< C++ kernel name: "LocalConnection"
   std::string description;  ///< one line
-  std::string symbol;       ///< TeX symbol, e.g. "\\mathbb{A}(r)"
-  std::string definition;   ///< how the quantity is defined, in TeX (printed when too large)
   int rows = 1;
   int cols = 1;
   std::uint32_t inputs = 0;       ///< runtime::InputFlags beyond r and the parameters
@@ -52,7 +51,7 @@ struct Quantity {
 
 /// A quantity of the catalogue with the given entries; `variant` selects the declaration's
 /// variant description, `momentum` adds its momentum inputs (a system with momentum).
-Quantity MakeQuantity(std::string_view name, int rows, int cols, RationalMatrix m, bool variant = false,
+Quantity MakeQuantity(QuantityId id, int rows, int cols, RationalMatrix m, bool variant = false,
                       bool momentum = false);
 
 /// prod_j sum_i |cols[j][i]|: bounds |det[cols]| and every term of its cofactor expansion.
@@ -61,6 +60,12 @@ ir::Expr ColumnNormBound(ir::Graph& g, const std::vector<std::vector<ir::Expr>>&
 /// Fills the kernel-support fields of q (guard scales; the wider-evaluation factors for kernels
 /// that take shape velocities) from the model's factored constraint determinant.
 void PrepareKernel(ir::Graph& g, const Factored& determinant, Quantity* q);
+
+/// Checks a derivation's quantities against the catalogue's requirements (two independent
+/// statements of which quantities a system has: the stages' and the catalogue's): every
+/// quantity whose requirements the system meets is there, and no other (a quantity needing
+/// kNeedsExactMomentumScale may be absent). Throws std::logic_error naming the first mismatch.
+void CheckAgainstCatalogue(const std::vector<Quantity>& quantities, const SystemFacts& facts);
 
 /// Sorts quantities into catalogue order (the order of the kernels in the generated files).
 void SortByCatalogue(std::vector<Quantity>* quantities);
