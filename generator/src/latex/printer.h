@@ -47,6 +47,9 @@ class Printer {
   /// marked printed); "" if the model does not have it.
   std::string DisplayOf(const std::string& key);
 
+  /// Whether the block of `key` has been printed (in its own block or inside another's).
+  bool Printed(const std::string& key) const { return printed_.count(key) != 0; }
+
   /// Every item printed so far, in document order.
   std::vector<LatexItem> Items() const;
 

@@ -1,8 +1,8 @@
 // Stage 1: kinematics. Link poses and wheel geometry in the body frame (theta = 0, body origin at
 // 0), as exact ring elements (rational in the half-angle tangents and the parameters); the same
 // poses on the kernel IR for structured plans (headings as sums of angles, centres by the chain
-// recursion, so sizes grow linearly with the chain); and the geometry quantities `link-poses` and
-// `center-of-mass`.
+// recursion, so sizes grow linearly with the chain); and the geometry quantities of the catalogue's
+// geometry section (GeometryQuantities).
 #pragma once
 
 #include <string>
@@ -95,8 +95,8 @@ struct ParameterCheck {
 /// validated by the spec parser); each distinct check once.
 std::vector<ParameterCheck> ParameterChecks(Context& ctx);
 
-/// `link-poses` and `center-of-mass`: closed forms from the ring poses, or from `poses` (the IR
-/// poses) when the plan is structured.
+/// The geometry section's quantities (link poses, centre of mass, wheel contact points): closed
+/// forms from the ring poses, or from `poses` (the IR poses) when the plan is structured.
 std::vector<Quantity> GeometryQuantities(const Plan& plan, HalfAngleForms& forms, const Kinematics& kin,
                                          const std::vector<IrPose>& poses);
 
