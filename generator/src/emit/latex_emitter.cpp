@@ -2,6 +2,7 @@
 // printer (latex/printer.h) makes of them.
 #include "locogen/emit/latex_emitter.h"
 
+#include <cctype>
 #include <set>
 #include <sstream>
 
@@ -37,7 +38,9 @@ void Document(const DerivedModel& m, const EmitOptions& o, Printer& printer, std
       const Quantity* derived = m.Find(q.id);
       if (q.section != section || derived == nullptr || printer.Printed(q.name)) continue;
       if (!opened.count(section)) os << heading(section);
-      os << Escape(derived->description) << ":\n";
+      std::string lead = Escape(derived->description);
+      lead[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(lead[0])));
+      os << lead << ":\n";
       print(q.id);
     }
   };
