@@ -650,7 +650,8 @@ const KnownMiss* FindKnownMiss(const std::string& model, const std::string& quan
   return nullptr;
 }
 
-// The enforced bound; 0 if the table has none (a quantity this test does not know: fails).
+// The enforced bound: the tables' measured one, else the target (a quantity the tables do not
+// list, a new one for example, must meet it).
 double Bound(const std::string& model, const std::string& quantity, PointSet set) {
   if (TargetApplies(model, quantity)) {
     const KnownMiss* miss = FindKnownMiss(model, quantity, set);
@@ -667,7 +668,7 @@ double Bound(const std::string& model, const std::string& quantity, PointSet set
   for (const ModelBound& b : kMeasuredMomentum) {
     if (model == b.model && quantity == b.quantity) return b.bound;
   }
-  return 0;
+  return kTarget;
 }
 
 std::string Describe(const Config& c) {
@@ -769,7 +770,6 @@ TEST_P(AccuracyTest, KernelsMatchFiftyDigitReference) {
     }
     RecordProperty("max_eps." + name, std::to_string(s.max));
     RecordProperty("median_eps." + name, std::to_string(s.Median()));
-    EXPECT_GT(bound, 0) << "no accuracy bound for " << tc.model << " " << name << " (add it to kMeasured)";
     EXPECT_LE(s.max * kEps, bound) << tc.model << " " << name << " on " << SetName(tc.set) << ": max error " << s.max
                                    << " eps at " << Describe(m.points[s.worst]);
     // A kernel that is singular on an ordinary point would be a wrong guard.
