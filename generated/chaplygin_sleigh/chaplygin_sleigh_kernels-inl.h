@@ -191,4 +191,17 @@ void Kernels<Scalar>::CenterOfMass(const Shape& r, const Params<Scalar>& p, Eige
   out(1) = Scalar(0);
 }
 
+// wheel-contact-points
+template <typename Scalar>
+void Kernels<Scalar>::WheelContactPoints(const Shape& r, const Params<Scalar>& p, Eigen::Ref<WheelContactPointsType> out) noexcept {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  static_cast<void>(r);
+  static_cast<void>(p);
+  out(0) = Scalar(0);
+  out(1) = Scalar(0);
+  out(2) = Scalar(0);
+}
+
 }  // namespace locogen::models::chaplygin_sleigh

@@ -67,6 +67,7 @@ struct Kernels {
   using BodyAccelerationType = Eigen::Matrix<Scalar, 3, 1>;
   using LinkPosesType = Eigen::Matrix<Scalar, 1, 4>;
   using CenterOfMassType = Eigen::Matrix<Scalar, 2, 1>;
+  using WheelContactPointsType = Eigen::Matrix<Scalar, 1, 3>;
 
   /// constraint-matrix: Pfaffian constraint matrix omega(q), one no-slip row per wheel: omega(q) qdot = 0.
   /// 1 x 3. Ops after CSE: 1 add, 0 mul, 0 div, 2 trig.
@@ -115,6 +116,10 @@ struct Kernels {
   /// center-of-mass: centre of mass of the links (link centres if no masses are given), body frame.
   /// 2 x 1. Ops after CSE: 0 add, 0 mul, 0 div, 0 trig.
   static void CenterOfMass(const Shape& r, const Params<Scalar>& p, Eigen::Ref<CenterOfMassType> out) noexcept;
+
+  /// wheel-contact-points: contact point (x, y) and rolling heading of every wheel in the body frame, one row per constraint row (link order).
+  /// 1 x 3. Ops after CSE: 0 add, 0 mul, 0 div, 0 trig.
+  static void WheelContactPoints(const Shape& r, const Params<Scalar>& p, Eigen::Ref<WheelContactPointsType> out) noexcept;
 };
 
 extern template struct Kernels<double>;

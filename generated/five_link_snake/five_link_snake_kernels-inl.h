@@ -3186,4 +3186,37 @@ runtime::Status Kernels<Scalar>::CenterOfMass(const Shape& r, const Params<Scala
   return runtime::Status::kOk;
 }
 
+// wheel-contact-points
+template <typename Scalar>
+void Kernels<Scalar>::WheelContactPoints(const Shape& r, const Params<Scalar>& p, Eigen::Ref<WheelContactPointsType> out) noexcept {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  const Scalar t0 = Scalar(0.5) * p.L;
+  const Scalar t1 = r(0) + r(1);
+  const Scalar t2 = cos(t1);
+  const Scalar t3 = sin(Scalar(0.5) * r(1));
+  const Scalar t4 = cos(Scalar(0.5) * r(1));
+  const Scalar t5 = runtime::CosOfSum(r(1), t4 * t4, -t3 * t3);
+  const Scalar t6 = sin(t1);
+  const Scalar t7 = runtime::SinOfSum(r(1), t3 * t4, t4 * t3);
+  const Scalar t8 = sin(Scalar(0.5) * r(2));
+  const Scalar t9 = cos(Scalar(0.5) * r(2));
+  const Scalar t10 = runtime::CosOfSum(r(2), t9 * t9, -t8 * t8);
+  const Scalar t11 = Scalar(0.5) * p.l * t10;
+  const Scalar t12 = r(2) + r(3);
+  const Scalar t13 = cos(t12);
+  const Scalar t14 = sin(t12);
+  const Scalar t15 = runtime::SinOfSum(r(2), t8 * t9, t9 * t8);
+  out(0, 0) = t0 + Scalar(0.5) * p.L * t2 + p.l * t5;
+  out(0, 1) = Scalar(0.5) * p.L * t6 + p.l * t7;
+  out(0, 2) = t1;
+  out(1, 0) = Scalar(0);
+  out(1, 1) = Scalar(0);
+  out(1, 2) = Scalar(0);
+  out(2, 0) = -(t0 + t11) - (Scalar(0.5) * p.L * t13 + t11);
+  out(2, 1) = Scalar(0.5) * p.L * t14 + p.l * t15;
+  out(2, 2) = -r(2) - r(3);
+}
+
 }  // namespace locogen::models::five_link_snake

@@ -83,6 +83,7 @@ struct Kernels {
   using BodyAccelerationType = Eigen::Matrix<Scalar, 3, 1>;
   using LinkPosesType = Eigen::Matrix<Scalar, 5, 4>;
   using CenterOfMassType = Eigen::Matrix<Scalar, 2, 1>;
+  using WheelContactPointsType = Eigen::Matrix<Scalar, 3, 3>;
 
   /// constraint-matrix: Pfaffian constraint matrix omega(q), one no-slip row per wheel: omega(q) qdot = 0.
   /// 3 x 7. Ops after CSE: 20 add, 45 mul, 0 div, 14 trig.
@@ -231,6 +232,10 @@ struct Kernels {
   /// Singular where the constraint determinant vanishes (the singular set above).
   static runtime::Status CenterOfMass(const Shape& r, const Params<Scalar>& p, Eigen::Ref<CenterOfMassType> out,
       Scalar* determinant = nullptr, Scalar tolerance = runtime::DefaultTolerance<Scalar>()) noexcept;
+
+  /// wheel-contact-points: contact point (x, y) and rolling heading of every wheel in the body frame, one row per constraint row (link order).
+  /// 3 x 3. Ops after CSE: 46 add, 62 mul, 0 div, 8 trig.
+  static void WheelContactPoints(const Shape& r, const Params<Scalar>& p, Eigen::Ref<WheelContactPointsType> out) noexcept;
 };
 
 extern template struct Kernels<double>;

@@ -2588,4 +2588,32 @@ runtime::Status Kernels<Scalar>::CenterOfMass(const Shape& r, const Params<Scala
   return runtime::Status::kOk;
 }
 
+// wheel-contact-points
+template <typename Scalar>
+void Kernels<Scalar>::WheelContactPoints(const Shape& r, const Params<Scalar>& p, Eigen::Ref<WheelContactPointsType> out) noexcept {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  const Scalar t0 = Scalar(-0.25) * p.l1;
+  const Scalar t1 = sin(Scalar(0.5) * r(0));
+  const Scalar t2 = cos(Scalar(0.5) * r(0));
+  const Scalar t3 = runtime::SinOfSum(r(0), t1 * t2, t2 * t1);
+  const Scalar t4 = runtime::CosOfSum(r(0), t2 * t2, -t1 * t1);
+  const Scalar t5 = Scalar(0.5) * p.l2 * t4;
+  const Scalar t6 = -(Scalar(0.5) * p.l1 + t5);
+  const Scalar t7 = -r(0);
+  const Scalar t8 = r(0) - r(1);
+  const Scalar t9 = cos(t8);
+  const Scalar t10 = sin(t8);
+  out(0, 0) = t0 + p.d1;
+  out(0, 1) = Scalar(0);
+  out(0, 2) = p.beta;
+  out(1, 0) = t0 + p.w2 * t3 + t6;
+  out(1, 1) = Scalar(0.5) * p.l2 * t3 + p.w2 * t4;
+  out(1, 2) = t7;
+  out(2, 0) = t0 - p.d3 * t9 + t6 - (t5 + Scalar(0.5) * p.l3 * t9);
+  out(2, 1) = p.l2 * t3 + Scalar(0.5) * p.l3 * t10 + p.d3 * t10;
+  out(2, 2) = t7 + r(1) - p.beta;
+}
+
 }  // namespace locogen::models::offset_wheel_snake

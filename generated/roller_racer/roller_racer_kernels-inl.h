@@ -1289,4 +1289,21 @@ void Kernels<Scalar>::CenterOfMass(const Shape& r, const Params<Scalar>& p, Eige
   out(1) = Scalar(2) * p.d1 * p.m1 * t1 * t2 * t3;
 }
 
+// wheel-contact-points
+template <typename Scalar>
+void Kernels<Scalar>::WheelContactPoints(const Shape& r, const Params<Scalar>& p, Eigen::Ref<WheelContactPointsType> out) noexcept {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  const Scalar t0 = Scalar(0.5) * r(0);
+  const Scalar t1 = sin(t0);
+  const Scalar t2 = cos(t0);
+  out(0, 0) = -(p.d1 * t1 * t1 - p.d1 * t2 * t2 - p.d2);
+  out(0, 1) = Scalar(2) * p.d1 * t1 * t2;
+  out(0, 2) = r(0);
+  out(1, 0) = Scalar(0);
+  out(1, 1) = Scalar(0);
+  out(1, 2) = Scalar(0);
+}
+
 }  // namespace locogen::models::roller_racer

@@ -858,4 +858,18 @@ void Kernels<Scalar>::CenterOfMass(const Shape& r, const Params<Scalar>& p, Eige
   out(1) = Scalar(0);
 }
 
+// wheel-contact-points
+template <typename Scalar>
+void Kernels<Scalar>::WheelContactPoints(const Shape& r, const Params<Scalar>& p, Eigen::Ref<WheelContactPointsType> out) noexcept {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  out(0, 0) = p.l;
+  out(0, 1) = Scalar(0);
+  out(0, 2) = r(0);
+  out(1, 0) = -p.l;
+  out(1, 1) = Scalar(0);
+  out(1, 2) = -r(0);
+}
+
 }  // namespace locogen::models::snakeboard

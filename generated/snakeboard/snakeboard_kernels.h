@@ -81,6 +81,7 @@ struct Kernels {
   using BodyAccelerationType = Eigen::Matrix<Scalar, 3, 1>;
   using LinkPosesType = Eigen::Matrix<Scalar, 1, 4>;
   using CenterOfMassType = Eigen::Matrix<Scalar, 2, 1>;
+  using WheelContactPointsType = Eigen::Matrix<Scalar, 2, 3>;
 
   /// constraint-matrix: Pfaffian constraint matrix omega(q), one no-slip row per wheel: omega(q) qdot = 0.
   /// 2 x 5. Ops after CSE: 14 add, 15 mul, 0 div, 6 trig.
@@ -225,6 +226,10 @@ struct Kernels {
   /// center-of-mass: centre of mass of the links (link centres if no masses are given), body frame.
   /// 2 x 1. Ops after CSE: 0 add, 0 mul, 0 div, 0 trig.
   static void CenterOfMass(const Shape& r, const Params<Scalar>& p, Eigen::Ref<CenterOfMassType> out) noexcept;
+
+  /// wheel-contact-points: contact point (x, y) and rolling heading of every wheel in the body frame, one row per constraint row (link order).
+  /// 2 x 3. Ops after CSE: 2 add, 0 mul, 0 div, 0 trig.
+  static void WheelContactPoints(const Shape& r, const Params<Scalar>& p, Eigen::Ref<WheelContactPointsType> out) noexcept;
 };
 
 extern template struct Kernels<double>;

@@ -277,6 +277,16 @@ runtime::Status EvalCenterOfMass(const runtime::EvalArgs& a, double* out, double
   return runtime::Status::kOk;
 }
 
+runtime::Status EvalWheelContactPoints(const runtime::EvalArgs& a, double* out, double* determinant) noexcept {
+  if (a.shape == nullptr || a.params == nullptr) return runtime::Status::kMissingInput;
+  K::WheelContactPointsType m;
+  static_cast<void>(determinant);
+  K::WheelContactPoints(Eigen::Map<const K::Shape>(a.shape), ToParams(a.params), m);
+  Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> dst(out);
+  dst = m;
+  return runtime::Status::kOk;
+}
+
 const char* CheckParams(const double* v) noexcept {
   if (!std::isfinite(v[0])) return "parameter 'L' must be finite";
   if (!(v[0] > 0)) return "parameter 'L' must be > 0";
@@ -331,6 +341,7 @@ constexpr runtime::QuantityInfo kQuantities[] = {
     {"body-acceleration", "body acceleration xidot = K rddot + (dK/dt) rdot", 3, 1, runtime::kInputShapeVelocity | runtime::kInputShapeAcceleration, true, &EvalBodyAcceleration},
     {"link-poses", "pose (x, y, heading) and length of every link, centre in the body frame, head to tail", 3, 4, 0u, false, &EvalLinkPoses},
     {"center-of-mass", "centre of mass of the links (link centres if no masses are given), body frame", 2, 1, 0u, false, &EvalCenterOfMass},
+    {"wheel-contact-points", "contact point (x, y) and rolling heading of every wheel in the body frame, one row per constraint row (link order)", 3, 3, 0u, false, &EvalWheelContactPoints},
 };
 
 }  // namespace

@@ -78,6 +78,7 @@ struct Kernels {
   using BodyAccelerationType = Eigen::Matrix<Scalar, 3, 1>;
   using LinkPosesType = Eigen::Matrix<Scalar, 3, 4>;
   using CenterOfMassType = Eigen::Matrix<Scalar, 2, 1>;
+  using WheelContactPointsType = Eigen::Matrix<Scalar, 3, 3>;
 
   /// constraint-matrix: Pfaffian constraint matrix omega(q), one no-slip row per wheel: omega(q) qdot = 0.
   /// 3 x 5. Ops after CSE: 6 add, 7 mul, 0 div, 8 trig.
@@ -232,6 +233,10 @@ struct Kernels {
   /// center-of-mass: centre of mass of the links (link centres if no masses are given), body frame.
   /// 2 x 1. Ops after CSE: 27 add, 45 mul, 0 div, 4 trig.
   static void CenterOfMass(const Shape& r, const Params<Scalar>& p, Eigen::Ref<CenterOfMassType> out) noexcept;
+
+  /// wheel-contact-points: contact point (x, y) and rolling heading of every wheel in the body frame, one row per constraint row (link order).
+  /// 3 x 3. Ops after CSE: 2 add, 10 mul, 0 div, 4 trig.
+  static void WheelContactPoints(const Shape& r, const Params<Scalar>& p, Eigen::Ref<WheelContactPointsType> out) noexcept;
 };
 
 extern template struct Kernels<double>;

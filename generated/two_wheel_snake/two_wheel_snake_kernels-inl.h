@@ -2904,4 +2904,24 @@ void Kernels<Scalar>::CenterOfMass(const Shape& r, const Params<Scalar>& p, Eige
   out(1) = p.L * t0 * (p.m1 * t5 * t2 + p.m3 * t6 * t4);
 }
 
+// wheel-contact-points
+template <typename Scalar>
+void Kernels<Scalar>::WheelContactPoints(const Shape& r, const Params<Scalar>& p, Eigen::Ref<WheelContactPointsType> out) noexcept {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  const Scalar t0 = Scalar(0.5) * r(0);
+  const Scalar t1 = cos(t0);
+  const Scalar t2 = sin(t0);
+  const Scalar t3 = Scalar(0.5) * r(1);
+  const Scalar t4 = cos(t3);
+  const Scalar t5 = sin(t3);
+  out(0, 0) = p.L * t1 * t1;
+  out(0, 1) = p.L * t2 * t1;
+  out(0, 2) = r(0);
+  out(1, 0) = -p.L * t4 * t4;
+  out(1, 1) = p.L * t5 * t4;
+  out(1, 2) = -r(1);
+}
+
 }  // namespace locogen::models::two_wheel_snake

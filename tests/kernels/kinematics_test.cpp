@@ -26,8 +26,8 @@ class KinematicsTest : public ::testing::TestWithParam<const runtime::ModelInfo*
 /// The models with momentum (mixed and purely mechanical).
 class MomentumKinematicsTest : public KinematicsTest {};
 
-// What each model has: the constraint matrix and its rank condition (with wheels), the
-// reconstruction K, W, A (with shape variables).
+// What each model has: the constraint matrix, its rank condition and the wheels' contact points
+// (with wheels), the reconstruction K, W, A (with shape variables).
 TEST_P(KinematicsTest, MatchesIndependentReference) {
   const runtime::ModelInfo& m = *GetParam();
   std::mt19937 rng(20161214);
@@ -59,6 +59,22 @@ TEST_P(KinematicsTest, MatchesIndependentReference) {
     if (wheels) {
       errs.push_back(
           RelativeError(Eval(m, "constraint-matrix", r, theta, params).value, reference::ConstraintMatrix(chain, q)));
+    }
+    if (wheels) {
+      // The contact points against the reference's forward kinematics in the body frame
+      // (q = (0, 0, 0, r)); the rolling headings psi against its constraint rows, whose group
+      // part at theta = 0 is (sin psi, -cos psi, ...).
+      Eigen::VectorXd q0 = Eigen::VectorXd::Zero(3 + s);
+      q0.tail(s) = r;
+      const Evaluated w = Eval(m, "wheel-contact-points", r, theta, params);
+      const Eigen::MatrixXd ref_points = reference::ContactPoints(chain, q0);
+      const Eigen::MatrixXd ref_rows = reference::ConstraintMatrix(chain, q0);
+      ASSERT_EQ(w.value.rows(), ref_points.cols());
+      Eigen::MatrixXd direction(w.value.rows(), 2);
+      for (Eigen::Index i = 0; i < w.value.rows(); ++i)
+        direction.row(i) << std::sin(w.value(i, 2)), -std::cos(w.value(i, 2));
+      errs.push_back(RelativeError(w.value.leftCols(2).transpose(), ref_points));
+      errs.push_back(RelativeError(direction, ref_rows.leftCols(2)));
     }
     if (rank) {
       errs.push_back(std::abs(Eval(m, "constraint-determinant", r, theta, params).value(0, 0) - ref_D) /

@@ -333,6 +333,24 @@ std::vector<Quantity> GeometryQuantities(const Plan& plan, HalfAngleForms& forms
   out.push_back(MakeQuantity(QuantityId::kCenterOfMass, 2, 1,
                              structured ? CenterOfMassIR(ctx, poses) : CenterOfMassClosedForm(forms, kin)));
   out.back().closed_form = !structured;
+  if (kin.wheels.empty()) return out;
+  RationalMatrix wheels;
+  if (structured) {
+    for (const IrWheel& w : WheelsIR(ctx, kin, poses))
+      wheels.entries.insert(wheels.entries.end(), {w.x, w.y, w.heading});
+  } else {
+    std::vector<ex> ring;
+    for (const WheelGeometry& w : kin.wheels) ring.insert(ring.end(), {w.contact.x, w.contact.y});
+    const RationalMatrix xy = forms.Matrix(ring);
+    for (std::size_t i = 0; i < kin.wheels.size(); ++i) {
+      wheels.entries.insert(wheels.entries.end(),
+                            {xy.entries[2 * i], xy.entries[2 * i + 1],
+                             HeadingIR(ctx, kin.wheels[i].heading_of, kin.wheels[i].axle, false)});
+    }
+    wheels.guard = xy.guard;
+  }
+  out.push_back(MakeQuantity(QuantityId::kWheelContactPoints, static_cast<int>(kin.wheels.size()), 3, wheels));
+  out.back().closed_form = !structured;
   return out;
 }
 
