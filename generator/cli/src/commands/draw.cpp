@@ -192,7 +192,7 @@ int RunDraw(const DrawArgs& a) {
   }
   for (std::size_t k = 0; k < picture->wheels.size(); ++k) {
     const auto& w = picture->wheels[k];
-    wheels.push_back(Json{{"link", geo.links[static_cast<std::size_t>(geo.wheels[k].link)]},
+    wheels.push_back(Json{{"link", geo.links[static_cast<std::size_t>(geo.wheel_links[k])]},
                           {"contact", Point(w[0], w[1])},
                           {"rolling_direction", w[2]}});
   }

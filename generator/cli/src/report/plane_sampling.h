@@ -18,6 +18,7 @@ constexpr const char* kConnection = "local-connection";
 constexpr const char* kHeight = "height-function";
 constexpr const char* kDeterminant = "constraint-determinant";
 constexpr const char* kLinkPoses = "link-poses";
+constexpr const char* kWheelContactPoints = "wheel-contact-points";
 constexpr const char* kMomentumConnection = "momentum-connection";
 
 bool AllFinite(const std::vector<double>& v);

@@ -22,7 +22,7 @@ int ShapeIndex(const gen::ModelSpec& spec, gen::ShapeKind kind, int index) {
   for (std::size_t k = 0; k < spec.shape.size(); ++k) {
     if (spec.shape[k].kind == kind && spec.shape[k].index == index) return static_cast<int>(k);
   }
-  throw std::logic_error("robot drawing: no shape variable for a steering variable or rotor");
+  throw std::logic_error("robot drawing: no shape variable for a rotor");
 }
 
 }  // namespace
@@ -51,22 +51,7 @@ RobotGeometry GeometryOf(const gen::ModelSpec& spec, const std::vector<double>& 
   for (std::size_t l = 0; l < spec.links.size(); ++l) {
     const gen::Link& link = spec.links[l];
     geo.links.push_back(link.name);
-    for (const gen::Wheel& w : link.wheels) {
-      RobotGeometry::Wheel out;
-      out.link = static_cast<int>(l);
-      out.position = value(w.position.value, "the position of a wheel of link " + link.name);
-      out.lateral = value(w.lateral.value, "the lateral offset of a wheel of link " + link.name);
-      // The axle angle is a parameter expression plus an integer combination of steering variables.
-      GiNaC::exmap straight;
-      for (const gen::Steering& st : spec.steering) straight[st.symbol] = 0;
-      const std::string what = "the axle angle of a wheel of link " + link.name;
-      out.axle_angle = value(w.axle_angle.value.subs(straight), what);
-      for (std::size_t k = 0; k < spec.steering.size(); ++k) {
-        const double c = value(w.axle_angle.value.diff(GiNaC::ex_to<GiNaC::symbol>(spec.steering[k].symbol)), what);
-        if (c != 0) out.steering.emplace_back(ShapeIndex(spec, gen::ShapeKind::kSteering, static_cast<int>(k)), c);
-      }
-      geo.wheels.push_back(out);
-    }
+    geo.wheel_links.insert(geo.wheel_links.end(), link.wheels.size(), static_cast<int>(l));
   }
   for (std::size_t k = 0; k < spec.rotors.size(); ++k) {
     const gen::Rotor& r = spec.rotors[k];
@@ -96,11 +81,13 @@ std::optional<RobotPicture> Picture(Sampler& sampler, const RobotGeometry& geome
     const double c = std::cos(pose(u, 2)), s = std::sin(pose(u, 2));
     return Apply(g, pose(u, 0) + c * along - s * left, pose(u, 1) + s * along + c * left);
   };
-  for (const RobotGeometry::Wheel& w : geometry.wheels) {
-    double heading = g[2] + pose(static_cast<std::size_t>(w.link), 2) + w.axle_angle;
-    for (const auto& [index, coefficient] : w.steering) heading += coefficient * r[static_cast<std::size_t>(index)];
-    const auto x = on_link(w.link, w.position, w.lateral);
-    p.wheels.push_back({x[0], x[1], heading});
+  if (!geometry.wheel_links.empty()) {
+    const auto contacts = sampler.Shape(kWheelContactPoints, r);
+    if (!contacts || contacts->size() != 3 * geometry.wheel_links.size()) return std::nullopt;
+    for (std::size_t k = 0; k < geometry.wheel_links.size(); ++k) {
+      const auto x = Apply(g, (*contacts)[3 * k], (*contacts)[3 * k + 1]);
+      p.wheels.push_back({x[0], x[1], g[2] + (*contacts)[3 * k + 2]});
+    }
   }
   for (const RobotGeometry::Rotor& rotor : geometry.rotors) {
     const auto x = on_link(rotor.link, rotor.position, 0);

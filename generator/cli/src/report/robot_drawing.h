@@ -1,8 +1,9 @@
 // The robot as a picture: links, joints, each wheel at its contact point with its rolling
-// direction, rotors, the body frame and the centre of mass, at one shape. The link poses and the
-// centre of mass come from the kernels (link-poses, center-of-mass); where the wheels and rotors
-// sit on their links comes from the spec (its expressions at the parameter values), so a wheel is
-// drawn exactly where the constraint puts it and a link without a wheel has none. `locogen draw`
+// direction, rotors, the body frame and the centre of mass, at one shape. The link poses, the
+// wheels' contact points and rolling headings and the centre of mass come from the kernels
+// (link-poses, wheel-contact-points, center-of-mass), so a wheel is drawn exactly where the
+// constraint puts it and a link without a wheel has none; where a rotor sits on its link comes
+// from the spec (its expression at the parameter values). `locogen draw`
 // draws one picture (commands/draw.cpp); the report's trajectory plot draws the snapshots of a run
 // with the same data rows and layers.
 #pragma once
@@ -20,23 +21,16 @@
 
 namespace locogen::cli::report {
 
-/// Where the wheels and rotors sit on their links, at numeric parameter values.
+/// Which link carries each wheel, and where the rotors sit on their links at numeric parameter
+/// values.
 struct RobotGeometry {
-  struct Wheel {
-    int link = 0;
-    double position = 0;    ///< along the link from its centre, towards the head
-    double lateral = 0;     ///< to the link's left
-    double axle_angle = 0;  ///< the rolling direction relative to the link axis, without steering
-    /// The steering variables in the axle angle: (shape index, integer coefficient).
-    std::vector<std::pair<int, double>> steering;
-  };
   struct Rotor {
     int link = 0;
     double position = 0;  ///< along the link from its centre
     int shape_index = 0;  ///< its angle relative to the link
   };
   std::vector<std::string> links;  ///< names, head to tail
-  std::vector<Wheel> wheels;
+  std::vector<int> wheel_links;    ///< the link of each wheel, in constraint-row order
   std::vector<Rotor> rotors;
 };
 
@@ -59,8 +53,8 @@ struct RobotPicture {
   double scale = 0;                           ///< the mean link length (the size of the marks)
 };
 
-/// The picture at shape `r` and body pose `g` = (x, y, theta); nullopt where link-poses cannot be
-/// evaluated (a singular configuration, non-finite values).
+/// The picture at shape `r` and body pose `g` = (x, y, theta); nullopt where link-poses or
+/// wheel-contact-points cannot be evaluated (a singular configuration, non-finite values).
 std::optional<RobotPicture> Picture(Sampler& sampler, const RobotGeometry& geometry, const std::vector<double>& r,
                                     const Eigen::Vector3d& g);
 
