@@ -28,7 +28,7 @@ include(LocogenSanitizers)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED CONFIG)  # header-only: Boost.Odeint in the runtime's simulator
-# Gait design (runtime/src/gait_*.cpp, `locogen optimize-gait`): NLopt's SLSQP, starts in parallel.
+# Gait design (runtime/src/gait_optimization/, `locogen optimize-gait`): NLopt's SLSQP, starts in parallel.
 find_package(NLopt 2.6 REQUIRED CONFIG)
 find_package(OpenMP COMPONENTS CXX)
 if(LOCOGEN_BUILD_GENERATOR)
@@ -47,7 +47,7 @@ endif()
 include(LocogenGenerate)
 add_subdirectory(models)
 if(LOCOGEN_BUILD_GENERATOR)
-  add_subdirectory(generator/cli)
+  add_subdirectory(cli)
 endif()
 
 if(LOCOGEN_BUILD_TESTS)

@@ -10,7 +10,7 @@
 
 #include "bench_variants.h"
 #include "naive_emitter.h"
-#include "locogen/model/derived_model.h"
+#include "locogen/pipeline/derived_model.h"
 #include "locogen/spec/spec_parser.h"
 
 namespace locogen::bench {

@@ -21,7 +21,7 @@
 
 #include <ginac/ginac.h>
 
-#include "locogen/model/derived_model.h"
+#include "locogen/pipeline/derived_model.h"
 
 namespace locogen::gen {
 

@@ -7,7 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "locogen/core/diagnostics.h"
-#include "locogen/model/pipeline.h"
+#include "locogen/driver/pipeline.h"
 #include "naive_emitter.h"
 
 int main(int argc, char** argv) {

@@ -16,19 +16,20 @@ add_library(locogen_core STATIC
   src/ir/expr.cpp src/ir/text.cpp
   src/symbolic/context.cpp src/symbolic/half_angle.cpp
   src/plan/plan.cpp
-  src/model/quantity.cpp
+  src/catalogue/quantity.cpp
   src/kinematics/kinematics.cpp
   src/constraints/constraints.cpp src/constraints/zero_set.cpp
   src/inertia/inertia.cpp
   src/connection/connection.cpp
   src/brackets/brackets.cpp
   src/dynamics/ldl.cpp src/dynamics/dynamics.cpp
-  src/model/derived_model.cpp src/model/pipeline.cpp
+  src/pipeline/derived_model.cpp
   src/emit/straight_line.cpp src/emit/kernel_body.cpp src/emit/cpp_emitter.cpp src/emit/latex_emitter.cpp
   # the LaTeX document's printer (emit/latex_emitter.h): forms, closed forms, layout, quantities
-  src/latex/form.cpp src/latex/form_break.cpp src/latex/ir_form.cpp src/latex/readable.cpp
-  src/latex/readable_ring.cpp src/latex/readable_trig.cpp src/latex/layout.cpp src/latex/printer.cpp
-  src/latex/relations.cpp src/latex/paper_appendix.cpp src/latex/escape.cpp
+  src/emit/latex/form.cpp src/emit/latex/form_break.cpp src/emit/latex/ir_form.cpp src/emit/latex/readable.cpp
+  src/emit/latex/readable_ring.cpp src/emit/latex/readable_trig.cpp src/emit/latex/layout.cpp src/emit/latex/printer.cpp
+  src/emit/latex/relations.cpp src/emit/latex/paper_appendix.cpp src/emit/latex/escape.cpp
+  src/driver/pipeline.cpp
   src/eval/evaluator.cpp)
 target_include_directories(locogen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(locogen_core PUBLIC locogen_spec GiNaC::GiNaC locogen::runtime)

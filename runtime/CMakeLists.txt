@@ -18,8 +18,8 @@ locogen_target_sanitizers(locogen_runtime)
 
 # locogen_gait_optimization: gait design on the runtime (gait_optimization.h), with NLopt (SLSQP)
 # and OpenMP over the starts; a library of its own so that the runtime stays Eigen-only.
-add_library(locogen_gait_optimization STATIC src/gait_reconstruction.cpp src/gait_constraints.cpp
-            src/gait_optimization.cpp)
+add_library(locogen_gait_optimization STATIC src/gait_optimization/gait_reconstruction.cpp
+            src/gait_optimization/gait_constraints.cpp src/gait_optimization/gait_optimization.cpp)
 add_library(locogen::gait_optimization ALIAS locogen_gait_optimization)
 target_link_libraries(locogen_gait_optimization PUBLIC locogen_runtime PRIVATE NLopt::nlopt)
 if(OpenMP_CXX_FOUND)

@@ -44,7 +44,7 @@
 
 #include "bench_variants.h"
 #include "locogen/eval/evaluator.h"
-#include "locogen/model/pipeline.h"
+#include "locogen/driver/pipeline.h"
 #include "locogen/models/builtin.h"
 #include "locogen/runtime/model.h"
 

@@ -3,9 +3,9 @@
 # stdout and stderr, files written; label cli), and a few cases as processes (locogen_cli_test,
 # label cli): the executable's own wiring. Run from the source directory: paths in ARGS are
 # relative to it. Built with the generator only (`locogen` links it).
-locogen_gtest(gait_file_test SOURCES gait_file_test.cpp ${PROJECT_SOURCE_DIR}/generator/cli/src/gait_file.cpp
+locogen_gtest(gait_file_test SOURCES gait_file_test.cpp ${PROJECT_SOURCE_DIR}/cli/src/gait_file.cpp
               LIBS locogen_spec locogen::runtime yaml-cpp)
-target_include_directories(gait_file_test PRIVATE ${PROJECT_SOURCE_DIR}/generator/cli/src)
+target_include_directories(gait_file_test PRIVATE ${PROJECT_SOURCE_DIR}/cli/src)
 
 # ---- bad specs: tests/specs/{bad,unsupported}/NAME.yaml start with "# expect: REGEX" ---------
 # The whole corpus runs in process: bad/ through the parser (SpecCorpusTest, spec_parser_test),

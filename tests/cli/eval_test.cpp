@@ -1,4 +1,4 @@
-// `locogen eval` through its command function (generator/cli/src/commands/eval.cpp,
+// `locogen eval` through its command function (cli/src/commands/eval.cpp,
 // eval_batch.cpp): a batch of configurations (--shapes-file) gives exactly what one evaluation per
 // configuration gives, in JSON lines or CSV; input errors name their line; the momentum of a
 // system with momentum enters the body velocity as Gamma(r) p. ctest names: cli.EvalTest.*.

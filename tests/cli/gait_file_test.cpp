@@ -1,4 +1,4 @@
-// Tests of gait files (generator/cli/src/gait_file.h, docs/gaits.md): the example files under
+// Tests of gait files (cli/src/gait_file.h, docs/gaits.md): the example files under
 // tests/gaits, one diagnostic per class of error checked by its exact "file:line:col: error:"
 // prefix, and the corpus tests/gaits/bad/*.yaml, whose first line states the expected diagnostic
 // ("# expect: PATTERN": a prefix of the diagnostic in which '.' matches any character and every

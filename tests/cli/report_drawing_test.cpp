@@ -1,4 +1,4 @@
-// The robot drawing (generator/cli/src/report/robot_drawing.h) that `locogen draw` and the report's
+// The robot drawing (cli/src/report/robot_drawing.h) that `locogen draw` and the report's
 // trajectory plot share: every wheel at its contact point with its rolling direction, as the spec
 // puts it, checked against closed forms of the geometry (not against link-poses); no wheel on a
 // link without one; rotors; and the report's wheels.dat of a spec with wheels at the link ends.

@@ -1,4 +1,4 @@
-// The report's output directory (generator/cli/src/report/out_dir.h): a report removes only the
+// The report's output directory (cli/src/report/out_dir.h): a report removes only the
 // files its manifest says an earlier report wrote, refuses to overwrite files of the user's unless
 // forced, and records what it wrote.
 #include <gtest/gtest.h>

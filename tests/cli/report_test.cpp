@@ -1,4 +1,4 @@
-// Tests of `locogen report` (generator/cli/src/report/, docs/report.md): the files it writes,
+// Tests of `locogen report` (cli/src/report/, docs/report.md): the files it writes,
 // and that the data behind every plot is what the kernels and the simulator say: arrow
 // directions of the local-connection plots, the height-function maps, the singular-set contour
 // (on det = 0), the trajectory and summary.json. Needs gnuplot (and uses pdflatex when it is on

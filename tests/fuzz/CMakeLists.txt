@@ -47,8 +47,8 @@ locogen_fuzz_target(fuzz_expression
   SOURCES fuzz_expression.cpp ${expression_sources}
   INCLUDES ${src}/runtime/include)
 locogen_fuzz_target(fuzz_gait_file
-  SOURCES fuzz_gait_file.cpp ${src}/generator/cli/src/gait_file.cpp ${spec_sources} ${expression_sources}
-  INCLUDES ${src}/generator/include ${src}/generator/cli/src ${src}/runtime/include
+  SOURCES fuzz_gait_file.cpp ${src}/cli/src/gait_file.cpp ${spec_sources} ${expression_sources}
+  INCLUDES ${src}/generator/include ${src}/cli/src ${src}/runtime/include
   LIBS GiNaC::GiNaC yaml-cpp Eigen3::Eigen)
 add_custom_target(fuzz_targets DEPENDS fuzz_spec_parser fuzz_expression fuzz_gait_file)
 

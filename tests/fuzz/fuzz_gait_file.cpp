@@ -1,4 +1,4 @@
-// libFuzzer target: gait files (`locogen simulate --gait-file F`, generator/cli/src/gait_file.h),
+// libFuzzer target: gait files (`locogen simulate --gait-file F`, cli/src/gait_file.h),
 // YAML with Fourier series or expressions. Contract: returns a gait with the model's shape
 // variables or throws SpecError "fuzz-gait.yaml:L:C: error: ..." (line and column >= 1); the
 // gait evaluates to finite or NaN values. Anything else is a finding.

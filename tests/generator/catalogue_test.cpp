@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "locogen/catalogue/catalogue.h"
-#include "locogen/model/quantity.h"
+#include "locogen/catalogue/quantity.h"
 #include "locogen/models/builtin.h"
 
 namespace locogen::gen {

@@ -1,4 +1,4 @@
-// The tests that the LaTeX document's paper appendix (generator/src/latex/paper_appendix.cpp) and
+// The tests that the LaTeX document's paper appendix (generator/src/emit/latex/paper_appendix.cpp) and
 // docs/paper-differences.md cite as evidence exist: every "SuiteTest.Name" there (a parameterised
 // instance "/param" stripped) is defined by a TEST, TEST_F or TEST_P in tests/. A renamed test
 // left the document citing one that no longer existed (issue 18).
@@ -38,7 +38,7 @@ TEST(CitationsTest, EveryCitedTestExists) {
   ASSERT_GT(defined.size(), 100u);
   const std::regex citation(R"(\b([A-Z]\w*Test)(?:\.(\w+))?\b)");
   int cited = 0;
-  for (const char* file : {"generator/src/latex/paper_appendix.cpp", "docs/paper-differences.md"}) {
+  for (const char* file : {"generator/src/emit/latex/paper_appendix.cpp", "docs/paper-differences.md"}) {
     const std::string text = Read(SourcePath(file));
     for (std::sregex_iterator m(text.begin(), text.end(), citation), end; m != end; ++m) {
       const std::string name = (*m)[2].matched ? (*m)[1].str() + "." + (*m)[2].str() : (*m)[1].str();

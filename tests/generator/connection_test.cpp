@@ -24,7 +24,7 @@ using stage_test::State;
 TEST(ConnectionStageTest, PaperSnakeConnectionEqualsEquation8Symbolically) {
   StageRun run = Exact("models/three_link_snake.yaml");
   Context& ctx = *run.ctx;
-  const Connection conn = ComputeConnection(ctx, run.constraints, run.lagrangian);
+  const Connection conn = ComputeConnection(ctx, run.plan.velocity, run.constraints, run.lagrangian);
   const ex L = ctx.Param(0);
   const ex s1 = ctx.Sin(0), c1 = ctx.Cos(0), s2 = ctx.Sin(1), c2 = ctx.Cos(1);
   const ex D = s1 - s2 + (s1 * c2 - c1 * s2);  // sin a1 - sin a2 + sin(a1 - a2)
@@ -45,7 +45,7 @@ TEST(ConnectionStageTest, ReconstructionSolvesTheConstraintsExactly) {
   for (const char* path :
        {"models/three_link_snake.yaml", "models/offset_wheel_snake.yaml", "models/five_link_snake.yaml"}) {
     StageRun run = Exact(path);
-    const Connection conn = ComputeConnection(*run.ctx, run.constraints, run.lagrangian);
+    const Connection conn = ComputeConnection(*run.ctx, run.plan.velocity, run.constraints, run.lagrangian);
     const std::size_t s = static_cast<std::size_t>(run.ctx->shape_dim());
     for (const auto& row : run.constraints.body_rows) {
       for (std::size_t j = 0; j < s; ++j) {
@@ -55,6 +55,31 @@ TEST(ConnectionStageTest, ReconstructionSolvesTheConstraintsExactly) {
       }
     }
   }
+}
+
+// Any choice of inputs (issue 20): with the heading rate and rdot_2 prescribed on the paper's
+// snake, the dependent components (xi_x, xi_y, rdot_1) = K u solve the constraints identically
+// (each row times the velocity vanishes in the ring), and agree with the default choice: the
+// rdot_1 this K gives, put back into the default K, reproduces the prescribed heading rate.
+TEST(ConnectionStageTest, AnyChoiceOfInputsSolvesTheConstraints) {
+  StageRun run = Exact("models/three_link_snake.yaml");
+  VelocityPartition v = run.plan.velocity;
+  v.dependent = {0, 1, v.ShapeIndex(0)};
+  v.inputs = {2, v.ShapeIndex(1)};
+  const Connection chosen = ComputeConnection(*run.ctx, v, run.constraints, run.lagrangian);
+  ASSERT_EQ(chosen.K.size(), 3u);
+  for (const auto& row : run.constraints.body_rows) {
+    for (std::size_t u = 0; u < v.inputs.size(); ++u) {
+      ex sum = row[static_cast<std::size_t>(v.inputs[u])];
+      for (std::size_t d = 0; d < v.dependent.size(); ++d)
+        sum += row[static_cast<std::size_t>(v.dependent[d])] * chosen.K[d][u];
+      EXPECT_TRUE(GiNaC::normal(sum).is_zero()) << "input " << u;
+    }
+  }
+  // Default K: xi_theta = K_31 rdot_1 + K_32 rdot_2. With u = (omega, rdot_2) = (1, 0):
+  // rdot_1 = chosen K(2, 0), and K_31 rdot_1 must be 1.
+  const Connection base = ComputeConnection(*run.ctx, run.plan.velocity, run.constraints, run.lagrangian);
+  EXPECT_TRUE(GiNaC::normal(base.K[2][0] * chosen.K[2][0] - 1).is_zero());
 }
 
 // K from the hand geometry: Og (3x3) and Or (3xs, contact velocities by central differences)

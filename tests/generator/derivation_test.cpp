@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "locogen/eval/evaluator.h"
-#include "locogen/model/pipeline.h"
+#include "locogen/driver/pipeline.h"
 #include "locogen/models/builtin.h"
 
 namespace locogen::gen {

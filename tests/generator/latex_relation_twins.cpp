@@ -1,4 +1,4 @@
-// The numeric twins of the LaTeX document's relations (generator/src/latex/relations.cpp prints
+// The numeric twins of the LaTeX document's relations (generator/src/emit/latex/relations.cpp prints
 // them): each relation's value from the printed values of the items it names, in long double, so
 // that LatexTest checks a relation's formula against the kernel it prints. Written independently
 // of the printer: if the printed relation and this twin disagree, the test fails.

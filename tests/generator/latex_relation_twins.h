@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "locogen/model/derived_model.h"
+#include "locogen/pipeline/derived_model.h"
 
 namespace locogen::gen {
 

@@ -16,12 +16,12 @@
 #include <ginac/ginac.h>
 #include <gtest/gtest.h>
 
-#include "../../generator/src/latex/form.h"
+#include "../../generator/src/emit/latex/form.h"
 #include "latex_relation_twins.h"
 #include "locogen/catalogue/catalogue.h"
 #include "locogen/emit/latex_emitter.h"
 #include "locogen/eval/evaluator.h"
-#include "locogen/model/pipeline.h"
+#include "locogen/driver/pipeline.h"
 
 namespace locogen::gen {
 namespace {

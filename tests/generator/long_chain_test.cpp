@@ -14,7 +14,7 @@
 #include <Eigen/Dense>
 
 #include "locogen/eval/evaluator.h"
-#include "locogen/model/pipeline.h"
+#include "locogen/driver/pipeline.h"
 #include "locogen/models/builtin.h"
 #include "locogen/spec/spec_parser.h"
 #include "reference/reference.h"

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "locogen/model/pipeline.h"
+#include "locogen/driver/pipeline.h"
 #include "stage_support.h"
 
 namespace locogen::gen {

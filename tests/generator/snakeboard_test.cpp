@@ -33,7 +33,7 @@
 #include <gtest/gtest.h>
 
 #include "locogen/eval/evaluator.h"
-#include "locogen/model/pipeline.h"
+#include "locogen/driver/pipeline.h"
 
 namespace locogen::gen {
 namespace {

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "locogen/core/diagnostics.h"
-#include "locogen/model/pipeline.h"
+#include "locogen/driver/pipeline.h"
 #include "stage_support.h"
 
 namespace locogen::gen {

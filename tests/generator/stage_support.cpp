@@ -52,8 +52,8 @@ StageRun Exact(const std::string& relative, const DeriveOptions& options) {
   Context& ctx = *run.ctx;
   ClassifySystem(*run.spec);
   run.lagrangian = ComputeLagrangian(ctx, run.kinematics);
-  run.connection = ComputeConnection(ctx, run.constraints, run.lagrangian);
   run.plan = MakePlan(*run.spec, options);
+  run.connection = ComputeConnection(ctx, run.plan.velocity, run.constraints, run.lagrangian);
   ChooseRepresentations(&run.plan, ctx.graph(), run.forms->Of(run.constraints.determinant), run.connection.K);
   return run;
 }

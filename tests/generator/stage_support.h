@@ -17,7 +17,7 @@
 #include "locogen/constraints/constraints.h"
 #include "locogen/inertia/inertia.h"
 #include "locogen/kinematics/kinematics.h"
-#include "locogen/model/derived_model.h"
+#include "locogen/pipeline/derived_model.h"
 #include "locogen/plan/plan.h"
 #include "locogen/spec/model_spec.h"
 #include "locogen/symbolic/context.h"

@@ -11,7 +11,7 @@
 
 #include "../../generator/src/constraints/zero_set.h"
 #include "locogen/eval/evaluator.h"
-#include "locogen/model/pipeline.h"
+#include "locogen/driver/pipeline.h"
 #include "stage_support.h"
 
 namespace locogen::gen {

@@ -51,20 +51,30 @@ RingMatrix Solve(const RingMatrix& x, const RingMatrix& y, const ex& det) {
 
 }  // namespace
 
-Connection ComputeConnection(Context& ctx, const Constraints& c, const Lagrangian& lagrangian) {
-  const std::size_t s = static_cast<std::size_t>(ctx.shape_dim());
+Connection ComputeConnection(Context& ctx, const VelocityPartition& v, const Constraints& c,
+                             const Lagrangian& lagrangian) {
   const std::size_t k = c.body_rows.size();
   const std::vector<std::vector<ex>>& E = c.momentum_basis;  // m columns
   const std::size_t m = E.size();
+  // The columns of a row over V: those of the dependent components and those of the inputs.
+  const auto columns = [](const std::vector<ex>& row, const std::vector<int>& of) {
+    std::vector<ex> out;
+    for (int j : of) out.push_back(row[static_cast<std::size_t>(j)]);
+    return out;
+  };
+  const auto negated = [](std::vector<ex> row) {
+    for (ex& x : row) x = -x;
+    return row;
+  };
   Connection conn;
   if (m == 0) {
-    // Omega = omega_xi: K = -Og^{-1} Or.
-    RingMatrix og(3), rhs(3);
-    for (std::size_t i = 0; i < 3; ++i) {
-      og[i].assign(c.body_rows[i].begin(), c.body_rows[i].begin() + 3);
-      for (std::size_t j = 0; j < s; ++j) rhs[i].push_back(-c.body_rows[i][3 + j]);
+    // Omega = omega_dep: K = -Omega_dep^{-1} Omega_in.
+    RingMatrix og, rhs;
+    for (std::size_t i = 0; i < k; ++i) {
+      og.push_back(columns(c.body_rows[i], v.dependent));
+      rhs.push_back(negated(columns(c.body_rows[i], v.inputs)));
     }
-    conn.K = Solve(og, rhs, c.determinant);
+    conn.K = Solve(og, rhs, Determinant(og, Adjugate(og)));
     return conn;
   }
   if (lagrangian.empty()) {
@@ -75,25 +85,26 @@ Connection ComputeConnection(Context& ctx, const Constraints& c, const Lagrangia
                         "lagrangian matrix)");
   }
   const RingMatrix& M = lagrangian.M;
-  // E^T M_xixi (m x 3) and E^T M_xir (m x s).
-  RingMatrix etm(m, std::vector<ex>(3)), etmr(m, std::vector<ex>(s));
+  // E^T M over V (m x (3 + s)), its dependent columns E^T M_xixi and its input columns E^T M_xir.
+  RingMatrix etm(m), etmr(m);
   for (std::size_t a = 0; a < m; ++a) {
-    for (std::size_t j = 0; j < 3 + s; ++j) {
+    std::vector<ex> row(static_cast<std::size_t>(v.size()));
+    for (std::size_t j = 0; j < row.size(); ++j) {
       ex sum = 0;
       for (std::size_t i = 0; i < 3; ++i) sum += E[a][i] * M[i][j];
-      (j < 3 ? etm[a][j] : etmr[a][j - 3]) = GiNaC::normal(sum);
+      row[j] = GiNaC::normal(sum);
     }
+    etm[a] = columns(row, v.dependent);
+    etmr[a] = columns(row, v.inputs);
   }
-  RingMatrix omega, rhs;  // Omega K = -[omega_r; E^T M_xir]
+  RingMatrix omega, rhs;  // Omega K = -[omega_in; E^T M_xir]
   for (std::size_t i = 0; i < k; ++i) {
-    omega.emplace_back(c.body_rows[i].begin(), c.body_rows[i].begin() + 3);
-    rhs.emplace_back();
-    for (std::size_t j = 0; j < s; ++j) rhs.back().push_back(-c.body_rows[i][3 + j]);
+    omega.push_back(columns(c.body_rows[i], v.dependent));
+    rhs.push_back(negated(columns(c.body_rows[i], v.inputs)));
   }
   for (std::size_t a = 0; a < m; ++a) {
     omega.push_back(etm[a]);
-    rhs.emplace_back();
-    for (std::size_t j = 0; j < s; ++j) rhs.back().push_back(-etmr[a][j]);
+    rhs.push_back(negated(etmr[a]));
   }
   conn.K = Solve(omega, rhs, Determinant(omega, Adjugate(omega)));
   // Gamma = E (E^T M_xixi E)^{-1}: G^{-1} E^T, transposed (G symmetric).
@@ -168,8 +179,8 @@ ConnectionIR ConnectionOnIR(const Plan& plan, HalfAngleForms& forms, const Conne
     RationalMatrix a{{}, out.K.guard};
     for (ir::Expr e : out.K.entries) a.entries.push_back(g.Neg(e));
     out.quantities.push_back(MakeQuantity(QuantityId::kBodyVelocityMatrix, 3, s, out.K, momentum));
-    out.quantities.push_back(
-        MakeQuantity(QuantityId::kWorldVelocityMatrix, 3, s, {RotateToWorld(forms.ctx(), out.K.entries, s), out.K.guard}));
+    out.quantities.push_back(MakeQuantity(QuantityId::kWorldVelocityMatrix, 3, s,
+                                          {RotateToWorld(forms.ctx(), out.K.entries, s), out.K.guard}));
     out.quantities.push_back(MakeQuantity(QuantityId::kLocalConnection, 3, s, a, momentum));
     RationalMatrix dk{{}, out.K.guard};  // row 3 i + a, column j: d K_aj / d r_i
     for (int i = 0; i < s; ++i) {

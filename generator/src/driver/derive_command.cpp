@@ -21,7 +21,7 @@
 
 #include "locogen/core/diagnostics.h"
 #include "locogen/core/output_sink.h"
-#include "locogen/model/pipeline.h"
+#include "locogen/driver/pipeline.h"
 
 namespace locogen::gen {
 

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "locogen/emit/straight_line.h"
-#include "locogen/model/derived_model.h"
+#include "locogen/pipeline/derived_model.h"
 
 namespace locogen::gen {
 

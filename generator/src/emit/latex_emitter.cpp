@@ -6,9 +6,9 @@
 #include <set>
 #include <sstream>
 
-#include "../latex/escape.h"
-#include "../latex/paper_appendix.h"
-#include "../latex/printer.h"
+#include "latex/escape.h"
+#include "latex/paper_appendix.h"
+#include "latex/printer.h"
 #include "locogen/runtime/version.h"
 
 namespace locogen::gen {

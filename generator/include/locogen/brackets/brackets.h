@@ -24,7 +24,7 @@
 
 #include "locogen/connection/connection.h"
 #include "locogen/ir/matrix.h"
-#include "locogen/model/quantity.h"
+#include "locogen/catalogue/quantity.h"
 #include "locogen/plan/plan.h"
 #include "locogen/symbolic/context.h"
 #include "locogen/symbolic/half_angle.h"

@@ -17,10 +17,10 @@
 
 #include <ginac/ginac.h>
 
+#include "locogen/catalogue/quantity.h"
 #include "locogen/constraints/constraints.h"
 #include "locogen/inertia/inertia.h"
 #include "locogen/ir/matrix.h"
-#include "locogen/model/quantity.h"
 #include "locogen/plan/plan.h"
 #include "locogen/symbolic/context.h"
 #include "locogen/symbolic/half_angle.h"
@@ -36,9 +36,11 @@ struct Connection {
   std::vector<GiNaC::ex> Column(int j) const;
 };
 
-/// Throws SpecError for a system with momentum but no Lagrangian (its motion depends on the
-/// inertia).
-Connection ComputeConnection(Context& ctx, const Constraints& c, const Lagrangian& lagrangian);
+/// K over the velocity partition: the constraint rows (and, with momentum, E^T M) split into the
+/// columns of the dependent components and of the inputs, K = -Omega_dep^{-1} Omega_in. Throws
+/// SpecError for a system with momentum but no Lagrangian (its motion depends on the inertia).
+Connection ComputeConnection(Context& ctx, const VelocityPartition& v, const Constraints& c,
+                             const Lagrangian& lagrangian);
 
 struct ConnectionIR {
   /// K (3 x s, row-major) and the factors it divides by: the closed form over its common

@@ -15,7 +15,7 @@
 #include <ginac/ginac.h>
 
 #include "locogen/kinematics/kinematics.h"
-#include "locogen/model/quantity.h"
+#include "locogen/catalogue/quantity.h"
 #include "locogen/plan/plan.h"
 #include "locogen/symbolic/context.h"
 #include "locogen/symbolic/half_angle.h"

@@ -21,7 +21,7 @@
 #include "locogen/connection/connection.h"
 #include "locogen/constraints/constraints.h"
 #include "locogen/inertia/inertia.h"
-#include "locogen/model/quantity.h"
+#include "locogen/catalogue/quantity.h"
 #include "locogen/plan/plan.h"
 #include "locogen/symbolic/context.h"
 

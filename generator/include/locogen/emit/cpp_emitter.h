@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "locogen/emit/straight_line.h"
-#include "locogen/model/derived_model.h"
+#include "locogen/pipeline/derived_model.h"
 
 namespace locogen::gen {
 

@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "locogen/emit/cpp_emitter.h"
-#include "locogen/model/derived_model.h"
+#include "locogen/pipeline/derived_model.h"
 
 namespace locogen::gen {
 

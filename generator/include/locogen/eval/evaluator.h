@@ -7,7 +7,7 @@
 #include <ginac/ginac.h>
 
 #include "locogen/ir/expr.h"
-#include "locogen/model/derived_model.h"
+#include "locogen/pipeline/derived_model.h"
 #include "locogen/runtime/model.h"
 
 namespace locogen::gen {

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "locogen/core/output_sink.h"
-#include "locogen/model/derived_model.h"
+#include "locogen/pipeline/derived_model.h"
 
 namespace locogen::gen {
 

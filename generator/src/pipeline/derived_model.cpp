@@ -1,4 +1,4 @@
-#include "locogen/model/derived_model.h"
+#include "locogen/pipeline/derived_model.h"
 
 #include <optional>
 
@@ -61,7 +61,7 @@ DerivedModel Derive(ModelSpec spec_in, const DeriveOptions& options) {
       m.lagrangian = ComputeLagrangian(ctx, m.kinematics);
     }
     stage("connection");
-    m.connection = ComputeConnection(ctx, m.constraints, m.lagrangian);
+    m.connection = ComputeConnection(ctx, plan.velocity, m.constraints, m.lagrangian);
     ChooseRepresentations(&plan, ctx.graph(), half_angle->Of(m.constraints.determinant), m.connection.K);
     if (plan.kinematic() && (plan.connection_closed_form || m.spec->lagrangian)) {
       stage("inertia");

@@ -352,7 +352,7 @@ std::string Printer::Block(const std::string& name) {
   order_.push_back(name);
   if (!block_open_.empty()) shown_early_.insert(name);
   block_open_.push_back(name);
-  // The markers delimit the block for tools (the report's formulas, generator/cli/src/report/formulas.h).
+  // The markers delimit the block for tools (the report's formulas, cli/src/report/formulas.h).
   std::string s = "% locogen-begin " + name + "\n\\paragraph{\\texttt{" + name + "}} $" + Symbol(name) + "$" +
                   (q->has_kernel() ? ", kernel \\texttt{" + q->function + "}" : "") + ". " + it.out.tex;
   for (const std::string& u : it.uses) {

@@ -7,7 +7,7 @@
 
 #include "commands.h"
 #include "locogen/emit/latex_emitter.h"
-#include "locogen/model/pipeline.h"
+#include "locogen/driver/pipeline.h"
 #include "locogen/models/builtin.h"
 #include "locogen/spec/spec_parser.h"
 

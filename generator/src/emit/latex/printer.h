@@ -14,7 +14,7 @@
 #include "form.h"
 #include "ir_form.h"
 #include "locogen/emit/latex_emitter.h"
-#include "locogen/model/derived_model.h"
+#include "locogen/pipeline/derived_model.h"
 #include "readable.h"
 
 namespace locogen::gen::latex {

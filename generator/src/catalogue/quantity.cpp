@@ -1,4 +1,4 @@
-#include "locogen/model/quantity.h"
+#include "locogen/catalogue/quantity.h"
 
 #include <algorithm>
 #include <stdexcept>

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "locogen/eval/evaluator.h"
-#include "locogen/model/pipeline.h"
+#include "locogen/driver/pipeline.h"
 #include "locogen/models/builtin.h"
 #include "locogen/spec/spec_parser.h"
 

@@ -15,7 +15,7 @@
 #include "locogen/inertia/inertia.h"
 #include "locogen/ir/expr.h"
 #include "locogen/kinematics/kinematics.h"
-#include "locogen/model/quantity.h"
+#include "locogen/catalogue/quantity.h"
 #include "locogen/plan/plan.h"
 #include "locogen/spec/model_spec.h"
 #include "locogen/symbolic/context.h"

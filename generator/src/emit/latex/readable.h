@@ -21,7 +21,7 @@
 
 #include "form.h"
 #include "ir_form.h"
-#include "locogen/model/derived_model.h"
+#include "locogen/pipeline/derived_model.h"
 
 namespace locogen::gen::latex {
 

@@ -1,4 +1,4 @@
-#include "locogen/model/pipeline.h"
+#include "locogen/driver/pipeline.h"
 
 #include <sstream>
 
