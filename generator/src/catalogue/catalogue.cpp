@@ -20,8 +20,8 @@ constexpr std::uint32_t kMomentum = runtime::kInputMomentum;
 // another's kernel output.
 constexpr QuantityDecl Row(QuantityId id, const char* function, const char* name, const char* description,
                            const char* symbol, std::uint32_t inputs, Section section, std::uint32_t needs,
-                           const char* derived_from = nullptr, const char* variant_description = nullptr,
-                           std::uint32_t momentum_inputs = 0) {
+                           std::uint32_t latex, const char* derived_from = nullptr,
+                           const char* variant_description = nullptr, std::uint32_t momentum_inputs = 0) {
   return QuantityDecl{id,
                       name,
                       description,
@@ -29,6 +29,7 @@ constexpr QuantityDecl Row(QuantityId id, const char* function, const char* name
                       inputs,
                       section,
                       needs,
+                      latex,
                       derived_from,
                       variant_description,
                       momentum_inputs,

@@ -45,6 +45,16 @@ enum Requirement : std::uint32_t {
   kNeedsConnection = 1u << 10,         ///< K(r) exists: principally kinematic, or a Lagrangian
 };
 
+/// How the LaTeX document prints a quantity: QuantityDecl::latex is a set of these.
+enum LatexFlag : std::uint32_t {
+  /// Printed in terms of the quantities it is defined from (its relation, emit/latex/relations.cpp)
+  /// where it has one, before trying a closed form.
+  kRelationFirst = 1u << 0,
+  /// A derivative stacked by shape variable (rows s i + a): printed as one block per d_i of the
+  /// quantity whose symbol follows "\\partial" in its own.
+  kStackedByShape = 1u << 1,
+};
+
 /// The facts of a system that decide which quantities apply.
 struct SystemFacts {
   int shape_dim = 0;
@@ -68,6 +78,7 @@ struct QuantityDecl {
   std::uint32_t inputs;     ///< runtime::InputFlags beyond r and the parameters
   Section section;          ///< where the LaTeX document prints it
   std::uint32_t needs;      ///< Requirement flags: when the quantity applies
+  std::uint32_t latex;      ///< LatexFlag flags: how the document prints it
   /// For a quantity without a kernel of its own: the quantity whose kernel output it is computed
   /// from (its singular values); nullptr otherwise.
   const char* derived_from = nullptr;

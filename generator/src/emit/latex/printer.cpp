@@ -24,13 +24,6 @@ std::string Small(const std::string& tex, double scale) {
   return scale < 1 ? "\\begingroup\\small\n" + tex + "\\par\\endgroup\n" : tex;
 }
 
-bool Is(const std::string& key, std::initializer_list<const char*> names) {
-  for (const char* n : names) {
-    if (key == n) return true;
-  }
-  return false;
-}
-
 }  // namespace
 
 Printer::Printer(const DerivedModel& model)
@@ -40,17 +33,40 @@ Printer::Printer(const DerivedModel& model)
 
 Printer::~Printer() = default;
 
+namespace {
+
+// The printer's own intermediates (named by the relations), with their symbols and how they are
+// printed; the quantities' are the catalogue's.
+struct Intermediate {
+  const char* key;
+  const char* symbol;
+  std::uint32_t latex;  // LatexFlag
+};
+constexpr Intermediate kIntermediates[] = {
+    {"latex:constraint-jacobian", "\\partial\\omega", kStackedByShape},
+    {"latex:lagrangian-jacobian", "\\partial M", kStackedByShape},
+    {"latex:christoffel", "\\Gamma", 0},
+    {"latex:momentum-basis-jacobian", "\\partial E", kStackedByShape},
+    {"latex:momentum-connection-jacobian", "\\partial\\Gamma", kRelationFirst | kStackedByShape},
+};
+
+const Intermediate* FindIntermediate(const std::string& key) {
+  for (const Intermediate& i : kIntermediates) {
+    if (key == i.key) return &i;
+  }
+  return nullptr;
+}
+
+// The LatexFlag flags of a quantity or intermediate.
+std::uint32_t LatexFlags(const std::string& key) {
+  if (const Intermediate* i = FindIntermediate(key)) return i->latex;
+  return CatalogueIndex(key) >= 0 ? Declared(key).latex : 0;
+}
+
+}  // namespace
+
 std::string Printer::Symbol(const std::string& name) {
-  // The printer's own intermediates (named by the relations); the quantities' symbols are the
-  // catalogue's.
-  static const std::map<std::string, std::string> kIntermediates = {
-      {"latex:constraint-jacobian", "\\partial\\omega"},
-      {"latex:lagrangian-jacobian", "\\partial M"},
-      {"latex:christoffel", "\\Gamma"},
-      {"latex:momentum-basis-jacobian", "\\partial E"},
-      {"latex:momentum-connection-jacobian", "\\partial\\Gamma"},
-  };
-  if (auto it = kIntermediates.find(name); it != kIntermediates.end()) return it->second;
+  if (const Intermediate* i = FindIntermediate(name)) return i->symbol;
   if (CatalogueIndex(name) >= 0) return Declared(name).symbol;
   return "\\mathrm{" + name + "}";
 }
@@ -261,16 +277,11 @@ Printer::Item Printer::Build(const std::string& key) {
   } else {
     throw std::logic_error("latex: unknown item " + key);
   }
-  // Stacked displays: one block per shape variable.
-  if (s > 0 &&
-      Is(key, {"body-velocity-matrix-jacobian", "mass-matrix-jacobian", "latex:constraint-jacobian",
-               "latex:lagrangian-jacobian", "latex:momentum-basis-jacobian", "latex:momentum-connection-jacobian"})) {
-    const std::string base = key == "body-velocity-matrix-jacobian"        ? "K"
-                             : key == "mass-matrix-jacobian"               ? "\\tilde M"
-                             : key == "latex:constraint-jacobian"          ? "\\omega"
-                             : key == "latex:momentum-basis-jacobian"      ? "E"
-                             : key == "latex:momentum-connection-jacobian" ? "\\Gamma"
-                                                                           : "M";
+  // Stacked displays: one block per shape variable, named by the symbol after "\\partial".
+  const std::uint32_t flags = LatexFlags(key);
+  if (s > 0 && (flags & kStackedByShape) != 0) {
+    std::string base = symbol.substr(std::string("\\partial").size());
+    if (!base.empty() && base[0] == ' ') base.erase(0, 1);
     stack.blocks = s;
     stack.block_name = [base](int i) { return "\\partial_{" + std::to_string(i) + "} " + base; };
     stack.entry_name = [base, rows = item.out.rows / s, cols = item.out.cols](int b, int i, int j) {
@@ -285,12 +296,7 @@ Printer::Item Printer::Build(const std::string& key) {
   }
   // Quantities that are a short formula in others are printed in their terms; the rest in the
   // first form that is short enough.
-  const bool structural =
-      Is(key, {"world-velocity-matrix", "local-connection", "body-velocity-matrix-jacobian", "mass-matrix-jacobian",
-               "paper-eq21-mass-matrix", "coriolis", "nonholonomic-term", "forward-dynamics", "inverse-dynamics",
-               "kinetic-energy", "body-velocity", "body-acceleration", "larc-singular-values", "momentum-equation",
-               "latex:momentum-connection-jacobian"});
-  if (structural && Relation(key, &item)) return item;
+  if ((flags & kRelationFirst) != 0 && Relation(key, &item)) return item;
   if (entries.empty()) throw std::logic_error("latex: no entries for " + key);
   if (key == "constraint-determinant") {  // factored, as the kernel has it; then in full angles
     SetValue(&item, Plain(entries), symbol, stack);
