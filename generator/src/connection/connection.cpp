@@ -1,5 +1,7 @@
 #include "locogen/connection/connection.h"
 
+#include <stdexcept>
+
 namespace locogen::gen {
 
 using GiNaC::ex;
@@ -127,20 +129,31 @@ Connection ComputeConnection(Context& ctx, const VelocityPartition& v, const Con
 
 namespace {
 
-// K = -adj(Og) Or / det(Og) on the IR of the constraint entries and the factored determinant;
-// the guard is the determinant's configuration-dependent factors.
-RationalMatrix StructuredK(ir::Graph& g, int s, const ConstraintsIR& c) {
-  auto og = [&](int i, int j) { return c.rows[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)]; };
+// K = -adj(O_dep) O_in / det(O_dep) on the IR of the constraint entries (the rows' columns of
+// the partition's dependent components and inputs) and the factored determinant; the guard is
+// the determinant's configuration-dependent factors. The determinant is the constraint
+// determinant, the one of the group block: the dependent components must be the group's.
+RationalMatrix StructuredK(ir::Graph& g, const VelocityPartition& v, const ConstraintsIR& c) {
+  if (v.dependent != std::vector<int>{0, 1, 2}) {
+    throw std::logic_error("connection: the structured K is formed for xi dependent only");
+  }
+  auto og = [&](int i, int j) {
+    return c.rows[static_cast<std::size_t>(i)][static_cast<std::size_t>(v.dependent[static_cast<std::size_t>(j)])];
+  };
+  auto oin = [&](int i, int j) {
+    return c.rows[static_cast<std::size_t>(i)][static_cast<std::size_t>(v.inputs[static_cast<std::size_t>(j)])];
+  };
+  const int inputs = static_cast<int>(v.inputs.size());
   const ir::Expr inv_det = g.Pow(c.determinant_expr, -1);
   RationalMatrix k;
   for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < s; ++j) {
+    for (int j = 0; j < inputs; ++j) {
       std::vector<ir::Expr> sum;
       for (int mm = 0; mm < 3; ++mm) {
-        // adj(Og)(i, mm) = cofactor(mm, i)
+        // adj(O_dep)(i, mm) = cofactor(mm, i)
         const int r0 = (mm + 1) % 3, r1 = (mm + 2) % 3, c0 = (i + 1) % 3, c1 = (i + 2) % 3;
         const ir::Expr cof = g.Sub(g.Mul(og(r0, c0), og(r1, c1)), g.Mul(og(r0, c1), og(r1, c0)));
-        sum.push_back(g.Mul(cof, og(mm, 3 + j)));
+        sum.push_back(g.Mul(cof, oin(mm, j)));
       }
       k.entries.push_back(g.Mul({g.Int(-1), g.Add(std::move(sum)), inv_det}));
     }
@@ -172,7 +185,7 @@ ConnectionIR ConnectionOnIR(const Plan& plan, HalfAngleForms& forms, const Conne
     for (const auto& row : conn.K) ring.insert(ring.end(), row.begin(), row.end());
     out.K = forms.Matrix(ring);
   } else {
-    out.K = StructuredK(g, s, constraints);
+    out.K = StructuredK(g, plan.velocity, constraints);
   }
   const bool momentum = !plan.kinematic();
   if (s > 0) {

@@ -1,5 +1,7 @@
 #include "locogen/dynamics/dynamics.h"
 
+#include <stdexcept>
+
 #include "locogen/dynamics/ldl.h"
 #include "locogen/symbolic/algebra.h"
 
@@ -25,6 +27,7 @@ class Builder {
         s_(static_cast<std::size_t>(plan.shape_dim)),
         m_(static_cast<std::size_t>(plan.momentum_dim)),
         n_(static_cast<std::size_t>(plan.velocity.size())),
+        velocity_(plan.velocity),
         M_(lagrangian.M),
         W_(constraints.W),
         K_(connection.K.entries),
@@ -54,8 +57,8 @@ class Builder {
     v_.insert(v_.end(), rdot_.begin(), rdot_.end());
     Mv0_ = MTimes(v0_);
     Mv_ = m_ > 0 ? MTimes(v_) : Mv0_;
-    mu0_.assign(Mv0_.begin(), Mv0_.begin() + 3);
-    mu_.assign(Mv_.begin(), Mv_.begin() + 3);
+    mu0_.assign(Mv0_.begin(), Mv0_.begin() + VelocityPartition::kGroup);
+    mu_.assign(Mv_.begin(), Mv_.begin() + VelocityPartition::kGroup);
   }
 
   const std::vector<Factor>& guard() const { return guard_; }
@@ -81,7 +84,7 @@ class Builder {
     Vec out;
     for (std::size_t i = 0; i < s_; ++i) {
       for (std::size_t j = 0; j < s_; ++j) {
-        Vec t{M_[3 + i][3 + j]};
+        Vec t{M_[Rate(i)][Rate(j)]};
         for (std::size_t a = 0; a < 3; ++a) {
           for (std::size_t b = 0; b < 3; ++b) t.push_back(g_.Neg(g_.Mul({K(a, i), M_[a][b], K(b, j)})));
         }
@@ -219,8 +222,8 @@ class Builder {
     const Vec lambda = Ldl(g_, S, &guard).Solve(g_, rhs);
     Vec acc(s_);
     for (std::size_t j = 0; j < s_; ++j) {
-      Vec t{y[3 + j]};
-      for (std::size_t i = 0; i < k_rows; ++i) t.push_back(g_.Mul(Z[i][3 + j], lambda[i]));
+      Vec t{y[Rate(j)]};
+      for (std::size_t i = 0; i < k_rows; ++i) t.push_back(g_.Mul(Z[i][Rate(j)], lambda[i]));
       acc[j] = g_.Add(std::move(t));
     }
     return {acc, guard};
@@ -285,8 +288,21 @@ class Builder {
  private:
   int ShapeVar(std::size_t j) const { return ctx_.ShapeVar(static_cast<int>(j)); }
   ir::Expr K(std::size_t a, std::size_t j) const { return K_[a * s_ + j]; }
-  // S = [K; I]: v0 = S rdot.
-  ir::Expr S(std::size_t a, std::size_t j) { return a < 3 ? K(a, j) : g_.Int(a - 3 == j ? 1 : 0); }
+  // S = dV/du over the partition (V_dep = K u, V_in = u; today S = [K; I]): v0 = S rdot.
+  ir::Expr S(std::size_t a, std::size_t j) {
+    const int component = static_cast<int>(a);
+    for (std::size_t i = 0; i < velocity_.dependent.size(); ++i) {
+      if (velocity_.dependent[i] == component) return K(i, j);
+    }
+    for (std::size_t u = 0; u < velocity_.inputs.size(); ++u) {
+      if (velocity_.inputs[u] == component) return g_.Int(u == j ? 1 : 0);
+    }
+    throw std::logic_error("dynamics: velocity component " + std::to_string(a) + " is neither input nor dependent");
+  }
+  // The index of rdot_j in V.
+  static std::size_t Rate(std::size_t j) {
+    return static_cast<std::size_t>(VelocityPartition::ShapeIndex(static_cast<int>(j)));
+  }
 
   // The rows x cols matrix with entries entry(r, j) times x, row by row.
   template <typename Entry>
@@ -325,6 +341,7 @@ class Builder {
   Context& ctx_;
   ir::Graph& g_;
   std::size_t s_, m_, n_;
+  const VelocityPartition& velocity_;
   const ir::Matrix& M_;
   const ir::Matrix& W_;
   const Vec& K_;
@@ -364,10 +381,11 @@ std::vector<Quantity> DynamicsQuantities(const Plan& plan, Context& ctx, const L
   out.push_back(MakeQuantity(QuantityId::kKineticEnergy, 1, 1, {{b.KineticEnergy()}, b.all_guard()}, mixed, mixed));
   out.push_back(MakeQuantity(QuantityId::kBodyVelocity, 3, 1, {b.BodyVelocity(), b.guard()}, mixed, mixed));
   // With momentum the body acceleration needs pdot, hence M.
-  out.push_back(
-      MakeQuantity(QuantityId::kBodyAcceleration, 3, 1, {b.BodyAcceleration(), mixed ? b.all_guard() : b.guard()}, mixed, mixed));
+  out.push_back(MakeQuantity(QuantityId::kBodyAcceleration, 3, 1,
+                             {b.BodyAcceleration(), mixed ? b.all_guard() : b.guard()}, mixed, mixed));
   if (mixed) {
-    out.push_back(MakeQuantity(QuantityId::kMomentumEquation, plan.momentum_dim, 1, {b.MomentumEquation(), b.all_guard()}));
+    out.push_back(
+        MakeQuantity(QuantityId::kMomentumEquation, plan.momentum_dim, 1, {b.MomentumEquation(), b.all_guard()}));
   }
   for (Quantity& q : out) q.closed_form = false;  // built on the IR of K and M
   return out;

@@ -59,9 +59,11 @@ struct VelocityPartition {
   int shape = 0;
   std::vector<int> inputs;     ///< indices into V, in input order
   std::vector<int> dependent;  ///< indices into V
-  int size() const { return kGroup + shape; }
+  int size() const { return SizeOf(shape); }
+  /// dim V for `shape` shape variables.
+  static constexpr int SizeOf(int shape) { return kGroup + shape; }
   /// The index of rdot_j in V.
-  int ShapeIndex(int j) const { return kGroup + j; }
+  static constexpr int ShapeIndex(int j) { return kGroup + j; }
   /// Every shape rate an input, xi dependent.
   static VelocityPartition ShapeInputs(int shape_dim);
 };
