@@ -1,9 +1,10 @@
 // The quantity catalogue: the one declaration of every quantity locogen derives (its id, CLI
 // name, kernel function, one-line description, TeX symbol, extra inputs, the LaTeX section it is
-// printed in and what it needs of a system), read from quantities.def. Stages build a quantity's entries and look its
-// metadata up here; the registry of the generated code, `locogen models`, the LaTeX section titles and the README's
-// quantity table are all printed from this table (tests/generator/catalogue_test.cpp keeps the README in step). The
-// table's order is the order of the kernels in the generated files.
+// printed in, how it is printed and what it needs of a system), read from quantities.def. Stages
+// build a quantity's entries and look its metadata up here; the registry of the generated code,
+// `locogen models`, the LaTeX symbols and section titles, eval's applicability messages and the
+// README's quantity table are all printed from this table (tests/generator/catalogue_test.cpp
+// keeps the README in step). The table's order is the order of the kernels in the generated files.
 #pragma once
 
 #include <cstdint>
