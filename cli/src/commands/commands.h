@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "json_output.h"
+#include "locogen/catalogue/catalogue.h"
 #include "model_handle.h"
 
 namespace CLI {
@@ -127,14 +128,11 @@ struct LatexArgs {
 CLI::App* AddLatexCommand(CLI::App& app, LatexArgs& args);
 int RunLatex(const LatexArgs& args);
 
-/// What a model is, from its quantities: the numbers `locogen models` lists and the reasons
-/// `eval` gives for a quantity the model does not have.
-struct ModelFacts {
-  int shape_dim = 0;
-  int wheel_constraints = 0;  ///< k: rows of constraint-matrix
-  int momentum_dim = 0;       ///< m = 3 - k: columns of momentum-basis
-  bool dynamics = false;      ///< a Lagrangian (link masses or a user matrix)
-  /// "principally kinematic" (m = 0), "mixed" (0 < m < 3) or "purely mechanical" (no wheels).
+/// What a model is, from its quantities (the catalogue's SystemFacts: k the rows of
+/// constraint-matrix, m the columns of momentum-basis, a Lagrangian): the numbers `locogen models`
+/// lists and the reasons `eval` gives for a quantity the model does not have.
+struct ModelFacts : gen::SystemFacts {
+  /// "principally kinematic" (m = 0), "mixed" (0 < m < 3) or "purely mechanical" (no rows).
   std::string system() const;
 };
 ModelFacts FactsOf(const ModelHandle& m);

@@ -20,8 +20,7 @@ std::string Count(int n, const std::string& noun) { return std::to_string(n) + "
 std::string WhyNotApplicable(const std::string& model, const ModelFacts& f, const std::string& q) {
   const gen::QuantityDecl& d = gen::Declared(q);
   const std::string shape = "model " + model + " has " + Count(f.shape_dim, "shape variable");
-  const gen::SystemFacts facts{f.shape_dim, f.wheel_constraints, f.momentum_dim, f.dynamics};
-  switch (gen::Unmet(d, facts)) {
+  switch (gen::Unmet(d, f)) {
     case gen::kNeedsNoDrift:
       return "a system with momentum has a drift, so the Lie algebra rank test of the control fields does not "
              "decide its controllability (model " +

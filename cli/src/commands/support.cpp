@@ -167,7 +167,7 @@ std::vector<double> Params(const ModelHandle& m, const std::vector<std::string>&
 
 std::string ModelFacts::system() const {
   const gen::SystemClass c = momentum_dim == 0        ? gen::SystemClass::kPrincipallyKinematic
-                             : wheel_constraints == 0 ? gen::SystemClass::kPurelyMechanical
+                             : constraint_rows == 0   ? gen::SystemClass::kPurelyMechanical
                                                       : gen::SystemClass::kMixed;
   return gen::SystemClassName(c);
 }
@@ -175,7 +175,7 @@ std::string ModelFacts::system() const {
 ModelFacts FactsOf(const ModelHandle& m) {
   ModelFacts f;
   f.shape_dim = static_cast<int>(m.shape_names().size());
-  if (const auto c = m.FindQuantity("constraint-matrix")) f.wheel_constraints = c->rows;
+  if (const auto c = m.FindQuantity("constraint-matrix")) f.constraint_rows = c->rows;
   if (const auto e = m.FindQuantity("momentum-basis")) f.momentum_dim = e->cols;
   f.dynamics = m.FindQuantity("lagrangian-matrix").has_value();
   return f;

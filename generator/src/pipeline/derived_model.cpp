@@ -94,7 +94,7 @@ DerivedModel Derive(ModelSpec spec_in, const DeriveOptions& options) {
   }
   stage("kernels");
   CheckAgainstCatalogue(m.quantities,
-                        {plan.shape_dim, plan.wheel_constraints, plan.momentum_dim, !m.lagrangian.empty()});
+                        {plan.shape_dim, plan.constraint_rows, plan.momentum_dim, !m.lagrangian.empty()});
   SortByCatalogue(&m.quantities);
   for (Quantity& q : m.quantities) PrepareKernel(ctx.graph(), constraints.determinant, &q);
   m.brackets = std::move(brackets.ring);

@@ -47,7 +47,7 @@ const char* SystemClassName(SystemClass c) {
 
 SystemClass ClassifySystem(const ModelSpec& spec) {
   const int s = spec.shape_dim();
-  const int k = spec.num_wheels();
+  const int k = spec.num_constraint_rows();
   if (k == 3) return SystemClass::kPrincipallyKinematic;
   if (k == 0) return SystemClass::kPurelyMechanical;
   if (k < 3) return SystemClass::kMixed;
@@ -92,8 +92,8 @@ Plan MakePlan(const ModelSpec& spec, const DeriveOptions& options) {
   p.system = ClassifySystem(spec);
   p.shape_dim = spec.shape_dim();
   p.velocity = VelocityPartition::ShapeInputs(p.shape_dim);
-  p.wheel_constraints = spec.num_wheels();
-  p.momentum_dim = 3 - p.wheel_constraints;
+  p.constraint_rows = spec.num_constraint_rows();
+  p.momentum_dim = 3 - p.constraint_rows;
   const int s = p.shape_dim;
   // Depth 2 is needed whenever the first brackets alone are fewer than the 3 group directions.
   const int pairs = s * (s - 1) / 2;

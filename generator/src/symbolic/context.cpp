@@ -19,7 +19,7 @@ std::pair<ex, ex> Rotate(const std::pair<ex, ex>& a, const std::pair<ex, ex>& b)
 
 }  // namespace
 
-Context::Context(const ModelSpec& spec) : spec_(spec), momentum_dim_(std::max(0, 3 - spec.num_wheels())) {
+Context::Context(const ModelSpec& spec) : spec_(spec), momentum_dim_(std::max(0, 3 - spec.num_constraint_rows())) {
   const int s = spec.shape_dim();
   vars_.push_back({VarKind::kTheta, 0, "theta", "\\theta"});
   for (int j = 0; j < s; ++j) {

@@ -72,7 +72,7 @@ struct Plan {
   SystemClass system = SystemClass::kPrincipallyKinematic;
   int shape_dim = 0;
   VelocityPartition velocity;  ///< V = (xi, rdot) and its inputs (velocity.shape == shape_dim)
-  int wheel_constraints = 3;   ///< k
+  int constraint_rows = 3;     ///< k, the Pfaffian rows of every row source (ModelSpec::num_constraint_rows)
   int momentum_dim = 0;        ///< m = 3 - k
   /// The exact phase runs (the ring kinematics, constraints, Lagrangian and connection); without
   /// it every representation is structured.

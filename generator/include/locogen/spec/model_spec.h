@@ -145,8 +145,11 @@ struct ModelSpec {
   SourceLoc loc;        ///< the document root
 
   int shape_dim() const { return static_cast<int>(shape.size()); }
-  /// The wheel constraints: every wheel of every link.
+  /// The wheels: every wheel of every link.
   int num_wheels() const;
+  /// The Pfaffian rows of the spec's row sources: one no-slip row per wheel (wheels are the only
+  /// row source today; docs/architecture.md, "How to add a row source").
+  int num_constraint_rows() const { return num_wheels(); }
 };
 
 }  // namespace locogen::gen
