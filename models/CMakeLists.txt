@@ -14,7 +14,28 @@ foreach(model ${LOCOGEN_BUILTIN_MODELS})
 endforeach()
 configure_file(builtin_models.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_models.cpp @ONLY)
 
-add_library(locogen_builtin_models STATIC ${CMAKE_CURRENT_BINARY_DIR}/builtin_models.cpp)
+# The models' documents: the committed ones, or the build's where the build derives the models.
+set(LOCOGEN_BUILTIN_TEX_DIR ${PROJECT_SOURCE_DIR}/generated CACHE INTERNAL "")
+if(NOT LOCOGEN_USE_COMMITTED_KERNELS)
+  set(LOCOGEN_BUILTIN_TEX_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated CACHE INTERNAL "")
+endif()
+# ... compiled in (BuiltinDocument), so that the CLI and the report print a built-in model's
+# document without deriving it again.
+set(documents "")
+set(document_files "")
+foreach(model ${LOCOGEN_BUILTIN_MODELS})
+  list(APPEND documents "${model}=${LOCOGEN_BUILTIN_TEX_DIR}/${model}/${model}.tex")
+  list(APPEND document_files ${LOCOGEN_BUILTIN_TEX_DIR}/${model}/${model}.tex)
+endforeach()
+string(REPLACE ";" "|" documents "${documents}")
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/builtin_documents.cpp
+  COMMAND ${CMAKE_COMMAND} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/builtin_documents.cpp "-DDOCUMENTS=${documents}"
+          -P ${PROJECT_SOURCE_DIR}/cmake/LocogenEmbedDocuments.cmake
+  DEPENDS ${document_files} ${PROJECT_SOURCE_DIR}/cmake/LocogenEmbedDocuments.cmake
+  COMMENT "Embedding the built-in models' LaTeX documents" VERBATIM)
+
+add_library(locogen_builtin_models STATIC ${CMAKE_CURRENT_BINARY_DIR}/builtin_models.cpp
+            ${CMAKE_CURRENT_BINARY_DIR}/builtin_documents.cpp)
 add_library(locogen::builtin_models ALIAS locogen_builtin_models)
 target_include_directories(locogen_builtin_models PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
@@ -24,11 +45,6 @@ endforeach()
 locogen_target_warnings(locogen_builtin_models)
 locogen_target_sanitizers(locogen_builtin_models)
 
-# The models' documents: the committed ones, or the build's where the build derives the models.
-set(LOCOGEN_BUILTIN_TEX_DIR ${PROJECT_SOURCE_DIR}/generated CACHE INTERNAL "")
-if(NOT LOCOGEN_USE_COMMITTED_KERNELS)
-  set(LOCOGEN_BUILTIN_TEX_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated CACHE INTERNAL "")
-endif()
 if(LOCOGEN_BUILD_TESTS AND TARGET locogen::gen)
   find_program(LOCOGEN_PDFLATEX pdflatex)
   if(NOT LOCOGEN_PDFLATEX)

@@ -52,11 +52,8 @@ class BuiltinModel : public ModelHandle {
     return runtime::DynamicFromRegistry(info_, params);
   }
 
-  std::string Latex() override {
-    const std::string path = std::string("models/") + info_.name + ".yaml";
-    gen::DerivedModel m = gen::Derive(gen::ParseSpecText(info_.spec_text, path));
-    return gen::LatexDocument(m, path);
-  }
+  // The document the build emitted (the snapshot tests keep it equal to a fresh derivation's).
+  std::string Latex() override { return models::BuiltinDocument(info_.name); }
 
   runtime::EvalResult Evaluate(const std::string& quantity, const runtime::EvalInputs& in) override {
     const runtime::QuantityInfo* q = runtime::FindQuantity(info_, quantity);
