@@ -5,7 +5,7 @@ locogen_gtest(spec_parser_test SOURCES spec_parser_test.cpp spec_error_test.cpp 
 locogen_gtest(generator_test
   SOURCES derivation_test.cpp emit_test.cpp catalogue_test.cpp plan_test.cpp kinematics_test.cpp constraints_test.cpp
           inertia_test.cpp connection_test.cpp brackets_test.cpp dynamics_test.cpp snakeboard_test.cpp
-          long_chain_test.cpp spec_corpus_test.cpp citations_test.cpp reduced_basis_test.cpp zero_set_test.cpp ir_test.cpp symbolic_test.cpp
+          long_chain_test.cpp spec_corpus_test.cpp citations_test.cpp reduced_basis_test.cpp zero_set_test.cpp ir_test.cpp symbolic_test.cpp spec_inputs_test.cpp
           stage_support.cpp
   LIBS locogen_core locogen::builtin_models locogen_reference)
 locogen_gtest(sha256_test SOURCES sha256_test.cpp LIBS locogen_core UNINSTRUMENTED)

@@ -47,7 +47,7 @@ TEST(SpecErrorTest, EmptyOrNotAMap) {
 TEST(SpecErrorTest, UnknownKeys) {
   ExpectError(std::string(kBlockSpec) + "colour: red\n", "t.yaml:25:1: error: ",
               "unknown key 'colour' in model spec; expected one of: model, description, "
-              "parameters, links, joints, steering, rotors, body_frame, lagrangian");
+              "parameters, links, joints, steering, rotors, inputs, body_frame, lagrangian");
   ExpectError(Replace(kBlockSpec, "    mass: m\n    wheel: {}\n  - name: middle",
                       "    mas: m\n    wheel: {}\n  - name: middle"),
               "t.yaml:10:5: error: ", "unknown key 'mas' in link; expected one of: name, length");

@@ -243,7 +243,7 @@ TEST(SpecShapeErrorTest, SteeringDeclarations) {
                 "duplicate name 'phi': already declared as a steering variable at line 18");
   ExpectErrorAt(Board(phi, "  - {name: theta}"), 18, "theta", "invalid name 'theta': it is reserved");
   ExpectErrorAt(Board(phi, "  - {name: phi, angle: 0}"), 18, "angle",
-                "unknown key 'angle' in steering variable; expected one of: name, latex");
+                "unknown key 'angle' in steering variable; expected one of: name, latex, actuated, spring, damping");
   ExpectErrorAt(Board(phi, "  - phi"), 18, "phi", "each entry of 'steering' must be a map, not a scalar");
   ExpectError(Board("steering:\n" + phi + "\n", "steering: {}\n"),
               "t.yaml:17:11: error: ", "'steering' must be a list, not a map");
@@ -307,8 +307,9 @@ TEST(SpecShapeErrorTest, Rotors) {
                 "missing required key 'link' in rotor 'psi'");
   ExpectErrorAt(Board("{name: psi, link: board,", "{name: psi, link: [board],"), 20, "[board]",
                 "'link' must be a string, not a list");
-  ExpectErrorAt(Board("inertia: Jr}", "inertia: Jr, speed: 1}"), 20, "speed",
-                "unknown key 'speed' in rotor; expected one of: name, link, position, inertia, latex");
+  ExpectErrorAt(
+      Board("inertia: Jr}", "inertia: Jr, speed: 1}"), 20, "speed",
+      "unknown key 'speed' in rotor; expected one of: name, link, position, inertia, latex, actuated, spring, damping");
   // A rotor angle is a shape variable: not in lengths, not as a second name.
   ExpectErrorAt(Board("length: 2*l", "length: 2*l + psi"), 10, "2*l",
                 "'psi' is a shape variable; length may depend on parameters only");

@@ -87,8 +87,30 @@ VelocityPartition VelocityPartition::ShapeInputs(int shape_dim) {
   return v;
 }
 
+void CheckDerivableInputs(const ModelSpec& spec) {
+  for (const ShapeVariable& v : spec.shape) {
+    if (!v.actuation.actuated) {
+      throw SpecError(v.actuation.loc, "shape variable '" + v.name +
+                                           "' is passive (actuated: false): the spec is read, but locogen does not "
+                                           "derive passive shape variables yet; every shape variable must be an input");
+    }
+  }
+  for (std::size_t u = 0; u < spec.inputs.size(); ++u) {
+    const Input& in = spec.inputs[u];
+    if (in.kind == Input::Kind::kBodyVelocity) {
+      throw SpecError(in.loc, "a body_velocity input is read, but locogen does not derive body-velocity inputs yet; "
+                              "the inputs must be the shape variables");
+    }
+    if (in.index != static_cast<int>(u)) {
+      throw SpecError(in.loc, "inputs in another order than the shape variables' (joints, steering, rotors) are read, "
+                              "but not derived yet: list them in shape order");
+    }
+  }
+}
+
 Plan MakePlan(const ModelSpec& spec, const DeriveOptions& options) {
   Plan p;
+  CheckDerivableInputs(spec);
   p.system = ClassifySystem(spec);
   p.shape_dim = spec.shape_dim();
   p.velocity = VelocityPartition::ShapeInputs(p.shape_dim);

@@ -2,6 +2,7 @@
 // wheel axles (an axle angle is an integer combination of them plus a parameter expression), and
 // rotors (discs spinning on a link); and ModelSpec::shape, every shape variable in shape order.
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <map>
 #include <optional>
@@ -102,6 +103,10 @@ class AxleSplit {
 
 }  // namespace
 
+const std::vector<std::string_view> SpecReader::kSteeringKeys = {"name", "latex", "actuated", "spring", "damping"};
+const std::vector<std::string_view> SpecReader::kRotorKeys = {"name",  "link",     "position", "inertia",
+                                                              "latex", "actuated", "spring",   "damping"};
+
 std::vector<SpecReader::DeclaredShape> SpecReader::DeclareShapeList(const Entry& entry, const std::string& noun,
                                                                     const std::string& plural, int limit,
                                                                     const std::vector<std::string_view>& keys) {
@@ -123,6 +128,7 @@ std::vector<SpecReader::DeclaredShape> SpecReader::DeclareShapeList(const Entry&
     v.latex = DefaultLatexName(v.name);
     if (const Entry* e = m.Find("latex")) v.latex = ReadText(*e, /*latex=*/true);
     v.symbol = AddShapeSymbol(v.name, v.latex);
+    v.actuation = ReadActuation(m, v.loc, noun + " '" + v.name + "'");
     out.push_back(std::move(v));
   }
   return out;
@@ -130,19 +136,19 @@ std::vector<SpecReader::DeclaredShape> SpecReader::DeclareShapeList(const Entry&
 
 void SpecReader::ReadSteeringList(const Entry& entry, ModelSpec& spec) {
   for (DeclaredShape& v :
-       DeclareShapeList(entry, "steering variable", "steering variables", kMaxSteering, {"name", "latex"})) {
+       DeclareShapeList(entry, "steering variable", "steering variables", kMaxSteering, kSteeringKeys)) {
     steering_.push_back({v.name, v.symbol, v.name_loc});
-    spec.steering.push_back({std::move(v.name), std::move(v.latex), v.symbol, v.loc});
+    spec.steering.push_back({std::move(v.name), std::move(v.latex), v.symbol, std::move(v.actuation), v.loc});
   }
 }
 
 void SpecReader::DeclareRotors(const Entry& entry, ModelSpec& spec) {
-  for (DeclaredShape& v :
-       DeclareShapeList(entry, "rotor", "rotors", kMaxRotors, {"name", "link", "position", "inertia", "latex"})) {
+  for (DeclaredShape& v : DeclareShapeList(entry, "rotor", "rotors", kMaxRotors, kRotorKeys)) {
     Rotor r;
     r.name = std::move(v.name);
     r.latex = std::move(v.latex);
     r.symbol = v.symbol;
+    r.actuation = std::move(v.actuation);
     r.loc = v.loc;
     spec.rotors.push_back(std::move(r));
   }
@@ -153,7 +159,7 @@ void SpecReader::ReadRotors(const Entry& entry, ModelSpec& spec) {
   for (const YAML::Node& item : entry.value) {
     Rotor& r = spec.rotors[i++];
     const std::string context = "rotor '" + r.name + "'";
-    const MapView m(item, r.loc, context, {"name", "link", "position", "inertia", "latex"});
+    const MapView m(item, r.loc, context, kRotorKeys);
     const Entry& link = m.Require("link");
     const std::string link_name = ReadString(link);
     const auto it =
@@ -244,15 +250,127 @@ void SpecReader::BuildShape(ModelSpec& spec) {
   spec.shape.clear();
   for (std::size_t j = 0; j < spec.joints.size(); ++j) {
     const Joint& v = spec.joints[j];
-    spec.shape.push_back({ShapeKind::kJoint, static_cast<int>(j), v.name, v.latex, v.symbol, v.loc});
+    spec.shape.push_back({ShapeKind::kJoint, static_cast<int>(j), v.name, v.latex, v.symbol, v.loc, v.actuation});
   }
   for (std::size_t j = 0; j < spec.steering.size(); ++j) {
     const Steering& v = spec.steering[j];
-    spec.shape.push_back({ShapeKind::kSteering, static_cast<int>(j), v.name, v.latex, v.symbol, v.loc});
+    spec.shape.push_back({ShapeKind::kSteering, static_cast<int>(j), v.name, v.latex, v.symbol, v.loc, v.actuation});
   }
   for (std::size_t j = 0; j < spec.rotors.size(); ++j) {
     const Rotor& v = spec.rotors[j];
-    spec.shape.push_back({ShapeKind::kRotor, static_cast<int>(j), v.name, v.latex, v.symbol, v.loc});
+    spec.shape.push_back({ShapeKind::kRotor, static_cast<int>(j), v.name, v.latex, v.symbol, v.loc, v.actuation});
+  }
+}
+
+Actuation SpecReader::ReadActuation(const MapView& m, const SourceLoc& loc, const std::string& context) const {
+  Actuation a;
+  a.loc = loc;
+  if (const Entry* e = m.Find("actuated")) {
+    const std::string v = e->value.IsScalar() ? e->value.Scalar() : std::string();
+    if (v != "true" && v != "false") {
+      throw SpecError(e->value_loc, context + ": actuated must be true or false, got " +
+                                        (e->value.IsScalar() ? "'" + Excerpt(v) + "'" : DescribeNode(e->value)));
+    }
+    a.actuated = v == "true";
+    a.loc = e->key_loc;
+  }
+  const Entry* spring = m.Find("spring");
+  const Entry* damping = m.Find("damping");
+  for (const Entry* e : {spring, damping}) {
+    if (e != nullptr && a.actuated) {
+      throw SpecError(e->key_loc, context + ": '" + e->key +
+                                      "' acts on a passive shape variable: add 'actuated: false' (an input is "
+                                      "prescribed, so a spring or damper on it would change nothing)");
+    }
+  }
+  if (spring != nullptr) {
+    const std::string what = context + ": spring";
+    const MapView s = ViewMap(spring->value, spring->value_loc, "'spring'", what, {"stiffness", "rest"});
+    a.stiffness = ReadExpr(s.Require("stiffness"), "spring stiffness", false);
+    CheckNonnegative(*a.stiffness, what + " stiffness");
+    a.rest = s.Find("rest") != nullptr ? ReadExpr(*s.Find("rest"), "spring rest angle", false)
+                                       : DefaultExpr(spring->value_loc);
+    Evaluate(*a.rest, what + " rest angle");
+  }
+  if (damping != nullptr) {
+    a.damping = ReadExpr(*damping, "damping", false);
+    CheckNonnegative(*a.damping, context + ": damping");
+  }
+  return a;
+}
+
+void SpecReader::ReadInputs(const Entry* entry, ModelSpec& spec) const {
+  spec.inputs.clear();
+  spec.inputs_loc = entry != nullptr ? entry->key_loc : spec.loc;
+  if (entry == nullptr) {
+    for (std::size_t j = 0; j < spec.shape.size(); ++j) {
+      if (spec.shape[j].actuation.actuated) {
+        spec.inputs.push_back({Input::Kind::kShape, static_cast<int>(j), spec.shape[j].loc});
+      }
+    }
+    return;
+  }
+  static constexpr std::array<std::pair<std::string_view, ShapeKind>, 3> kKinds{
+      {{"joint", ShapeKind::kJoint}, {"steering", ShapeKind::kSteering}, {"rotor", ShapeKind::kRotor}}};
+  static constexpr std::array<std::string_view, 3> kComponents{"x", "y", "theta"};
+  for (const YAML::Node& item : RequireList(*entry)) {
+    const SourceLoc loc = Loc(item, entry->value_loc);
+    const MapView m(item, loc, "each entry of 'inputs'", {"joint", "steering", "rotor", "body_velocity"});
+    std::vector<const Entry*> given;
+    for (std::string_view key : {"joint", "steering", "rotor", "body_velocity"}) {
+      if (const Entry* e = m.Find(key)) given.push_back(e);
+    }
+    if (given.size() != 1) {
+      throw SpecError(loc,
+                      "each entry of 'inputs' names one input: {joint: NAME}, {steering: NAME}, {rotor: NAME} "
+                      "or {body_velocity: x | y | theta}");
+    }
+    const Entry& e = *given[0];
+    const std::string value = ReadString(e);
+    Input in;
+    in.loc = e.value_loc;
+    if (e.key == "body_velocity") {
+      const auto it = std::find(kComponents.begin(), kComponents.end(), value);
+      if (it == kComponents.end()) {
+        throw SpecError(e.value_loc, "body_velocity must be x, y or theta, got '" + Excerpt(value) + "'");
+      }
+      in.kind = Input::Kind::kBodyVelocity;
+      in.index = static_cast<int>(it - kComponents.begin());
+    } else {
+      const ShapeKind kind =
+          std::find_if(kKinds.begin(), kKinds.end(), [&](const auto& k) { return k.first == e.key; })->second;
+      const auto v = std::find_if(spec.shape.begin(), spec.shape.end(),
+                                  [&](const ShapeVariable& x) { return x.kind == kind && x.name == value; });
+      if (v == spec.shape.end()) {
+        std::vector<std::string> names;
+        for (const ShapeVariable& x : spec.shape) {
+          if (x.kind == kind) names.push_back(x.name);
+        }
+        throw SpecError(e.value_loc, "unknown " + e.key + " '" + Excerpt(value) + "' in inputs" +
+                                         (names.empty() ? " (the spec has none)"
+                                                        : "; the " + e.key + "s are: " + Join(names, ", ")));
+      }
+      if (!v->actuation.actuated) {
+        throw SpecError(e.value_loc, "shape variable '" + value +
+                                         "' is passive (actuated: false): an input is prescribed, so it cannot be one");
+      }
+      in.index = static_cast<int>(v - spec.shape.begin());
+    }
+    for (const Input& before : spec.inputs) {
+      if (before.kind == in.kind && before.index == in.index) {
+        throw SpecError(e.value_loc, "input '" + value + "' is listed twice");
+      }
+    }
+    spec.inputs.push_back(in);
+  }
+  for (std::size_t j = 0; j < spec.shape.size(); ++j) {
+    const bool listed = std::any_of(spec.inputs.begin(), spec.inputs.end(), [j](const Input& in) {
+      return in.kind == Input::Kind::kShape && in.index == static_cast<int>(j);
+    });
+    if (spec.shape[j].actuation.actuated && !listed) {
+      throw SpecError(entry->key_loc, "shape variable '" + spec.shape[j].name +
+                                          "' is actuated but not in inputs: list it, or mark it 'actuated: false'");
+    }
   }
 }
 

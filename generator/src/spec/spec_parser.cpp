@@ -86,9 +86,9 @@ void SpecReader::Read(const YAML::Node& root, ModelSpec& spec) {
     throw SpecError(root_loc,
                     "the spec must be a map with keys model, links, joints and body_frame, not " + DescribeNode(root));
   }
-  const MapView top(
-      root, root_loc, "model spec",
-      {"model", "description", "parameters", "links", "joints", "steering", "rotors", "body_frame", "lagrangian"});
+  const MapView top(root, root_loc, "model spec",
+                    {"model", "description", "parameters", "links", "joints", "steering", "rotors", "inputs",
+                     "body_frame", "lagrangian"});
   const Entry& model = top.Require("model");
   const Entry& links = top.Require("links");
   const Entry& joints = top.Require("joints");
@@ -160,6 +160,7 @@ void SpecReader::Read(const YAML::Node& root, ModelSpec& spec) {
   CheckSteeringUsed();
   if (rotors != nullptr) ReadRotors(*rotors, spec);
   BuildShape(spec);
+  ReadInputs(top.Find("inputs"), spec);
 
   ReadBodyFrame(body, spec);
   if (const Entry* e = top.Find("lagrangian")) ReadLagrangian(*e, spec);
@@ -221,7 +222,7 @@ void SpecReader::ReadParameter(const YAML::Node& node, const SourceLoc& loc, Mod
 }
 
 void SpecReader::ReadJoint(const YAML::Node& node, const SourceLoc& loc, ModelSpec& spec) {
-  MapView m = ViewMap(node, loc, "a joint", "joint", {"name", "sign", "latex"});
+  MapView m = ViewMap(node, loc, "a joint", "joint", {"name", "sign", "latex", "actuated", "spring", "damping"});
   Joint j;
   j.loc = loc;
   const Entry& name = m.Require("name");
@@ -243,6 +244,7 @@ void SpecReader::ReadJoint(const YAML::Node& node, const SourceLoc& loc, ModelSp
   j.latex = DefaultLatexName(j.name);
   if (const Entry* e = m.Find("latex")) j.latex = ReadText(*e, /*latex=*/true);
   j.symbol = AddShapeSymbol(j.name, j.latex);
+  j.actuation = ReadActuation(m, loc, context);
   spec.joints.push_back(std::move(j));
 }
 

@@ -69,10 +69,12 @@ class SpecReader {
   /// One wheel; `label` names it in messages ("wheel", "wheel 2"), `context` its link.
   Wheel ReadWheel(const YAML::Node& node, const SourceLoc& loc, const std::string& label, const std::string& context);
   /// A steering variable or rotor declaration: its name, TeX name and symbol.
+  static const std::vector<std::string_view> kSteeringKeys, kRotorKeys;
   struct DeclaredShape {
     std::string name;
     std::string latex;
     GiNaC::ex symbol;
+    Actuation actuation;
     SourceLoc loc;       ///< the entry
     SourceLoc name_loc;  ///< its name
   };
@@ -81,6 +83,10 @@ class SpecReader {
   std::vector<DeclaredShape> DeclareShapeList(const Entry& entry, const std::string& noun, const std::string& plural,
                                               int limit, const std::vector<std::string_view>& keys);
   void ReadSteeringList(const Entry& entry, ModelSpec& spec);
+  /// A shape variable's `actuated`, `spring` and `damping` keys (`context` names it).
+  Actuation ReadActuation(const MapView& m, const SourceLoc& loc, const std::string& context) const;
+  /// `inputs:` (after BuildShape), or its default: the actuated shape variables in shape order.
+  void ReadInputs(const Entry* entry, ModelSpec& spec) const;
   /// Rotors are read in two passes: their names (before the links, so that every expression
   /// knows them as shape variables), then their fields (after the links, which they name).
   void DeclareRotors(const Entry& entry, ModelSpec& spec);

@@ -1,4 +1,4 @@
-# expect: tests/specs/bad/unknown_key_joint.yaml:12:20: error: unknown key 'sing' in joint. expected one of: name, sign, latex
+# expect: tests/specs/bad/unknown_key_joint.yaml:12:20: error: unknown key 'sing' in joint. expected one of: name, sign, latex, actuated, spring, damping
 # a misspelt joint key
 model: snake
 parameters:

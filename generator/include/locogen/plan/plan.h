@@ -99,6 +99,11 @@ struct Plan {
 /// for an over-constrained system (more than three wheels).
 SystemClass ClassifySystem(const ModelSpec& spec);
 
+/// Throws SpecError (at the node) for inputs the derivation does not handle yet: a passive shape
+/// variable, a body-velocity input, inputs out of shape order (issue 20's formulation; the spec
+/// reads them).
+void CheckDerivableInputs(const ModelSpec& spec);
+
 /// The plan before the exact phase: the system class, the bracket depth, whether the exact phase
 /// runs (from the chain's structure: the distance from the body frame's link to the farthest
 /// link with a wheel or an inertia, and the number of links) and, without it, the structured

@@ -74,11 +74,23 @@ struct Link {
   SourceLoc loc;
 };
 
+/// How a shape variable moves: an input (`actuated`, the default: a gait or controller prescribes
+/// it) or passive (`actuated: false`), then with an optional spring (torque -stiffness (r - rest))
+/// and damper (torque -damping rdot). Allowed on joints, steering variables and rotors.
+struct Actuation {
+  bool actuated = true;
+  std::optional<SpecExpr> stiffness;  ///< the spring's, >= 0 (with `rest`)
+  std::optional<SpecExpr> rest;       ///< the spring's rest angle (default 0)
+  std::optional<SpecExpr> damping;    ///< >= 0
+  SourceLoc loc;                      ///< the `actuated` key, else the variable's entry
+};
+
 struct Joint {
   std::string name;   ///< the shape variable's name (an identifier), e.g. alpha1
   std::string latex;  ///< TeX name, e.g. \alpha_1
   int sign = 1;       ///< r = sign * (phi_front - phi_rear)
   GiNaC::ex symbol;   ///< realsymbol
+  Actuation actuation;
   SourceLoc loc;
 };
 
@@ -87,6 +99,7 @@ struct Steering {
   std::string name;   ///< an identifier
   std::string latex;  ///< TeX name
   GiNaC::ex symbol;   ///< realsymbol
+  Actuation actuation;
   SourceLoc loc;
 };
 
@@ -99,6 +112,7 @@ struct Rotor {
   SpecExpr position;   ///< along the link from its centre (drawing only: the rotor has no mass here)
   SpecExpr inertia;    ///< about its axis, >= 0
   GiNaC::ex symbol;    ///< realsymbol
+  Actuation actuation;
   SourceLoc loc;
 };
 
@@ -111,6 +125,16 @@ struct ShapeVariable {
   std::string name;
   std::string latex;
   GiNaC::ex symbol;
+  SourceLoc loc;
+  Actuation actuation;
+};
+
+/// One component of the input u: a shape variable's rate, or a component of the body frame's own
+/// velocity xi (a tractor's drive: xi_x = v, xi_theta = omega).
+struct Input {
+  enum class Kind { kShape, kBodyVelocity };
+  Kind kind = Kind::kShape;
+  int index = 0;  ///< the shape index, or the body-velocity component (0 x, 1 y, 2 theta)
   SourceLoc loc;
 };
 
@@ -139,6 +163,10 @@ struct ModelSpec {
   std::vector<Rotor> rotors;
   /// Every shape variable in shape order: joints, steering, rotors (built by the parser).
   std::vector<ShapeVariable> shape;
+  /// The inputs, in the order of `inputs:`; without it, the actuated shape variables in shape
+  /// order (today's systems: every shape variable).
+  std::vector<Input> inputs;
+  SourceLoc inputs_loc;  ///< the `inputs:` key (the document root without one)
   BodyFrame body;
   std::optional<BodyLagrangian> lagrangian;
   SourceLoc links_loc;  ///< the `links:` key (for whole-chain diagnostics)
