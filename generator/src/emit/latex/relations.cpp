@@ -35,15 +35,12 @@ bool Printer::Relation(const std::string& key, Item* item) {
   if (CatalogueIndex(key) >= 0) {
     switch (Declared(key).id) {
       case QuantityId::kBodyVelocityMatrix:
-        if (has_k) {
-          tex = "\\[ K = -" + omega + "^{-1}\\, " + bee + ", \\qquad " + omega_def + " \\]\n" +
-                (kinematic ? "($\\omega_g$: its first three columns).\n"
-                           : "($\\omega_\\xi$, $\\omega_r$: the first three and the other columns of $\\omega$ at "
-                             "$\\theta = 0$).\n");
-          uses = block_uses;
-        } else {
-          return false;
-        }
+        if (!has_k) return false;
+        tex = "\\[ K = -" + omega + "^{-1}\\, " + bee + ", \\qquad " + omega_def + " \\]\n" +
+              (kinematic ? "($\\omega_g$: its first three columns).\n"
+                         : "($\\omega_\\xi$, $\\omega_r$: the first three and the other columns of $\\omega$ at "
+                           "$\\theta = 0$).\n");
+        uses = block_uses;
         break;
       case QuantityId::kWorldVelocityMatrix:
         tex = "\\[ W = " + blkdiag +
@@ -56,16 +53,13 @@ bool Printer::Relation(const std::string& key, Item* item) {
         uses = {"body-velocity-matrix"};
         break;
       case QuantityId::kBodyVelocityMatrixJacobian:
-        if (has_k) {
-          tex = "\\[ \\partial_i K = -" + omega + "^{-1} \\bigl(\\partial_i " + bee + " + \\partial_i" + omega +
-                "\\, K\\bigr) \\]\n";
-          uses = {"body-velocity-matrix"};
-          if (k > 0) uses.push_back("latex:constraint-jacobian");
-          if (mdim > 0) uses.insert(uses.end(), {"latex:momentum-basis-jacobian", "latex:lagrangian-jacobian"});
-          uses.insert(uses.end(), block_uses.begin(), block_uses.end());
-        } else {
-          return false;
-        }
+        if (!has_k) return false;
+        tex = "\\[ \\partial_i K = -" + omega + "^{-1} \\bigl(\\partial_i " + bee + " + \\partial_i" + omega +
+              "\\, K\\bigr) \\]\n";
+        uses = {"body-velocity-matrix"};
+        if (k > 0) uses.push_back("latex:constraint-jacobian");
+        if (mdim > 0) uses.insert(uses.end(), {"latex:momentum-basis-jacobian", "latex:lagrangian-jacobian"});
+        uses.insert(uses.end(), block_uses.begin(), block_uses.end());
         break;
       case QuantityId::kMomentumConnection:
         tex = "\\[ \\Gamma = E\\,(E^T M_{\\xi\\xi} E)^{-1} \\]\n";
@@ -104,23 +98,17 @@ bool Printer::Relation(const std::string& key, Item* item) {
         uses = {"larc-matrix"};
         break;
       case QuantityId::kMassMatrix:
-        if (has_dynamics) {
-          tex = "\\[ \\tilde M = S^T M S, \\qquad S = \\begin{bmatrix} K \\\\ I \\end{bmatrix} \\]\n";
-          uses = {"body-velocity-matrix", "lagrangian-matrix"};
-        } else {
-          return false;
-        }
+        if (!has_dynamics) return false;
+        tex = "\\[ \\tilde M = S^T M S, \\qquad S = \\begin{bmatrix} K \\\\ I \\end{bmatrix} \\]\n";
+        uses = {"body-velocity-matrix", "lagrangian-matrix"};
         break;
       case QuantityId::kMassMatrixJacobian:
-        if (has_dynamics) {
-          tex =
-              "\\[ \\partial_i\\tilde M = (\\partial_i S)^T M S + S^T (\\partial_i M)\\, S + S^T M\\, \\partial_i S, "
-              "\\qquad \\partial_i S = \\begin{bmatrix} \\partial_i K \\\\ 0 \\end{bmatrix} \\]\n";
-          uses = {"body-velocity-matrix-jacobian", "latex:lagrangian-jacobian", "body-velocity-matrix",
-                  "lagrangian-matrix"};
-        } else {
-          return false;
-        }
+        if (!has_dynamics) return false;
+        tex =
+            "\\[ \\partial_i\\tilde M = (\\partial_i S)^T M S + S^T (\\partial_i M)\\, S + S^T M\\, \\partial_i S, "
+            "\\qquad \\partial_i S = \\begin{bmatrix} \\partial_i K \\\\ 0 \\end{bmatrix} \\]\n";
+        uses = {"body-velocity-matrix-jacobian", "latex:lagrangian-jacobian", "body-velocity-matrix",
+                "lagrangian-matrix"};
         break;
       case QuantityId::kPaperEq21MassMatrix:
         tex = "\\[ M^{(21)} = M_{rr} - K^T M_{\\xi\\xi} K \\]\n";
@@ -179,40 +167,31 @@ bool Printer::Relation(const std::string& key, Item* item) {
         uses = {"mass-matrix", "coriolis", "nonholonomic-term"};
         break;
       case QuantityId::kKineticEnergy:
-        if ((kinematic || s > 0)) {
-          if (kinematic) {
-            tex = "\\[ T = \\tfrac12\\, \\dot r^T \\tilde M \\dot r \\]\n";
-            uses = {"mass-matrix"};
-          } else {
-            tex = "\\[ T = \\tfrac12\\, v^T M v, \\qquad v = (K \\dot r + \\Gamma p,\\ \\dot r) \\]\n";
-            uses = {"body-velocity-matrix", "momentum-connection", "lagrangian-matrix"};
-          }
+        if (!kinematic && s == 0) return false;
+        if (kinematic) {
+          tex = "\\[ T = \\tfrac12\\, \\dot r^T \\tilde M \\dot r \\]\n";
+          uses = {"mass-matrix"};
         } else {
-          return false;
+          tex = "\\[ T = \\tfrac12\\, v^T M v, \\qquad v = (K \\dot r + \\Gamma p,\\ \\dot r) \\]\n";
+          uses = {"body-velocity-matrix", "momentum-connection", "lagrangian-matrix"};
         }
         break;
       case QuantityId::kBodyVelocity:
-        if ((kinematic || s > 0)) {
-          tex = kinematic ? "\\[ \\xi = K \\dot r \\]\n" : "\\[ \\xi = K \\dot r + \\Gamma p \\]\n";
-          uses = kinematic ? std::vector<std::string>{"body-velocity-matrix"}
-                           : std::vector<std::string>{"body-velocity-matrix", "momentum-connection"};
-        } else {
-          return false;
-        }
+        if (!kinematic && s == 0) return false;
+        tex = kinematic ? "\\[ \\xi = K \\dot r \\]\n" : "\\[ \\xi = K \\dot r + \\Gamma p \\]\n";
+        uses = kinematic ? std::vector<std::string>{"body-velocity-matrix"}
+                         : std::vector<std::string>{"body-velocity-matrix", "momentum-connection"};
         break;
       case QuantityId::kMomentumEquation:
-        if (s > 0) {
-          tex =
-              "\\[ \\dot p_i = \\Bigl\\langle \\mu,\\ [\\xi, e_i] + \\sum_a \\partial_a e_i\\, \\dot r_a "
-              "\\Bigr\\rangle, "
-              "\\qquad "
-              "\\xi = K \\dot r + \\Gamma p, \\qquad \\mu = M_{\\xi\\xi} \\xi + M_{\\xi r} \\dot r \\]\n"
-              "($e_i$ the columns of $E$; $[U, V]$ the $\\mathfrak{se}(2)$ bracket).\n";
-          uses = {"body-velocity-matrix", "momentum-connection", "momentum-basis", "latex:momentum-basis-jacobian",
-                  "lagrangian-matrix"};
-        } else {
-          return false;
-        }
+        if (s == 0) return false;
+        tex =
+            "\\[ \\dot p_i = \\Bigl\\langle \\mu,\\ [\\xi, e_i] + \\sum_a \\partial_a e_i\\, \\dot r_a "
+            "\\Bigr\\rangle, "
+            "\\qquad "
+            "\\xi = K \\dot r + \\Gamma p, \\qquad \\mu = M_{\\xi\\xi} \\xi + M_{\\xi r} \\dot r \\]\n"
+            "($e_i$ the columns of $E$; $[U, V]$ the $\\mathfrak{se}(2)$ bracket).\n";
+        uses = {"body-velocity-matrix", "momentum-connection", "momentum-basis", "latex:momentum-basis-jacobian",
+                "lagrangian-matrix"};
         break;
       case QuantityId::kBodyAcceleration:
         if (!kinematic && has_dynamics && s > 0) {
