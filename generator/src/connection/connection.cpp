@@ -36,9 +36,10 @@ ex Determinant(const RingMatrix& a, const RingMatrix& adj) {
   return GiNaC::normal(d);
 }
 
-// X^{-1} Y = adj(X) Y / det(X), normalised.
-RingMatrix Solve(const RingMatrix& x, const RingMatrix& y, const ex& det) {
+// X^{-1} Y = adj(X) Y / det(X), normalised (the adjugate formed once, the determinant from it).
+RingMatrix Solve(const RingMatrix& x, const RingMatrix& y) {
   const RingMatrix adj = Adjugate(x);
+  const ex det = Determinant(x, adj);
   const std::size_t cols = y.empty() ? 0 : y[0].size();
   RingMatrix out(x.size(), std::vector<ex>(cols));
   for (std::size_t i = 0; i < x.size(); ++i) {
@@ -76,7 +77,7 @@ Connection ComputeConnection(Context& ctx, const VelocityPartition& v, const Con
       og.push_back(columns(c.body_rows[i], v.dependent));
       rhs.push_back(negated(columns(c.body_rows[i], v.inputs)));
     }
-    conn.K = Solve(og, rhs, Determinant(og, Adjugate(og)));
+    conn.K = Solve(og, rhs);
     return conn;
   }
   if (lagrangian.empty()) {
@@ -108,7 +109,7 @@ Connection ComputeConnection(Context& ctx, const VelocityPartition& v, const Con
     omega.push_back(etm[a]);
     rhs.push_back(negated(etmr[a]));
   }
-  conn.K = Solve(omega, rhs, Determinant(omega, Adjugate(omega)));
+  conn.K = Solve(omega, rhs);
   // Gamma = E (E^T M_xixi E)^{-1}: G^{-1} E^T, transposed (G symmetric).
   RingMatrix gram(m, std::vector<ex>(m)), et(m, std::vector<ex>(3));
   for (std::size_t a = 0; a < m; ++a) {
@@ -119,7 +120,7 @@ Connection ComputeConnection(Context& ctx, const VelocityPartition& v, const Con
     }
     for (std::size_t i = 0; i < 3; ++i) et[a][i] = E[a][i];
   }
-  const RingMatrix gt = Solve(gram, et, Determinant(gram, Adjugate(gram)));  // m x 3
+  const RingMatrix gt = Solve(gram, et);  // m x 3
   conn.Gamma.assign(3, std::vector<ex>(m));
   for (std::size_t i = 0; i < 3; ++i) {
     for (std::size_t a = 0; a < m; ++a) conn.Gamma[i][a] = gt[a][i];

@@ -84,7 +84,7 @@ class Builder {
     Vec out;
     for (std::size_t i = 0; i < s_; ++i) {
       for (std::size_t j = 0; j < s_; ++j) {
-        Vec t{M_[Rate(i)][Rate(j)]};
+        Vec t{M_[VelocityPartition::ShapeIndex(i)][VelocityPartition::ShapeIndex(j)]};
         for (std::size_t a = 0; a < 3; ++a) {
           for (std::size_t b = 0; b < 3; ++b) t.push_back(g_.Neg(g_.Mul({K(a, i), M_[a][b], K(b, j)})));
         }
@@ -222,8 +222,8 @@ class Builder {
     const Vec lambda = Ldl(g_, S, &guard).Solve(g_, rhs);
     Vec acc(s_);
     for (std::size_t j = 0; j < s_; ++j) {
-      Vec t{y[Rate(j)]};
-      for (std::size_t i = 0; i < k_rows; ++i) t.push_back(g_.Mul(Z[i][Rate(j)], lambda[i]));
+      Vec t{y[VelocityPartition::ShapeIndex(j)]};
+      for (std::size_t i = 0; i < k_rows; ++i) t.push_back(g_.Mul(Z[i][VelocityPartition::ShapeIndex(j)], lambda[i]));
       acc[j] = g_.Add(std::move(t));
     }
     return {acc, guard};
@@ -298,10 +298,6 @@ class Builder {
       if (velocity_.inputs[u] == component) return g_.Int(u == j ? 1 : 0);
     }
     throw std::logic_error("dynamics: velocity component " + std::to_string(a) + " is neither input nor dependent");
-  }
-  // The index of rdot_j in V.
-  static std::size_t Rate(std::size_t j) {
-    return static_cast<std::size_t>(VelocityPartition::ShapeIndex(static_cast<int>(j)));
   }
 
   // The rows x cols matrix with entries entry(r, j) times x, row by row.

@@ -18,9 +18,6 @@ using GiNaC::ex;
 
 namespace {
 
-// The index of rdot_j in V = (xi, rdot) (plan.h, VelocityPartition).
-std::size_t RateIndex(int j) { return static_cast<std::size_t>(VelocityPartition::ShapeIndex(j)); }
-
 [[noreturn]] void ThrowSingular(const Context& ctx, unsigned best, std::size_t n, bool user_supplied,
                                 const std::vector<bool>& zero_column);
 
@@ -100,8 +97,8 @@ void CheckInvertibleIR(Context& ctx, const ir::Matrix& M) {
   }
   // A rotor or a steering variable that no kinetic energy depends on: more link masses cannot
   // help, its own part needs an inertia.
-  for (std::size_t j = 0; j < spec.shape.size() && RateIndex(static_cast<int>(j)) < n; ++j) {
-    if (!zero_column[RateIndex(static_cast<int>(j))]) continue;
+  for (std::size_t j = 0; j < spec.shape.size() && VelocityPartition::ShapeIndex(j) < n; ++j) {
+    if (!zero_column[VelocityPartition::ShapeIndex(j)]) continue;
     const ShapeVariable& v = spec.shape[j];
     if (v.kind == ShapeKind::kRotor) {
       const Rotor& r = spec.rotors[static_cast<std::size_t>(v.index)];
@@ -145,7 +142,8 @@ std::vector<std::vector<typename A::T>> LinkLagrangian(const A& a, const Context
   const auto rotation_row = [&](const std::vector<int>& heading_of) {
     std::vector<T> w(n, a.Zero());
     w[2] = a.Int(1);
-    for (int j = 0; j < s; ++j) w[RateIndex(j)] = a.Int(heading_of[static_cast<std::size_t>(j)]);
+    for (int j = 0; j < s; ++j)
+      w[VelocityPartition::ShapeIndex(static_cast<std::size_t>(j))] = a.Int(heading_of[static_cast<std::size_t>(j)]);
     return w;
   };
   for (std::size_t i = 0; i < kin.links.size(); ++i) {
@@ -162,8 +160,8 @@ std::vector<std::vector<typename A::T>> LinkLagrangian(const A& a, const Context
     ex_row[2] = a.Neg(py);  // J p = (-p_y, p_x)
     ey_row[2] = px;
     for (int j = 0; j < s; ++j) {
-      ex_row[RateIndex(j)] = a.DiffShape(px, j);
-      ey_row[RateIndex(j)] = a.DiffShape(py, j);
+      ex_row[VelocityPartition::ShapeIndex(static_cast<std::size_t>(j))] = a.DiffShape(px, j);
+      ey_row[VelocityPartition::ShapeIndex(static_cast<std::size_t>(j))] = a.DiffShape(py, j);
     }
     const std::vector<T> w_row = rotation_row(kin.links[i].heading_of);
     for (std::size_t r = 0; r < n; ++r) {

@@ -301,7 +301,6 @@ Actuation SpecReader::ReadActuation(const MapView& m, const SourceLoc& loc, cons
 
 void SpecReader::ReadInputs(const Entry* entry, ModelSpec& spec) const {
   spec.inputs.clear();
-  spec.inputs_loc = entry != nullptr ? entry->key_loc : spec.loc;
   if (entry == nullptr) {
     for (std::size_t j = 0; j < spec.shape.size(); ++j) {
       if (spec.shape[j].actuation.actuated) {

@@ -62,8 +62,11 @@ struct VelocityPartition {
   int size() const { return SizeOf(shape); }
   /// dim V for `shape` shape variables.
   static constexpr int SizeOf(int shape) { return kGroup + shape; }
-  /// The index of rdot_j in V.
-  static constexpr int ShapeIndex(int j) { return kGroup + j; }
+  /// The index of rdot_j in V (in j's integer type: int or std::size_t).
+  template <typename I>
+  static constexpr I ShapeIndex(I j) {
+    return static_cast<I>(kGroup) + j;
+  }
   /// Every shape rate an input, xi dependent.
   static VelocityPartition ShapeInputs(int shape_dim);
 };

@@ -166,7 +166,6 @@ struct ModelSpec {
   /// The inputs, in the order of `inputs:`; without it, the actuated shape variables in shape
   /// order (today's systems: every shape variable).
   std::vector<Input> inputs;
-  SourceLoc inputs_loc;  ///< the `inputs:` key (the document root without one)
   BodyFrame body;
   std::optional<BodyLagrangian> lagrangian;
   SourceLoc links_loc;  ///< the `links:` key (for whole-chain diagnostics)

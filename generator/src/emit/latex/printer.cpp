@@ -24,17 +24,6 @@ std::string Small(const std::string& tex, double scale) {
   return scale < 1 ? "\\begingroup\\small\n" + tex + "\\par\\endgroup\n" : tex;
 }
 
-}  // namespace
-
-Printer::Printer(const DerivedModel& model)
-    : m_(model), g_(model.graph()), vars_(VarNames::Of(*model.ctx)), plain_(g_, vars_) {
-  readable_ = std::make_unique<ReadableForms>(m_, plain_, "\\det\\omega_g");
-}
-
-Printer::~Printer() = default;
-
-namespace {
-
 // The printer's own intermediates (named by the relations), with their symbols and how they are
 // printed; the quantities' are the catalogue's.
 struct Intermediate {
@@ -64,6 +53,13 @@ std::uint32_t LatexFlags(const std::string& key) {
 }
 
 }  // namespace
+
+Printer::Printer(const DerivedModel& model)
+    : m_(model), g_(model.graph()), vars_(VarNames::Of(*model.ctx)), plain_(g_, vars_) {
+  readable_ = std::make_unique<ReadableForms>(m_, plain_, "\\det\\omega_g");
+}
+
+Printer::~Printer() = default;
 
 std::string Printer::Symbol(const std::string& name) {
   if (const Intermediate* i = FindIntermediate(name)) return i->symbol;

@@ -14,7 +14,7 @@ bool Printer::Relation(const std::string& key, Item* item) {
   const Context& ctx = *m_.ctx;
   const int s = ctx.shape_dim();
   const int mdim = ctx.momentum_dim();
-  const int k = m_.spec->num_wheels();
+  const int k = m_.plan.constraint_rows;
   const bool kinematic = mdim == 0;
   const bool has_dynamics = m_.Find(QuantityId::kLagrangianMatrix) != nullptr;
   std::string tex;
